@@ -1,0 +1,45 @@
+# Two commands set everything up on a fresh Debian machine:
+#   make demo   - install (system libraries + virtual environment) and run the thesis scenarios
+#   make test   - install and run the whole test suite
+PYTHON ?= python3
+VENV   ?= .venv
+BIN     = $(VENV)/bin
+STAMP   = $(VENV)/.installed
+
+.PHONY: setup system-deps demo test bench lint clean
+
+setup: $(STAMP)
+
+# open3d needs libGL, libgomp and libusb at import time; Debian's slim images lack them.
+system-deps:
+	@missing=""; \
+	for lib in libgl1 libgomp1 libglib2.0-0 libusb-1.0-0; do \
+	  dpkg -s $$lib >/dev/null 2>&1 || missing="$$missing $$lib"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing system libraries:$$missing"; \
+	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
+	  $$SUDO apt-get update -qq && $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+$(STAMP): pyproject.toml
+	$(MAKE) system-deps
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[all,dev]'
+	touch $(STAMP)
+
+demo: setup
+	$(BIN)/secplan demo
+
+test: setup
+	$(BIN)/python -m pytest -n 2
+
+bench: setup
+	$(BIN)/python benchmarks/planner.py
+
+lint: setup
+	$(BIN)/ruff check .
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

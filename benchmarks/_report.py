@@ -1,0 +1,56 @@
+"""Write one benchmark's section of docs/benchmarks.md without touching the others.
+
+Each benchmark owns the text between ``<!-- BEGIN name -->`` and ``<!-- END name -->``;
+re-running it replaces only that block. The file is written atomically.
+"""
+
+from __future__ import annotations
+
+import platform
+import re
+import subprocess
+import sys
+from datetime import datetime, timezone
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+REPORT = ROOT / "docs" / "benchmarks.md"
+HEADER = (
+    "# Benchmarks\n\n"
+    "Every table below was written by the script named in its section; re-run that script to\n"
+    "reproduce it. Figures are from the machine named in each section.\n"
+)
+
+
+def machine_line() -> str:
+    """One line naming the machine, Python and commit, for the section header."""
+    try:
+        commit = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True
+        ).stdout.strip()
+    except OSError:
+        commit = "?"
+    import os
+
+    return (
+        f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
+        f"commit {commit or '?'}, {datetime.now(timezone.utc):%Y-%m-%d}"
+    )
+
+
+def write_section(name: str, markdown: str) -> Path:
+    """Replace (or append) the section ``name`` of docs/benchmarks.md with ``markdown``."""
+    sys.path.insert(0, str(ROOT))
+    from secplan.atomic import write_text
+
+    text = REPORT.read_text(encoding="utf-8") if REPORT.exists() else HEADER
+    block = f"<!-- BEGIN {name} -->\n{markdown.rstrip()}\n<!-- END {name} -->"
+    pattern = re.compile(
+        rf"<!-- BEGIN {re.escape(name)} -->.*?<!-- END {re.escape(name)} -->", re.S
+    )
+    if pattern.search(text):
+        text = pattern.sub(lambda _m: block, text)
+    else:
+        text = text.rstrip() + "\n\n" + block + "\n"
+    write_text(REPORT, text)
+    return REPORT

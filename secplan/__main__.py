@@ -1,0 +1,5 @@
+"""``python -m secplan`` runs the CLI."""
+
+from secplan.cli.main import main
+
+raise SystemExit(main())

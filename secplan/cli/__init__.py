@@ -1,0 +1,1 @@
+"""The ``secplan`` command line: core sub-commands plus those plugins register."""

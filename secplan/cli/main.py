@@ -1,0 +1,133 @@
+"""Entry point of the ``secplan`` command.
+
+Sub-commands come from two places: the core modules listed in :data:`CORE_COMMANDS` and
+entry points in the group ``secplan.cli`` (plugins). Each provides
+``register(subparsers, common)`` which adds its parsers and sets ``func`` — a callable
+``func(args) -> int`` — as a default. ``register`` must stay cheap: heavy dependencies
+(open3d, OpenCV, pybullet, unified-planning) are imported inside ``func`` so that the core
+installs and runs without the plugins' extras.
+
+Errors: :class:`secplan.errors.InputError` becomes ``secplan: error: ...`` on stderr and exit
+code 2; an ``ImportError`` of an optional dependency says which extra to install (exit 2).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from importlib import metadata
+from typing import Callable, Sequence
+
+from secplan.errors import InputError
+
+CORE_COMMANDS: tuple[str, ...] = ()
+
+# which optional dependency belongs to which extra, for the "install X" message
+_EXTRA_OF_MODULE = {
+    "unified_planning": "pddl",
+    "up_fast_downward": "pddl",
+    "up_symk": "pddl",
+    "up_pyperplan": "pddl",
+    "open3d": "geometry",
+    "cv2": "perception",
+    "numba": "perception",
+    "skimage": "perception",
+    "evo": "perception",
+    "pybullet": "robot",
+    "pybullet_data": "robot",
+    "ruckig": "robot",
+    "movement_primitives": "robot",
+    "matplotlib": "render",
+    "scipy": "geometry",
+}
+
+EPILOG = """\
+examples:
+  secplan demo                                   # the four thesis scenarios
+  secplan plan examples/board_onto_plate.yaml --goal "put_on_top(cutting_board, plate)"
+  secplan affordance examples/cut_cucumber.yaml --main cucumber --json
+  secplan ontology table --markdown
+  secplan ontology lint my_actions.yaml
+"""
+
+
+def _common_parser() -> argparse.ArgumentParser:
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument(
+        "--ontology",
+        metavar="FILE",
+        action="append",
+        default=None,
+        help="overlay a YAML ontology file on the built-in one, by action id (add or override); "
+        "may be given several times",
+    )
+    return common
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """Build the full argument parser, core and plugin commands included."""
+    parser = argparse.ArgumentParser(
+        prog="secplan",
+        description="Planning for robot manipulation with Semantic Event Chains.",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    from secplan import __version__
+
+    parser.add_argument("--version", action="version", version=f"secplan {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    common = _common_parser()
+    for name in CORE_COMMANDS:
+        importlib.import_module(name).register(sub, common)
+    for ep in _plugin_entry_points():
+        try:
+            register: Callable = ep.load()
+        except Exception as exc:  # a broken plugin must not break the core CLI
+            print(f"secplan: warning: plugin {ep.name!r} failed to load: {exc}", file=sys.stderr)
+            continue
+        register(sub, common)
+    return parser
+
+
+def _plugin_entry_points() -> list[metadata.EntryPoint]:
+    try:
+        eps = metadata.entry_points(group="secplan.cli")
+    except TypeError:  # Python < 3.10 API
+        eps = metadata.entry_points().get("secplan.cli", [])  # type: ignore[attr-defined]
+    return sorted(eps, key=lambda e: e.name)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; return the process exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    func = getattr(args, "func", None)
+    if func is None:
+        parser.print_help()
+        return 2
+    try:
+        return int(func(args) or 0)
+    except InputError as exc:
+        print(f"secplan: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except ModuleNotFoundError as exc:
+        top = (exc.name or "").split(".")[0]
+        extra = _EXTRA_OF_MODULE.get(top)
+        if extra is None:
+            raise
+        print(
+            f"secplan: error: this command needs the '{extra}' extra (missing module {top!r}); "
+            f"install it with: pip install 'secplan[{extra}]'",
+            file=sys.stderr,
+        )
+        return 2
+    except KeyboardInterrupt:
+        print("secplan: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    raise SystemExit(main())
