@@ -1,0 +1,114 @@
+"""Knowledge rules: object knowledge on top of the SEC level (thesis Fig. 3.22).
+
+The SEC planner knows touching relations only. Some actions need more (Sec. 3.3.3: "cutting
+happens on a cutting board", "only liquids may be stirred"). A rule keyed by object kind adds
+a precondition to actions; with rules loaded, the native planner plays the thesis's symbolic
+planner on top of the SEC planner, and actions flagged ``needs_knowledge`` are decided by the
+rules that cover them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+from typing import Iterable
+
+from secplan.errors import InputError
+from secplan.sec import yamlio
+from secplan.sec.engine import Binding, Denial
+from secplan.sec.state import Analysis, State, World, bits
+
+CONDITIONS = ("rests_on_kind", "kind", "contains_kind")
+
+
+@dataclass(frozen=True)
+class Rule:
+    """One rule: for ``actions``, the object in ``role`` must satisfy ``condition``."""
+
+    id: str
+    actions: tuple[str, ...]
+    role: str
+    condition: str
+    kinds: tuple[str, ...]
+    reason: str
+
+    def holds(self, world: World, state: State, an: Analysis, x: int) -> bool:
+        kinds = set(self.kinds)
+        if self.condition == "kind":
+            return world.kind(state, x) in kinds
+        if self.condition == "rests_on_kind":
+            return any(world.kind(state, y) in kinds for y in bits(an.rests_on(x)))
+        # contains_kind: resting on top of x or hidden inside x
+        held = list(bits(an.on_top(x))) + [h for h, holder in state.inside if holder == x]
+        return any(world.kind(state, y) in kinds for y in held)
+
+
+class Knowledge:
+    """A set of rules, checked as an extra layer after layers 1 and 2."""
+
+    def __init__(self, rules: Iterable[Rule]) -> None:
+        self.rules = tuple(rules)
+        self.by_action: dict[str, list[Rule]] = {}
+        for r in self.rules:
+            for a in r.actions:
+                self.by_action.setdefault(a, []).append(r)
+
+    def covers(self, action_id: str) -> bool:
+        return action_id in self.by_action
+
+    def check(self, action, world: World, state: State, an: Analysis, b: Binding) -> Denial | None:
+        for rule in self.by_action.get(action.id, ()):
+            for x in b.get(rule.role, ()):
+                if not rule.holds(world, state, an, x):
+                    return Denial("knowledge", f"{rule.reason} (rule {rule.id}: "
+                                               f"{rule.role} {world.name(state, x)} fails "
+                                               f"{rule.condition} {list(rule.kinds)})")
+        return None
+
+
+def default_path() -> Path:
+    return Path(str(resources.files("secplan.ontology").joinpath("knowledge.yaml")))
+
+
+def load_knowledge(path: str | Path | None = None, ontology=None) -> Knowledge:
+    """Load rules from ``path`` (default: the shipped ``ontology/knowledge.yaml``)."""
+    src = str(path) if path is not None else "ontology/knowledge.yaml"
+    data = yamlio.load_file(path if path is not None else default_path())
+    if not isinstance(data, dict) or not isinstance(data.get("rules"), list):
+        raise InputError("a knowledge file must be a mapping with a 'rules' list", where=src)
+    rules = []
+    for i, entry in enumerate(data["rules"]):
+        where = yamlio.line_of(src, f"id: {entry.get('id')}") if isinstance(entry, dict) else src
+        if not isinstance(entry, dict):
+            raise InputError(f"rules[{i}] must be a mapping", where=src)
+        rid = entry.get("id")
+        if not isinstance(rid, str):
+            raise InputError(f"rules[{i}].id must be a string", where=where)
+        actions = entry.get("actions")
+        if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
+            raise InputError(f"rule {rid}: 'actions' must be a non-empty list of action ids", where=where)
+        conds = [c for c in CONDITIONS if c in entry]
+        if len(conds) != 1:
+            raise InputError(f"rule {rid}: give exactly one of {', '.join(CONDITIONS)}", where=where)
+        kinds = entry[conds[0]]
+        if isinstance(kinds, str):
+            kinds = [kinds]
+        if not isinstance(kinds, list) or not kinds:
+            raise InputError(f"rule {rid}: {conds[0]} must be a kind or a list of kinds", where=where)
+        unknown = set(entry) - {"id", "actions", "role", "reason", *CONDITIONS}
+        if unknown:
+            raise InputError(f"rule {rid}: unknown field(s) {', '.join(sorted(unknown))}", where=where)
+        role = entry.get("role", "main")
+        ids = []
+        for a in actions:
+            if ontology is not None:
+                act = ontology.get(a)
+                if role not in act.roles:
+                    raise InputError(f"rule {rid}: action {act.id} has no role {role!r}", where=where)
+                ids.append(act.id)
+            else:
+                ids.append(a)
+        rules.append(Rule(rid, tuple(ids), role, conds[0], tuple(str(k) for k in kinds),
+                          str(entry.get("reason", rid))))
+    return Knowledge(rules)

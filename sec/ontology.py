@@ -1,0 +1,352 @@
+"""The action ontology: YAML data -> validated :class:`Action` objects.
+
+What an action allows lives only in the YAML files of ``ontology/`` (and user overlays):
+roles and how they are bound, the SEC template (thesis Figs. 3.5-3.6), the structure pre- and
+postconditions (Tables 3.3/3.4), planning flags and layer-3 movement primitives. This module
+parses and validates those files; :mod:`secplan.sec.engine` gives them meaning.
+
+Overlays (``--ontology FILE``) are merged by action id: fields of an entry whose id exists
+replace that action's fields one by one; a new id adds an action (then every required field
+must be given).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable, Mapping, Sequence
+
+from secplan.errors import InputError, suggest
+from secplan.sec import yamlio
+
+SYMBOLS = ("T", "N", "A", "*")
+HAND = "hand"
+BINDING_KINDS = ("arg", "arg_or_support", "rests_on", "touching", "ground", "contents", "new")
+REQUIRED_FIELDS = (
+    "id", "number", "name", "type", "args", "roles", "sec",
+    "structure_pre", "structure_post", "changes_structure",
+)
+
+
+@dataclass(frozen=True)
+class Binding:
+    """How a role gets its objects: named by the goal (``arg``) or derived from the scene."""
+
+    kind: str
+    of: str | None = None
+
+    @property
+    def is_arg(self) -> bool:
+        return self.kind in ("arg", "arg_or_support")
+
+
+@dataclass(frozen=True)
+class Row:
+    """One SEC template row: the relation of role ``a`` to role ``b`` at every keyframe."""
+
+    a: str
+    b: str
+    symbols: tuple[str, ...]
+
+    @property
+    def first(self) -> str:
+        return self.symbols[0]
+
+    @property
+    def last(self) -> str:
+        return self.symbols[-1]
+
+    @property
+    def involves_hand(self) -> bool:
+        return HAND in (self.a, self.b)
+
+    def __str__(self) -> str:
+        return f"{self.a}-{self.b}: {' '.join(self.symbols)}"
+
+
+@dataclass(frozen=True)
+class Primitive:
+    """A layer-3 movement primitive such as ``move(main, approach)`` (thesis Sec. 3.2.5)."""
+
+    name: str
+    args: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return f"{self.name}({', '.join(self.args)})"
+
+
+@dataclass(frozen=True)
+class Action:
+    """One action of the ontology, as validated data."""
+
+    id: str
+    number: int
+    name: str
+    aliases: tuple[str, ...]
+    type: str
+    goal: str
+    category: str
+    example: str
+    args: tuple[str, ...]
+    roles: Mapping[str, Binding]
+    rows: tuple[Row, ...]
+    structure_pre: Mapping[str, frozenset[int]]
+    structure_post: frozenset[int]
+    changes_structure: bool
+    intermediate: bool
+    needs_knowledge: bool
+    primitives: tuple[Primitive, ...]
+    source: str = ""
+    raw: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    @property
+    def keyframes(self) -> int:
+        return len(self.rows[0].symbols) if self.rows else 0
+
+    def signature(self) -> str:
+        """``put_on_top(main, secondary)``."""
+        return f"{self.id}({', '.join(self.args)})"
+
+
+def _marks(value: Sequence[Any]) -> frozenset[int]:
+    return frozenset(i + 1 for i, m in enumerate(value) if m is True or m == "yes")
+
+
+def _schema() -> dict:
+    text = resources.files("secplan.ontology").joinpath("actions.schema.json").read_text("utf-8")
+    return json.loads(text)
+
+
+def schema_path() -> Path:
+    """Path of the shipped JSON Schema (for editors: ``# yaml-language-server: $schema=...``)."""
+    return Path(str(resources.files("secplan.ontology").joinpath("actions.schema.json")))
+
+
+def _validate_schema(data: Any, source: str) -> None:
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(_schema())
+    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
+    if errors:
+        err = errors[0]
+        path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.absolute_path)
+        where = source
+        if isinstance(data, dict) and len(err.absolute_path) >= 2 and err.absolute_path[0] == "actions":
+            idx = err.absolute_path[1]
+            try:
+                aid = data["actions"][idx].get("id")
+            except (AttributeError, IndexError, KeyError):
+                aid = None
+            if aid:
+                where = yamlio.line_of(source, f"id: {aid}")
+        message = err.message if len(err.message) < 200 else err.message[:200] + "..."
+        raise InputError(f"{path.lstrip('.') or 'document'}: {message}", where=where)
+
+
+def _parse_action(entry: Mapping[str, Any], where: str) -> Action:
+    missing = [f for f in REQUIRED_FIELDS if f not in entry]
+    if missing:
+        raise InputError(f"action {entry.get('id')!r} lacks field(s) {', '.join(missing)}", where=where)
+    aid = entry["id"]
+    roles: dict[str, Binding] = {}
+    for role, spec in entry["roles"].items():
+        if role == HAND:
+            raise InputError(f"action {aid}: the hand is implicit, do not declare it as a role", where=where)
+        if isinstance(spec, str):
+            roles[role] = Binding(spec)
+        else:
+            (kind, of), = spec.items()
+            roles[role] = Binding(kind, of)
+    rows = []
+    for pair, text in entry["sec"].items():
+        a, b = pair.split("-", 1)
+        rows.append(Row(a, b, tuple(text.split())))
+    primitives = []
+    for text in entry.get("primitives", []):
+        m = re.match(r"^([a-z_][a-z0-9_]*)\((.*)\)$", text.replace(" ", ""))
+        assert m is not None  # guaranteed by the schema pattern
+        args = tuple(a for a in m.group(2).split(",") if a)
+        primitives.append(Primitive(m.group(1), args))
+    changes = bool(entry["changes_structure"])
+    return Action(
+        id=aid,
+        number=int(entry["number"]),
+        name=str(entry["name"]),
+        aliases=tuple(entry.get("aliases", [])),
+        type=entry["type"],
+        goal=str(entry.get("goal", "")),
+        category=str(entry.get("category", "")),
+        example=str(entry.get("example", "")),
+        args=tuple(entry["args"]),
+        roles=roles,
+        rows=tuple(rows),
+        structure_pre={r: _marks(v) for r, v in entry["structure_pre"].items()},
+        structure_post=_marks(entry["structure_post"]),
+        changes_structure=changes,
+        intermediate=bool(entry.get("intermediate", changes)),
+        needs_knowledge=bool(entry.get("needs_knowledge", False)),
+        primitives=tuple(primitives),
+        source=where,
+        raw=dict(entry),
+    )
+
+
+def check_action(action: Action) -> list[str]:
+    """Structural checks of one action that the schema cannot express; returns messages."""
+    problems: list[str] = []
+    aid = action.id
+    names = set(action.roles) | {HAND}
+    if "main" not in action.roles or action.roles["main"].kind != "arg":
+        problems.append(f"{aid}: role 'main' must exist and be bound as 'arg'")
+    if action.args and action.args[0] != "main":
+        problems.append(f"{aid}: args must start with main")
+    for arg in action.args:
+        if arg not in action.roles:
+            problems.append(f"{aid}: args names undeclared role {arg!r}")
+        elif not action.roles[arg].is_arg:
+            problems.append(f"{aid}: role {arg!r} is in args but bound as {action.roles[arg].kind}")
+    for role, b in action.roles.items():
+        if b.is_arg and role not in action.args:
+            problems.append(f"{aid}: role {role!r} is bound as arg but missing from args")
+        if b.of is not None and b.of not in action.roles:
+            problems.append(f"{aid}: role {role!r} refers to undeclared role {b.of!r}")
+    lengths = {len(r.symbols) for r in action.rows}
+    if len(lengths) > 1:
+        problems.append(f"{aid}: SEC rows have different numbers of keyframes {sorted(lengths)}")
+    for row in action.rows:
+        for r in (row.a, row.b):
+            if r not in names:
+                problems.append(f"{aid}: SEC row {row.a}-{row.b} names undeclared role {r!r}"
+                                + suggest(r, sorted(names)))
+        if row.a == row.b:
+            problems.append(f"{aid}: SEC row {row.a}-{row.b} relates a role to itself")
+        if row.last == "*":
+            problems.append(f"{aid}: SEC row {row}: the last keyframe is the effect and cannot be '*'")
+        if row.involves_hand:
+            if row.first != "N" or row.last != "N" or "T" not in row.symbols:
+                problems.append(f"{aid}: SEC row {row}: the hand touches nothing at the start and "
+                                "end and something in between (thesis Sec. 3.2.1)")
+    hand_rows = [r for r in action.rows if r.involves_hand]
+    touched = {r.b if r.a == HAND else r.a for r in hand_rows}
+    if "main" not in touched and not (touched & {r for r, b in action.roles.items() if r == "tool"}):
+        problems.append(f"{aid}: the hand must touch main (or a tool) during the action")
+    for role in action.structure_pre:
+        if role not in action.roles:
+            problems.append(f"{aid}: structure_pre names undeclared role {role!r}")
+    changes = any(r.first != r.last and not r.involves_hand for r in action.rows)
+    if changes != action.changes_structure:
+        problems.append(f"{aid}: changes_structure is {action.changes_structure} but the SEC "
+                        f"template {'changes' if changes else 'does not change'} the SEM "
+                        "between the first and last keyframe")
+    if action.intermediate and not action.changes_structure:
+        problems.append(f"{aid}: intermediate actions must change structure (Sec. 3.2.6)")
+    return problems
+
+
+class Ontology:
+    """A set of actions by id, with alias lookup and helpful errors."""
+
+    def __init__(self, actions: Iterable[Action], sources: Sequence[str] = ()) -> None:
+        self.actions: dict[str, Action] = {}
+        for a in sorted(actions, key=lambda a: a.number):
+            self.actions[a.id] = a
+        self.sources = tuple(sources)
+        self._alias: dict[str, str] = {}
+        for a in self.actions.values():
+            for alias in (a.id, a.name, *a.aliases):
+                self._alias.setdefault(_norm(alias), a.id)
+
+    def __iter__(self):
+        return iter(self.actions.values())
+
+    def __len__(self) -> int:
+        return len(self.actions)
+
+    def __contains__(self, name: str) -> bool:
+        return _norm(name) in self._alias
+
+    def get(self, name: str) -> Action:
+        """Look an action up by id, thesis name or alias; unknown names suggest the nearest."""
+        key = _norm(name)
+        if key in self._alias:
+            return self.actions[self._alias[key]]
+        raise InputError(f"unknown action {name!r}" + suggest(key, list(self.actions)))
+
+    def intermediate(self) -> list[Action]:
+        """Actions the planner may insert as intermediate steps, by number."""
+        return [a for a in self.actions.values() if a.intermediate]
+
+
+def _norm(name: str) -> str:
+    return re.sub(r"[\s\-]+", "_", name.strip().lower())
+
+
+def _read(path: str | Path | None, text: str | None = None) -> tuple[dict, str]:
+    if path is None:
+        res = resources.files("secplan.ontology").joinpath("actions.yaml")
+        source = "ontology/actions.yaml"
+        data = yamlio.loads(res.read_text("utf-8"), source=source)
+    else:
+        source = str(path)
+        data = yamlio.load_file(path) if text is None else yamlio.loads(text, source)
+    if not isinstance(data, dict):
+        raise InputError("an ontology file must be a mapping with an 'actions' list", where=source)
+    _validate_schema(data, source)
+    return data, source
+
+
+def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool = True) -> Ontology:
+    """Load the built-in ontology, then merge each overlay file by action id.
+
+    >>> onto = load_ontology()
+    >>> onto.get("pick and place").id
+    'put_on_top'
+    >>> len(onto)
+    32
+    """
+    base, base_src = _read(None)
+    entries: dict[str, dict] = {}
+    where: dict[str, str] = {}
+    for e in base["actions"]:
+        entries[e["id"]] = dict(e)
+        where[e["id"]] = yamlio.line_of(_builtin_path(), f"id: {e['id']}") if strict else base_src
+    sources = [base_src]
+    for path in overlays or []:
+        data, src = _read(path)
+        sources.append(src)
+        for e in data["actions"]:
+            aid = e["id"]
+            merged = dict(entries.get(aid, {}))
+            merged.update(e)
+            entries[aid] = merged
+            where[aid] = yamlio.line_of(src, f"id: {aid}")
+    actions = [_parse_action(e, where[aid]) for aid, e in entries.items()]
+    numbers: dict[int, str] = {}
+    for a in actions:
+        if a.number in numbers:
+            raise InputError(f"actions {numbers[a.number]!r} and {a.id!r} share number {a.number}",
+                             where=a.source)
+        numbers[a.number] = a.id
+    onto = Ontology(actions, sources)
+    if strict:
+        for a in actions:
+            problems = check_action(a)
+            if problems:
+                raise InputError(problems[0], where=a.source)
+    return onto
+
+
+def _builtin_path() -> str:
+    return str(resources.files("secplan.ontology").joinpath("actions.yaml"))
+
+
+def parse_ontology_file(path: str | Path) -> list[Action]:
+    """Parse one ontology file on its own (for lint); entries must be complete actions."""
+    data, src = _read(path)
+    out = []
+    for e in data["actions"]:
+        out.append(_parse_action(e, yamlio.line_of(src, f"id: {e['id']}")))
+    return out

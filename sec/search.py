@@ -1,0 +1,183 @@
+"""Search algorithms over a planning task; they know nothing about SECs.
+
+A task offers (pyperplan style):
+
+* ``initial`` - a hashable state,
+* ``goal_step(state)`` -> ``(key, changed, payload)`` when the target action applies in
+  ``state`` (the plan then ends with it), else ``None``,
+* ``successors(state)`` -> iterable of ``(key, changed, next_state, payload)``,
+* ``heuristic(state)`` -> a lower bound on the number of remaining actions, target included.
+
+Plans are ranked lexicographically by (number of actions, number of changed relations,
+sequence of step keys); a step key is ``(main id, action number, other argument ids)``
+(thesis Sec. 3.2.6: fewest actions, then fewest changed touching relations; ties by object id,
+then action number). :func:`best_first` returns the minimum under that order: it is A* on the
+lexicographic cost with an admissible ``heuristic``; with ``heuristic=None`` it is uniform-cost
+search, i.e. breadth-first search with exact tie-breaking.
+"""
+
+from __future__ import annotations
+
+import heapq
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Hashable, Iterable, Protocol
+
+
+class Task(Protocol):
+    initial: Hashable
+
+    def goal_step(self, state: Any) -> tuple[tuple, int, Any] | None: ...
+
+    def successors(self, state: Any) -> Iterable[tuple[tuple, int, Any, Any]]: ...
+
+    def heuristic(self, state: Any) -> int: ...
+
+
+@dataclass
+class Limits:
+    """Search budgets; ``None`` means unlimited."""
+
+    max_depth: int = 10  # actions in the plan, the target included
+    max_nodes: int | None = 2_000_000  # states expanded
+    timeout: float | None = 60.0  # seconds
+
+
+@dataclass
+class SearchResult:
+    """Outcome of a search: the path (``[(key, changed, state, payload), ...]``) or why not."""
+
+    status: str  # solved | unsolvable | limit
+    path: list[tuple[tuple, int, Any, Any]] = field(default_factory=list)
+    limit: str | None = None  # max-depth | max-nodes | timeout
+    expanded: int = 0
+    generated: int = 0
+    seconds: float = 0.0
+    solutions: list[list[tuple[tuple, int, Any, Any]]] = field(default_factory=list)
+
+
+_GOAL = object()  # marks a terminal entry in the open list
+
+
+def best_first(task: Task, limits: Limits, *, use_heuristic: bool = True,
+               progress: Callable[[int, int], None] | None = None) -> SearchResult:
+    """A* (or uniform-cost search) for the lexicographically cheapest plan."""
+    t0 = time.perf_counter()
+    start = task.initial
+    h = task.heuristic if use_heuristic else (lambda s: 1)
+    # best cost seen per state: (length, changed, keys)
+    best: dict[Hashable, tuple[int, int, tuple]] = {start: (0, 0, ())}
+    parent: dict[Hashable, tuple[Hashable, tuple, int, Any] | None] = {start: None}
+    counter = 0
+    open_list: list = [(h(start), 0, (), counter, start, None)]
+    expanded = generated = 0
+    depth_cut = False
+    while open_list:
+        f, changed, keys, _, state, terminal = heapq.heappop(open_list)
+        if terminal is not None:
+            path = _path(parent, state) + [terminal]
+            return SearchResult("solved", path, None, expanded, generated,
+                                time.perf_counter() - t0)
+        length = len(keys)
+        if best.get(state) != (length, changed, keys):
+            continue  # a better path reached this state after this entry was queued
+        if limits.max_nodes is not None and expanded >= limits.max_nodes:
+            return SearchResult("limit", [], "max-nodes", expanded, generated,
+                                time.perf_counter() - t0)
+        if limits.timeout is not None and (expanded & 255) == 0 and \
+                time.perf_counter() - t0 > limits.timeout:
+            return SearchResult("limit", [], "timeout", expanded, generated,
+                                time.perf_counter() - t0)
+        expanded += 1
+        if progress is not None and (expanded & 1023) == 0:
+            progress(expanded, generated)
+        g = task.goal_step(state)
+        if g is not None:
+            gkey, gchanged, payload = g
+            counter += 1
+            heapq.heappush(open_list, (length + 1, changed + gchanged, keys + (gkey,), counter,
+                                       state, (gkey, gchanged, None, payload)))
+            continue  # going on from a goal state only makes longer plans
+        if length + 1 >= limits.max_depth:
+            depth_cut = True
+            continue  # no room for an intermediate step plus the target
+        for key, step_changed, nxt, payload in task.successors(state):
+            generated += 1
+            cost = (length + 1, changed + step_changed, keys + (key,))
+            old = best.get(nxt)
+            if old is not None and old <= cost:
+                continue
+            hn = h(nxt)
+            if hn is None:  # the heuristic proved the goal unreachable from nxt
+                continue
+            if length + 1 + hn > limits.max_depth:
+                depth_cut = True
+                continue
+            best[nxt] = cost
+            parent[nxt] = (state, key, step_changed, payload)
+            counter += 1
+            heapq.heappush(open_list, (length + 1 + hn, cost[1], cost[2], counter, nxt, None))
+    status, limit = ("limit", "max-depth") if depth_cut else ("unsolvable", None)
+    return SearchResult(status, [], limit, expanded, generated, time.perf_counter() - t0)
+
+
+def _path(parent: dict, state: Hashable) -> list[tuple[tuple, int, Any, Any]]:
+    out = []
+    while parent[state] is not None:
+        prev, key, changed, payload = parent[state]
+        out.append((key, changed, state, payload))
+        state = prev
+    out.reverse()
+    return out
+
+
+def all_plans(task: Task, limits: Limits, max_solutions: int = 50) -> SearchResult:
+    """Every plan up to ``limits.max_depth`` actions, best first (thesis: "all solutions").
+
+    Depth-first enumeration; within a branch no state repeats (loop detection) and a branch
+    ends where the target first applies. Ranking as in :func:`best_first`. Stops after
+    ``max_solutions`` plans or at the node/time budget (then ``limit`` says which).
+    """
+    t0 = time.perf_counter()
+    found: list[tuple[tuple, list]] = []
+    expanded = generated = 0
+    limit: str | None = None
+    on_branch: set = {task.initial}
+
+    def dfs(state, path, changed, keys):
+        nonlocal expanded, generated, limit
+        if limit is not None:
+            return
+        if limits.max_nodes is not None and expanded >= limits.max_nodes:
+            limit = "max-nodes"
+            return
+        if limits.timeout is not None and time.perf_counter() - t0 > limits.timeout:
+            limit = "timeout"
+            return
+        expanded += 1
+        g = task.goal_step(state)
+        if g is not None:
+            gkey, gchanged, payload = g
+            full = path + [(gkey, gchanged, None, payload)]
+            found.append(((len(full), changed + gchanged, keys + (gkey,)), full))
+            if len(found) >= max_solutions:
+                limit = "max-solutions"
+            return
+        if len(path) + 1 >= limits.max_depth:
+            return
+        for key, c, nxt, payload in task.successors(state):
+            generated += 1
+            if nxt in on_branch:
+                continue
+            on_branch.add(nxt)
+            dfs(nxt, path + [(key, c, nxt, payload)], changed + c, keys + (key,))
+            on_branch.discard(nxt)
+            if limit is not None:
+                return
+
+    dfs(task.initial, [], 0, ())
+    found.sort(key=lambda item: item[0])
+    sols = [p for _, p in found]
+    status = "solved" if sols else ("limit" if limit else "unsolvable")
+    return SearchResult(status, sols[0] if sols else [], limit, expanded, generated,
+                        time.perf_counter() - t0, sols)
