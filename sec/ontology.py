@@ -312,7 +312,7 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
     where: dict[str, str] = {}
     for e in base["actions"]:
         entries[e["id"]] = dict(e)
-        where[e["id"]] = yamlio.line_of(_builtin_path(), f"id: {e['id']}") if strict else base_src
+        where[e["id"]] = _builtin_line(e["id"])
     sources = [base_src]
     for path in overlays or []:
         data, src = _read(path)
@@ -341,6 +341,20 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
 
 def _builtin_path() -> str:
     return str(resources.files("secplan.ontology").joinpath("actions.yaml"))
+
+
+_BUILTIN_LINES: dict[str, int] = {}
+
+
+def _builtin_line(aid: str) -> str:
+    """``ontology/actions.yaml:LINE`` of a built-in action (read once)."""
+    if not _BUILTIN_LINES:
+        text = Path(_builtin_path()).read_text(encoding="utf-8")
+        for i, line in enumerate(text.splitlines(), 1):
+            m = re.match(r"^\s*- id:\s*([a-z0-9_]+)", line)
+            if m:
+                _BUILTIN_LINES[m.group(1)] = i
+    return f"ontology/actions.yaml:{_BUILTIN_LINES.get(aid, 0)}"
 
 
 def parse_ontology_file(path: str | Path) -> list[Action]:

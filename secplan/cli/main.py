@@ -21,7 +21,12 @@ from typing import Callable, Sequence
 
 from secplan.errors import InputError
 
-CORE_COMMANDS: tuple[str, ...] = ()
+CORE_COMMANDS = (
+    "secplan.cli.plan_cmd",
+    "secplan.cli.scene_cmd",
+    "secplan.cli.ontology_cmd",
+    "secplan.cli.demo_cmd",
+)
 
 # which optional dependency belongs to which extra, for the "install X" message
 _EXTRA_OF_MODULE = {
