@@ -21,6 +21,9 @@ from secplan.sec.scene import Scene
 from secplan.sec.state import Analysis, bits
 
 
+_RANK = {"binding": 0, "layer1": 1, "layer2": 2, "knowledge": 3, "effect": 4}
+
+
 @dataclass
 class Verdict:
     """The affordance of one action for the chosen objects."""
@@ -83,7 +86,7 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
                 pools.append([j for j in bits(an.present) if j != m
                               and (support_ok or not world.is_support(j))])
         good: list[tuple[dict[str, int], Outcome]] = []
-        first_bad: Outcome | None = None
+        first_bad: Outcome | None = None  # the most informative denial
         for combo in product(*pools) if pools else [()]:
             if m in combo or len(set(combo)) != len(combo):
                 continue
@@ -94,11 +97,13 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
                     o = Outcome(o.binding, _primary_denial(names[p], main))
             if o.ok:
                 good.append((args, o))
-            elif first_bad is None:
-                first_bad = o
+            elif first_bad is None or _RANK[o.denial.layer] > _RANK[first_bad.denial.layer]:
+                first_bad = o  # report the candidate that got furthest through the layers
         if good:
             bindings = [{r: names[i] for r, i in args.items()} for args, _ in good]
-            roles = {r: [names[i] for i in objs] for r, objs in good[0][1].binding.items()}
+            first = good[0][1]
+            after = world.all_names(first.state) if first.state is not None else names
+            roles = {r: [after[i] for i in objs] for r, objs in first.binding.items()}
             out.append(Verdict(action, "allowed", [], None, bindings,
                                instantiate_primitives(action, roles)))
         else:

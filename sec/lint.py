@@ -24,7 +24,7 @@ def canonical_check(action: Action) -> str | None:
     index = {}
     for role in action.args:
         index[role] = len(names)
-        names.append(role)
+        names.append(f"{role}_object")
     pairs = [(0, i) for i in index.values()]
     for row in action.rows:
         if row.first == "T" and row.a in index and row.b in index:
