@@ -15,6 +15,10 @@ affordance, the planner, the PDDL cross-check and lint all call it.
 * **Effect** - every row's last keyframe is written into the state (``A`` hides the row's
   first role inside its second; leaving ``A`` makes it appear). The outcome must keep every
   object on a support and give main a structure Table 3.4 allows.
+
+Each action is compiled once (:class:`Compiled`: role indices, rows and masks as tuples) so
+that the planner's inner loop does no dictionary work; reasons are only formatted when asked
+for (``explain=True``).
 """
 
 from __future__ import annotations
@@ -26,13 +30,14 @@ from secplan.sec.ontology import HAND, Action
 from secplan.sec.state import Analysis, State, World, bits, structure_bits, structures_of_bits
 
 ROLE_ORDER = ("rests_on", "ground", "contents", "new", "touching")
+LAYERS = ("binding", "layer1", "layer2", "knowledge", "effect")
 
 
 @dataclass(frozen=True)
 class Denial:
     """Why an action is not applicable: the layer that failed and a sentence."""
 
-    layer: str  # "binding", "layer1", "layer2", "knowledge", "effect"
+    layer: str  # one of LAYERS
     reason: str
 
     def __str__(self) -> str:
@@ -42,104 +47,162 @@ class Denial:
 Binding = dict  # role -> tuple of object indices
 
 
-def bind(action: Action, world: World, state: State, an: Analysis,
-         args: Mapping[str, int]) -> Binding | Denial:
-    """Bind every role of ``action``; ``args`` gives the goal's objects by role name."""
-    b: dict[str, tuple[int, ...]] = {}
-    for role in action.args:
-        if role not in args:
-            return Denial("binding", f"no object given for role {role}")
-        b[role] = (args[role],)
-    for kind in ROLE_ORDER:
-        for role, spec in action.roles.items():
-            if spec.kind != kind:
-                continue
-            base = b.get(spec.of or "", ())
-            if kind == "rests_on":
-                m = 0
-                for x in base:
-                    m |= an.rests_on(x)
-                if not m:
-                    return Denial("binding", f"{role}: {_names(world, state, base)} rests on nothing")
-                b[role] = tuple(bits(m))
-            elif kind == "ground":
-                g = sorted({an.ground(x) for x in base})
-                if not g or g[0] < 0:
-                    return Denial("binding", f"{role}: no support under {_names(world, state, base)}")
-                b[role] = tuple(g)
-            elif kind == "contents":
-                hidden = [h for h, holder in state.inside if holder in base]
-                if not hidden:
-                    return Denial("binding", f"{role}: nothing is inside {_names(world, state, base)}")
-                b[role] = tuple(sorted(hidden))
-            elif kind == "new":
-                start = len(state.adj) + sum(1 for r in b if action.roles[r].kind == "new")
-                b[role] = (start,)
-            elif kind == "touching":
-                taken = 0
-                for r, objs in b.items():
-                    for x in objs:
-                        taken |= 1 << x
-                m = 0
-                for x in base:
-                    m |= state.adj[x]
-                b[role] = tuple(bits(m & ~taken))
-    return b
+class Compiled:
+    """An action's data as index tuples for fast checks (built once per action)."""
+
+    __slots__ = ("action", "roles", "index", "args", "support_ok", "derived", "rows",
+                 "pre", "post", "new")
+
+    def __init__(self, action: Action) -> None:
+        self.action = action
+        self.roles = tuple(action.roles)
+        self.index = {r: i for i, r in enumerate(self.roles)}
+        ix = self.index
+        self.args = tuple(ix[r] for r in action.args)
+        self.support_ok = tuple(action.roles[r].kind == "arg_or_support" for r in action.args)
+        derived = []
+        for kind in ROLE_ORDER:
+            for role, spec in action.roles.items():
+                if spec.kind == kind:
+                    derived.append((ix[role], kind, ix[spec.of]))
+        self.derived = tuple(derived)
+        self.rows = tuple((ix[r.a], ix[r.b], r.first, r.last, r) for r in action.rows
+                          if not r.involves_hand)
+        self.pre = tuple((ix[r], structure_bits(v)) for r, v in action.structure_pre.items())
+        self.post = structure_bits(action.structure_post)
+        self.new = tuple((ix[r], ix[s.of]) for r, s in action.roles.items() if s.kind == "new")
+
+
+_COMPILED: dict[int, Compiled] = {}
+
+
+def compiled(action: Action) -> Compiled:
+    """The compiled form of ``action`` (cached)."""
+    c = _COMPILED.get(id(action))
+    if c is None or c.action is not action:
+        c = Compiled(action)
+        _COMPILED[id(action)] = c
+    return c
 
 
 def _names(world: World, state: State, objs: Sequence[int]) -> str:
     return ", ".join(world.name(state, i) for i in objs) or "nothing"
 
 
-def _present(state: State, i: int) -> bool:
-    return i < len(state.adj) and not (state.absent >> i & 1)
+_FAIL = Denial("binding", "")  # returned by the fast path instead of a formatted reason
+
+
+def bind_list(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
+              explain: bool = False) -> list | Denial:
+    """Bind every role; ``args`` in the order of ``action.args``. A list indexed like roles."""
+    b: list = [()] * len(c.roles)
+    for i, x in zip(c.args, args):
+        b[i] = (x,)
+    n_new = 0
+    for i, kind, of in c.derived:
+        base = b[of]
+        if kind == "rests_on":
+            m = 0
+            for x in base:
+                m |= an.rests_on(x)
+            if not m:
+                return Denial("binding", f"{c.roles[i]}: {_names(world, state, base)} rests on "
+                                         "nothing") if explain else _FAIL
+            b[i] = tuple(bits(m))
+        elif kind == "ground":
+            g = sorted({an.ground(x) for x in base})
+            if not g or g[0] < 0:
+                return Denial("binding", f"{c.roles[i]}: no support under "
+                                         f"{_names(world, state, base)}") if explain else _FAIL
+            b[i] = tuple(g)
+        elif kind == "contents":
+            hidden = tuple(sorted(h for h, holder in state.inside if holder in base))
+            if not hidden:
+                return Denial("binding", f"{c.roles[i]}: nothing is inside "
+                                         f"{_names(world, state, base)}") if explain else _FAIL
+            b[i] = hidden
+        elif kind == "new":
+            b[i] = (len(state.adj) + n_new,)
+            n_new += 1
+        else:  # touching: everything touching `of` that no other role holds
+            taken = 0
+            for objs in b:
+                for x in objs:
+                    taken |= 1 << x
+            m = 0
+            for x in base:
+                m |= state.adj[x]
+            b[i] = tuple(bits(m & ~taken))
+    return b
+
+
+def bind(action: Action, world: World, state: State, an: Analysis,
+         args: Mapping[str, int]) -> Binding | Denial:
+    """Bind every role of ``action``; ``args`` gives the goal's objects by role name."""
+    missing = [r for r in action.args if r not in args]
+    if missing:
+        return Denial("binding", f"no object given for role {missing[0]}")
+    c = compiled(action)
+    b = bind_list(c, world, state, an, [args[r] for r in action.args], explain=True)
+    return b if isinstance(b, Denial) else dict(zip(c.roles, b))
+
+
+def _layer1(c: Compiled, world: World, state: State, b: list, explain: bool) -> Denial | None:
+    adj, absent, n = state.adj, state.absent, len(state.adj)
+    for ia, ib, want, _last, row in c.rows:
+        if want == "*":
+            continue
+        for x in b[ia]:
+            px = x < n and not absent >> x & 1
+            for y in b[ib]:
+                if x == y:
+                    continue
+                py = y < n and not absent >> y & 1
+                if want == "A":
+                    ok = not px
+                else:
+                    touching = px and py and adj[x] >> y & 1
+                    ok = bool(touching) if want == "T" else (px and py and not touching)
+                if not ok:
+                    if not explain:
+                        return _FAIL
+                    have = "A" if not (px and py) else ("T" if adj[x] >> y & 1 else "N")
+                    return Denial("layer1", f"{row.a}-{row.b} must be {want} at the start but "
+                                            f"{world.name(state, x)}-{world.name(state, y)} is {have}")
+    return None
+
+
+def _layer2(c: Compiled, world: World, state: State, an: Analysis, b: list,
+            explain: bool) -> Denial | None:
+    supports = world.supports
+    for i, mask in c.pre:
+        for x in b[i]:
+            if supports >> x & 1 or x >= len(state.adj) or state.absent >> x & 1:
+                continue
+            have = an.structures(x, supports)
+            if have & ~mask:
+                if not explain:
+                    return _FAIL
+                bad = structures_of_bits(have & ~mask)
+                allowed = structures_of_bits(mask)
+                return Denial("layer2", f"{c.roles[i]} {world.name(state, x)} is in structure "
+                                        f"{', '.join(map(str, bad))} ({_structure_words(bad)}), which "
+                                        f"{c.action.id} does not allow (allowed: "
+                                        f"{', '.join(map(str, allowed)) or 'none'})")
+    return None
 
 
 def check_layer1(action: Action, world: World, state: State, b: Binding) -> Denial | None:
     """The first keyframe of every non-hand row must hold in ``state``."""
-    for row in action.rows:
-        if row.involves_hand or row.first == "*":
-            continue
-        for x in b.get(row.a, ()):
-            for y in b.get(row.b, ()):
-                if x == y:
-                    continue
-                px, py = _present(state, x), _present(state, y)
-                touching = px and py and bool(state.adj[x] >> y & 1)
-                want = row.first
-                ok = (
-                    (want == "T" and touching)
-                    or (want == "N" and px and py and not touching)
-                    or (want == "A" and not px)
-                )
-                if not ok:
-                    have = "A" if not (px and py) else ("T" if touching else "N")
-                    return Denial(
-                        "layer1",
-                        f"{row.a}-{row.b} must be {want} at the start but "
-                        f"{world.name(state, x)}-{world.name(state, y)} is {have}",
-                    )
-    return None
+    c = compiled(action)
+    return _layer1(c, world, state, [b.get(r, ()) for r in c.roles], True)
 
 
 def check_layer2(action: Action, world: World, state: State, an: Analysis,
                  b: Binding) -> Denial | None:
     """Every role with a structure precondition has only allowed structures."""
-    for role, allowed in action.structure_pre.items():
-        mask = structure_bits(allowed)
-        for x in b.get(role, ()):
-            if world.is_support(x) or not _present(state, x):
-                continue
-            have = an.structures(x, world.supports)
-            if have & ~mask:
-                bad = structures_of_bits(have & ~mask)
-                return Denial(
-                    "layer2",
-                    f"{role} {world.name(state, x)} is in structure "
-                    f"{', '.join(map(str, bad))} ({_structure_words(bad)}), which "
-                    f"{action.id} does not allow (allowed: {', '.join(map(str, sorted(allowed))) or 'none'})",
-                )
-    return None
+    c = compiled(action)
+    return _layer2(c, world, state, an, [b.get(r, ()) for r in c.roles], True)
 
 
 def _structure_words(structs: Sequence[int]) -> str:
@@ -147,35 +210,24 @@ def _structure_words(structs: Sequence[int]) -> str:
     return "; ".join(words[s] for s in structs)
 
 
-def apply(action: Action, world: World, state: State, b: Binding) -> tuple[State, int]:
-    """Write the template's last keyframe into ``state``; return (new state, changed pairs).
-
-    Changed pairs count touching relations that flipped (T <-> not T), the planner's second
-    ranking criterion (thesis: "the total number of changing touching relations").
-    """
+def _apply(c: Compiled, state: State, b: list) -> tuple[State, int]:
     adj = list(state.adj)
     absent = state.absent
-    inside = dict(state.inside)
-    origin = list(state.origin)
-    # grow the state for new pieces
-    new_roles = [r for r, s in action.roles.items() if s.kind == "new"]
-    for r in new_roles:
-        (idx,) = b[r]
+    inside = dict(state.inside) if state.inside else {}
+    origin = state.origin
+    for i, of in c.new:
+        (idx,) = b[i]
         while len(adj) <= idx:
             adj.append(0)
             absent |= 1 << (len(adj) - 1)
-            origin.append(b[action.roles[r].of][0])
-    before = list(adj) + [0] * 0
-    for row in action.rows:
-        if row.involves_hand:
-            continue
-        last = row.last
-        for x in b.get(row.a, ()):
-            for y in b.get(row.b, ()):
+            origin = origin + (b[of][0],)
+    n_old = len(state.adj)
+    for ia, ib, _first, last, _row in c.rows:
+        for x in b[ia]:
+            for y in b[ib]:
                 if x == y:
                     continue
-                if last == "A":
-                    # x disappears inside/under y
+                if last == "A":  # x disappears inside/under y
                     for j in bits(adj[x]):
                         adj[j] &= ~(1 << x)
                     adj[x] = 0
@@ -191,33 +243,53 @@ def apply(action: Action, world: World, state: State, b: Binding) -> tuple[State
                 else:  # N
                     adj[x] &= ~(1 << y)
                     adj[y] &= ~(1 << x)
+    old = state.adj
     changed = 0
-    for i in range(len(adj)):
-        old = before[i] if i < len(before) else 0
-        changed += bin(old ^ adj[i]).count("1")
-    new = State(tuple(adj), absent, tuple(sorted(inside.items())), tuple(origin))
-    return new, changed // 2
+    for i, m in enumerate(adj):
+        diff = m ^ (old[i] if i < n_old else 0)
+        if diff:
+            changed += bin(diff).count("1")
+    ins = tuple(sorted(inside.items())) if inside else ()
+    return State(tuple(adj), absent, ins, origin), changed // 2
+
+
+def apply(action: Action, world: World, state: State, b: Binding) -> tuple[State, int]:
+    """Write the template's last keyframe into ``state``; return (new state, changed pairs).
+
+    Changed pairs count touching relations that flipped (T <-> not T), the planner's second
+    ranking criterion (thesis: "the total number of changing touching relations").
+    """
+    c = compiled(action)
+    return _apply(c, state, [b.get(r, ()) for r in c.roles])
+
+
+def _effect(c: Compiled, world: World, new: State, b: list,
+            explain: bool) -> tuple[Denial | None, Analysis]:
+    an = Analysis(new, world.supports)
+    if not an.grounded():
+        if not explain:
+            return _FAIL, an
+        floating = [world.name(new, i) for i in bits(an.present) if an.level[i] < 0]
+        return Denial("effect", f"{', '.join(floating)} would rest on nothing"), an
+    main = c.index.get("main")
+    for x in b[main] if main is not None else ():
+        if x >= len(new.adj) or new.absent >> x & 1:
+            continue
+        have = an.structures(x, world.supports)
+        if have & ~c.post:
+            if not explain:
+                return _FAIL, an
+            bad = structures_of_bits(have & ~c.post)
+            return Denial("effect", f"main {world.name(new, x)} would end in structure "
+                                    f"{', '.join(map(str, bad))}, which Table 3.4 does not allow "
+                                    f"for {c.action.id}"), an
+    return None, an
 
 
 def check_effect(action: Action, world: World, new: State, b: Binding) -> tuple[Denial | None, Analysis]:
     """The outcome must keep everything supported and give main an allowed structure."""
-    an = Analysis(new, world.supports)
-    if not an.grounded():
-        floating = [world.name(new, i) for i in bits(an.present) if an.level[i] < 0]
-        return Denial("effect", f"{', '.join(floating)} would rest on nothing"), an
-    mask = structure_bits(action.structure_post)
-    for x in b.get("main", ()):
-        if not _present(new, x):
-            continue
-        have = an.structures(x, world.supports)
-        if have & ~mask:
-            bad = structures_of_bits(have & ~mask)
-            return Denial(
-                "effect",
-                f"main {world.name(new, x)} would end in structure {', '.join(map(str, bad))}, "
-                f"which Table 3.4 does not allow for {action.id}",
-            ), an
-    return None, an
+    c = compiled(action)
+    return _effect(c, world, new, [b.get(r, ()) for r in c.roles], True)
 
 
 @dataclass
@@ -235,28 +307,64 @@ class Outcome:
         return self.denial is None
 
 
-def try_action(action: Action, world: World, state: State, an: Analysis,
-               args: Mapping[str, int], knowledge=None, *, simulate: bool = True) -> Outcome:
-    """All layers in order; on success (and ``simulate``) also the successor state."""
-    b = bind(action, world, state, an, args)
+def try_args(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
+             knowledge=None, *, simulate: bool = True, explain: bool = False) -> Outcome:
+    """All layers in order for arguments given in ``action.args`` order."""
+    n = len(state.adj)
+    for k, x in enumerate(args):
+        if x >= n or state.absent >> x & 1:
+            return Outcome(None, Denial("binding", f"{c.action.args[k]} {world.name(state, x)} "
+                                                   "is absent") if explain else _FAIL)
+        if world.supports >> x & 1 and not c.support_ok[k]:
+            return Outcome(None, Denial("binding", f"{c.action.args[k]} {world.name(state, x)} is "
+                                                   "a support and cannot be moved") if explain else _FAIL)
+    b = bind_list(c, world, state, an, args, explain)
     if isinstance(b, Denial):
         return Outcome(None, b)
-    for arg in action.args:
-        (x,) = b[arg]
-        if not _present(state, x):
-            return Outcome(b, Denial("binding", f"{arg} {world.name(state, x)} is absent"))
-        if world.is_support(x) and action.roles[arg].kind != "arg_or_support":
-            return Outcome(b, Denial("binding", f"{arg} {world.name(state, x)} is a support and cannot be moved"))
-    d = check_layer1(action, world, state, b) or check_layer2(action, world, state, an, b)
+    d = _layer1(c, world, state, b, explain) or _layer2(c, world, state, an, b, explain)
     if d is None and knowledge is not None:
-        d = knowledge.check(action, world, state, an, b)
+        d = knowledge.check(c.action, world, state, an, dict(zip(c.roles, b)))
     if d is not None:
-        return Outcome(b, d)
+        return Outcome(dict(zip(c.roles, b)) if explain else None, d)
+    binding = dict(zip(c.roles, b))
     if not simulate:
-        return Outcome(b, None)
-    new, changed = apply(action, world, state, b)
-    d, an2 = check_effect(action, world, new, b)
-    return Outcome(b, d, new, changed, an2)
+        return Outcome(binding, None)
+    new, changed = _apply(c, state, b)
+    d, an2 = _effect(c, world, new, b, explain)
+    return Outcome(binding, d, new, changed, an2)
+
+
+def successor(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
+              knowledge=None) -> tuple[State, int, Analysis, list] | None:
+    """The planner's fast path of :func:`try_args`: the successor or ``None``, no reasons.
+
+    The caller guarantees that the arguments are present and that supports are only given
+    for ``arg_or_support`` roles.
+    """
+    b = bind_list(c, world, state, an, args)
+    if b is _FAIL or _layer1(c, world, state, b, False) is not None \
+            or _layer2(c, world, state, an, b, False) is not None:
+        return None
+    if knowledge is not None and knowledge.check(c.action, world, state, an,
+                                                 dict(zip(c.roles, b))) is not None:
+        return None
+    new, changed = _apply(c, state, b)
+    d, an2 = _effect(c, world, new, b, False)
+    if d is not None:
+        return None
+    return new, changed, an2, b
+
+
+def try_action(action: Action, world: World, state: State, an: Analysis,
+               args: Mapping[str, int], knowledge=None, *, simulate: bool = True,
+               explain: bool = True) -> Outcome:
+    """All layers in order; on success (and ``simulate``) also the successor state."""
+    missing = [r for r in action.args if r not in args]
+    if missing:
+        return Outcome(None, Denial("binding", f"no object given for role {missing[0]}"))
+    c = compiled(action)
+    return try_args(c, world, state, an, [args[r] for r in action.args], knowledge,
+                    simulate=simulate, explain=explain)
 
 
 def hand_rows(action: Action) -> list:

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
+from secplan.sec.engine import apply
 from secplan.sec.goal import Goal, parse_goal
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene, describe
@@ -106,12 +107,11 @@ def _steps(world: World, initial: State, path: list) -> tuple[list[Step], State]
     state = initial
     for key, changed, nxt, info in path:
         info: StepInfo
-        from secplan.sec.engine import apply
-
-        after = nxt if nxt is not None else apply(info.action, world, state, info.binding)[0]
+        binding = info.roles()
+        after = nxt if nxt is not None else apply(info.action, world, state, binding)[0]
         names = world.all_names(after)
-        roles = {r: [names[i] for i in objs] for r, objs in info.binding.items()}
-        args = {r: names[info.binding[r][0]] for r in info.action.args}
+        roles = {r: [names[i] for i in objs] for r, objs in binding.items()}
+        args = {r: names[binding[r][0]] for r in info.action.args}
         steps.append(Step(info.action, roles, args, changed_pairs(world, state, after), state, after))
         state = after
     return steps, state

@@ -6,7 +6,8 @@ A task offers (pyperplan style):
 * ``goal_step(state)`` -> ``(key, changed, payload)`` when the target action applies in
   ``state`` (the plan then ends with it), else ``None``,
 * ``successors(state)`` -> iterable of ``(key, changed, next_state, payload)``,
-* ``heuristic(state)`` -> a lower bound on the number of remaining actions, target included.
+* ``heuristic(state)`` -> lower bounds ``(actions, changed relations)`` still needed, the
+  target included (``None``: the goal is unreachable from ``state``).
 
 Plans are ranked lexicographically by (number of actions, number of changed relations,
 sequence of step keys); a step key is ``(main id, action number, other argument ids)``
@@ -31,7 +32,7 @@ class Task(Protocol):
 
     def successors(self, state: Any) -> Iterable[tuple[tuple, int, Any, Any]]: ...
 
-    def heuristic(self, state: Any) -> int: ...
+    def heuristic(self, state: Any) -> tuple[int, int] | None: ...
 
 
 @dataclass
@@ -64,22 +65,24 @@ def best_first(task: Task, limits: Limits, *, use_heuristic: bool = True,
     """A* (or uniform-cost search) for the lexicographically cheapest plan."""
     t0 = time.perf_counter()
     start = task.initial
-    h = task.heuristic if use_heuristic else (lambda s: 1)
+    h = task.heuristic if use_heuristic else (lambda s: (1, 0))
     # best cost seen per state: (length, changed, keys)
     best: dict[Hashable, tuple[int, int, tuple]] = {start: (0, 0, ())}
     parent: dict[Hashable, tuple[Hashable, tuple, int, Any] | None] = {start: None}
     counter = 0
-    open_list: list = [(h(start), 0, (), counter, start, None)]
+    h0, c0 = h(start)
+    open_list: list = [(h0, c0, (), counter, start, None)]
     expanded = generated = 0
     depth_cut = False
     while open_list:
-        f, changed, keys, _, state, terminal = heapq.heappop(open_list)
+        f, _fc, keys, _, state, terminal = heapq.heappop(open_list)
         if terminal is not None:
             path = _path(parent, state) + [terminal]
             return SearchResult("solved", path, None, expanded, generated,
                                 time.perf_counter() - t0)
         length = len(keys)
-        if best.get(state) != (length, changed, keys):
+        changed = best[state][1]
+        if best[state] != (length, changed, keys):
             continue  # a better path reached this state after this entry was queued
         if limits.max_nodes is not None and expanded >= limits.max_nodes:
             return SearchResult("limit", [], "max-nodes", expanded, generated,
@@ -110,13 +113,14 @@ def best_first(task: Task, limits: Limits, *, use_heuristic: bool = True,
             hn = h(nxt)
             if hn is None:  # the heuristic proved the goal unreachable from nxt
                 continue
-            if length + 1 + hn > limits.max_depth:
+            if length + 1 + hn[0] > limits.max_depth:
                 depth_cut = True
                 continue
             best[nxt] = cost
             parent[nxt] = (state, key, step_changed, payload)
             counter += 1
-            heapq.heappush(open_list, (length + 1 + hn, cost[1], cost[2], counter, nxt, None))
+            heapq.heappush(open_list, (length + 1 + hn[0], cost[1] + hn[1], cost[2], counter,
+                                       nxt, None))
     status, limit = ("limit", "max-depth") if depth_cut else ("unsolvable", None)
     return SearchResult(status, [], limit, expanded, generated, time.perf_counter() - t0)
 

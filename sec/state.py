@@ -115,7 +115,11 @@ class Analysis:
         while frontier:
             layers.append(frontier)
             nxt = 0
-            for i in bits(frontier):
+            m = frontier
+            while m:
+                low = m & -m
+                i = low.bit_length() - 1
+                m ^= low
                 level[i] = depth
                 nxt |= adj[i]
             nxt &= present & ~visited

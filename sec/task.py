@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from itertools import product
 from typing import Any, Iterator, Mapping
 
-from secplan.sec.engine import Binding, try_action
+from secplan.sec.engine import Binding, compiled, successor, try_args
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
 
@@ -38,7 +38,13 @@ class StepInfo:
     """What the search carries with a step, to report it afterwards."""
 
     action: Action
-    binding: Binding
+    binding: Binding | list  # by role name, or as the engine's list in compiled role order
+
+    def roles(self) -> Binding:
+        """The binding by role name."""
+        if isinstance(self.binding, dict):
+            return self.binding
+        return dict(zip(compiled(self.action).roles, self.binding))
 
 
 def step_key(action: Action, args: Mapping[str, int]) -> tuple:
@@ -46,8 +52,9 @@ def step_key(action: Action, args: Mapping[str, int]) -> tuple:
     return (args["main"], action.number) + tuple(args[r] for r in action.args[1:])
 
 
-def _pivot_count(action: Action) -> int | None:
-    """How many present objects can have a relation changed by one application, or None."""
+def _pivot_roles(action: Action) -> set[str] | None:
+    """Roles such that every relation the action changes involves one of them (None: no
+    finite set of single objects does)."""
     changing = [r for r in action.rows
                 if not r.involves_hand and r.first != r.last and r.first != "A"]
     hidden = {r.a for r in changing if r.last == "A"}
@@ -62,7 +69,7 @@ def _pivot_count(action: Action) -> int | None:
         cover.add(pick)
     if not cover <= single:
         return None
-    return len(cover)
+    return cover
 
 
 class PlanningTask:
@@ -78,20 +85,36 @@ class PlanningTask:
         self.knowledge = knowledge
         self.actions = [a for a in ontology.intermediate()]
         self._plan_actions = []
+        self.c_break = _break_cost(self.actions)
+        self.c_any = min([_min_changes(a) for a in self.actions] or [0])
+        # can a non-lifting intermediate action make main touch a support? If not, an object
+        # resting on an object that stands on a support can only be cleared by lifting it
+        self.grounds_without_lift = any(
+            not _lift_rows(a) and any(
+                "main" in (r.a, r.b) and r.last == "T"
+                and a.roles.get(r.b if r.a == "main" else r.a) is not None
+                and a.roles[r.b if r.a == "main" else r.a].kind in ("arg_or_support", "ground")
+                for r in a.rows if not r.involves_hand)
+            for a in self.actions)
+        self.target_min_changes = _min_changes(target)
         for a in self.actions:
             others = []
             for role in a.args[1:]:
                 allowed = structure_bits(a.structure_pre[role]) if role in a.structure_pre else 7
                 others.append((role, allowed, a.roles[role].kind == "arg_or_support"))
             main_mask = structure_bits(a.structure_pre["main"]) if "main" in a.structure_pre else 7
-            self._plan_actions.append((a, main_mask, others))
+            self._plan_actions.append((a, compiled(a), main_mask, others))
         self._cache: dict[State, Analysis] = {}
-        counts = [_pivot_count(a) for a in self.actions]
-        self.pivots = None if any(c is None for c in counts) else max([1, *counts])
-        # can an argument with something on top still be moved by some intermediate action?
-        self.stacked_can_move = any(
+        self._goal_cache: dict[State, tuple | None] = {}
+        self._target_c = compiled(target)
+        self._target_argv = tuple(self.target_args[r] for r in target.args)
+        covers = [_pivot_roles(a) for a in self.actions]
+        self.pivots = None if any(c is None for c in covers) else max([1, *map(len, covers)])
+        # can an object with something on top have its relations changed by an intermediate
+        # action? (then a blocker's own action is not the only way to clear it)
+        self.stacked_can_move = self.pivots is None or any(
             3 in a.structure_pre.get(role, {1, 2, 3})
-            for a in self.actions for role in a.args
+            for a, cover in zip(self.actions, covers) for role in cover
         )
         self.target_key = step_key(target, self.target_args)
 
@@ -107,11 +130,15 @@ class PlanningTask:
 
     # -- the search's questions --------------------------------------------------------------
     def goal_step(self, state: State) -> tuple[tuple, int, StepInfo] | None:
-        out = try_action(self.target, self.world, state, self.analysis(state), self.target_args,
-                         self.knowledge)
-        if not out.ok:
-            return None
-        return self.target_key, out.changed, StepInfo(self.target, out.binding)
+        if state in self._goal_cache:
+            return self._goal_cache[state]
+        out = try_args(self._target_c, self.world, state, self.analysis(state),
+                       self._target_argv, self.knowledge)
+        res = None if not out.ok else (self.target_key, out.changed, StepInfo(self.target, out.binding))
+        if len(self._goal_cache) > 200_000:
+            self._goal_cache.clear()
+        self._goal_cache[state] = res
+        return res
 
     def successors(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
         an = self.analysis(state)
@@ -121,7 +148,8 @@ class PlanningTask:
         struct = [an.structures(i, supports) for i in range(n)]
         present = an.present
         movable = present & ~supports
-        for action, main_mask, others in self._plan_actions:
+        knowledge = self.knowledge
+        for action, comp, main_mask, others in self._plan_actions:
             mains = [i for i in bits(movable) if not struct[i] & ~main_mask]
             if not mains:
                 continue
@@ -134,27 +162,43 @@ class PlanningTask:
                 for combo in product(*pools) if pools else [()]:
                     if main in combo or len(set(combo)) != len(combo):
                         continue
-                    args = {"main": main}
-                    for (role, _a, _s), obj in zip(others, combo):
-                        args[role] = obj
-                    out = try_action(action, world, state, an, args, self.knowledge)
-                    if not out.ok:
+                    out = successor(comp, world, state, an, (main, *combo), knowledge)
+                    if out is None:
                         continue
-                    self._cache.setdefault(out.state, out.analysis)
-                    yield step_key(action, args), out.changed, out.state, StepInfo(action, out.binding)
+                    new, changed, an2, b = out
+                    if new not in self._cache:
+                        self._cache[new] = an2
+                    yield (main, action.number) + combo, changed, new, StepInfo(action, b)
 
-    def heuristic(self, state: State) -> int:
-        """Lower bound on the remaining actions, the target included (see module docstring)."""
+    def heuristic(self, state: State) -> tuple[int, int]:
+        """Lower bounds (actions, changed relations) still needed, the target included."""
         an = self.analysis(state)
-        if self.goal_step(state) is not None:
-            return 1
+        g = self.goal_step(state)
+        if g is not None:
+            return 1, g[1]
         if self.pivots is None:
-            return 2
+            return 2, 0
         world = self.world
         target = self.target
         args = self.target_args
         if any(state.absent >> x & 1 for x in args.values()):
-            return 2
+            return 2, 0
+        # objects that must each be moved by an action of their own: everything stacked above
+        # an argument that must not be in structure 3 (to move a blocker, what lies on it must
+        # go first, recursively)
+        closure = 0
+        if not self.stacked_can_move:
+            for role, allowed in target.structure_pre.items():
+                x = args.get(role)
+                if x is None or world.is_support(x) or structure_bits(allowed) & S3:
+                    continue
+                frontier = an.on_top(x)
+                while frontier & ~closure:
+                    closure |= frontier
+                    nxt = 0
+                    for o in bits(frontier):
+                        nxt |= an.on_top(o)
+                    frontier = nxt
         reqs: list[int] = []
         for row in target.rows:
             if row.involves_hand or row.first == "*" or row.first == "A":
@@ -169,9 +213,9 @@ class PlanningTask:
             if x is None or world.is_support(x):
                 continue
             mask = structure_bits(allowed)
-            if not mask & S3:
+            if not mask & S3 and self.stacked_can_move:
                 for o in bits(an.on_top(x)):
-                    reqs.append(1 << o if not self.stacked_can_move else (1 << o) | (1 << x))
+                    reqs.append((1 << o) | (1 << x))
             if not mask & S2:
                 for o in bits(an.beside(x) & ~world.supports):
                     reqs.append((1 << o) | (1 << x))
@@ -187,14 +231,88 @@ class PlanningTask:
                             m |= 1 << i
                     reqs.append(m)
         reqs.sort(key=lambda m: bin(m).count("1"))
-        used = 0
+        used = closure
         k = 0
         for m in reqs:
             if not m & used:
                 used |= m
                 k += 1
-        return 1 + max(1, -(-k // self.pivots))
+        stacked = bin(closure).count("1")
+        if self.pivots == 1:
+            actions = stacked + k
+            # clearing an object off one that stands on a support needs a lift; higher up, a
+            # contact that lowers its level may do (push_together), which flips fewer relations
+            changes = k * min(self.c_any, 1)
+            for o in bits(closure):
+                low = all(an.level[y] <= 1 for y in bits(an.rests_on(o)))
+                changes += self.c_break if low and not self.grounds_without_lift else self.c_any
+        else:
+            actions = -(-(stacked + k) // self.pivots)
+            changes = 0
+        return 1 + max(1, actions), changes + self.target_min_changes
 
 
-def task_payload_args(info: StepInfo) -> dict[str, Any]:
-    return {r: info.binding[r][0] for r in info.action.args}
+_NONEMPTY = ("arg", "arg_or_support", "ground", "new", "contents", "rests_on")
+
+
+def _flips(row) -> bool:
+    """A row whose first relation is fixed and whose last one flips touching."""
+    return row.first in ("T", "N", "A") and (row.first == "T") != (row.last == "T")
+
+
+def _min_changes(action: Action, skip_rows=()) -> int:
+    """Touching relations ``action`` flips whenever it applies (a lower bound from its data).
+
+    A row flips at least one pair when layer 1 fixes its first relation, the last one flips
+    touching, and both roles always hold an object (a ``touching`` role may be empty, except
+    main's when every other role is known not to touch main at the start: main rests on
+    something, which then belongs to that role).
+    """
+    kind = {r: b.kind for r, b in action.roles.items()}
+    kind["hand"] = "hand"
+    apart = {r.b if r.a == "main" else r.a for r in action.rows
+             if r.first == "N" and "main" in (r.a, r.b)}
+    absent_roles = {r for r, k in kind.items() if k in ("new", "contents")}
+    others = set(action.roles) - {"main"}
+    count = 0
+    for r in action.rows:
+        if r.involves_hand or r in skip_rows or not _flips(r):
+            continue
+        if kind[r.a] in _NONEMPTY and kind[r.b] in _NONEMPTY:
+            count += 1
+        elif r.first == "T" and "main" in (r.a, r.b):
+            other = r.b if r.a == "main" else r.a
+            if kind[other] == "touching" and action.roles[other].of == "main" and \
+                    all(q in apart or q in absent_roles or q == other for q in others):
+                count += 1
+    return count
+
+
+def _lift_rows(action: Action) -> list:
+    """Rows that can take main off what it rests on, and are not undone by a later row
+    putting main back on its ``rests_on`` role."""
+    rows = [r for r in action.rows if not r.involves_hand]
+    out = []
+    for k, r in enumerate(rows):
+        if "main" not in (r.a, r.b) or r.last not in ("N", "A") or r.first not in ("T", "*"):
+            continue
+        restored = any(
+            "main" in (q.a, q.b) and q.last == "T"
+            and action.roles.get(q.b if q.a == "main" else q.a) is not None
+            and action.roles[q.b if q.a == "main" else q.a].kind == "rests_on"
+            for q in rows[k + 1:]
+        )
+        if not restored:
+            out.append(r)
+    return out
+
+
+def _break_cost(actions: list[Action]) -> int:
+    """Fewest touching relations an intermediate action flips when it takes main off an
+    object main rests on: that contact itself plus the flips the action always makes."""
+    costs = []
+    for a in actions:
+        lifts = _lift_rows(a)
+        if lifts:
+            costs.append(1 + _min_changes(a, skip_rows=lifts))
+    return min(costs) if costs else 1
