@@ -1,5 +1,243 @@
-"""CLI registration for this plugin (being written)."""
+"""``secplan epf``: run the Edge-Preserving Filter on images, arrays, signals and folders.
+
+``register`` only builds the parser; OpenCV, numba and rich are imported when the command
+runs, so ``secplan --help`` stays fast and works without the perception extra.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from secplan.errors import InputError
+
+EXAMPLES = """\
+examples:
+  secplan epf noisy.png -o clean.png --window 10 --tau 10
+  secplan epf frames/ -o frames_epf/                 # every image, array and table in a folder
+  secplan epf gyro.csv -o gyro_epf.csv --window 11 --tau 30      # one signal per column
+  secplan epf imu.csv --window 11 --tau 30 --channel-axis 1      # columns filtered jointly
+  secplan epf volume.npy -o volume_epf.npy --window 5,5,5 --tau 20
+
+Inputs: PNG, JPEG, TIFF, BMP images (8 or 16 bit; an alpha channel is kept as it is),
+.npy arrays of any dimension, .csv tables (one row per sample; a header row is kept).
+Without -o the result goes beside the input as NAME.epf.SUFFIX. An output never replaces
+its input unless --overwrite-input is given.
+"""
 
 
-def register(subparsers, common) -> None:  # noqa: D103 - filled in by the plugin's author
-    return None
+def register(subparsers, common) -> None:
+    """Add the ``epf`` sub-command."""
+    p = subparsers.add_parser(
+        "epf",
+        parents=[common],
+        help="denoise images, volumes and signals with the Edge-Preserving Filter",
+        description=(
+            "Remove Gaussian and salt-and-pepper noise while keeping edges, with the "
+            "Edge-Preserving Filter of thesis Sec. 2.2.2 (sliding subwindows, threshold tau)."
+        ),
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("input", metavar="IN", help="file or folder to filter")
+    p.add_argument("-o", "--output", metavar="OUT", help="output file (or folder)")
+    p.add_argument(
+        "--window",
+        default="10",
+        metavar="K[,K...]",
+        help="subwindow size, one number for all axes or one per axis (default 10)",
+    )
+    p.add_argument(
+        "--tau", type=float, default=10.0, help="edge/noise threshold in data units (default 10)"
+    )
+    p.add_argument(
+        "--sigma",
+        type=float,
+        default=0.3,
+        help="Gaussian pre-smoothing sigma (default 0.3; 0 = off)",
+    )
+    p.add_argument(
+        "--smoothing-size", type=int, default=5, help="Gaussian pre-smoothing taps (default 5)"
+    )
+    p.add_argument(
+        "--channel-axis",
+        type=int,
+        default=None,
+        metavar="AXIS",
+        help="axis of the channels in a .npy array; 1 for a .csv whose columns are channels "
+        "of one signal (images: automatic)",
+    )
+    p.add_argument(
+        "--update",
+        choices=("non-edge", "noise"),
+        default="non-edge",
+        help="smooth every sample of an edge-free subwindow (default) or only its noise",
+    )
+    p.add_argument(
+        "--no-border-rule",
+        action="store_true",
+        help="also smooth noise on the subwindow border (the thesis does not)",
+    )
+    p.add_argument(
+        "--overwrite-input",
+        action="store_true",
+        help="allow an output path that is the input itself",
+    )
+    p.set_defaults(func=run)
+
+
+def parse_window(text: str) -> list[int]:
+    """``"10"`` -> ``[10]``, ``"11,1"`` -> ``[11, 1]``; InputError naming --window."""
+    try:
+        sizes = [int(part) for part in text.split(",")]
+    except ValueError:
+        raise InputError(f"--window: expected integers separated by commas, got {text!r}") from None
+    if any(k < 1 for k in sizes):
+        raise InputError(f"--window: sizes must be at least 1, got {text!r}")
+    return sizes
+
+
+def run(args: argparse.Namespace) -> int:
+    """Filter one file or every supported file of a folder."""
+    from secplan.perception import epf_io
+
+    source = Path(args.input)
+    window = parse_window(args.window)
+    if source.is_dir():
+        jobs = _folder_jobs(source, args, epf_io)
+    elif source.exists():
+        jobs = [(source, _single_target(source, args, epf_io))]
+    else:
+        raise InputError("no such file or folder", where=str(source))
+    for src, dst in jobs:
+        if _same_file(src, dst) and not args.overwrite_input:
+            raise InputError(f"-o: {dst} is the input itself; pass --overwrite-input to replace it")
+    if len(jobs) == 1 and not source.is_dir():
+        src, dst = jobs[0]
+        shape, seconds = _filter_file(src, dst, window, args, epf_io)
+        print(f"{src} -> {dst} ({'x'.join(map(str, shape))}, {seconds * 1e3:.0f} ms)")
+        return 0
+    return _filter_folder(jobs, window, args, epf_io)
+
+
+def _single_target(source: Path, args, epf_io) -> Path:
+    epf_io.kind_of(source)
+    if args.output is None:
+        return source.with_name(f"{source.stem}.epf{source.suffix}")
+    target = Path(args.output)
+    if target.is_dir():
+        target = target / source.name
+    if epf_io.kind_of(source) != epf_io.kind_of(target):
+        raise InputError(
+            f"-o: cannot write {epf_io.kind_of(source)} data as {target.suffix or 'a file without suffix'}"
+        )
+    return target
+
+
+def _folder_jobs(source: Path, args, epf_io) -> list[tuple[Path, Path]]:
+    if args.output is None:
+        raise InputError("-o: a folder input needs an output folder (-o OUT)")
+    target = Path(args.output)
+    if target.exists() and not target.is_dir():
+        raise InputError(f"-o: {target} is a file; a folder input needs an output folder")
+    files = sorted(
+        f
+        for f in source.iterdir()
+        if f.is_file() and not f.name.startswith(".") and f.suffix.lower() in epf_io.SUFFIXES
+    )
+    if not files:
+        raise InputError(
+            f"holds no files to filter ({', '.join(epf_io.SUFFIXES)})", where=str(source)
+        )
+    return [(f, target / f.name) for f in files]
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        return a.resolve() == b.resolve() or (b.exists() and a.samefile(b))
+    except OSError:
+        return False
+
+
+def _filter_folder(jobs, window, args, epf_io) -> int:
+    import sys
+
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    console = Console(stderr=True)
+    failures = 0
+    with Progress(
+        TextColumn("epf"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("{task.fields[name]}"),
+        TimeElapsedColumn(),
+        console=console,
+    ) as progress:
+        task = progress.add_task("epf", total=len(jobs), name="")
+        for src, dst in jobs:
+            progress.update(task, name=src.name)
+            try:
+                _filter_file(src, dst, window, args, epf_io)
+            except InputError as exc:  # report and go on with the other files
+                failures += 1
+                progress.console.print(
+                    f"secplan: error: {exc}", markup=False, highlight=False, soft_wrap=True
+                )
+            progress.advance(task)
+    done = len(jobs) - failures
+    print(f"filtered {done} of {len(jobs)} files into {Path(args.output)}", file=sys.stdout)
+    return 2 if failures else 0
+
+
+def _filter_file(src: Path, dst: Path, window, args, epf_io) -> tuple[tuple[int, ...], float]:
+    """Read, filter and write one file; returns the data shape and the filter's seconds."""
+    import numpy as np
+    from secplan.perception.epf import denoise
+
+    loaded = epf_io.read(src)
+    data = loaded.data
+    options = {
+        "smoothing_sigma": args.sigma,
+        "smoothing_size": args.smoothing_size,
+        "update": args.update,
+        "protect_border": not args.no_border_rule,
+    }
+    try:
+        start = time.perf_counter()
+        if loaded.kind == "image":
+            result = _filter_image(data, window, args.tau, options, denoise, np)
+        elif loaded.kind == "table":
+            result = _filter_table(data, window, args.tau, args.channel_axis, options, denoise)
+        else:
+            sizes = window[0] if len(window) == 1 else window
+            result = denoise(data, sizes, args.tau, channel_axis=args.channel_axis, **options)
+        seconds = time.perf_counter() - start
+    except InputError as exc:
+        raise InputError(str(exc), where=str(src)) from None
+    epf_io.write(dst, result, loaded)
+    return data.shape, seconds
+
+
+def _filter_image(image, window, tau, options, denoise, np):
+    sizes = window[0] if len(window) == 1 else window
+    if image.ndim == 2:
+        return denoise(image, sizes, tau, **options)
+    if image.shape[-1] in (2, 4):  # colour (or gray) plus alpha: the alpha stays as it is
+        out = image.copy()
+        out[..., :-1] = denoise(image[..., :-1], sizes, tau, channel_axis=-1, **options)
+        return out
+    return denoise(image, sizes, tau, channel_axis=-1, **options)
+
+
+def _filter_table(table, window, tau, channel_axis, options, denoise):
+    if channel_axis is None:  # every column its own signal: no window across columns
+        sizes = (window[0], 1) if len(window) == 1 else window
+        return denoise(table, sizes, tau, **options)
+    if channel_axis not in (1, -1):
+        raise InputError(
+            "--channel-axis: for a .csv table only 1 makes sense (the columns are the channels)"
+        )
+    return denoise(table, window[0] if len(window) == 1 else window, tau, channel_axis=1, **options)

@@ -1,0 +1,467 @@
+"""The Edge-Preserving Filter (EPF) for data of any dimension (thesis Sec. 2.2.2, App. A.1).
+
+The filter looks at every sample through many small subwindows. A subwindow whose samples
+scatter widely around their mean holds a *colour edge* and is left alone; inside a quiet
+subwindow, samples are pulled towards the subwindow mean, so isolated outliers (salt and
+pepper) and small noise disappear while steps larger than ``tau`` survive.
+
+>>> import numpy as np
+>>> step = np.r_[np.zeros(20), np.full(20, 100.0)]
+>>> noisy = step.copy(); noisy[5] = 40.0           # an outlier on the flat part
+>>> out = denoise(noisy, 9, 30)
+>>> bool(out[5] < 5)                                  # the outlier is gone
+True
+>>> bool(out[19] < 5 and out[20] > 95)                 # the step of 100 > tau stays
+True
+
+Where the thesis leaves room, the choices are written down in ``docs/epf.md``; the ones
+that change numbers are:
+
+* the boundary: the data are extended by periodic mirroring (Fig. 2.5) and subwindows are
+  centred on every sample of that extension, so every sample is updated by exactly ``N``
+  subwindows, at the border as in the middle;
+* the pre-smoothing (5 samples, sigma 0.3) is applied once to the whole mirrored data, along
+  every axis whose subwindow is longer than one sample, so a sample has the same smoothed
+  value in every subwindow (OpenCV's implementation does the same);
+* the distance is the Euclidean norm over channels, not squared, so ``tau`` is in the
+  data's own units (the "height of a colour edge", Sec. 2.3.2);
+* the weight of Eqs. 2.9-2.10 is ``(tau - delta)**2`` times an indicator of the classes
+  that are smoothed (``update``), one weight for all channels.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import threading
+from collections.abc import Sequence
+from typing import Literal
+
+import numpy as np
+
+from secplan.errors import InputError
+
+__all__ = ["UPDATE_RULES", "denoise", "normalise_window"]
+
+#: classes of Eq. 2.8 that are moved towards the subwindow mean
+UPDATE_RULES: dict[str, str] = {
+    "non-edge": "every sample of a subwindow without a colour edge (noise and neither)",
+    "noise": "only samples classified as noise (delta > tau) in such a subwindow",
+}
+
+_RUN_LENGTH = 2048  # longest run of samples one thread handles at a time
+_SERIAL_WORK = 2_000_000  # below this many sample visits, one thread is faster
+
+
+def denoise(
+    x: np.ndarray | Sequence,
+    window: int | Sequence[int],
+    tau: float,
+    *,
+    smoothing_sigma: float = 0.3,
+    smoothing_size: int = 5,
+    channel_axis: int | None = None,
+    update: Literal["non-edge", "noise"] = "non-edge",
+    protect_border: bool = True,
+    return_weight: bool = False,
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
+    """Remove Gaussian and salt-and-pepper noise while keeping edges (EPF).
+
+    Parameters
+    ----------
+    x : array_like
+        Signal, image or volume: 1-D, 2-D, 3-D or more, float or integer, finite.
+    window : int or sequence of int
+        Subwindow size ``k`` along every non-channel axis (one int for all, or one per
+        axis). ``N`` is the product. Each size must be at least 1 and at most the data's
+        length along that axis. The thesis uses 11 for signals and 10 x 10 for images.
+    tau : float
+        Threshold between noise and colour edge (Eq. 2.8), in the data's units, ``>= 0``.
+        A subwindow whose mean pixelwise distance exceeds ``tau`` holds an edge.
+    smoothing_sigma, smoothing_size : float, int
+        Gaussian pre-smoothing of the subwindows (thesis: sigma 0.3, 5 samples). ``0``
+        (or size 1) switches it off.
+    channel_axis : int or None
+        Axis holding the colour channels (e.g. ``-1`` for RGB). Distances are taken over
+        the channels jointly; ``None`` means one channel.
+    update : {"non-edge", "noise"}
+        Which samples of a subwindow without a colour edge are moved towards its mean:
+        ``"non-edge"``, all of them (as OpenCV's code does; the default, see docs/epf.md);
+        ``"noise"``, only those whose own distance exceeds ``tau`` (Eq. 2.8 read literally).
+    protect_border : bool
+        Apply the thesis's rule that a sample on the border of a subwindow is not smoothed
+        by it when it is classified as noise (a one-sample edge cannot be told from noise).
+    return_weight : bool
+        Also return the total weight ``Omega - 1`` of every sample (non-channel shape):
+        how strongly it was pulled towards subwindow means; 0 where edges kept it as it was.
+
+    Returns
+    -------
+    numpy.ndarray
+        The filtered data, same shape and dtype as ``x`` (integers rounded and clipped);
+        with ``return_weight``, the pair ``(filtered, weight)``.
+
+    Raises
+    ------
+    secplan.errors.InputError
+        Empty or non-numeric data, NaN or infinity, a window that does not fit, ``tau < 0``,
+        a channel axis out of range, an unknown ``update``.
+    """
+    arr = _check_data(x)
+    channel = _check_channel_axis(channel_axis, arr.ndim)
+    spatial_axes = [ax for ax in range(arr.ndim) if ax != channel]
+    sizes = normalise_window(window, [arr.shape[ax] for ax in spatial_axes], spatial_axes)
+    tau_f = _check_nonnegative(tau, "tau")
+    sigma = _check_nonnegative(smoothing_sigma, "smoothing_sigma")
+    size = _check_smoothing_size(smoothing_size)
+    if update not in UPDATE_RULES:
+        raise InputError(
+            f"update: must be one of {', '.join(map(repr, UPDATE_RULES))}, got {update!r}"
+        )
+    if not isinstance(protect_border, (bool, np.bool_)):
+        raise InputError(f"protect_border: must be True or False, got {protect_border!r}")
+
+    work = np.float64 if _needs_double(arr.dtype) else np.float32
+    out = np.empty(arr.shape, dtype=arr.dtype)
+    weight = _filter(
+        _channels_first(arr, channel),
+        _channels_first(out, channel),
+        sizes,
+        work(tau_f),
+        sigma,
+        size,
+        update == "non-edge",
+        bool(protect_border),
+        bool(return_weight),
+    )
+    return (out, weight) if return_weight else out
+
+
+def _channels_first(arr: np.ndarray, channel: int | None) -> np.ndarray:
+    """A view with the channels first (a new axis of length one when there are none)."""
+    return np.moveaxis(arr, channel, 0) if channel is not None else arr[np.newaxis]
+
+
+# --------------------------------------------------------------------------- validation
+
+
+def _check_data(x) -> np.ndarray:
+    try:
+        arr = np.asarray(x)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"x: cannot be read as an array ({exc})") from None
+    if arr.dtype == bool or not (
+        np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)
+    ):
+        raise InputError(f"x: needs real numbers (integer or float), got dtype {arr.dtype}")
+    if arr.ndim == 0:
+        raise InputError("x: is a single number; the filter needs at least one axis")
+    if arr.size == 0:
+        raise InputError(f"x: is empty (shape {arr.shape})")
+    if np.issubdtype(arr.dtype, np.floating):
+        finite = np.isfinite(arr)
+        if not finite.all():
+            where = tuple(int(i) for i in np.argwhere(~finite)[0])
+            raise InputError(
+                f"x: holds NaN or infinity (first at index {where if arr.ndim > 1 else where[0]})"
+            )
+    return arr
+
+
+def _check_channel_axis(channel_axis, ndim: int) -> int | None:
+    if channel_axis is None:
+        return None
+    if isinstance(channel_axis, (bool, np.bool_)) or not isinstance(channel_axis, numbers.Integral):
+        raise InputError(f"channel_axis: must be an integer or None, got {channel_axis!r}")
+    if not -ndim <= channel_axis < ndim:
+        raise InputError(f"channel_axis: {channel_axis} is out of range for a {ndim}-D array")
+    if ndim == 1:
+        raise InputError(
+            "channel_axis: a 1-D array has no axis left for the samples once one holds channels"
+        )
+    return int(channel_axis) % ndim
+
+
+def normalise_window(
+    window, lengths: Sequence[int], axes: Sequence[int] | None = None
+) -> tuple[int, ...]:
+    """Return one subwindow size per data axis, checked against the data's ``lengths``.
+
+    ``window`` is one int for every axis or one per axis; ``axes`` only names the axes in
+    messages (the data's own numbering when a channel axis was taken out).
+
+    >>> normalise_window(10, [480, 640])
+    (10, 10)
+    >>> normalise_window([11, 1], [1000, 3])
+    (11, 1)
+    """
+    axes = list(range(len(lengths))) if axes is None else list(axes)
+    if isinstance(window, (bool, np.bool_)):
+        raise InputError(f"window: must be a positive integer or one per axis, got {window!r}")
+    if isinstance(window, numbers.Integral):
+        sizes = [int(window)] * len(lengths)
+    else:
+        try:
+            sizes_raw = list(window)
+        except TypeError:
+            raise InputError(
+                f"window: must be a positive integer or one per axis, got {window!r}"
+            ) from None
+        if len(sizes_raw) != len(lengths):
+            raise InputError(
+                f"window: has {len(sizes_raw)} sizes but the data has {len(lengths)} "
+                f"non-channel axes"
+            )
+        sizes = []
+        for value in sizes_raw:
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+                raise InputError(f"window: sizes must be integers, got {value!r}")
+            sizes.append(int(value))
+    for size, length, ax in zip(sizes, lengths, axes):
+        if size < 1:
+            raise InputError(f"window: sizes must be at least 1, got {size}")
+        if size > length:
+            raise InputError(
+                f"window: {size} is larger than the data along axis {ax} ({length} samples)"
+            )
+    return tuple(sizes)
+
+
+def _check_nonnegative(value, name: str) -> float:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise InputError(f"{name}: must be a number, got {value!r}")
+    value = float(value)
+    if not math.isfinite(value) or value < 0:
+        raise InputError(f"{name}: must be a finite number >= 0, got {value}")
+    return value
+
+
+def _check_smoothing_size(value) -> int:
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
+        raise InputError(f"smoothing_size: must be an odd positive integer, got {value!r}")
+    if value < 1 or value % 2 == 0:
+        raise InputError(f"smoothing_size: must be an odd positive integer, got {value}")
+    return int(value)
+
+
+def _needs_double(dtype: np.dtype) -> bool:
+    """float64 work for data that float32 cannot hold exactly enough."""
+    if np.issubdtype(dtype, np.floating):
+        return np.dtype(dtype).itemsize >= 8
+    return np.dtype(dtype).itemsize >= 4
+
+
+# ------------------------------------------------------------------------------ the work
+
+
+def gaussian_taps(size: int, sigma: float) -> np.ndarray:
+    """Normalised 1-D Gaussian kernel of ``size`` taps (OpenCV's getGaussianKernel form)."""
+    r = (size - 1) / 2.0
+    t = np.arange(size) - r
+    w = np.exp(-(t * t) / (2.0 * sigma * sigma))
+    return w / w.sum()
+
+
+def _runs(
+    shape: Sequence[int], lo: Sequence[int], hi: Sequence[int], chunk: int = _RUN_LENGTH
+) -> tuple[np.ndarray, np.ndarray]:
+    """Flat start indices and lengths of the runs covering the box ``[lo, hi)``.
+
+    Runs go along the last axis (consecutive in memory) and are at most ``chunk`` long.
+    """
+    shape = list(shape)
+    strides = np.ones(len(shape), dtype=np.int64)
+    for ax in range(len(shape) - 2, -1, -1):
+        strides[ax] = strides[ax + 1] * shape[ax + 1]
+    base = np.zeros(1, dtype=np.int64)
+    for ax in range(len(shape) - 1):
+        coords = np.arange(lo[ax], hi[ax], dtype=np.int64) * strides[ax]
+        base = (base[:, None] + coords[None, :]).ravel()
+    base += lo[-1]
+    length = hi[-1] - lo[-1]
+    pieces = np.arange(0, length, chunk, dtype=np.int64)
+    starts = (base[:, None] + pieces[None, :]).ravel()
+    lengths = np.broadcast_to(np.minimum(chunk, length - pieces), (base.size, pieces.size))
+    return np.ascontiguousarray(starts), np.ascontiguousarray(lengths.ravel())
+
+
+def _flat_strides(shape: Sequence[int]) -> list[int]:
+    strides = [1] * len(shape)
+    for ax in range(len(shape) - 2, -1, -1):
+        strides[ax] = strides[ax + 1] * shape[ax + 1]
+    return strides
+
+
+def _filter(
+    data: np.ndarray,
+    out: np.ndarray,
+    sizes: tuple[int, ...],
+    tau,
+    sigma: float,
+    smoothing_size: int,
+    smooth_neither: bool,
+    protect_border: bool,
+    want_weight: bool = False,
+) -> np.ndarray | None:
+    """EPF of channel-first ``data`` ``(C, *spatial)`` into ``out`` (same shape, any dtype).
+
+    ``tau`` carries the work dtype (float32 or float64) that all arithmetic runs in.
+    Returns the weight ``Omega - 1`` (shape ``spatial``) when ``want_weight``.
+    """
+    from secplan.perception import epf_kernels
+
+    visits = int(np.prod([n + 2 * k for n, k in zip(data.shape[1:], sizes)])) * int(np.prod(sizes))
+    # waking a second thread costs more than it saves on small data
+    kernels = epf_kernels.SERIAL if visits < _SERIAL_WORK else epf_kernels.PARALLEL
+    return _filter_body(
+        kernels,
+        data,
+        out,
+        sizes,
+        tau,
+        sigma,
+        smoothing_size,
+        smooth_neither,
+        protect_border,
+        want_weight,
+    )
+
+
+def _filter_body(
+    K: dict,
+    data: np.ndarray,
+    out: np.ndarray,
+    sizes: tuple[int, ...],
+    tau,
+    sigma: float,
+    smoothing_size: int,
+    smooth_neither: bool,
+    protect_border: bool,
+    want_weight: bool,
+) -> np.ndarray | None:
+    work = np.dtype(type(tau))
+    channels, spatial = data.shape[0], data.shape[1:]
+    ndim = len(spatial)
+    before = [k // 2 for k in sizes]  # window covers c - before .. c + after
+    after = [k - 1 - a for k, a in zip(sizes, before)]
+    smooth_axes = [ax for ax in range(ndim) if sizes[ax] > 1]
+    r = smoothing_size // 2 if (sigma > 0 and smoothing_size > 1 and smooth_axes) else 0
+    # pad by k - 1 (every centre whose window touches the data) plus the smoothing radius
+    pads = [sizes[ax] - 1 + (r if ax in smooth_axes else 0) for ax in range(ndim)]
+    shape = tuple(n + 2 * p for n, p in zip(spatial, pads))
+    x, pool, keep = _workspace(channels, shape, work)
+    padded = x.reshape((channels,) + shape)
+    inside = (slice(None),) + tuple(slice(p, p + n) for p, n in zip(pads, spatial))
+    padded[inside] = data
+    _mirror(padded, pads, spatial)
+    strides = _flat_strides(shape)
+    full_lo = [0] * ndim
+    full_hi = list(shape)
+    # region where the smoothed data are valid: r trimmed off along smoothed axes
+    valid_lo = [r if ax in smooth_axes else 0 for ax in range(ndim)]
+    valid_hi = [shape[ax] - valid_lo[ax] for ax in range(ndim)]
+
+    def spare(*busy: np.ndarray) -> np.ndarray:
+        return next(b for b in pool if all(b is not other for other in busy))
+
+    g = x
+    if r:
+        taps = gaussian_taps(smoothing_size, sigma).astype(work)
+        lo, hi = list(full_lo), list(full_hi)
+        for ax in smooth_axes:
+            lo[ax], hi[ax] = valid_lo[ax], valid_hi[ax]
+            shifts = np.arange(-r, r + 1, dtype=np.int64) * strides[ax]
+            starts, lengths = _runs(shape, lo, hi)
+            dst = spare(x, g)
+            K["correlate_flat"](g, dst, taps, shifts, starts, lengths)
+            g = dst
+
+    # box means over the subwindows, for every centre that some window of the data needs
+    centre_lo = [pads[ax] - after[ax] for ax in range(ndim)]
+    centre_hi = [pads[ax] + spatial[ax] + before[ax] for ax in range(ndim)]
+    mean = g
+    lo, hi = list(valid_lo), list(valid_hi)
+    for ax in (ax for ax in range(ndim) if sizes[ax] > 1):
+        lo[ax], hi[ax] = centre_lo[ax], centre_hi[ax]
+        taps = np.full(sizes[ax], 1.0 / sizes[ax], dtype=work)
+        shifts = np.arange(-before[ax], after[ax] + 1, dtype=np.int64) * strides[ax]
+        starts, lengths = _runs(shape, lo, hi)
+        dst = spare(x, g, mean)
+        K["correlate_flat"](mean, dst, taps, shifts, starts, lengths)
+        mean = dst
+
+    # window offsets as flat offsets, and which of them lie on the subwindow border
+    grids = np.meshgrid(
+        *[np.arange(-before[ax], after[ax] + 1) for ax in range(ndim)], indexing="ij"
+    )
+    offsets = sum(gr.ravel().astype(np.int64) * strides[ax] for ax, gr in enumerate(grids))
+    offsets = np.ascontiguousarray(np.asarray(offsets, dtype=np.int64).reshape(-1))
+    on_border = np.zeros(offsets.size, dtype=bool)
+    for ax, gr in enumerate(grids):
+        if sizes[ax] > 1:  # an axis of extent one has no border to speak of
+            on_border |= (gr.ravel() == -before[ax]) | (gr.ravel() == after[ax])
+    allow_noise = np.where(on_border & protect_border, 0.0, 1.0).astype(work)
+    allow_neither = np.full(offsets.size, 1.0 if smooth_neither else 0.0, dtype=work)
+
+    starts, lengths = _runs(shape, centre_lo, centre_hi)
+    K["mean_distance_keep"](g, mean, offsets, tau, starts, lengths, keep)
+
+    real_lo = list(pads)
+    real_hi = [pads[ax] + spatial[ax] for ax in range(ndim)]
+    starts, lengths = _runs(shape, real_lo, real_hi)
+    # the result overwrites x in place: each run reads x only at its own samples
+    weight = spare(x, g, mean)[0]  # a free row: the scratch arrays are done with
+    K["gather_update"](
+        x, g, mean, keep, offsets, allow_noise, allow_neither, tau, starts, lengths, x, weight
+    )
+    total_weight = weight.reshape(shape)[inside[1:]].copy() if want_weight else None
+    result = padded[inside]
+    if np.issubdtype(out.dtype, np.integer):
+        info = np.iinfo(out.dtype)
+        np.rint(result, out=result)
+        np.clip(result, info.min, info.max, out=result)
+    np.copyto(out, result, casting="unsafe")
+    return total_weight
+
+
+def _mirror(padded: np.ndarray, pads: Sequence[int], spatial: Sequence[int]) -> None:
+    """Fill the margins of ``padded`` (channels first) by periodic mirroring (Fig. 2.5).
+
+    The edge sample is repeated (``... b a | a b c ... z | z y ...``), and the pattern
+    repeats with period ``2 n`` when a margin is wider than the data.
+    """
+    for ax, (p, n) in enumerate(zip(pads, spatial)):
+        if p == 0:
+            continue
+        axis = ax + 1
+        for side in (np.arange(-p, 0), np.arange(n, n + p)):
+            e = np.mod(side, 2 * n)
+            source = np.where(e < n, e, 2 * n - 1 - e) + p
+            target = [slice(None)] * padded.ndim
+            target[axis] = slice(side[0] + p, side[-1] + p + 1)
+            padded[tuple(target)] = np.take(padded, source, axis=axis)
+
+
+_LOCAL = threading.local()
+_WORKSPACE_LIMIT = 256 * 2**20  # bytes kept between calls (per thread)
+
+
+def _workspace(
+    channels: int, shape: tuple[int, ...], work: np.dtype
+) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
+    """Buffers for one call: the padded input, three scratch arrays and the edge mask.
+
+    The buffers of the last size are kept per thread, so filtering a video does not pay
+    for fresh pages on every frame (about a quarter of the time at 640 x 480).
+    """
+    key = (channels, shape, np.dtype(work).str)
+    cached = getattr(_LOCAL, "buffers", None)
+    if cached is not None and cached[0] == key:
+        return cached[1]
+    size = int(np.prod(shape))
+    x = np.empty((channels, size), dtype=work)
+    pool = [np.empty_like(x) for _ in range(3)]
+    keep = np.empty(size, dtype=work)
+    buffers = (x, pool, keep)
+    _LOCAL.buffers = (key, buffers) if 4 * x.nbytes + keep.nbytes <= _WORKSPACE_LIMIT else None
+    return buffers

@@ -1,0 +1,202 @@
+"""``secplan epf`` and its file formats: images, .npy, .csv, folders, and bad input."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+cv2 = pytest.importorskip("cv2")
+pytest.importorskip("numba")
+
+from secplan.perception import epf_io
+from secplan.perception.epf import denoise
+
+from secplan.cli.main import main
+from secplan.errors import InputError
+
+
+@pytest.fixture
+def noisy_png(tmp_path):
+    rng = np.random.default_rng(0)
+    img = np.clip(rng.normal(100, 8, (30, 40, 3)), 0, 255).astype(np.uint8)
+    img[:, 20:] += 80
+    path = tmp_path / "noisy.png"
+    assert cv2.imwrite(str(path), img)
+    return path, img
+
+
+def test_image_round_trip_equals_the_function(noisy_png, tmp_path, capsys):
+    path, img = noisy_png
+    out = tmp_path / "clean.png"
+    assert main(["epf", str(path), "-o", str(out), "--window", "5", "--tau", "20"]) == 0
+    written = cv2.imread(str(out), cv2.IMREAD_UNCHANGED)
+    np.testing.assert_array_equal(written, denoise(img, 5, 20.0, channel_axis=-1))
+    assert "clean.png" in capsys.readouterr().out
+
+
+def test_default_output_goes_beside_the_input(noisy_png):
+    path, _ = noisy_png
+    assert main(["epf", str(path)]) == 0
+    assert (path.parent / "noisy.epf.png").is_file()
+
+
+def test_alpha_channel_is_kept(tmp_path):
+    rng = np.random.default_rng(1)
+    img = rng.integers(0, 255, (20, 20, 4), dtype=np.uint8)
+    path = tmp_path / "rgba.png"
+    cv2.imwrite(str(path), img)
+    assert main(["epf", str(path), "-o", str(tmp_path / "o.png"), "--window", "4"]) == 0
+    out = cv2.imread(str(tmp_path / "o.png"), cv2.IMREAD_UNCHANGED)
+    np.testing.assert_array_equal(out[..., 3], img[..., 3])
+
+
+def test_npy_volume_with_per_axis_window(tmp_path):
+    x = np.random.default_rng(2).normal(0, 1, (8, 9, 10)).astype(np.float32)
+    np.save(tmp_path / "v.npy", x)
+    args = ["epf", str(tmp_path / "v.npy"), "-o", str(tmp_path / "o.npy"), "--window", "3,3,5"]
+    assert main(args + ["--tau", "2"]) == 0
+    out = np.load(tmp_path / "o.npy")
+    assert out.dtype == np.float32
+    np.testing.assert_array_equal(out, denoise(x, (3, 3, 5), 2.0))
+
+
+def test_csv_columns_are_separate_signals_unless_channels(tmp_path):
+    t = np.arange(120)
+    table = np.c_[np.where(t < 60, 0.0, 80.0), np.sin(t / 9.0) * 40]
+    table += np.random.default_rng(3).normal(0, 3, table.shape)
+    src = tmp_path / "s.csv"
+    src.write_text("step,sine\n" + "\n".join(f"{a:.17g},{b:.17g}" for a, b in table) + "\n")
+    assert (
+        main(["epf", str(src), "-o", str(tmp_path / "o.csv"), "--window", "11", "--tau", "30"]) == 0
+    )
+    data, header = epf_io.read_csv(tmp_path / "o.csv")
+    assert header == ["step", "sine"]
+    np.testing.assert_allclose(data[:, 0], denoise(table[:, 0], 11, 30.0))
+    assert (
+        main(
+            [
+                "epf",
+                str(src),
+                "-o",
+                str(tmp_path / "j.csv"),
+                "--window",
+                "11",
+                "--tau",
+                "30",
+                "--channel-axis",
+                "1",
+            ]
+        )
+        == 0
+    )
+    joint, _ = epf_io.read_csv(tmp_path / "j.csv")
+    np.testing.assert_allclose(joint, denoise(table, 11, 30.0, channel_axis=1))
+
+
+def test_folder_with_progress_and_a_bad_file(tmp_path, noisy_png, capsys):
+    path, _ = noisy_png
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "a.png").write_bytes(path.read_bytes())
+    np.save(folder / "b.npy", np.arange(30.0))
+    (folder / "broken.png").write_bytes(b"not an image")
+    (folder / "notes.txt").write_text("ignored")
+    rc = main(["epf", str(folder), "-o", str(tmp_path / "out"), "--window", "5"])
+    captured = capsys.readouterr()
+    assert rc == 2
+    assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["a.png", "b.npy"]
+    assert "broken.png: cannot decode this file as an image" in captured.err
+    assert "filtered 2 of 3 files" in captured.out
+
+
+def test_output_never_replaces_the_input_unless_asked(noisy_png, capsys):
+    path, img = noisy_png
+    assert main(["epf", str(path), "-o", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("secplan: error: -o:") and err.count("\n") == 1
+    np.testing.assert_array_equal(cv2.imread(str(path)), img)
+    assert main(["epf", str(path), "-o", str(path), "--overwrite-input", "--tau", "30"]) == 0
+    assert not np.array_equal(cv2.imread(str(path)), img)
+
+
+def test_folder_onto_itself_is_refused(noisy_png, capsys):
+    path, _ = noisy_png
+    assert main(["epf", str(path.parent), "-o", str(path.parent)]) == 2
+    assert "is the input itself" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--window", "900"], "window: 900 is larger than the data along axis 0 (30 samples)"),
+        (["--window", "a"], "--window: expected integers"),
+        (["--window", "0"], "--window: sizes must be at least 1"),
+        (["--tau", "-1"], "tau: must be a finite number >= 0"),
+        (["--tau", "nan"], "tau: must be a finite number >= 0"),
+        (["--smoothing-size", "4"], "smoothing_size: must be an odd"),
+    ],
+)
+def test_bad_arguments_give_one_line_and_exit_2(noisy_png, tmp_path, capsys, extra, message):
+    path, _ = noisy_png
+    out = tmp_path / "o.png"
+    assert main(["epf", str(path), "-o", str(out)] + extra) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and "Traceback" not in err
+    assert not out.exists()
+
+
+def test_missing_and_unsupported_files(tmp_path, capsys):
+    assert main(["epf", str(tmp_path / "nope.png")]) == 2
+    assert "no such file or folder" in capsys.readouterr().err
+    (tmp_path / "x.txt").write_text("1,2")
+    assert main(["epf", str(tmp_path / "x.txt")]) == 2
+    assert "unsupported file type '.txt'" in capsys.readouterr().err
+    np.save(tmp_path / "a.npy", np.arange(10.0))
+    assert main(["epf", str(tmp_path / "a.npy"), "-o", str(tmp_path / "a.png")]) == 2
+    assert "cannot write array data as .png" in capsys.readouterr().err
+
+
+def test_nan_in_npy_is_reported_with_the_file(tmp_path, capsys):
+    np.save(tmp_path / "n.npy", np.array([1.0, np.nan, 3.0, 4.0]))
+    assert main(["epf", str(tmp_path / "n.npy"), "--window", "3"]) == 2
+    err = capsys.readouterr().err
+    assert "n.npy: x: holds NaN or infinity (first at index 1)" in err
+
+
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("", "is empty"),
+        ("a,b\n", "has a header but no data rows"),
+        ("1,2\n3\n", ":2: has 1 columns, expected 2"),
+        ("1,2\n3,x\n", ":2: column 2: 'x' is not a number"),
+    ],
+)
+def test_bad_csv_names_file_and_line(tmp_path, text, message):
+    path = tmp_path / "bad.csv"
+    path.write_text(text)
+    with pytest.raises(InputError) as err:
+        epf_io.read_csv(path)
+    assert message in str(err.value) and "bad.csv" in str(err.value)
+
+
+def test_corrupt_npy_and_image(tmp_path):
+    (tmp_path / "bad.npy").write_bytes(b"\x93NUMPY garbage")
+    with pytest.raises(InputError, match="not a readable .npy array"):
+        epf_io.read(tmp_path / "bad.npy")
+    (tmp_path / "bad.jpg").write_bytes(b"")
+    with pytest.raises(InputError, match="cannot decode"):
+        epf_io.read(tmp_path / "bad.jpg")
+
+
+def test_writes_are_atomic(tmp_path):
+    epf_io.write_npy(tmp_path / "a.npy", np.arange(5))
+    epf_io.write_csv(tmp_path / "a.csv", np.arange(6.0).reshape(3, 2), ["p", "q"])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.csv", "a.npy"]
+    assert (tmp_path / "a.csv").read_text() == "p,q\n0,1\n2,3\n4,5\n"
+
+
+def test_help_lists_examples(capsys):
+    with pytest.raises(SystemExit):
+        main(["epf", "--help"])
+    assert "secplan epf noisy.png -o clean.png" in capsys.readouterr().out
