@@ -51,7 +51,7 @@ class Compiled:
     """An action's data as index tuples for fast checks (built once per action)."""
 
     __slots__ = ("action", "roles", "index", "args", "support_ok", "derived", "rows",
-                 "pre", "post", "new")
+                 "pre", "post", "new", "arg_rows")
 
     def __init__(self, action: Action) -> None:
         self.action = action
@@ -71,6 +71,11 @@ class Compiled:
         self.pre = tuple((ix[r], structure_bits(v)) for r, v in action.structure_pre.items())
         self.post = structure_bits(action.structure_post)
         self.new = tuple((ix[r], ix[s.of]) for r, s in action.roles.items() if s.kind == "new")
+        # rows between two argument roles with a T/N start: checked before any binding work,
+        # as (position of a in args, position of b in args, must touch)
+        pos = {r: k for k, r in enumerate(action.args)}
+        self.arg_rows = tuple((pos[r.a], pos[r.b], r.first == "T") for r in action.rows
+                              if r.a in pos and r.b in pos and r.first in ("T", "N"))
 
 
 _COMPILED: dict[int, Compiled] = {}
@@ -341,6 +346,10 @@ def successor(c: Compiled, world: World, state: State, an: Analysis, args: Seque
     The caller guarantees that the arguments are present and that supports are only given
     for ``arg_or_support`` roles.
     """
+    adj = state.adj
+    for ka, kb, touch in c.arg_rows:
+        if bool(adj[args[ka]] >> args[kb] & 1) != touch:
+            return None
     b = bind_list(c, world, state, an, args)
     if b is _FAIL or _layer1(c, world, state, b, False) is not None \
             or _layer2(c, world, state, an, b, False) is not None:

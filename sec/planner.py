@@ -17,11 +17,11 @@ from secplan.sec.engine import apply
 from secplan.sec.goal import Goal, parse_goal
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene, describe
-from secplan.sec.search import Limits, SearchResult, all_plans, best_first
+from secplan.sec.search import Limits, SearchResult, all_plans, best_first, greedy
 from secplan.sec.state import State, World, bits
 from secplan.sec.task import PlanningTask, StepInfo
 
-SEARCHES = ("astar", "bfs")
+SEARCHES = ("astar", "bfs", "greedy")
 
 
 @dataclass
@@ -125,7 +125,7 @@ def plan(scene: Scene, goal: str | Goal, ontology: Ontology, *, knowledge=None,
 
     ``max_depth`` counts actions, the target included; ``max_nodes`` counts expanded states;
     ``timeout`` is in seconds. ``search``: ``astar`` (default; same plans as breadth-first
-    search, found faster) or ``bfs``.
+    search, found faster), ``bfs``, or ``greedy`` (a first plan fast, not necessarily best).
     """
     if search not in SEARCHES:
         from secplan.errors import InputError
@@ -141,6 +141,8 @@ def plan(scene: Scene, goal: str | Goal, ontology: Ontology, *, knowledge=None,
     res: SearchResult
     if all_solutions:
         res = all_plans(task, limits, max_solutions=max_solutions)
+    elif search == "greedy":
+        res = greedy(task, limits)
     else:
         res = best_first(task, limits, use_heuristic=(search == "astar"), progress=progress)
     out = PlanResult(res.status, goal, limit=res.limit, expanded=res.expanded,

@@ -125,6 +125,46 @@ def best_first(task: Task, limits: Limits, *, use_heuristic: bool = True,
     return SearchResult(status, [], limit, expanded, generated, time.perf_counter() - t0)
 
 
+def greedy(task: Task, limits: Limits) -> SearchResult:
+    """Greedy best-first search on the heuristic: a first plan, fast, not necessarily best."""
+    t0 = time.perf_counter()
+    start = task.initial
+    parent: dict[Hashable, tuple[Hashable, tuple, int, Any] | None] = {start: None}
+    depth = {start: 0}
+    counter = 0
+    open_list: list = [(task.heuristic(start), counter, start)]
+    expanded = generated = 0
+    while open_list:
+        _h, _, state = heapq.heappop(open_list)
+        if limits.max_nodes is not None and expanded >= limits.max_nodes:
+            return SearchResult("limit", [], "max-nodes", expanded, generated,
+                                time.perf_counter() - t0)
+        if limits.timeout is not None and time.perf_counter() - t0 > limits.timeout:
+            return SearchResult("limit", [], "timeout", expanded, generated,
+                                time.perf_counter() - t0)
+        expanded += 1
+        g = task.goal_step(state)
+        if g is not None:
+            gkey, gchanged, payload = g
+            path = _path(parent, state) + [(gkey, gchanged, None, payload)]
+            return SearchResult("solved", path, None, expanded, generated,
+                                time.perf_counter() - t0)
+        if depth[state] + 1 >= limits.max_depth:
+            continue
+        for key, step_changed, nxt, payload in task.successors(state):
+            generated += 1
+            if nxt in parent:
+                continue
+            hn = task.heuristic(nxt)
+            if hn is None:
+                continue
+            parent[nxt] = (state, key, step_changed, payload)
+            depth[nxt] = depth[state] + 1
+            counter += 1
+            heapq.heappush(open_list, (hn, counter, nxt))
+    return SearchResult("unsolvable", [], None, expanded, generated, time.perf_counter() - t0)
+
+
 def _path(parent: dict, state: Hashable) -> list[tuple[tuple, int, Any, Any]]:
     out = []
     while parent[state] is not None:

@@ -39,8 +39,9 @@ def register(sub, common) -> None:
                    help="most states to expand (default 2000000)")
     p.add_argument("--timeout", type=float, default=60.0, metavar="S",
                    help="seconds before giving up (default 60)")
-    p.add_argument("--search", choices=("astar", "bfs"), default="astar",
-                   help="astar (default; returns the plans breadth-first search would) or bfs")
+    p.add_argument("--search", choices=("astar", "bfs", "greedy"), default="astar",
+                   help="astar (default; returns the plans breadth-first search would), bfs, "
+                   "or greedy (a first plan quickly, not necessarily the best)")
     p.add_argument("--all", action="store_true", dest="all_solutions",
                    help="list all plans up to --max-depth, ranked")
     p.add_argument("--max-solutions", type=int, default=50, metavar="N",
