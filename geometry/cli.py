@@ -1,5 +1,274 @@
-"""CLI registration for this plugin (being written)."""
+"""``secplan geometry ...`` and ``secplan perceive``: the plugin's command line.
+
+``register`` only builds parsers; open3d, scipy and the reasoning load inside the handlers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from secplan.errors import InputError
+
+DIRECTIONS_EXAMPLES = """\
+examples:
+  secplan geometry directions cup.ply box.ply            # cones and free direction, readable
+  secplan geometry directions cup.ply box.ply --json     # {"blocked": [...], "free": [x, y, z]}
+  secplan geometry directions a.pcd b.pcd --radius 0.15 --k 8 --method normals
+"""
+
+SYNTH_EXAMPLES = """\
+examples:
+  secplan geometry synth scene1 --seed 1                 # one PLY per object + truth.yaml
+  secplan geometry synth scene2 --groups tower,holder --views 2 --noise 1.5
+  secplan geometry synth scene3 --npz                    # one labelled cloud scene.npz instead
+"""
+
+PERCEIVE_EXAMPLES = """\
+examples:
+  secplan geometry synth demo --seed 3 && secplan perceive demo -o demo/scene.yaml
+  secplan perceive clouds/                 # NAME.ply / NAME.pcd per object, optional supports.txt
+  secplan perceive scene.npz --radius 0.12 # one labelled cloud (points, labels[, names])
+"""
 
 
-def register(subparsers, common) -> None:  # noqa: D103 - filled in by the plugin's author
-    return None
+def _positive(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (0 < v < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text!r}")
+    return v
+
+
+def _non_negative(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not v >= 0 or v == float("inf"):
+        raise argparse.ArgumentTypeError(f"must be a non-negative number, got {text!r}")
+    return v
+
+
+def _positive_int(text: str) -> int:
+    try:
+        v = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
+    if v < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return v
+
+
+def register(subparsers, common) -> None:
+    """Add ``geometry directions``, ``geometry synth`` and ``perceive``."""
+    g = subparsers.add_parser(
+        "geometry", parents=[common], help="3D geometric reasoning on point clouds (blocked/free directions)",
+        description="Geometric reasoning of the thesis (Sec. 3.2.3) on point clouds.",
+        epilog=DIRECTIONS_EXAMPLES + "\n" + SYNTH_EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    g.set_defaults(func=lambda args: (g.print_help(), 2)[1])
+    gsub = g.add_subparsers(dest="geometry_command", metavar="SUBCOMMAND")
+
+    d = gsub.add_parser(
+        "directions", parents=[common], help="blocked cones and free approach direction of A w.r.t. B",
+        description="Directions in which object A cannot move without touching object B, and a "
+        "recommended free approach direction for the hand. Clouds are in metres, z up.",
+        epilog=DIRECTIONS_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    d.add_argument("a", metavar="A", help="the object to move (.ply, .pcd or .npy)")
+    d.add_argument("b", metavar="B", help="its neighbour (.ply, .pcd or .npy)")
+    d.add_argument("--json", action="store_true", help="print JSON instead of text")
+    d.add_argument("--radius", type=_positive, default=0.10, metavar="M",
+                   help="only points of B within this distance of A count (default 0.10 m)")
+    d.add_argument("--k", type=_positive_int, default=8, help="clusters of directions (default 8)")
+    d.add_argument("--method", choices=("hybrid", "displacement", "normals"), default="hybrid",
+                   help="direction source; 'normals' is the thesis's (default hybrid)")
+    d.add_argument("--margin", type=_non_negative, default=0.0, metavar="DEG",
+                   help="widen every half sphere by this many degrees (default 0)")
+    d.add_argument("--voxel", type=_non_negative, default=0.0, metavar="M",
+                   help="voxel-downsample both clouds first (default 0: keep all points)")
+    d.set_defaults(func=_cmd_directions)
+
+    s = gsub.add_parser(
+        "synth", parents=[common], help="write a synthetic scene seen by a depth camera, with ground truth",
+        description="Generate a table-top scene of primitives, ray cast it from depth cameras with "
+        "Xtion-like noise, and write one cloud per object plus truth.yaml (exact relations).",
+        epilog=SYNTH_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    s.add_argument("out", metavar="DIR", help="folder to write (created if missing)")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--groups", default=None,
+                   help="comma-separated templates (single, plate, knife_on_board, holder, tower, "
+                   "beside, near); default: 4 random ones")
+    s.add_argument("--views", type=_positive_int, default=1, help="number of cameras (default 1)")
+    s.add_argument("--noise", type=_non_negative, default=1.0, help="noise scale, 1 = Xtion-like")
+    s.add_argument("--npz", action="store_true", help="write one labelled scene.npz instead of PLY files")
+    s.set_defaults(func=_cmd_synth)
+
+    p = subparsers.add_parser(
+        "perceive", parents=[common], help="point clouds of objects -> scene file with ESEC poses",
+        description="Decide touching, on/beside and the support from per-object point clouds, "
+        "and write a scene file the planner reads (YAML, with Enriched-SEC pose vectors).",
+        epilog=PERCEIVE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("source", metavar="DIR", help="folder of NAME.ply/.pcd/.npy clouds, or a labelled .npz")
+    p.add_argument("-o", "--output", metavar="FILE", help="write the scene here (default: stdout)")
+    p.add_argument("--radius", type=_positive, default=0.10, metavar="M",
+                   help="neighbourhood radius for pose vectors (default 0.10 m)")
+    p.add_argument("--voxel", type=_non_negative, default=0.003, metavar="M",
+                   help="voxel size for downsampling (default 0.003 m; 0 keeps all points)")
+    p.add_argument("--method", choices=("hybrid", "displacement", "normals"), default="hybrid")
+    p.set_defaults(func=_cmd_perceive)
+
+
+# --- handlers -----------------------------------------------------------------------------
+
+
+def _cmd_directions(args) -> int:
+    from .pointcloud_io import read_cloud, voxel_downsample
+    from .reasoning import blocked_directions
+
+    a = voxel_downsample(read_cloud(args.a), args.voxel)
+    b = voxel_downsample(read_cloud(args.b), args.voxel)
+    r = blocked_directions(a, b, radius=args.radius, k=args.k, method=args.method, margin_deg=args.margin)
+    if args.json:
+        print(json.dumps(r.as_dict()))
+        return 0
+    if not r.within_radius:
+        print(f"{args.b} is farther than {args.radius} m from {args.a}: nothing is blocked")
+    else:
+        print(f"gap {r.gap * 1000:.1f} mm, {r.n_close} contact points, {len(r.blocked)} blocked cones:")
+        for c in r.blocked:
+            x, y, z = c.direction
+            print(f"  blocked  ({x:+.3f}, {y:+.3f}, {z:+.3f})  half-angle {c.half_angle_deg:.1f} deg  "
+                  f"share {c.weight:.2f}")
+    x, y, z = r.free
+    print(f"free       ({x:+.3f}, {y:+.3f}, {z:+.3f})  clearance {r.free_clearance_deg:.1f} deg")
+    return 0
+
+
+def _cmd_synth(args) -> int:
+    import numpy as np
+    import yaml
+
+    from secplan.atomic import write_bytes, write_text
+
+    from .ground_truth import relation_strings, scene_truth
+    from .pointcloud_io import write_ply
+    from .synthetic import camera_ring, make_scene, observe
+
+    groups = [g.strip() for g in args.groups.split(",") if g.strip()] if args.groups else None
+    scene = make_scene(args.seed, groups=groups)
+    clouds = observe(scene, camera_ring(args.views, seed=args.seed), noise=args.noise, seed=args.seed)
+    out = Path(args.out)
+    if out.exists() and not out.is_dir():
+        raise InputError("exists and is not a folder", where=str(out))
+    out.mkdir(parents=True, exist_ok=True)
+    if args.npz:
+        import io
+
+        names = sorted(clouds)
+        pts = np.vstack([clouds[n] for n in names])
+        labels = np.concatenate([np.full(len(clouds[n]), i) for i, n in enumerate(names)])
+        buf = io.BytesIO()
+        np.savez_compressed(buf, points=pts, labels=labels, names=np.array(names))
+        write_bytes(out / "scene.npz", buf.getvalue())
+    else:
+        for name, pts in clouds.items():
+            write_ply(out / f"{name}.ply", pts)
+    truth = scene_truth(scene)
+    doc = {
+        "seed": args.seed, "views": args.views, "noise": args.noise,
+        "objects": scene.names(), "visible": sorted(clouds),
+        "supports": [o.name for o in scene.objects if o.support],
+        "relations": sorted(relation_strings(truth)),
+        "templates": dict(scene.groups),
+    }
+    write_text(out / "truth.yaml", yaml.safe_dump(doc, sort_keys=False))
+    print(f"wrote {len(clouds)} object clouds and truth.yaml to {out}")
+    return 0
+
+
+def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float = 0.003,
+                       method: str = "hybrid", progress=None):
+    """Read a folder of object clouds (or a labelled .npz) and run :func:`perceive` on it."""
+    from .pointcloud_io import CLOUD_SUFFIXES, read_cloud, read_labelled
+    from .relations import perceive
+
+    src = Path(source)
+    supports = None
+    background = None
+    if src.is_file():
+        groups = read_labelled(src)
+        background = groups.pop("", None)
+    elif src.is_dir():
+        files = sorted(f for f in src.iterdir() if f.is_file())
+        clouds = [f for f in files if f.suffix.lower() in CLOUD_SUFFIXES]
+        npz = [f for f in files if f.suffix.lower() == ".npz"]
+        if clouds and npz:
+            raise InputError("holds both object clouds and a labelled .npz; give one kind", where=str(src))
+        if len(npz) > 1:
+            raise InputError(f"holds {len(npz)} .npz files; give one labelled cloud", where=str(src))
+        if npz:
+            groups = read_labelled(npz[0])
+            background = groups.pop("", None)
+        elif clouds:
+            groups = {}
+            for f in clouds:
+                if f.stem in groups:
+                    raise InputError(f"two clouds for object {f.stem!r}", where=str(f))
+                groups[f.stem] = read_cloud(f)
+        else:
+            seen = ", ".join(f.name for f in files[:5]) or "nothing"
+            raise InputError(
+                f"no point clouds (.ply, .pcd, .npy or one .npz) found; it holds {seen}", where=str(src)
+            )
+        sup = src / "supports.txt"
+        if sup.is_file():
+            supports = [ln.split("#")[0].strip() for ln in sup.read_text(encoding="utf-8").splitlines()]
+            supports = [s for s in supports if s]
+    else:
+        raise InputError("no such file or folder", where=str(src))
+    if not groups:
+        raise InputError("no labelled objects (only background points)", where=str(src))
+    return perceive(groups, supports=supports, background=background, radius=radius, voxel=voxel,
+                    method=method, progress=progress)
+
+
+def _cmd_perceive(args) -> int:
+    from secplan.atomic import write_text
+
+    result = _with_progress(lambda cb: perceive_directory(
+        args.source, radius=args.radius, voxel=args.voxel, method=args.method, progress=cb))
+    for w in result.warnings:
+        print(f"secplan: warning: {w}", file=sys.stderr)
+    text = result.to_yaml()
+    if args.output:
+        write_text(args.output, text)
+        s = result.scene
+        print(f"wrote {args.output}: {len(s['objects'])} objects, {len(s['relations'])} relations, "
+              f"{len(s['esec'])} pose entries", file=sys.stderr)
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def _with_progress(run):
+    """Run ``run(callback)`` with a rich progress bar on stderr when it is a terminal."""
+    if not sys.stderr.isatty():
+        return run(None)
+    from rich.progress import Progress
+
+    with Progress(transient=True) as bar:
+        task = bar.add_task("object pairs", total=None)
+
+        def cb(done, total):
+            bar.update(task, completed=done, total=total)
+
+        return run(cb)
