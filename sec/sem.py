@@ -3,7 +3,9 @@
 A SEM is an undirected ``networkx.Graph``: one node per object with attributes ``id``,
 ``kind``, ``support`` and ``present``; one edge per touching pair with ``relation="T"``, and
 ``on=(upper, lower)`` or ``beside=True`` as derived from the levels. Enriched SECs (Eq. 3.2)
-put pose vectors on the graph: ``G.graph["esec"][(a, b)] = {"relation", "blocked", "free"}``.
+add pose vectors: ``G.graph["esec"][(a, b)] = {"relation", "blocked", "free"}`` for every
+pair perception reported, and the same dict under ``G.edges[a, b]["esec"][(a, b)]`` for
+touching pairs (ordered: the vectors are directions in which ``a`` cannot move).
 A SEC is a list of such graphs, one per keyframe.
 
 Functions take a graph and return plain data (networkx style); internally they run on the
@@ -59,7 +61,11 @@ def to_graph(scene, state: State | None = None) -> nx.Graph:
             G.add_edge(names[i], names[j], **attrs)
     esec = {}
     for e in getattr(scene, "esec", []) or []:
-        esec[(str(e["a"]), str(e["b"]))] = {k: v for k, v in e.items() if k not in ("a", "b")}
+        a, b = str(e["a"]), str(e["b"])
+        pose = {k: v for k, v in e.items() if k not in ("a", "b")}
+        esec[(a, b)] = pose
+        if G.has_edge(a, b):  # touching pairs carry their pose vectors on the edge too
+            G.edges[a, b].setdefault("esec", {})[(a, b)] = pose
     G.graph["esec"] = esec
     G.graph["inside"] = {names[h]: names[o] for h, o in st.inside}
     return G

@@ -83,3 +83,20 @@ def test_graph_round_trip(data):
     s = scene_from_dict(data)
     world, state = from_graph(s.graph())
     assert state == s.state and world.names == s.world.names
+
+
+def test_esec_pose_vectors_ride_on_the_edges(write):
+    from secplan.sec.scene import load_scene
+
+    s = load_scene(write("s.yaml", """
+objects: [table, cup, box]
+supports: [table]
+relations: ["cup on table", "box on table", "cup beside box"]
+esec:
+  - {a: cup, b: box, relation: T, blocked: [{direction: [1.0, 0.0, 0.0], half_angle_deg: 90.0}],
+     free: [0.0, 0.0, 1.0]}
+  - {a: cup, b: table, relation: T, blocked: [{direction: [0.0, 0.0, -1.0], half_angle_deg: 90.0}]}
+"""))
+    G = s.graph()
+    assert G.edges["cup", "box"]["esec"][("cup", "box")]["free"] == [0.0, 0.0, 1.0]
+    assert G.graph["esec"][("cup", "table")]["blocked"][0]["direction"] == [0.0, 0.0, -1.0]
