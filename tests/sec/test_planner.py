@@ -196,3 +196,13 @@ def test_astar_returns_the_breadth_first_plan(case):
         assert a.plan[-1].label() == goal.replace(" ", "").replace(",", ", ")
         final = _replay(a, s, onto)
         assert final == a.final
+
+
+def test_front_door(example):
+    import secplan
+
+    onto = secplan.load_ontology()
+    scene = secplan.load_scene(str(__import__("pathlib").Path(__file__).resolve().parents[2]
+                                   / "examples" / "board_onto_plate.yaml"))
+    result = secplan.plan(scene, "put_on_top(cutting_board, plate)", onto)
+    assert len(result.plan) == 3
