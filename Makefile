@@ -10,12 +10,14 @@ STAMP   = $(VENV)/.installed
 
 setup: $(STAMP)
 
-# open3d needs libGL, libgomp and libusb at import time; Debian's slim images lack them.
+# open3d needs libGL, libgomp and libusb at import time; Debian's slim images lack them,
+# and Debian's own python3 needs python3-venv for `python3 -m venv`.
 system-deps:
 	@missing=""; \
 	for lib in libgl1 libgomp1 libglib2.0-0 libusb-1.0-0; do \
 	  dpkg -s $$lib >/dev/null 2>&1 || missing="$$missing $$lib"; \
 	done; \
+	$(PYTHON) -c "import ensurepip, venv" >/dev/null 2>&1 || missing="$$missing python3-venv"; \
 	if [ -n "$$missing" ]; then \
 	  echo "installing system libraries:$$missing"; \
 	  SUDO=$$( [ "$$(id -u)" = 0 ] || echo sudo ); \
