@@ -51,7 +51,7 @@ class Compiled:
     """An action's data as index tuples for fast checks (built once per action)."""
 
     __slots__ = ("action", "roles", "index", "args", "support_ok", "derived", "rows",
-                 "pre", "post", "new", "arg_rows")
+                 "pre", "post", "new", "arg_rows", "rows_fast", "pre_derived")
 
     def __init__(self, action: Action) -> None:
         self.action = action
@@ -76,6 +76,21 @@ class Compiled:
         pos = {r: k for k, r in enumerate(action.args)}
         self.arg_rows = tuple((pos[r.a], pos[r.b], r.first == "T") for r in action.rows
                               if r.a in pos and r.b in pos and r.first in ("T", "N"))
+        # the fast path skips rows already checked by arg_rows and rows that hold by
+        # construction (R - touching(R) starts T), and structure checks of argument roles
+        # (the planner filters arguments by structure before it calls)
+
+        def trivial(r) -> bool:
+            if r.a in pos and r.b in pos and r.first in ("T", "N"):
+                return True
+            for x, y in ((r.a, r.b), (r.b, r.a)):
+                spec = action.roles.get(y)
+                if r.first == "T" and spec is not None and spec.kind == "touching" and spec.of == x:
+                    return True
+            return False
+
+        self.rows_fast = tuple(row for row in self.rows if not trivial(row[4]))
+        self.pre_derived = tuple((i, m) for i, m in self.pre if self.roles[i] not in pos)
 
 
 _COMPILED: dict[int, Compiled] = {}
@@ -152,9 +167,10 @@ def bind(action: Action, world: World, state: State, an: Analysis,
     return b if isinstance(b, Denial) else dict(zip(c.roles, b))
 
 
-def _layer1(c: Compiled, world: World, state: State, b: list, explain: bool) -> Denial | None:
+def _layer1(c: Compiled, world: World, state: State, b: list, explain: bool,
+            rows: tuple | None = None) -> Denial | None:
     adj, absent, n = state.adj, state.absent, len(state.adj)
-    for ia, ib, want, _last, row in c.rows:
+    for ia, ib, want, _last, row in c.rows if rows is None else rows:
         if want == "*":
             continue
         for x in b[ia]:
@@ -178,9 +194,9 @@ def _layer1(c: Compiled, world: World, state: State, b: list, explain: bool) -> 
 
 
 def _layer2(c: Compiled, world: World, state: State, an: Analysis, b: list,
-            explain: bool) -> Denial | None:
+            explain: bool, pre: tuple | None = None) -> Denial | None:
     supports = world.supports
-    for i, mask in c.pre:
+    for i, mask in c.pre if pre is None else pre:
         for x in b[i]:
             if supports >> x & 1 or x >= len(state.adj) or state.absent >> x & 1:
                 continue
@@ -343,16 +359,16 @@ def successor(c: Compiled, world: World, state: State, an: Analysis, args: Seque
               knowledge=None) -> tuple[State, int, Analysis, list] | None:
     """The planner's fast path of :func:`try_args`: the successor or ``None``, no reasons.
 
-    The caller guarantees that the arguments are present and that supports are only given
-    for ``arg_or_support`` roles.
+    The caller guarantees that the arguments are present, that supports are only given for
+    ``arg_or_support`` roles and that every argument passes its ``structure_pre``.
     """
     adj = state.adj
     for ka, kb, touch in c.arg_rows:
         if bool(adj[args[ka]] >> args[kb] & 1) != touch:
             return None
     b = bind_list(c, world, state, an, args)
-    if b is _FAIL or _layer1(c, world, state, b, False) is not None \
-            or _layer2(c, world, state, an, b, False) is not None:
+    if b is _FAIL or _layer1(c, world, state, b, False, c.rows_fast) is not None \
+            or _layer2(c, world, state, an, b, False, c.pre_derived) is not None:
         return None
     if knowledge is not None and knowledge.check(c.action, world, state, an,
                                                  dict(zip(c.roles, b))) is not None:
