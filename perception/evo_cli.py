@@ -1,5 +1,145 @@
-"""CLI registration for this plugin (being written)."""
+"""``secplan evo render|run|eval``: synthetic data sets, odometry and evaluation.
+
+``register`` only builds parsers; numpy, OpenCV, numba and evo are imported inside the
+handlers so the core CLI starts without the perception extra.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+EXAMPLES = """\
+examples:
+  secplan evo render --scenario urban -o /tmp/urban            # ~1500 frames, 480x480
+  secplan evo render --scenario line -o /tmp/line --frames 60 --noise 5
+  secplan evo run /tmp/urban -o /tmp/urban/traj.txt --cloud /tmp/urban/cloud.ply
+  secplan evo eval /tmp/urban/traj.txt /tmp/urban/groundtruth.txt --json
+scenarios: urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed
+"""
 
 
-def register(subparsers, common) -> None:  # noqa: D103 - filled in by the plugin's author
-    return None
+def register(subparsers, common) -> None:
+    """Add ``secplan evo`` and its sub-commands."""
+    p = subparsers.add_parser(
+        "evo",
+        parents=[common],
+        help="Embedded Visual Odometry: render synthetic omnidirectional data, run, evaluate",
+        description="Embedded Visual Odometry (thesis Sec. 2.2.3) for a catadioptric camera fused with an IMU.",
+        epilog=EXAMPLES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    sub = p.add_subparsers(dest="evo_command", metavar="ACTION")
+    p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
+
+    r = sub.add_parser("render", parents=[common], help="render a synthetic data set with ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("--scenario", required=True, help="urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed")
+    r.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write (images/, groundtruth.txt, imu.txt, times.txt, camera.yaml)")
+    r.add_argument("--frames", type=int, default=None, help="render only the first N frames")
+    r.add_argument("--noise", type=float, default=0.0, metavar="SIGMA", help="Gaussian image noise (grey levels)")
+    r.add_argument("--salt-pepper", type=float, default=0.0, metavar="FRAC", help="fraction of pixels set to 0 or 255")
+    r.add_argument("--no-imu-noise", action="store_true", help="write exact IMU readings")
+    r.add_argument("--seed", type=int, default=1)
+    r.add_argument("--quiet", action="store_true", help="no progress bar")
+    r.set_defaults(func=_render)
+
+    u = sub.add_parser("run", parents=[common], help="run EVO (+ IMU EKF) on a data set, write a TUM trajectory", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    u.add_argument("dataset", metavar="DIR")
+    u.add_argument("-o", "--output", required=True, metavar="TRAJ", help="TUM trajectory file to write")
+    u.add_argument("--no-imu", action="store_true", help="vision only (constant-velocity prediction)")
+    u.add_argument("--cloud", metavar="PLY", help="also write the triangulated point cloud")
+    u.add_argument("--epf", action="store_true", help="denoise every frame with the EPF first (needs the epf plugin)")
+    u.add_argument("--json", action="store_true", help="print the run summary as JSON")
+    u.add_argument("--quiet", action="store_true", help="no progress bar")
+    u.set_defaults(func=_run)
+
+    e = sub.add_parser("eval", parents=[common], help="APE/RPE/final displacement of a trajectory against ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    e.add_argument("trajectory", metavar="TRAJ")
+    e.add_argument("groundtruth", metavar="GT")
+    e.add_argument("--rpe-delta", type=float, default=1.0, metavar="M", help="RPE pair distance in metres (default 1)")
+    e.add_argument("--align", action="store_true", help="SE(3)-align before the APE (default: none, as in the thesis)")
+    e.add_argument("--json", action="store_true", help="print JSON with ape_rmse, rpe_rmse, final_displacement, path_length (m)")
+    e.set_defaults(func=_eval)
+
+
+def _render(args) -> int:
+    from .evo_render import render_sequence
+    from .evo_scenarios import ImuNoise
+
+    out = render_sequence(
+        args.scenario,
+        args.output,
+        frames=args.frames,
+        noise_sigma=args.noise,
+        salt_pepper=args.salt_pepper,
+        imu_noise=None if args.no_imu_noise else ImuNoise(),
+        seed=args.seed,
+        progress=not args.quiet and sys.stderr.isatty(),
+    )
+    import yaml
+
+    meta = yaml.safe_load((out / "camera.yaml").read_text())
+    print(f"wrote {meta['frames']} frames of '{meta['scenario']}' ({meta['path_length']:.1f} m) to {out}")
+    return 0
+
+
+def _run(args) -> int:
+    from .evo import run
+
+    pre = None
+    if args.epf:
+        pre = _epf_preprocess()
+    res = run(args.dataset, args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre)
+    summary = {
+        "frames": len(res.times),
+        "degraded_frames": len(res.degraded),
+        "degraded": [{"frame": k, "reason": why} for k, why in res.degraded[:50]],
+        "fps": round(res.fps, 1),
+        "ms_per_stage": {k: round(1000 * float(v.mean()), 2) for k, v in res.timings.items()},
+        "points": len(res.cloud),
+        "trajectory": str(args.output),
+    }
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"{summary['frames']} frames, {summary['fps']} frames/s (odometry), {summary['points']} points -> {args.output}")
+        for k, v in summary["ms_per_stage"].items():
+            print(f"  {k:<20} {v:7.2f} ms")
+        if res.degraded:
+            print(f"warning: {len(res.degraded)} degraded frames (IMU carried the pose), first: frame {res.degraded[0][0]}: {res.degraded[0][1]}", file=sys.stderr)
+    return 0
+
+
+def _epf_preprocess():
+    """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed."""
+    from secplan.errors import InputError
+
+    try:
+        from .epf import denoise  # type: ignore[attr-defined]
+    except ImportError:
+        raise InputError("--epf: the EPF plugin (secplan.perception.epf) is not available") from None
+    import numpy as np
+
+    # thesis Sec. 2.3.3 settings: subwindow image size / 150 but at least 10 x 10 px, tau = 10
+    def pre(img):
+        out = denoise(img.astype(np.float64), max(10, img.shape[0] // 150), 10.0)
+        return np.clip(np.round(out), 0, 255).astype(np.uint8)
+
+    return pre
+
+
+def _eval(args) -> int:
+    from .evo import evaluate
+
+    m = evaluate(args.trajectory, args.groundtruth, rpe_delta=args.rpe_delta, align=args.align)
+    if args.json:
+        print(json.dumps(m, indent=2))
+    else:
+        print(f"path length          {m['path_length']:.3f} m")
+        pct = m["ape_percent_of_length"]
+        print(f"APE RMSE             {m['ape_rmse']:.3f} m" + (f"  ({pct:.2f}% of length)" if pct is not None else ""))
+        rpe = "n/a (path too short)" if m["rpe_rmse"] is None else f"{m['rpe_rmse']:.3f} m"
+        print(f"RPE RMSE ({m['rpe_delta_m']:g} m)       {rpe}")
+        print(f"final displacement   {m['final_displacement']:.3f} m")
+    return 0

@@ -1,0 +1,57 @@
+"""Embedded Visual Odometry (EVO) for an omnidirectional camera, fused with an IMU.
+
+The front door of the EVO plugin (thesis Sec. 2.2.3, 2.3.6-2.3.9). Three functions cover
+the usual work, and :data:`plugin` bundles them for the ``secplan.perception`` entry point::
+
+    from secplan.perception import evo
+    evo.render("line", "/tmp/line", frames=30)          # synthetic data set with ground truth
+    result = evo.run("/tmp/line", "/tmp/line/traj.txt")  # EVO + EKF, TUM trajectory out
+    evo.evaluate("/tmp/line/traj.txt", "/tmp/line/groundtruth.txt")["ape_rmse"]
+
+Modules behind it, one idea each: :mod:`.evo_camera` (hyperbolic mirror T_H and
+Scaramuzza models, dewarping), :mod:`.evo_scenarios` (flights, worlds, IMU),
+:mod:`.evo_render` (ray casting), :mod:`.evo_odometry` (features, motion, depth),
+:mod:`.evo_ekf` (fusion), :mod:`.evo_pipeline`, :mod:`.evo_baselines`, :mod:`.evo_eval`.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from types import SimpleNamespace
+
+__all__ = ["SCENARIOS", "evaluate", "plugin", "render", "run"]
+
+from .evo_scenarios import SCENARIOS
+
+
+def render(scenario: str, out_dir: str | Path, **kwargs) -> Path:
+    """Render scenario ``scenario`` into ``out_dir``; see :func:`.evo_render.render_sequence`."""
+    from .evo_render import render_sequence
+
+    return render_sequence(scenario, out_dir, **kwargs)
+
+
+def run(dataset: str | Path, out: str | Path | None = None, *, use_imu: bool = True, cloud: str | Path | None = None, progress: bool = False, preprocess=None):
+    """Run EVO (+ EKF) on a data set folder; write the TUM trajectory to ``out``."""
+    from secplan.atomic import write_text
+
+    from .evo_dataset import load_dataset
+    from .evo_pipeline import run_evo, tum_text, write_ply
+
+    ds = load_dataset(dataset, need_imu=use_imu)
+    result = run_evo(ds, use_imu=use_imu, progress=progress, preprocess=preprocess)
+    if out is not None:
+        write_text(out, tum_text(result.times, result.positions, result.rotations))
+    if cloud is not None:
+        write_ply(cloud, result.cloud)
+    return result
+
+
+def evaluate(estimate: str | Path, groundtruth: str | Path, **kwargs) -> dict:
+    """APE/RPE RMSE, final displacement and path length (metres); see :mod:`.evo_eval`."""
+    from .evo_eval import evaluate as _evaluate
+
+    return _evaluate(estimate, groundtruth, **kwargs)
+
+
+plugin = SimpleNamespace(name="evo", render=render, run=run, evaluate=evaluate, scenarios=SCENARIOS)

@@ -1,0 +1,145 @@
+"""The full EVO pipeline of Fig. 2.7 over a data set folder: odometry, EKF, point cloud.
+
+:func:`run_evo` reads the frames of a :class:`~secplan.perception.evo_dataset.Dataset`,
+predicts every pose with the IMU (EKF propagation), lets the visual odometry refine it,
+fuses both and feeds the fused pose back to the depth filter. Frames that cannot be used
+(missing or unreadable images, too few features) are *flagged*, not fatal: the IMU
+prediction carries the pose, and :class:`RunResult` lists them with the reason.
+Without an IMU (``use_imu=False``) a constant-velocity model predicts the pose, started from
+the data set's initial velocity, which also fixes the monocular scale.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .evo_dataset import Dataset, iter_frames
+from .evo_ekf import EkfNoise, ImuClock, ImuEkf
+from .evo_odometry import STAGES, EmbeddedVisualOdometry, EvoConfig
+from .evo_so3 import exp_so3, log_so3, matrix_to_quat
+
+__all__ = ["RunResult", "run_evo", "run_frames", "tum_text"]
+
+
+@dataclass
+class RunResult:
+    """Poses per frame, flags and timings of one run."""
+
+    times: np.ndarray
+    positions: np.ndarray
+    rotations: np.ndarray
+    degraded: list[tuple[int, str]]
+    timings: dict[str, np.ndarray]
+    cloud: np.ndarray
+    used_points: np.ndarray
+    extra: dict = field(default_factory=dict)
+
+    @property
+    def fps(self) -> float:
+        """Frames per second of the odometry alone (sum of the four stages)."""
+        total = np.sum([v for v in self.timings.values()], axis=0)
+        return float(1.0 / np.mean(total)) if len(total) else 0.0
+
+
+def tum_text(times: np.ndarray, positions: np.ndarray, rotations: np.ndarray) -> str:
+    """TUM trajectory lines ``t x y z qx qy qz qw``."""
+    q = matrix_to_quat(rotations)
+    rows = np.column_stack([times, positions, q])
+    return "# t x y z qx qy qz qw\n" + "".join(" ".join(f"{x:.9f}" for x in r) + "\n" for r in rows)
+
+
+def run_evo(ds: Dataset, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None) -> RunResult:
+    """Run EVO (+ EKF when ``use_imu``) over the data set; see the module docstring."""
+    frames = iter_frames(ds)
+    return run_frames(ds, frames, len(ds.frame_times), use_imu=use_imu, config=config, noise=noise, progress=progress, preprocess=preprocess)
+
+
+def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None) -> RunResult:
+    """Like :func:`run_evo` over any iterable of ``(k, t, image or None, problem)``."""
+    from .evo_render import _progress
+
+    if use_imu and ds.imu is None:
+        from secplan.errors import InputError
+
+        raise InputError(f"{ds.root / 'imu.txt'}: needed for EVO+IMU (or run without the IMU)")
+    vo = EmbeddedVisualOdometry(ds.camera, config)
+    R, c = ds.initial_rotation.copy(), ds.initial_position.copy()
+    vo.reset(R, c)
+    ekf = clock = None
+    if use_imu:
+        ekf = ImuEkf(R, c, ds.initial_velocity, noise)
+        clock = ImuClock(ds.imu["t"], ds.imu["acc"], ds.imu["gyro"])
+    vel = ds.initial_velocity.copy()
+    omega = np.zeros(3)  # body turn rate of the constant-velocity model
+    times, pos, rot, used = [], [], [], []
+    timings = {s: [] for s in STAGES}
+    degraded: list[tuple[int, str]] = []
+    cloud: dict[int, np.ndarray] = {}
+    initialised = False
+    t_prev = None
+    with _progress(progress, "EVO", n_frames) as advance:
+        for k, t, img, problem in frames:
+            dt = 0.0 if t_prev is None else t - t_prev
+            if ekf is not None:
+                clock.advance(ekf, t)
+                prior = (ekf.R.copy(), ekf.p.copy())
+            else:
+                prior = (R @ exp_so3(omega * dt), c + vel * dt)
+            if img is None:
+                R, c = prior
+                degraded.append((k, problem))
+                for s in STAGES:
+                    timings[s].append(0.0)
+                used.append(0)
+            else:
+                if preprocess is not None:
+                    img = preprocess(img)
+
+                def fuse(res):
+                    if ekf is None or res.degraded:
+                        return res.rotation, res.position
+                    ekf.update_pose(res.rotation, res.position, res.covariance)
+                    return ekf.R, ekf.p
+
+                res = vo.step(img, prior, fuse)
+                if res.degraded:
+                    if initialised:
+                        degraded.append((k, res.reason))
+                else:
+                    initialised = True
+                if ekf is None and dt > 0 and not res.degraded:
+                    vel = (vo.c - c) / dt
+                    omega = log_so3(R.T @ vo.R) / dt
+                R, c = vo.R.copy(), vo.c.copy()
+                for s in STAGES:
+                    timings[s].append(res.timings[s])
+                used.append(res.inliers)
+                ok = np.flatnonzero(vo.point_ok)
+                for i, X in zip(vo.ids[ok].tolist(), vo.points[ok]):
+                    cloud[i] = X
+            times.append(t)
+            pos.append(c.copy())
+            rot.append(R.copy())
+            t_prev = t
+            advance()
+    pts = np.array(list(cloud.values())) if cloud else np.zeros((0, 3))
+    return RunResult(
+        np.asarray(times),
+        np.asarray(pos),
+        np.asarray(rot),
+        degraded,
+        {s: np.asarray(v) for s, v in timings.items()},
+        pts,
+        np.asarray(used),
+    )
+
+
+def write_ply(path: str | Path, points: np.ndarray) -> None:
+    """ASCII PLY point cloud, written atomically."""
+    from secplan.atomic import write_text
+
+    head = f"ply\nformat ascii 1.0\nelement vertex {len(points)}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+    write_text(path, head + "".join(f"{p[0]:.4f} {p[1]:.4f} {p[2]:.4f}\n" for p in points))

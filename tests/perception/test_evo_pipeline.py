@@ -1,0 +1,148 @@
+"""EVO end to end on a tiny rendered data set: odometry, EKF, flags, evaluation, CLI."""
+
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+cv2 = pytest.importorskip("cv2")
+pytest.importorskip("numba")
+pytest.importorskip("evo")
+
+from secplan.perception import evo
+from secplan.perception.evo_dataset import iter_frames, load_dataset, read_tum
+from secplan.perception.evo_eval import evaluate_arrays
+from secplan.perception.evo_odometry import EmbeddedVisualOdometry, EvoConfig
+from secplan.perception.evo_pipeline import run_evo
+
+from secplan.cli.main import main
+from secplan.errors import InputError
+
+FRAMES = 36
+
+
+@pytest.fixture(scope="module")
+def line_set(tmp_path_factory):
+    d = tmp_path_factory.mktemp("evo") / "line"
+    evo.render("line", d, frames=FRAMES, progress=False)
+    return d
+
+
+def copy_set(src, dst):
+    shutil.copytree(src, dst)
+    return dst
+
+
+def test_render_writes_a_complete_data_set(line_set):
+    ds = load_dataset(line_set)
+    assert len(ds.frame_times) == FRAMES
+    assert len(list((line_set / "images").glob("*.png"))) == FRAMES
+    t, p, _R = read_tum(line_set / "groundtruth.txt")
+    assert len(t) == FRAMES and np.allclose(p[0], ds.initial_position)
+    assert ds.imu["t"][-1] >= t[-1] - 0.01
+
+
+def test_visual_motion_with_known_depths_is_millimetre_accurate(line_set):
+    """Inverse estimation alone: poses feed the depth filter, the motion is estimated."""
+    ds = load_dataset(line_set)
+    _t, p, R = read_tum(line_set / "groundtruth.txt")
+    vo = EmbeddedVisualOdometry(ds.camera)
+    vo.reset(R[0], p[0])
+    errs = []
+    for k, _, img, _ in iter_frames(ds):
+        res = vo.step(img, (R[max(k - 1, 0)], p[max(k - 1, 0)]), lambda r, k=k: (R[k], p[k]))
+        if not res.degraded:
+            errs.append(np.linalg.norm(res.position - p[k]))
+            assert res.inliers >= 12 and np.all(np.linalg.eigvalsh(res.covariance) > 0)
+    assert len(errs) > FRAMES // 2
+    assert np.median(errs) < 0.005
+    assert len(vo.point_cloud()) > 50
+
+
+def test_evo_with_imu_follows_the_ground_truth(line_set, tmp_path):
+    out = tmp_path / "traj.txt"
+    res = evo.run(line_set, out)
+    assert res.degraded == []
+    m = evo.evaluate(out, line_set / "groundtruth.txt")
+    assert m["path_length"] == pytest.approx(0.58, abs=0.02)
+    assert m["ape_rmse"] < 0.03
+    # the trajectory really is the estimate, not the ground truth
+    assert m["ape_rmse"] > 0
+    assert set(res.timings) == {"feature extraction", "optical flow", "motion computation", "depth filter update"}
+
+
+def test_missing_and_unreadable_frames_are_flagged_not_fatal(line_set, tmp_path):
+    d = copy_set(line_set, tmp_path / "broken")
+    (d / "images" / "000020.png").unlink()
+    (d / "images" / "000025.png").write_bytes(b"not a png")
+    res = run_evo(load_dataset(d))
+    reasons = dict(res.degraded)
+    assert "missing frame" in reasons[20] and "unreadable" in reasons[25]
+    assert len(res.times) == FRAMES and np.all(np.isfinite(res.positions))
+
+
+def test_featureless_frames_are_degraded(line_set, tmp_path):
+    d = copy_set(line_set, tmp_path / "blank")
+    for k in range(24, 30):
+        cv2.imwrite(str(d / "images" / f"{k:06d}.png"), np.full((480, 480), 90, np.uint8))
+    res = run_evo(load_dataset(d))
+    flagged = {k for k, _ in res.degraded}
+    assert flagged & set(range(24, 31))
+    assert any("too few" in why for _, why in res.degraded)
+
+
+def test_imu_out_of_order_is_an_input_error(line_set, tmp_path):
+    d = copy_set(line_set, tmp_path / "imu")
+    lines = (d / "imu.txt").read_text().splitlines()
+    lines[5], lines[6] = lines[6], lines[5]
+    (d / "imu.txt").write_text("\n".join(lines) + "\n")
+    with pytest.raises(InputError, match="imu.txt: IMU time stamps out of order"):
+        load_dataset(d)
+
+
+def test_metrics_of_a_shifted_trajectory():
+    t = np.arange(100) * 0.1
+    p = np.stack([t, np.zeros_like(t), np.zeros_like(t)], 1)
+    R = np.broadcast_to(np.eye(3), (100, 3, 3))
+    m = evaluate_arrays((t, p + [0, 0.3, 0.4], R), (t, p, R), rpe_delta=1.0)
+    assert m["ape_rmse"] == pytest.approx(0.5)
+    assert m["final_displacement"] == pytest.approx(0.5)
+    assert m["rpe_rmse"] == pytest.approx(0.0, abs=1e-9)
+    assert m["path_length"] == pytest.approx(9.9)
+    with pytest.raises(InputError, match="--align"):  # a straight line has no unique alignment
+        evaluate_arrays((t, p + [0, 0.3, 0.4], R), (t, p, R), align=True)
+    curve = np.stack([np.cos(t), np.sin(t), 0.1 * t], 1)
+    assert evaluate_arrays((t, curve + [0, 0.3, 0.4], R), (t, curve, R), align=True)["ape_rmse"] < 1e-9
+
+
+def test_config_refuses_too_short_tracks():
+    with pytest.raises(InputError, match="at least 3 frames"):
+        EvoConfig(min_track=2)
+
+
+def test_cli_run_and_eval_json(line_set, tmp_path, capsys):
+    traj = tmp_path / "t.txt"
+    assert main(["evo", "run", str(line_set), "-o", str(traj), "--quiet", "--json"]) == 0
+    summary = json.loads(capsys.readouterr().out)
+    assert summary["frames"] == FRAMES and summary["degraded_frames"] == 0
+    assert main(["evo", "eval", str(traj), str(line_set / "groundtruth.txt"), "--json"]) == 0
+    m = json.loads(capsys.readouterr().out)
+    assert {"ape_rmse", "rpe_rmse", "final_displacement", "path_length"} <= set(m)
+
+
+def test_cli_errors_are_one_line_exit_2(tmp_path, capsys):
+    assert main(["evo", "run", str(tmp_path / "nope"), "-o", str(tmp_path / "x.txt")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("secplan: error:") and err.count("\n") == 1
+    bad = tmp_path / "bad.txt"
+    bad.write_text("0 1 2\n")
+    assert main(["evo", "eval", str(bad), str(bad)]) == 2
+    assert "bad.txt:1: expected 8 numbers" in capsys.readouterr().err
+    assert not (tmp_path / "x.txt").exists()
+
+
+def test_cli_render_small(tmp_path, capsys):
+    assert main(["evo", "render", "--scenario", "liftoff", "-o", str(tmp_path / "l"), "--frames", "3", "--quiet"]) == 0
+    assert "wrote 3 frames" in capsys.readouterr().out
+    assert main(["evo", "render", "--scenario", "lift", "-o", str(tmp_path / "x"), "--quiet"]) == 2
