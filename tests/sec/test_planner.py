@@ -206,3 +206,47 @@ def test_front_door(example):
                                    / "examples" / "board_onto_plate.yaml"))
     result = secplan.plan(scene, "put_on_top(cutting_board, plate)", onto)
     assert len(result.plan) == 3
+
+
+def test_pour_into_a_bowl_holding_two_things(ontology):
+    s = scene_from_dict({"objects": ["table", "bowl", "apple", "pear", "bottle"],
+                         "supports": ["table"],
+                         "relations": ["bowl on table", "apple on bowl", "pear on bowl",
+                                       "apple touches pear", "bottle on table"],
+                         "contains": {"bottle": "sauce"}})
+    r = plan(s, "pour(bottle, bowl)", ontology)
+    assert labels(r) == ["put_on_top(apple, table)", "put_on_top(pear, table)", "pour(bottle, bowl)"]
+
+
+def test_covered_object_is_uncovered_before_it_is_moved(ontology):
+    s = scene_from_dict({"objects": ["table", "cup", "coin", "plate"], "supports": ["table"],
+                         "relations": ["cup on table", "plate on table"],
+                         "contains": {"cup": "coin"}})
+    r = plan(s, "put_on_top(coin, plate)", ontology)
+    assert labels(r) == ["uncover_pick_place(cup)", "put_on_top(coin, plate)"]
+
+
+def test_hiding_is_a_goal_but_not_a_step(ontology):
+    s = scene_from_dict({"objects": ["table", "cup", "coin"], "supports": ["table"],
+                         "relations": ["cup on table", "coin on table"]})
+    r = plan(s, "put_over(cup, coin)", ontology)
+    assert labels(r) == ["put_over(cup, coin)"]
+    assert r.to_json()["final"]["absent"] == ["coin"]
+
+
+def test_push_apart_needs_a_neighbour_first(ontology):
+    s = scene_from_dict({"objects": ["table", "a", "b"], "supports": ["table"],
+                         "relations": ["a on table", "b on table"]})
+    r = plan(s, "push_apart(a, b)", ontology)
+    assert labels(r) == ["push_together(a, b)", "push_apart(a, b)"]
+
+
+def test_knowledge_with_clutter_on_the_board(ontology, knowledge):
+    s = scene_from_dict({"objects": ["table", "board", "cucumber", "knife", "apple", "pear", "cup"],
+                         "supports": ["table"],
+                         "relations": ["board on table", "cucumber on table", "knife on table",
+                                       "apple on board", "pear on apple", "cup on table"],
+                         "kinds": {"board": "cutting_board"}})
+    r = plan(s, "cut(cucumber, knife)", ontology, knowledge=knowledge)
+    assert labels(r) == ["put_on_top(pear, table)", "put_on_top(apple, table)",
+                         "put_on_top(cucumber, board)", "cut(cucumber, knife)"]
