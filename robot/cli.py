@@ -1,0 +1,115 @@
+"""``secplan run SCENE --goal G``: the action-perception loop in a simulated cell."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from secplan.errors import InputError
+
+EXAMPLES = """\
+examples:
+  secplan run examples/board_onto_plate.yaml                      # kinematic cell, scene's goal
+  secplan run examples/cut_cucumber.yaml --knowledge --inject miss-cut-piece --json
+  secplan run examples/board_onto_plate.yaml --inject drop:red_apple --record run1
+  secplan run examples/push_apple_to_pedestal.yaml --inject push:red_apple
+
+exit status: 0 goal reached, 1 stopped (no plan, unreachable target, repeated failure;
+the message says why), 2 bad input.
+"""
+
+BACKENDS = ("kinematic", "sim")
+
+
+def register(subparsers, common) -> None:
+    p = subparsers.add_parser(
+        "run", parents=[common], help="perceive, plan and execute a goal in a simulated cell",
+        description="The action-perception loop (thesis Fig. 3.11): perceive the scene, plan, "
+        "execute action by action, observe the SEM after every movement primitive and compare "
+        "the observed SEC with the action's template; on a mismatch replan from the perceived "
+        "scene, with no plan stop and say why.",
+        epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
+    p.add_argument("--goal", "-g", metavar="G", help="target action (default: the scene's goal)")
+    p.add_argument("--backend", choices=BACKENDS, default="kinematic",
+                   help="kinematic (fast, no physics; default) or sim (pybullet cell)")
+    p.add_argument("--knowledge", nargs="?", const="default", metavar="FILE", default=None,
+                   help="turn on knowledge rules (Fig. 3.22): the shipped defaults, or FILE")
+    p.add_argument("--inject", metavar="FAULT", default=None,
+                   help="miss-cut-piece, drop:OBJECT, push:OBJECT or unreachable:OBJECT")
+    p.add_argument("--record", metavar="DIR", help="write per-step images, observed SECs, plans and a log")
+    p.add_argument("--max-replans", type=int, default=4, metavar="N",
+                   help="stop after N replans (default 4)")
+    p.add_argument("--json", action="store_true", help="machine-readable result")
+    p.set_defaults(func=run_command)
+
+
+def make_cell(scene, backend: str):
+    """The backend object for ``--backend``."""
+    if backend == "kinematic":
+        from secplan.robot.kinematic import KinematicCell
+
+        return KinematicCell(scene)
+    if backend == "sim":
+        try:
+            from secplan.robot.sim import SimCell
+        except ImportError as exc:
+            if getattr(exc, "name", "") == "secplan.robot.sim":
+                raise InputError("--backend sim: the pybullet cell is not available in this "
+                                 "version; use --backend kinematic") from None
+            raise
+        return SimCell(scene)
+    raise InputError(f"--backend: unknown backend {backend!r}; choose {', '.join(BACKENDS)}")
+
+
+def run_command(args: argparse.Namespace) -> int:
+    from secplan.robot.faults import parse_fault
+    from secplan.robot.loop import Recorder, run_loop
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.scene import load_scene
+
+    if args.max_replans < 0:
+        raise InputError("--max-replans: must be >= 0")
+    onto = load_ontology(getattr(args, "ontology", None) or [])
+    kn = None
+    if args.knowledge is not None:
+        kn = load_knowledge(None if args.knowledge == "default" else args.knowledge, ontology=onto)
+    scene = load_scene(args.scene)
+    goal = args.goal or scene.goal
+    if not goal:
+        raise InputError(f"{args.scene}: no --goal given and the scene has no goal: line")
+    from secplan.sec.goal import parse_goal
+    from secplan.sec.state import bits
+
+    parse_goal(goal, onto, scene.names, {scene.world.names[i] for i in bits(scene.world.supports)})
+    fault = parse_fault(args.inject, scene.names) if args.inject else None
+    cell = make_cell(scene, args.backend)
+    progress, stop = _progress(args)
+    try:
+        res = run_loop(cell, goal, onto, knowledge=kn, fault=fault, max_replans=args.max_replans,
+                       recorder=Recorder(args.record), progress=progress)
+    finally:
+        stop()
+    if args.json:
+        sys.stdout.write(json.dumps(res.to_json(), indent=2) + "\n")
+    else:
+        for e in res.executed:
+            mark = "ok  " if e["ok"] else "FAIL"
+            print(f"  {mark} {e['action']}" + (f"  ({e['reason']})" if "reason" in e else ""))
+        print(f"{res.status}: {len(res.executed)} action(s) executed, {res.replans} replan(s)"
+              + (f" - {res.reason}" if res.reason else ""))
+    return 0 if res.status == "done" else 1
+
+
+def _progress(args):
+    if args.json or not sys.stderr.isatty():
+        return None, lambda: None
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    bar = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                   transient=True)
+    bar.start()
+    tid = bar.add_task("starting", total=None)
+    return (lambda text: bar.update(tid, description=text)), bar.stop
