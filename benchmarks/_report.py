@@ -46,7 +46,7 @@ def write_section(name: str, markdown: str) -> Path:
     text = REPORT.read_text(encoding="utf-8") if REPORT.exists() else HEADER
     block = f"<!-- BEGIN {name} -->\n{markdown.rstrip()}\n<!-- END {name} -->"
     pattern = re.compile(
-        rf"<!-- BEGIN {re.escape(name)} -->.*?<!-- END {re.escape(name)} -->", re.S
+        rf"<!-- BEGIN {re.escape(name)} -->.*?<!-- END {re.escape(name)} -->", re.DOTALL
     )
     if pattern.search(text):
         text = pattern.sub(lambda _m: block, text)

@@ -25,13 +25,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from _report import machine_line, write_section  # noqa: E402
-
-from secplan.sec.generate import generate_problem  # noqa: E402
-from secplan.sec.knowledge import load_knowledge  # noqa: E402
-from secplan.sec.ontology import load_ontology  # noqa: E402
-from secplan.sec.planner import plan  # noqa: E402
-from secplan.sec.scene import load_scene, scene_from_dict  # noqa: E402
+from _report import machine_line, write_section
+from secplan.sec.generate import generate_problem
+from secplan.sec.knowledge import load_knowledge
+from secplan.sec.ontology import load_ontology
+from secplan.sec.planner import plan
+from secplan.sec.scene import load_scene, scene_from_dict
 
 SCENARIOS = [("push_apple_to_pedestal", False), ("board_onto_plate", False),
              ("pour_into_bowl", False), ("cut_cucumber", False), ("cut_cucumber", True)]
@@ -144,7 +143,7 @@ def main() -> int:
                 if rb.solved:
                     assert [x.label() for x in rb.plan] == [x.label() for x in ro.plan], g
                     ratios.append(tb / to)
-        med = lambda xs: statistics.median(xs) if xs else float("nan")  # noqa: E731
+        med = lambda xs: statistics.median(xs) if xs else float("nan")
         row = (f"| {n} | {count} | {solved} | {max(lengths) if lengths else '-'} | "
                f"{med(firsts) * 1e3:.1f} | {med(opts) * 1e3:.1f} | {med(exp):.0f} | "
                f"{med(rates):,.0f} | {max(mems) if mems else float('nan'):.1f} | "

@@ -14,12 +14,12 @@ from dataclasses import dataclass, field
 from itertools import product
 from typing import Any
 
-from secplan.errors import InputError
 from secplan.sec.engine import Outcome, try_action
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
 from secplan.sec.state import Analysis, bits
 
+from secplan.errors import InputError
 
 _RANK = {"binding": 0, "layer1": 1, "layer2": 2, "knowledge": 3, "effect": 4}
 

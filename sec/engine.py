@@ -23,8 +23,8 @@ for (``explain=True``).
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Sequence
 
 from secplan.sec.ontology import HAND, Action
 from secplan.sec.state import Analysis, State, World, bits, structure_bits, structures_of_bits
@@ -50,8 +50,21 @@ Binding = dict  # role -> tuple of object indices
 class Compiled:
     """An action's data as index tuples for fast checks (built once per action)."""
 
-    __slots__ = ("action", "roles", "index", "args", "support_ok", "derived", "rows",
-                 "pre", "post", "new", "arg_rows", "rows_fast", "pre_derived")
+    __slots__ = (
+        "action",
+        "arg_rows",
+        "args",
+        "derived",
+        "index",
+        "new",
+        "post",
+        "pre",
+        "pre_derived",
+        "roles",
+        "rows",
+        "rows_fast",
+        "support_ok",
+    )
 
     def __init__(self, action: Action) -> None:
         self.action = action
@@ -269,7 +282,7 @@ def _apply(c: Compiled, state: State, b: list) -> tuple[State, int]:
     for i, m in enumerate(adj):
         diff = m ^ (old[i] if i < n_old else 0)
         if diff:
-            changed += bin(diff).count("1")
+            changed += diff.bit_count()
     ins = tuple(sorted(inside.items())) if inside else ()
     return State(tuple(adj), absent, ins, origin), changed // 2
 

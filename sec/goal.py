@@ -9,8 +9,9 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from secplan.errors import InputError, suggest
 from secplan.sec.ontology import Action, Ontology
+
+from secplan.errors import InputError, suggest
 
 GOAL_RE = re.compile(r"^\s*([A-Za-z][\w \-/&]*?)\s*\((.*)\)\s*$")
 

@@ -9,15 +9,16 @@ rules that cover them.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Iterable
 
-from secplan.errors import InputError
 from secplan.sec import yamlio
 from secplan.sec.engine import Binding, Denial
 from secplan.sec.state import Analysis, State, World, bits
+
+from secplan.errors import InputError
 
 CONDITIONS = ("rests_on_kind", "kind", "contains_kind")
 

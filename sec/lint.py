@@ -10,12 +10,14 @@ engine the planner uses, and main's structure afterwards must be one that the ac
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
-from secplan.errors import InputError
 from secplan.sec.engine import try_action
 from secplan.sec.ontology import Action, check_action, load_ontology
 from secplan.sec.state import Analysis, World, make_state, structures_of_bits
+
+from secplan.errors import InputError
 
 
 def canonical_check(action: Action) -> str | None:

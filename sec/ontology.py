@@ -14,13 +14,15 @@ from __future__ import annotations
 
 import json
 import re
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping, Sequence
+from typing import Any
+
+from secplan.sec import yamlio
 
 from secplan.errors import InputError, suggest
-from secplan.sec import yamlio
 
 SYMBOLS = ("T", "N", "A", "*")
 HAND = "hand"

@@ -18,15 +18,16 @@ YAML parser knows it).
 from __future__ import annotations
 
 import re
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 import networkx as nx
-
-from secplan.errors import InputError, suggest
 from secplan.sec import yamlio
 from secplan.sec.state import Analysis, State, World, bits, make_state
+
+from secplan.errors import InputError, suggest
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 RELATION_RE = re.compile(r"^\s*(\S+)\s+(on|beside|touches|touching|next_to)\s+(\S+)\s*$")
@@ -62,7 +63,7 @@ class Scene:
         raise InputError(f"unknown {what} {name!r}" + suggest(name, names)
                          + f"; the scene has {', '.join(names)}")
 
-    def with_state(self, state: State) -> "Scene":
+    def with_state(self, state: State) -> Scene:
         return Scene(self.world, state, self.source, self.name, self.goal, self.positions,
                      self.sizes, self.esec, self.description)
 

@@ -21,8 +21,9 @@ from __future__ import annotations
 
 import heapq
 import time
+from collections.abc import Callable, Hashable, Iterable
 from dataclasses import dataclass, field
-from typing import Any, Callable, Hashable, Iterable, Protocol
+from typing import Any, Protocol
 
 
 class Task(Protocol):

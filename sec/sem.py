@@ -23,12 +23,13 @@ planner's compact state so that there is one implementation of the semantics.
 
 from __future__ import annotations
 
-from typing import Any, Sequence
+from collections.abc import Sequence
+from typing import Any
 
 import networkx as nx
+from secplan.sec.state import Analysis, State, World, bits, make_state
 
 from secplan.errors import InputError
-from secplan.sec.state import Analysis, State, World, bits, make_state
 
 
 def to_graph(scene, state: State | None = None) -> nx.Graph:

@@ -19,8 +19,9 @@ for every structure k among its subgraphs.
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from typing import Iterator, NamedTuple, Sequence
+from typing import NamedTuple
 
 S1, S2, S3 = 1, 2, 4  # structure bits
 
@@ -101,7 +102,7 @@ class World:
 class Analysis:
     """Levels and structures of one state, computed once and shared by all checks."""
 
-    __slots__ = ("state", "level", "layers", "present", "n")
+    __slots__ = ("layers", "level", "n", "present", "state")
 
     def __init__(self, state: State, supports: int) -> None:
         adj = state.adj

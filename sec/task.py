@@ -22,9 +22,9 @@ heuristic is off, which is plain breadth-first order with exact tie-breaking.
 
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from itertools import product
-from typing import Any, Iterator, Mapping
 
 from secplan.sec.engine import Binding, compiled, successor, try_args
 from secplan.sec.ontology import Action, Ontology
@@ -230,14 +230,14 @@ class PlanningTask:
                         if world.kind(state, i) in rule.kinds:
                             m |= 1 << i
                     reqs.append(m)
-        reqs.sort(key=lambda m: bin(m).count("1"))
+        reqs.sort(key=lambda m: m.bit_count())
         used = closure
         k = 0
         for m in reqs:
             if not m & used:
                 used |= m
                 k += 1
-        stacked = bin(closure).count("1")
+        stacked = closure.bit_count()
         if self.pivots == 1:
             actions = stacked + k
             # clearing an object off one that stands on a support needs a lift; higher up, a

@@ -17,11 +17,11 @@ from __future__ import annotations
 
 __version__ = "0.1.0"
 
-from secplan.sec.affordance import affordance  # noqa: E402
-from secplan.sec.knowledge import load_knowledge  # noqa: E402
-from secplan.sec.ontology import load_ontology  # noqa: E402
-from secplan.sec.planner import plan  # noqa: E402
-from secplan.sec.scene import load_scene, scene_from_dict  # noqa: E402
+from secplan.sec.affordance import affordance
+from secplan.sec.knowledge import load_knowledge
+from secplan.sec.ontology import load_ontology
+from secplan.sec.planner import plan
+from secplan.sec.scene import load_scene, scene_from_dict
 
 __all__ = ["__version__", "affordance", "load_knowledge", "load_ontology", "load_scene",
            "plan", "scene_from_dict"]

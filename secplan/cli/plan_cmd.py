@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import argparse
 
-from secplan.cli.common import add_knowledge_option, emit_json, formatter, knowledge_from, ontology_from
+from secplan.cli.common import (
+    add_knowledge_option,
+    emit_json,
+    formatter,
+    knowledge_from,
+    ontology_from,
+)
 from secplan.errors import InputError
 
 EXAMPLES = """\

@@ -4,7 +4,13 @@ from __future__ import annotations
 
 import argparse
 
-from secplan.cli.common import add_knowledge_option, emit_json, formatter, knowledge_from, ontology_from
+from secplan.cli.common import (
+    add_knowledge_option,
+    emit_json,
+    formatter,
+    knowledge_from,
+    ontology_from,
+)
 
 SCENE_EXAMPLES = """\
 examples:
@@ -72,7 +78,7 @@ def _show(args: argparse.Namespace) -> int:
     m = sem_matrix(G)
     print(" " * (width + 2) + " ".join(f"{i:>2}" for i in range(len(names))))
     for i, row in enumerate(m):
-        print(f"{names[i]:>{width}}  " + " ".join(f"{str(c):>2}" for c in row))
+        print(f"{names[i]:>{width}}  " + " ".join(f"{c!s:>2}" for c in row))
     for a, b in rel["on"]:
         print(f"  {a} on {b}")
     for a, b in rel["beside"]:

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
+from secplan.sec.affordance import affordance
 
 from secplan.errors import InputError
-from secplan.sec.affordance import affordance
 
 
 def verdicts(scene, ontology, **kw):

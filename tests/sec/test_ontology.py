@@ -2,19 +2,17 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 import yaml
-
-from secplan.errors import InputError
 from secplan.sec.ontology import load_ontology
 
-from pathlib import Path
+from secplan.errors import InputError
 
 REFERENCE = Path(__file__).resolve().parents[3] / "shared" / "reference" / "tables.yaml"
 
-ISSUE_IDS = """punch flick poke chop bore cut scratch scissor_cut squash draw push stir knead rub
-lever scoop take_down push_down rip_off break_off uncover_pick_place uncover_push put_on_top
-push_on_top put_over push_over push_apart push_together push_from_to grasp pour fill""".split()
+ISSUE_IDS = ["punch", "flick", "poke", "chop", "bore", "cut", "scratch", "scissor_cut", "squash", "draw", "push", "stir", "knead", "rub", "lever", "scoop", "take_down", "push_down", "rip_off", "break_off", "uncover_pick_place", "uncover_push", "put_on_top", "push_on_top", "put_over", "push_over", "push_apart", "push_together", "push_from_to", "grasp", "pour", "fill"]
 
 
 def test_all_actions_with_stable_ids(ontology):

@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import pytest
 from hypothesis import HealthCheck, given, settings
-
-from secplan.errors import InputError
+from sec_strategies import scenes_with_goal  # type: ignore[import-not-found]
 from secplan.sec.engine import try_action
 from secplan.sec.planner import plan
 from secplan.sec.scene import scene_from_dict
 from secplan.sec.state import Analysis
 
-from sec_strategies import scenes_with_goal  # type: ignore[import-not-found]
+from secplan.errors import InputError
 
 
 def labels(result):

@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import pytest
+from secplan.sec.scene import load_scene, scene_from_dict, scene_to_dict
 
 from secplan.errors import InputError
-from secplan.sec.scene import load_scene, scene_from_dict, scene_to_dict
 
 BOARD_RELATIONS = """
 objects: [table, red_apple, green_apple, cutting_board, plate]

@@ -5,12 +5,10 @@ from __future__ import annotations
 import networkx as nx
 import pytest
 from hypothesis import given, settings
-
-from secplan.sec.scene import scene_from_dict
-from secplan.sec.sem import changed_relations, levels, rests_on, sem_matrix, sec_rows, subgraphs
-from secplan.sec.state import Analysis, bits
-
 from sec_strategies import scenes  # type: ignore[import-not-found]
+from secplan.sec.scene import scene_from_dict
+from secplan.sec.sem import changed_relations, levels, rests_on, sec_rows, sem_matrix, subgraphs
+from secplan.sec.state import Analysis, bits
 
 
 def test_fig_3_9_examples():
