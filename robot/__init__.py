@@ -4,6 +4,8 @@
 * :mod:`.kinematic` - fast cell without physics (objects attached when grasped);
 * :mod:`.primitives` - plan step -> bound movement primitives (layer 3);
 * :mod:`.loop` - perceive, plan, execute, match the observed SEC, replan;
+* :mod:`.sim` - the pybullet cell (KUKA iiwa, RGB-D cameras -> geometry perception);
+* :mod:`.ik`, :mod:`.trajectory`, :mod:`.dmp` - IK with joint limits, ruckig motions, DMPs;
 * :mod:`.faults` - fault injection; :mod:`.layout` - boxes for a scene; :mod:`.cli` - ``secplan run``.
 
 Importing this package is cheap; backends load on first use.
@@ -14,9 +16,10 @@ from __future__ import annotations
 import importlib
 
 _LAZY = {"KinematicCell": ("kinematic", "KinematicCell"), "run_loop": ("loop", "run_loop"),
-         "Backend": ("backend", "Backend"), "compile_step": ("primitives", "compile_step")}
+         "Backend": ("backend", "Backend"), "SimCell": ("sim", "SimCell"), "compile_step": ("primitives", "compile_step")}
 
-__all__ = ["Backend", "KinematicCell", "compile_step", "kinematic", "run_loop"]
+__all__ = ["Backend", "KinematicCell", "SimCell", "compile_step", "kinematic_cell", "run_loop",
+           "sim_cell"]
 
 
 def __getattr__(name: str):
@@ -26,8 +29,18 @@ def __getattr__(name: str):
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
-def kinematic(scene):
-    """Entry point ``secplan.robot: kinematic``: a kinematic cell for ``scene``."""
+def kinematic_cell(scene):
+    """Entry point ``kinematic`` (``secplan.robot:kinematic_cell``): a kinematic cell for ``scene``.
+
+    (Not named ``kinematic``: that name is the submodule once it has been imported.)
+    """
     from .kinematic import KinematicCell
 
     return KinematicCell(scene)
+
+
+def sim_cell(scene):
+    """Entry point ``sim`` (``secplan.robot:sim_cell``): the pybullet cell for ``scene``."""
+    from .sim import SimCell
+
+    return SimCell(scene)

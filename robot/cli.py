@@ -14,6 +14,8 @@ examples:
   secplan run examples/cut_cucumber.yaml --knowledge --inject miss-cut-piece --json
   secplan run examples/board_onto_plate.yaml --inject drop:red_apple --record run1
   secplan run examples/push_apple_to_pedestal.yaml --inject push:red_apple
+  secplan run examples/board_onto_plate.yaml --backend sim        # pybullet cell, KUKA iiwa
+  secplan run examples/board_onto_plate.yaml --backend sim --inject drop:cutting_board --record run1
 
 exit status: 0 goal reached, 1 stopped (no plan, unreachable target, repeated failure;
 the message says why), 2 bad input.
@@ -33,7 +35,8 @@ def register(subparsers, common) -> None:
     p.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
     p.add_argument("--goal", "-g", metavar="G", help="target action (default: the scene's goal)")
     p.add_argument("--backend", choices=BACKENDS, default="kinematic",
-                   help="kinematic (fast, no physics; default) or sim (pybullet cell)")
+                   help="kinematic (fast, no physics; default) or sim (pybullet cell: KUKA iiwa, IK, "
+                   "ruckig, DMPs, RGB-D cameras -> geometry perception)")
     p.add_argument("--knowledge", nargs="?", const="default", metavar="FILE", default=None,
                    help="turn on knowledge rules (Fig. 3.22): the shipped defaults, or FILE")
     p.add_argument("--inject", metavar="FAULT", default=None,
@@ -52,13 +55,8 @@ def make_cell(scene, backend: str):
 
         return KinematicCell(scene)
     if backend == "sim":
-        try:
-            from secplan.robot.sim import SimCell
-        except ImportError as exc:
-            if getattr(exc, "name", "") == "secplan.robot.sim":
-                raise InputError("--backend sim: the pybullet cell is not available in this "
-                                 "version; use --backend kinematic") from None
-            raise
+        from secplan.robot.sim import SimCell  # needs pybullet, ruckig, movement_primitives, open3d
+
         return SimCell(scene)
     raise InputError(f"--backend: unknown backend {backend!r}; choose {', '.join(BACKENDS)}")
 
