@@ -8,7 +8,9 @@ the accelerometer and gyroscope biases ``ba``, ``bg``; the error state is
 * :meth:`ImuEkf.propagate` integrates one IMU sample (specific force ``f`` and turn rate
   ``w`` in the body frame): ``a = R (f - ba) + g``, ``R <- R exp((w - bg) dt)``.
 * :meth:`ImuEkf.update_pose` fuses a visual pose ``(R_vo, c_vo)`` with its 6x6 covariance
-  over ``(dtheta, dp)`` from the least-squares solution.
+  over ``(dtheta, dp)`` from the least-squares solution. That covariance ignores the map's
+  own (slowly drifting) error, so the rotation gets a floor of ``vo_floor_rot`` = 10 mrad: the
+  gyro leads on short time scales, vision pins its bias (docs/evo.md has the measurements).
 
 Without updates the same propagation is IMU-only dead reckoning (a benchmark peer).
 """
@@ -30,13 +32,14 @@ G = np.array([0.0, 0.0, -9.81])
 class EkfNoise:
     """Process noise densities the filter assumes (continuous time)."""
 
-    accel: float = 0.02
-    gyro: float = 1e-3
-    accel_walk: float = 1e-3
-    gyro_walk: float = 1e-4
+    # the IMU's own noise figures (evo_scenarios.ImuNoise, what a data sheet gives)
+    accel: float = 0.01  # m/s^2/sqrt(Hz)
+    gyro: float = 5e-4  # rad/s/sqrt(Hz)
+    accel_walk: float = 2e-4  # m/s^3/sqrt(Hz)
+    gyro_walk: float = 2e-5  # rad/s^2/sqrt(Hz)
     vo_inflation: float = 4.0  # the LS covariance ignores map errors; inflate it
     vo_floor_pos: float = 1e-3  # m, minimal position std of a visual pose
-    vo_floor_rot: float = 2e-4  # rad
+    vo_floor_rot: float = 1e-2  # rad: visual rotation is only as good as the drifting map (docs/evo.md)
 
 
 class ImuEkf:

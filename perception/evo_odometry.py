@@ -3,7 +3,8 @@
 One :class:`EmbeddedVisualOdometry` object consumes omnidirectional frames one at a time:
 
 1. **Features and optical flow** (Fig. 2.7 b): FAST corners, tracked frame to frame with
-   pyramidal Lucas-Kanade (OpenCV); a forward-backward check drops lost tracks. New corners
+   pyramidal Lucas-Kanade (OpenCV), started where the prior pose (the IMU prediction)
+   puts each feature; a forward-backward check drops lost tracks. New corners
    are added in empty cells of a grid so features stay spread over the whole ring.
 2. **Motion - the inverse estimation**: the global points of the tracked features are
    projected into the new frame with T_H^-1 and the 6-DoF pose (translation and rotation) is
@@ -64,6 +65,7 @@ class EvoConfig:
     iterations: int = 8
     min_points: int = 12  # fewer motion points than this -> degraded frame, prior kept
     ring_margin: float = 6.0  # px kept clear of the ring's edges
+    predict_flow: bool = True  # start LK at the pixel the prior pose predicts (gyro-aided tracking)
 
     def __post_init__(self) -> None:
         if self.min_track < 3:
@@ -142,11 +144,12 @@ class EmbeddedVisualOdometry:
         img = self._check_image(image)
         timings = {s: 0.0 for s in STAGES}
         t0 = time.perf_counter()
+        R0, c0 = prior if prior is not None else (self.R, self.c)
         if self._prev is not None and len(self.px):
-            self._track(self._prev, img)
+            guess = self._predicted_pixels(np.asarray(R0, float), np.asarray(c0, float)) if (prior is not None and self.cfg.predict_flow) else None
+            self._track(self._prev, img, guess)
         t1 = time.perf_counter()
         timings["optical flow"] = t1 - t0
-        R0, c0 = prior if prior is not None else (self.R, self.c)
         res = self._motion(np.asarray(R0, float), np.asarray(c0, float))
         t2 = time.perf_counter()
         timings["motion computation"] = t2 - t1
@@ -204,12 +207,37 @@ class EmbeddedVisualOdometry:
         self.point_cov = self.point_cov[keep]
         self.point_ok = self.point_ok[keep]
 
-    def _track(self, prev: np.ndarray, img: np.ndarray) -> None:
+    def _predicted_pixels(self, R0: np.ndarray, c0: np.ndarray) -> np.ndarray | None:
+        """Where each track should appear at the prior pose ``(R0, c0)``.
+
+        Triangulated tracks are projected from their global point; the others are taken as
+        far away (their last ray rotated into the new frame), which is what the gyro knows.
+        Returns None when no prediction is usable, so LK starts from the last pixels.
+        """
+        m, e = self.camera.pixel_rays(self.px)
+        far = self.c + (m + 20.0 * e) @ self.R.T  # a point 20 m out along the last ray
+        X = np.where(self.point_ok[:, None], self.points, far)
+        uv, ok = self.camera._project_robot((X - c0) @ R0)
+        ok = np.asarray(ok, bool) & np.all(np.isfinite(uv), axis=1) & self._in_ring(np.nan_to_num(uv))
+        if not np.any(ok):
+            return None
+        # a wild prediction (bad prior) is worse than none: fall back to the last pixel there
+        jump = np.linalg.norm(np.nan_to_num(uv) - self.px, axis=1)
+        ok &= jump < 40.0
+        return np.where(ok[:, None], uv, self.px)
+
+    def _track(self, prev: np.ndarray, img: np.ndarray, guess: np.ndarray | None = None) -> None:
         cv2 = self.cv2
         p0 = self.px.astype(np.float32).reshape(-1, 1, 2)
         crit = (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 20, 0.03)
         win = (self.cfg.lk_window, self.cfg.lk_window)
-        p1, st, _ = cv2.calcOpticalFlowPyrLK(prev, img, p0, None, winSize=win, maxLevel=self.cfg.lk_levels, criteria=crit)
+        if guess is None:
+            p1, st, _ = cv2.calcOpticalFlowPyrLK(prev, img, p0, None, winSize=win, maxLevel=self.cfg.lk_levels, criteria=crit)
+        else:
+            p1 = guess.astype(np.float32).reshape(-1, 1, 2).copy()
+            p1, st, _ = cv2.calcOpticalFlowPyrLK(
+                prev, img, p0, p1, winSize=win, maxLevel=self.cfg.lk_levels, criteria=crit, flags=cv2.OPTFLOW_USE_INITIAL_FLOW
+            )
         pb, st2, _ = cv2.calcOpticalFlowPyrLK(img, prev, p1, None, winSize=win, maxLevel=self.cfg.lk_levels, criteria=crit)
         p1 = p1.reshape(-1, 2).astype(np.float64)
         fb = np.linalg.norm(pb.reshape(-1, 2) - self.px, axis=1)

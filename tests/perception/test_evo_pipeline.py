@@ -146,3 +146,45 @@ def test_cli_render_small(tmp_path, capsys):
     assert main(["evo", "render", "--scenario", "liftoff", "-o", str(tmp_path / "l"), "--frames", "3", "--quiet"]) == 0
     assert "wrote 3 frames" in capsys.readouterr().out
     assert main(["evo", "render", "--scenario", "lift", "-o", str(tmp_path / "x"), "--quiet"]) == 2
+
+
+def test_prior_pose_predicts_where_features_are_tracked(line_set):
+    """Gyro-aided tracking: the prior pose puts LK's start next to the feature's new pixel."""
+    ds = load_dataset(line_set)
+    _t, p, R = read_tum(line_set / "groundtruth.txt")
+    vo = EmbeddedVisualOdometry(ds.camera, EvoConfig(predict_flow=False))
+    vo.reset(R[0], p[0])
+    pred_err, flow = [], []
+    for k, _, img, _ in iter_frames(ds):
+        if k >= 2 and vo.point_ok.sum() > 20:
+            guess = vo._predicted_pixels(R[k], p[k])
+            ids, before = vo.ids.copy(), vo.px.copy()
+            ok = vo.point_ok.copy()
+        else:
+            guess = None
+        vo.step(img, (R[max(k - 1, 0)], p[max(k - 1, 0)]), lambda r, k=k: (R[k], p[k]))
+        if guess is not None:
+            idx = {i: j for j, i in enumerate(vo.ids.tolist())}
+            for j in np.flatnonzero(ok):
+                if ids[j] in idx:
+                    pred_err.append(np.linalg.norm(guess[j] - vo.px[idx[ids[j]]]))
+                    flow.append(np.linalg.norm(before[j] - vo.px[idx[ids[j]]]))
+    assert len(pred_err) > 200
+    # the prediction is sub-pixel and much closer than "no motion" (the last pixel)
+    assert np.median(pred_err) < 0.1
+    assert np.median(pred_err) < 0.5 * np.median(flow)
+
+
+def test_visual_rotation_does_not_override_the_gyro_but_position_is_fused():
+    """EKF decision (docs/evo.md): a visual rotation counts only to the rotation floor."""
+    from secplan.perception.evo_ekf import ImuEkf
+    from secplan.perception.evo_so3 import exp_so3, log_so3
+
+    ekf = ImuEkf(np.eye(3), np.zeros(3), np.zeros(3))
+    ekf.propagate(np.array([0.0, 0.0, 9.81]), np.zeros(3), 1 / 30)
+    R_vo = exp_so3(np.radians([0.0, 0.0, 1.0]))
+    c_vo = ekf.p + np.array([0.01, 0.0, 0.0])
+    ekf.update_pose(R_vo, c_vo, np.eye(6) * 1e-10)
+    moved_deg = np.degrees(np.linalg.norm(log_so3(ekf.R)))
+    assert 0.0 < moved_deg < 0.1  # the gyro's 1 mrad beats a 10 mrad floor
+    assert ekf.p[0] > 0.005  # the position follows the visual estimate
