@@ -1,5 +1,262 @@
-"""CLI registration for the PDDL plugin (being written)."""
+"""CLI of the PDDL plugin: ``pddl export``, ``validate``, ``crosscheck``, ``suite generate``.
+
+``register`` imports nothing heavy; the handlers import the planners and unified-planning
+integrations when they run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from secplan.errors import InputError
+
+EXPORT_EXAMPLES = """\
+examples:
+  secplan pddl export examples/board_onto_plate.yaml -o out/     # goal from the scene file
+  secplan pddl export examples/cut_cucumber.yaml --knowledge -o out/
+  secplan pddl export --domain-only -o out/
+  fast-downward.py out/domain.pddl out/problem.pddl --search "astar(blind())"
+"""
+VALIDATE_EXAMPLES = """\
+examples:
+  secplan validate examples/cut_cucumber.yaml --knowledge sas_plan
+  secplan validate scene.yaml --goal "put_on_top(a, b)" plan.txt --json
+exit codes: 0 valid, 1 invalid (the failing step and precondition are printed), 2 bad input
+"""
+CROSSCHECK_EXAMPLES = """\
+examples:
+  secplan crosscheck examples/*.yaml
+  secplan crosscheck examples/cut_cucumber.yaml --knowledge --planners fast-downward-opt,symk-opt
+  secplan suite generate --n 300 --seed 1 -o suite/ && secplan crosscheck --suite suite/ --jobs 2
+exit codes: 0 all agree (undecided problems are listed), 1 a disagreement, 2 bad input
+"""
+SUITE_EXAMPLES = """\
+examples:
+  secplan suite generate --n 300 --seed 1 -o suite/
+"""
 
 
-def register(subparsers, common) -> None:  # noqa: D103 - filled in by the plugin's author
-    return None
+def register(subparsers, common) -> None:
+    """Add the plugin's sub-commands."""
+    p = subparsers.add_parser("pddl", parents=[common], help="export PDDL domain and problem files",
+                              description="Translate the ontology and a scene to PDDL.")
+    sub = p.add_subparsers(dest="pddl_command", metavar="COMMAND")
+    e = sub.add_parser("export", parents=[common], help="write domain.pddl and problem.pddl",
+                       description="Write domain.pddl (and problem.pddl) that Fast Downward reads.",
+                       epilog=EXPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    e.add_argument("scene", nargs="?", metavar="SCENE", help="scene YAML file")
+    e.add_argument("--goal", "-g", help="target action, e.g. 'put_on_top(cutting_board, plate)' "
+                   "(default: the scene's goal)")
+    _knowledge_arg(e)
+    e.add_argument("--domain-only", action="store_true", help="write domain.pddl only (every target)")
+    e.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder")
+    e.set_defaults(func=_export)
+    p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
+
+    v = subparsers.add_parser("validate", parents=[common], help="check an IPC plan in the native simulator",
+                              description="Run a plan file (IPC format) through the SEC simulator.",
+                              epilog=VALIDATE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    v.add_argument("scene", metavar="SCENE")
+    v.add_argument("plan", metavar="PLAN", help="plan file: one '(action arg ...)' per line")
+    v.add_argument("--goal", "-g")
+    _knowledge_arg(v)
+    v.add_argument("--json", action="store_true", help="print the result as JSON")
+    v.set_defaults(func=_validate)
+
+    c = subparsers.add_parser("crosscheck", parents=[common], help="native planner vs PDDL planners",
+                              description="Plan each problem natively and with PDDL planners; "
+                              "validate every plan both ways and compare optimal lengths.",
+                              epilog=CROSSCHECK_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    c.add_argument("scenes", nargs="*", metavar="SCENE")
+    c.add_argument("--goal", "-g", help="goal for every SCENE (default: each scene's goal)")
+    c.add_argument("--suite", metavar="DIR", help="a folder written by 'secplan suite generate'")
+    c.add_argument("--planners", default="fast-downward-opt",
+                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan")
+    _knowledge_arg(c)
+    c.add_argument("--jobs", "-j", type=int, default=1, help="problems run in parallel processes")
+    c.add_argument("--timeout", type=float, default=120.0, help="seconds per planner and problem")
+    c.add_argument("--repro", metavar="DIR", default="crosscheck-repro",
+                   help="where reproductions of disagreements go (default: %(default)s)")
+    c.add_argument("--json", action="store_true", help="print the results as JSON")
+    c.set_defaults(func=_crosscheck)
+
+    s = subparsers.add_parser("suite", parents=[common], help="generate problem suites",
+                              description="Random but meaningful scenes and goals.")
+    ssub = s.add_subparsers(dest="suite_command", metavar="COMMAND")
+    g = ssub.add_parser("generate", parents=[common], help="write N random problems",
+                        description="Write N scenes with goals (towers, clutter, containers, "
+                        "cutting boards, unsolvable cases; 3-16 objects) and suite.yaml.",
+                        epilog=SUITE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    g.add_argument("--n", type=int, required=True, help="number of problems")
+    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--max-objects", type=int, default=16, help="largest scenes (3-16)")
+    g.add_argument("-o", "--out", required=True, metavar="DIR")
+    g.set_defaults(func=_suite_generate)
+    s.set_defaults(func=lambda a: (s.print_help(), 2)[1])
+
+
+def _knowledge_arg(p) -> None:
+    p.add_argument("--knowledge", nargs="?", const="default", default=None, metavar="FILE",
+                   help="use knowledge rules (default: the shipped ontology/knowledge.yaml)")
+
+
+def _load(args, scene_path: str | None, goal: str | None):
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.scene import load_scene
+
+    onto = load_ontology(args.ontology)
+    kn = None
+    if args.knowledge is not None:
+        kn = load_knowledge(None if args.knowledge == "default" else args.knowledge, ontology=onto)
+    if scene_path is None:
+        return onto, kn, None, None
+    if not Path(scene_path).is_file():
+        raise InputError(f"SCENE: no such file {scene_path!r}")
+    scene = load_scene(scene_path)
+    goal = goal or scene.goal
+    if not goal:
+        raise InputError(f"--goal: {scene_path} has no 'goal:'; give --goal 'ACTION(OBJ, ...)'")
+    return onto, kn, scene, goal
+
+
+def _export(args) -> int:
+    from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
+
+    from secplan.atomic import write_text
+
+    if args.domain_only:
+        onto, kn, _, _ = _load(args, None, None)
+        out = Path(args.out) / "domain.pddl"
+        write_text(out, domain_pddl(compile_domain(onto, kn)))
+        print(f"wrote {out}")
+        return 0
+    if not args.scene:
+        raise InputError("SCENE: give a scene file (or --domain-only)")
+    onto, kn, scene, goal = _load(args, args.scene, args.goal)
+    prob = compile_problem(scene, goal, onto, kn)
+    d, p = Path(args.out) / "domain.pddl", Path(args.out) / "problem.pddl"
+    dom_text, prob_text = domain_pddl(prob.domain), problem_pddl(prob)
+    write_text(d, dom_text)
+    write_text(p, prob_text)
+    print(f"wrote {d} and {p} (target {prob.target.name}, {len(prob.objects)} objects)")
+    return 0
+
+
+def _validate(args) -> int:
+    from secplan.pddl.validate import read_plan_file, simulate_plan
+
+    onto, kn, scene, goal = _load(args, args.scene, args.goal)
+    steps = read_plan_file(args.plan)
+    v = simulate_plan(scene, goal, onto, steps, kn)
+    if args.json:
+        print(json.dumps({"valid": v.valid, "steps": v.steps, "failing_step": v.step,
+                          "reason": v.reason}, indent=2))
+    else:
+        print(v.message())
+    return 0 if v.valid else 1
+
+
+def _cases(args):
+    import yaml
+    from secplan.pddl.crosscheck import Case
+    from secplan.sec import yamlio
+
+    cases = []
+    for path in args.scenes:
+        if not Path(path).is_file():
+            raise InputError(f"SCENE: no such file {path!r}")
+        data = yamlio.load_file(path)
+        if not isinstance(data, dict):
+            raise InputError("a scene file must be a mapping", where=path)
+        goal = args.goal or data.get("goal")
+        if not goal:
+            raise InputError(f"--goal: {path} has no 'goal:'")
+        cases.append(Case(Path(path).stem, data, goal, args.knowledge is not None))
+    if args.suite:
+        man = Path(args.suite) / "suite.yaml"
+        if not man.is_file():
+            raise InputError(f"--suite: {args.suite} has no suite.yaml (write one with 'secplan suite generate')")
+        entries = yamlio.load_file(man).get("problems", [])
+        for k, e in enumerate(entries):
+            if not isinstance(e, dict) or "scene" not in e or "goal" not in e:
+                raise InputError(f"problems[{k}]: needs scene: and goal:", where=str(man))
+            data = yamlio.load_file(Path(args.suite) / e["scene"])
+            cases.append(Case(Path(e["scene"]).stem, data, e["goal"], bool(e.get("knowledge"))
+                              or args.knowledge is not None))
+    del yaml
+    if not cases:
+        raise InputError("give SCENE files or --suite DIR")
+    return cases
+
+
+def _crosscheck(args) -> int:
+    from rich.console import Console
+    from rich.progress import Progress
+    from rich.table import Table
+    from secplan.pddl.crosscheck import crosscheck, results_json, write_reproduction
+    from secplan.pddl.planners import PLANNERS
+
+    planners = [p.strip() for p in args.planners.split(",") if p.strip()]
+    for p in planners:
+        if p not in PLANNERS:
+            raise InputError(f"--planners: unknown planner {p!r}; choose from {', '.join(PLANNERS)}")
+    if args.jobs < 1:
+        raise InputError(f"--jobs: expected a positive number, got {args.jobs}")
+    _load(args, None, None)  # validates --ontology and --knowledge early
+    cases = _cases(args)
+    kfile = None if args.knowledge in (None, "default") else args.knowledge
+    err = Console(stderr=True)
+    with Progress(console=err, transient=True) as bar:
+        task = bar.add_task("cross-checking", total=len(cases))
+        results = crosscheck(cases, planners, jobs=args.jobs, overlays=args.ontology or (),
+                             knowledge_file=kfile, timeout=args.timeout,
+                             progress=lambda r: bar.advance(task))
+    bad = [(c, r) for c, r in zip(cases, results) if r.verdict == "disagree"]
+    for c, r in bad:
+        write_reproduction(c, r, args.repro)
+    if args.json:
+        print(results_json(results))
+    else:
+        t = Table(title="native planner vs PDDL planners")
+        for col in ("problem", "objs", "native", *planners, "native on PDDL", "verdict"):
+            t.add_column(col)
+        for r in results:
+            n = r.native
+            cells = [r.name, str(r.objects), _cell(n["status"], n["length"], n["seconds"])]
+            for p in planners:
+                i = r.planners[p]
+                cells.append(_cell(i["status"], i["length"], i["seconds"]))
+            cells += [r.native_on_pddl, r.verdict]
+            t.add_row(*cells)
+        Console().print(t)
+        counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
+        print(f"{counts['agree']} agree, {counts['disagree']} disagree, {counts['undecided']} undecided")
+        for c, r in bad:
+            print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
+        if bad:
+            print(f"reproductions in {args.repro}/", file=sys.stderr)
+    return 1 if bad else 0
+
+
+def _cell(status: str, length, seconds: float) -> str:
+    return f"{length} ({seconds:.2f}s)" if status == "solved" else f"{status} ({seconds:.2f}s)"
+
+
+def _suite_generate(args) -> int:
+    import yaml
+    from secplan.sec.generate import write_suite
+
+    from secplan.atomic import write_text
+
+    if args.n < 1:
+        raise InputError(f"--n: expected a positive number, got {args.n}")
+    if not 3 <= args.max_objects <= 16:
+        raise InputError(f"--max-objects: expected 3..16, got {args.max_objects}")
+    entries = write_suite(args.n, args.seed, args.out, max_objects=args.max_objects,
+                          write=write_text, dump=lambda d: yaml.safe_dump(d, sort_keys=False))
+    print(f"wrote {len(entries)} problems and suite.yaml to {args.out}")
+    return 0

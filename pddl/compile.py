@@ -1,0 +1,537 @@
+"""Compile the ontology (and knowledge rules) to a PDDL domain, and a scene + goal to a problem.
+
+The domain reproduces the native planner's semantics (:mod:`secplan.sec.engine`) exactly;
+docs/pddl.md explains each part. In short:
+
+* **State** - ``touching`` (stored both ways), ``absent``, ``inside`` (hidden object, holder),
+  as in :class:`secplan.sec.state.State`. Statics: ``support``, ``lower`` (object order, for
+  the engine's "lowest index" tie-breaks), ``first-lvl``/``next-lvl`` (level objects) and one
+  ``kind-K`` predicate per kind the knowledge rules name.
+* **Derived predicates** (axioms) for the level semantics of :mod:`secplan.sec.state`:
+  ``reach ?x ?l`` (at most ``l`` touching steps from a support), ``level``, ``rests-on``,
+  ``beside``, the structures ``s1``/``s2``/``s3``, ``below`` and ``ground-of``.
+* **Actions** - one schema per intermediate action (the planner's steps) and one
+  ``goal-<id>`` schema per action for the final target step, enabled by a problem fact
+  ``(target-<id> ...)`` naming the goal's objects. Derived roles (``rests_on``, ``ground``,
+  ``contents``, ``touching``) become membership formulas; layer 1, layer 2 and the knowledge
+  rules are preconditions; the SEC template's last keyframe becomes conditional effects in
+  which a later template row overrides an earlier one, as the engine writes rows in order.
+* **Effect check** - the engine refuses an action whose outcome leaves an object unsupported
+  or gives main a structure Table 3.4 forbids. That is a property of the *next* state, so each
+  action records its main (``last-main``) and allowed structures (``post-s1..3``), and the
+  derived ``settled`` checks them; every action and the goal require ``settled``. A refused
+  outcome is thus a dead end, and plan lengths equal the native ones action for action.
+
+UP 1.3 has no derived predicates, so this module writes the PDDL itself (the trees of
+:mod:`secplan.pddl.formula`), and :mod:`secplan.pddl.evaluate` interprets the same trees.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+
+from secplan.pddl import formula as F
+from secplan.pddl.names import NameMap, sanitise
+from secplan.sec.engine import ROLE_ORDER
+from secplan.sec.goal import Goal, parse_goal
+from secplan.sec.ontology import Action, Ontology
+from secplan.sec.scene import Scene
+from secplan.sec.state import bits
+
+from secplan.errors import InputError
+
+OBJ, LVL = "obj", "lvl"
+
+
+@dataclass
+class Derived:
+    name: str
+    params: tuple[tuple[str, str], ...]
+    body: tuple
+
+
+@dataclass
+class Schema:
+    """One PDDL action: an intermediate step or a ``goal-<id>`` target step."""
+
+    name: str
+    action: Action
+    is_goal: bool
+    params: tuple[tuple[str, str], ...]  # (?var, type)
+    roles: tuple[str, ...]  # role of each parameter (args, then new pieces)
+    pre: tuple  # a conjunction of literals
+    effects: list  # flat: [(vars, condition (conjunction of literals), literal)]
+    derived: list = field(default_factory=list)  # the complex parts of pre and effects
+
+
+@dataclass
+class Domain:
+    name: str
+    predicates: dict[str, tuple[str, ...]]
+    derived: list[Derived]
+    actions: list[Schema]
+    kinds: dict[str, str]  # object kind -> predicate
+    max_new: int
+    knowledge: bool
+
+    def all_derived(self) -> list[Derived]:
+        return self.derived + [d for s in self.actions for d in s.derived]
+
+    def schema(self, name: str) -> Schema:
+        for s in self.actions:
+            if s.name == name:
+                return s
+        raise KeyError(name)
+
+
+@dataclass
+class Problem:
+    name: str
+    domain: Domain
+    objects: list[str]  # PDDL names, scene objects then pieces
+    levels: list[str]
+    init: set[tuple]  # ground atoms (pred, *args)
+    goal: tuple
+    names: NameMap
+    target: Schema
+    target_args: tuple[str, ...]  # PDDL names, args then pieces
+    pieces: list[str] = field(default_factory=list)
+
+
+class _Fresh:
+    def __init__(self) -> None:
+        self.k = 0
+
+    def __call__(self, stem: str = "u") -> str:
+        self.k += 1
+        return f"?{stem}{self.k}"
+
+
+def _p(name: str) -> str:
+    return name.replace("_", "-")
+
+
+def kind_predicate(kind: str) -> str:
+    return "kind-" + sanitise(kind)
+
+
+# -- derived predicates -------------------------------------------------------------------------
+def _derived() -> list[Derived]:
+    a = F.atom
+    x, y, z, g, h, l, p = "?x", "?y", "?z", "?g", "?h", "?l", "?p"
+    present = F.neg(a("absent", x))
+    reach = F.conj(present, F.disj(
+        F.conj(a("support", x), a("first-lvl", l)),
+        F.exists([(p, LVL)], F.conj(a("next-lvl", p, l), F.disj(
+            a("reach", x, p),
+            F.exists([(y, OBJ)], F.conj(a("touching", x, y), a("reach", y, p))))))))
+    level = F.conj(a("reach", x, l), F.disj(
+        a("first-lvl", l), F.exists([(p, LVL)], F.conj(a("next-lvl", p, l), F.neg(a("reach", x, p))))))
+    rests = F.conj(a("touching", x, y), F.exists([(l, LVL), (p, LVL)], F.conj(
+        a("next-lvl", p, l), a("level", x, l), a("level", y, p))))
+    beside = F.conj(a("touching", x, y), F.exists([(l, LVL)], F.conj(a("level", x, l), a("level", y, l))))
+    s2 = F.conj(F.neg(a("support", x)), F.exists([(y, OBJ)], F.conj(F.neg(a("support", y)), a("beside", x, y))))
+    s3 = F.conj(F.neg(a("support", x)), F.exists([(y, OBJ)], a("rests-on", y, x)))
+    s1 = F.conj(F.neg(a("support", x)), F.exists([(l, LVL)], a("level", x, l)),
+                F.neg(a("s2", x)), F.neg(a("s3", x)))
+    grounded = F.forall([(x, OBJ)], F.disj(a("absent", x), F.exists([(l, LVL)], a("reach", x, l))))
+    below = F.disj(a("rests-on", x, g), F.exists([(z, OBJ)], F.conj(a("rests-on", x, z), a("below", z, g))))
+    base = F.conj(a("support", g), F.neg(a("absent", g)), F.disj(F.eq(x, g), a("below", x, g)))
+    ground = F.conj(a("base", x, g), F.neg(F.exists([(h, OBJ)], F.conj(a("lower", h, g), a("base", x, h)))))
+    post = F.conj(*[F.implies(a(f"s{k}", x), a(f"post-s{k}")) for k in (1, 2, 3)])
+    settled = F.conj(a("grounded"), F.forall([(x, OBJ)], F.disj(
+        F.neg(a("last-main", x)), a("absent", x), post)))
+    xo, yo = ((x, OBJ),), ((x, OBJ), (y, OBJ))
+    return [
+        Derived("reach", ((x, OBJ), (l, LVL)), reach),
+        Derived("level", ((x, OBJ), (l, LVL)), level),
+        Derived("rests-on", yo, rests),
+        Derived("beside", yo, beside),
+        Derived("s2", xo, s2),
+        Derived("s3", xo, s3),
+        Derived("s1", xo, s1),
+        Derived("grounded", (), grounded),
+        Derived("below", ((x, OBJ), (g, OBJ)), below),
+        Derived("base", ((x, OBJ), (g, OBJ)), base),
+        Derived("ground-of", ((x, OBJ), (g, OBJ)), ground),
+        Derived("settled", (), settled),
+    ]
+
+
+# -- roles ----------------------------------------------------------------------------------------
+def bind_order(action: Action) -> list[str]:
+    """Roles in the order :func:`secplan.sec.engine.bind` binds them."""
+    order = list(action.args)
+    for kind in ROLE_ORDER:
+        order += [r for r, b in action.roles.items() if b.kind == kind]
+    return order
+
+
+class _Roles:
+    """Membership formulas ``v in B[role]`` for one action, with parameters for args/pieces."""
+
+    def __init__(self, action: Action, params: Mapping[str, str], fresh: _Fresh) -> None:
+        self.action = action
+        self.params = dict(params)
+        self.fresh = fresh
+        self.order = bind_order(action)
+        self._pvals = set(self.params.values())
+
+    def eq(self, a: str, b: str) -> tuple:
+        """Equality that knows the parameters name distinct objects."""
+        if a != b and a in self._pvals and b in self._pvals:
+            return F.FALSE
+        return F.eq(a, b)
+
+    def is_single(self, role: str) -> bool:
+        return role in self.params
+
+    def _bound_before(self, role: str, of: str | None) -> bool:
+        return of is not None and of in self.order and self.order.index(of) < self.order.index(role)
+
+    def member(self, role: str, v: str) -> tuple:
+        if role in self.params:
+            return self.eq(v, self.params[role])
+        spec = self.action.roles.get(role)
+        if spec is None:
+            return F.FALSE  # the hand or an unknown role binds nothing
+        of = spec.of
+        if not self._bound_before(role, of):
+            return F.FALSE
+        rel = {"rests_on": "rests-on", "ground": "ground-of", "touching": "touching"}.get(spec.kind)
+        if spec.kind == "contents":
+            base = self._over(of, lambda u: F.atom("inside", v, u))
+        elif rel is not None:
+            base = self._over(of, lambda u: F.atom(rel, u, v))
+        else:
+            raise InputError(f"action {self.action.id}: cannot compile role {role} ({spec.kind})")
+        if spec.kind == "touching":
+            taken = [r for r in self.order[: self.order.index(role)]]
+            base = F.conj(base, *[F.neg(self.member(r, v)) for r in taken])
+        return base
+
+    def _over(self, of: str, f) -> tuple:
+        if of in self.params:
+            return f(self.params[of])
+        u = self.fresh()
+        return F.exists([(u, OBJ)], F.conj(self.member(of, u), f(u)))
+
+    def nonempty(self, role: str) -> tuple:
+        if role in self.params:
+            return F.TRUE
+        v = self.fresh()
+        return F.exists([(v, OBJ)], self.member(role, v))
+
+    def quantify(self, role: str) -> tuple[str, list, tuple]:
+        """(term, quantified vars, membership condition) to range over B[role]."""
+        if role in self.params:
+            return self.params[role], [], F.TRUE
+        v = self.fresh("o")
+        return v, [(v, OBJ)], self.member(role, v)
+
+
+# -- actions --------------------------------------------------------------------------------------
+def _binding_pre(action: Action, R: _Roles) -> tuple:
+    parts = []
+    for role in R.order:
+        spec = action.roles[role]
+        if spec.kind in ("rests_on", "contents"):
+            parts.append(R.nonempty(role))
+        elif spec.kind == "ground":
+            if spec.of is None or not R._bound_before(role, spec.of):
+                return F.FALSE
+            u, g = R.fresh(), R.fresh()
+            parts.append(R.nonempty(spec.of))
+            has = F.exists([(g, OBJ)], F.atom("ground-of", u, g))
+            parts.append(F.forall([(u, OBJ)], F.implies(R.member(spec.of, u), has)))
+    return F.conj(*parts)
+
+
+def _layer1(action: Action, R: _Roles) -> tuple:
+    parts = []
+    for row in action.rows:
+        if row.involves_hand or row.first == "*":
+            continue
+        x, xv, xc = R.quantify(row.a)
+        y, yv, yc = R.quantify(row.b)
+        px, py = F.neg(F.atom("absent", x)), F.neg(F.atom("absent", y))
+        touch = F.atom("touching", x, y)
+        want = {"T": F.conj(px, py, touch), "N": F.conj(px, py, F.neg(touch)),
+                "A": F.atom("absent", x)}[row.first]
+        parts.append(F.forall(xv + yv, F.implies(F.conj(xc, yc, F.neg(R.eq(x, y))), want)))
+    return F.conj(*parts)
+
+
+def _structure_ok(x: str, allowed: frozenset[int], post: bool = False) -> tuple:
+    return F.conj(*[F.neg(F.atom(f"s{k}", x)) for k in (1, 2, 3) if k not in allowed])
+
+
+def _layer2(action: Action, R: _Roles) -> tuple:
+    parts = []
+    for role, allowed in action.structure_pre.items():
+        x, xv, xc = R.quantify(role)
+        ok = F.disj(F.atom("support", x), F.atom("absent", x), _structure_ok(x, allowed))
+        parts.append(F.forall(xv, F.implies(xc, ok)))
+    return F.conj(*parts)
+
+
+def _rule_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
+    is_kind = lambda o: F.disj(*[F.atom(kinds[k], o) for k in rule.kinds])
+    if rule.condition == "kind":
+        return is_kind(x)
+    y = fresh()
+    if rule.condition == "rests_on_kind":
+        return F.exists([(y, OBJ)], F.conj(F.atom("rests-on", x, y), is_kind(y)))
+    return F.exists([(y, OBJ)], F.conj(
+        F.disj(F.atom("rests-on", y, x), F.atom("inside", y, x)), is_kind(y)))
+
+
+def _knowledge_pre(action: Action, R: _Roles, knowledge, kinds) -> tuple:
+    if knowledge is None:
+        return F.TRUE
+    parts = []
+    for rule in knowledge.by_action.get(action.id, ()):
+        if rule.role not in action.roles:
+            continue
+        x, xv, xc = R.quantify(rule.role)
+        parts.append(F.forall(xv, F.implies(xc, _rule_holds(rule, x, kinds, R.fresh))))
+    return F.conj(*parts)
+
+
+def _effects(action: Action, R: _Roles) -> list:
+    rows = [r for r in action.rows if not r.involves_hand]
+
+    def hides(row, x: str) -> tuple:
+        y = R.fresh()
+        return F.conj(R.member(row.a, x), F.exists([(y, OBJ)], F.conj(R.member(row.b, y), F.neg(R.eq(y, x)))))
+
+    def affects(row, p: str, q: str) -> tuple:
+        if row.last == "A":
+            return F.disj(hides(row, p), hides(row, q))
+        return F.disj(F.conj(R.member(row.a, p), R.member(row.b, q)),
+                      F.conj(R.member(row.a, q), R.member(row.b, p)))
+
+    def later_pair(i: int, p: str, q: str) -> tuple:
+        return F.disj(*[affects(r, p, q) for r in rows[i + 1:]])
+
+    def later_event(i: int, x: str) -> tuple:
+        return F.disj(*[hides(r, x) for r in rows[i + 1:]])  # hides() = "x in a, some other y in b"
+
+    effs: list = []
+    for i, row in enumerate(rows):
+        x, xv, xc = R.quantify(row.a)
+        if row.last in ("T", "N"):
+            y, yv, yc = R.quantify(row.b)
+            cond = F.conj(xc, yc, F.neg(R.eq(x, y)), F.neg(later_pair(i, x, y)))
+            kind = "add" if row.last == "T" else "del"
+            effs += F.forall_eff(xv + yv, F.when(cond, [(kind, "touching", (x, y)), (kind, "touching", (y, x))]))
+            # row.a objects appear (leave their holder) unless a later row hides them again
+            yy = R.fresh()
+            h = R.fresh("h")
+            has_other = F.exists([(yy, OBJ)], F.conj(R.member(row.b, yy), F.neg(R.eq(yy, x))))
+            econd = F.conj(xc, has_other, F.neg(later_event(i, x)))
+            inner = [("del", "absent", (x,))] + F.forall_eff([(h, OBJ)], [("del", "inside", (x, h))])
+            effs += F.forall_eff(xv, F.when(econd, inner))
+        else:  # "A": x disappears inside y
+            z, h = R.fresh("z"), R.fresh("h")
+            yy = R.fresh()
+            has_other = F.exists([(yy, OBJ)], F.conj(R.member(row.b, yy), F.neg(R.eq(yy, x))))
+            clear = F.forall_eff([(z, OBJ)], F.when(
+                F.conj(F.neg(R.eq(z, x)), F.neg(later_pair(i, x, z))),
+                [("del", "touching", (x, z)), ("del", "touching", (z, x))]))
+            if R.is_single(row.b):
+                last_y = R.eq(h, R.params[row.b])
+            else:
+                y2 = R.fresh()
+                last_y = F.conj(R.member(row.b, h), F.neg(R.eq(h, x)), F.neg(F.exists([(y2, OBJ)], F.conj(
+                    R.member(row.b, y2), F.neg(R.eq(y2, x)), F.atom("lower", h, y2)))))
+            hold = F.forall_eff([(h, OBJ)], F.when(F.neg(last_y), [("del", "inside", (x, h))])
+                                + F.when(last_y, [("add", "inside", (x, h))]))
+            effs += F.forall_eff(xv, F.when(F.conj(xc, has_other), clear))
+            effs += F.forall_eff(xv, F.when(F.conj(xc, has_other, F.neg(later_event(i, x))),
+                                            [("add", "absent", (x,))] + hold))
+    main = R.params["main"]
+    z = R.fresh("z")
+    effs += F.forall_eff([(z, OBJ)], F.when(F.neg(R.eq(z, main)), [("del", "last-main", (z,))]))
+    effs.append(("add", "last-main", (main,)))
+    for k in (1, 2, 3):
+        effs.append(("add" if k in action.structure_post else "del", f"post-s{k}", ()))
+    return effs
+
+
+def _schema(action: Action, is_goal: bool, knowledge, kinds) -> Schema:
+    fresh = _Fresh()
+    new_roles = [r for r in bind_order(action) if action.roles[r].kind == "new"]
+    if new_roles and not is_goal:
+        raise InputError(f"action {action.id}: intermediate actions cannot create pieces "
+                         "(role kind 'new'); set intermediate: false")
+    for r in new_roles:
+        if action.roles[r].of not in action.args:
+            raise InputError(f"action {action.id}: new piece {r} must be made from an argument role")
+    roles = tuple(action.args) + tuple(new_roles)
+    params = {r: f"?{_p(r)}" for r in roles}
+    R = _Roles(action, params, fresh)
+    pre = []
+    if is_goal:
+        pre.append(F.atom(f"target-{action.id}", *[params[r] for r in action.args]))
+        for k, r in enumerate(new_roles, 1):
+            pre.append(F.atom(f"fresh{k}", params[r]))
+    pre += [F.atom("settled"), F.neg(F.atom("done"))]
+    for i, r in enumerate(action.args):
+        p = params[r]
+        pre.append(F.neg(F.atom("absent", p)))
+        if action.roles[r].kind != "arg_or_support":
+            pre.append(F.neg(F.atom("support", p)))
+        for r2 in action.args[:i]:
+            pre.append(F.neg(("=", p, params[r2])))
+    pre += [_binding_pre(action, R), _layer1(action, R), _layer2(action, R),
+            _knowledge_pre(action, R, knowledge, kinds)]
+    effects = _effects(action, R)
+    if is_goal:
+        effects.append(("add", "done", ()))
+    name = f"goal-{action.id}" if is_goal else action.id
+    order = [params[r] for r in roles]
+    ax = F.Axiomatizer(name)
+    pre_f = ax.literalize(F.conj(*pre), order)
+    flat = [(vs, ax.literalize(c, order + [v for v, _ in vs]), lit)
+            for vs, c, lit in F.flatten_effects(effects)]
+    extra = [Derived(n, ps, body) for n, ps, body in ax.defs]
+    return Schema(name, action, is_goal, tuple((params[r], OBJ) for r in roles), roles,
+                  pre_f, flat, extra)
+
+
+def compile_domain(ontology: Ontology, knowledge=None, *, goals: Sequence[str] | None = None) -> Domain:
+    """The PDDL domain of ``ontology`` (and ``knowledge`` rules, if given).
+
+    ``goals`` limits the ``goal-<id>`` schemas to those action ids (a problem needs one);
+    ``None`` keeps one per action, for ``secplan pddl export --domain-only``.
+    """
+    kinds: dict[str, str] = {}
+    if knowledge is not None:
+        for rule in knowledge.rules:
+            for k in rule.kinds:
+                kinds.setdefault(k, kind_predicate(k))
+    actions = [_schema(a, False, knowledge, kinds) for a in ontology.intermediate()]
+    wanted = [a for a in ontology if goals is None or a.id in goals]
+    actions += [_schema(a, True, knowledge, kinds) for a in wanted]
+    max_new = max([sum(1 for b in a.roles.values() if b.kind == "new") for a in ontology] + [0])
+    preds: dict[str, tuple[str, ...]] = {
+        "touching": (OBJ, OBJ), "absent": (OBJ,), "inside": (OBJ, OBJ), "support": (OBJ,),
+        "lower": (OBJ, OBJ), "first-lvl": (LVL,), "next-lvl": (LVL, LVL), "last-main": (OBJ,),
+        "post-s1": (), "post-s2": (), "post-s3": (), "done": (),
+    }
+    for k in range(1, max_new + 1):
+        preds[f"fresh{k}"] = (OBJ,)
+    for a in wanted:
+        preds[f"target-{a.id}"] = (OBJ,) * len(a.args)
+    for pred in sorted(set(kinds.values())):
+        preds[pred] = (OBJ,)
+    return Domain("secplan" + ("-knowledge" if knowledge is not None else ""), preds, _derived(),
+                  actions, kinds, max_new, knowledge is not None)
+
+
+def compile_problem(scene: Scene, goal: str | Goal, ontology: Ontology, knowledge=None,
+                    domain: Domain | None = None) -> Problem:
+    """The PDDL problem of ``scene`` with target ``goal`` (compiles the domain if not given)."""
+    world, state = scene.world, scene.state
+    if state.origin:
+        raise InputError("scenes with pieces made during planning cannot be exported")
+    if isinstance(goal, str):
+        supports = {world.names[i] for i in bits(world.supports)}
+        goal = parse_goal(goal, ontology, scene.names, supports)
+    if domain is None:
+        domain = compile_domain(ontology, knowledge, goals=[goal.action.id])
+    action = goal.action
+    target = domain.schema(f"goal-{action.id}")
+    scene_names = list(world.names)
+    # pieces the target makes, named as the engine names them
+    new_roles = [r for r in target.roles if action.roles[r].kind == "new"]
+    count: dict[str, int] = {}
+    piece_of: list[tuple[str, str]] = []
+    for r in new_roles:
+        parent = goal.args[action.roles[r].of]
+        count[parent] = count.get(parent, 0) + 1
+        pname = f"{parent}_piece{count[parent]}"
+        if pname in scene_names:
+            raise InputError(f"the scene already has an object named {pname!r}, the name of the "
+                             f"piece {action.id} would make")
+        piece_of.append((pname, parent))
+    all_names = scene_names + [p for p, _ in piece_of]
+    names = NameMap(all_names)
+    objs = [names.pddl(n) for n in all_names]
+    n = len(objs)
+    levels = [f"l{k}" for k in range(max(1, n))]
+    init: set[tuple] = set()
+    for i in range(len(scene_names)):
+        for j in bits(state.adj[i]):
+            init.add(("touching", objs[i], objs[j]))
+        if state.absent >> i & 1:
+            init.add(("absent", objs[i]))
+        if world.is_support(i):
+            init.add(("support", objs[i]))
+    for hidden, holder in state.inside:
+        init.add(("inside", objs[hidden], objs[holder]))
+    for i, j in itertools.combinations(range(n), 2):
+        init.add(("lower", objs[i], objs[j]))
+    init.add(("first-lvl", levels[0]))
+    for a, b in zip(levels, levels[1:]):
+        init.add(("next-lvl", a, b))
+    kind_of = {objs[i]: world.kinds[i] for i in range(len(scene_names))}
+    pieces = []
+    for k, (pname, parent) in enumerate(piece_of, 1):
+        p = names.pddl(pname)
+        pieces.append(p)
+        init.add(("absent", p))
+        init.add((f"fresh{k}", p))
+        kind_of[p] = kind_of[names.pddl(parent)]
+    for o, kind in kind_of.items():
+        if kind in domain.kinds:
+            init.add((domain.kinds[kind], o))
+    args = tuple(names.pddl(goal.args[r]) for r in action.args)
+    init.add((f"target-{action.id}",) + args)
+    gf = F.conj(F.atom("done"), F.atom("settled"))
+    return Problem(sanitise(scene.name or "scene"), domain, objs, levels, init, gf, names,
+                   target, args + tuple(pieces), pieces)
+
+
+# -- writing ----------------------------------------------------------------------------------------
+def domain_pddl(domain: Domain) -> str:
+    """``domain.pddl`` text."""
+    out = [f"; generated by secplan from the ontology{' and knowledge rules' if domain.knowledge else ''}",
+           f"(define (domain {domain.name})",
+           "  (:requirements :typing :equality :negative-preconditions :disjunctive-preconditions",
+           "                 :quantified-preconditions :conditional-effects :derived-predicates)",
+           f"  (:types {OBJ} {LVL})", "  (:predicates"]
+    for name, types in domain.predicates.items():
+        ps = " ".join(f"?a{k} - {t}" for k, t in enumerate(types))
+        out.append(f"    ({name}{' ' + ps if ps else ''})")
+    for d in domain.all_derived():
+        ps = " ".join(f"{v} - {t}" for v, t in d.params)
+        out.append(f"    ({d.name}{' ' + ps if ps else ''})")
+    out.append("  )")
+    for d in domain.all_derived():
+        ps = " ".join(f"{v} - {t}" for v, t in d.params)
+        out.append(f"  (:derived ({d.name}{' ' + ps if ps else ''})\n    {F.pddl(d.body)})")
+    for s in domain.actions:
+        ps = " ".join(f"{v} - {t}" for v, t in s.params)
+        out.append(f"  ; {s.action.signature()}{' (target step)' if s.is_goal else ''}")
+        out.append(f"  (:action {s.name}\n    :parameters ({ps})\n    :precondition {F.pddl(s.pre)}")
+        out.append(f"    :effect {F.pddl_flat(s.effects)})")
+    out.append(")")
+    return "\n".join(out) + "\n"
+
+
+def problem_pddl(problem: Problem) -> str:
+    """``problem.pddl`` text (the name map as comments)."""
+    out = [f"; generated by secplan: {problem.name}"]
+    for orig, ident in problem.names.to_pddl.items():
+        out.append(f"; name {ident} {orig}")
+    out += [f"(define (problem {problem.name})", f"  (:domain {problem.domain.name})",
+            f"  (:objects {' '.join(problem.objects)} - {OBJ} {' '.join(problem.levels)} - {LVL})",
+            "  (:init"]
+    for fact in sorted(problem.init):
+        out.append(f"    ({' '.join(fact)})")
+    out += ["  )", f"  (:goal {F.pddl(problem.goal)})", ")"]
+    return "\n".join(out) + "\n"

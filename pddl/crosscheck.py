@@ -1,0 +1,187 @@
+"""Cross-check the native planner against PDDL planners on the same problems.
+
+For every problem (scene + goal, knowledge rules on or off):
+
+1. the native planner (:func:`secplan.sec.planner.plan`, breadth-first-equivalent A*) plans;
+2. the problem is compiled (:mod:`secplan.pddl.compile`) and every PDDL planner runs on the
+   files (wall time includes its translation);
+3. every PDDL plan is run through the native simulator (:func:`simulate_plan`);
+4. the native plan is checked on the PDDL semantics: Fast Downward must find a plan for the
+   problem restricted to exactly the native steps (:func:`trace_problem`);
+5. optimal planners must report the native length; unsolvable must be unsolvable for all.
+
+A disagreement is any failure of 3-5. A planner timeout or a native search limit leaves the
+problem *undecided* (reported, not a disagreement).
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from secplan.atomic import write_text
+from secplan.errors import InputError
+
+DEFAULT_PLANNERS = ("fast-downward-opt",)
+
+
+@dataclass
+class Case:
+    """One problem: a scene (dict, relations form) and a goal."""
+
+    name: str
+    scene: dict
+    goal: str
+    knowledge: bool = False
+
+
+@dataclass
+class CaseResult:
+    name: str
+    objects: int
+    goal: str
+    knowledge: bool
+    native: dict
+    planners: dict[str, dict] = field(default_factory=dict)
+    native_on_pddl: str = "skipped"  # valid | invalid | skipped | undecided
+    verdict: str = "agree"  # agree | disagree | undecided
+    problems: list[str] = field(default_factory=list)
+    seconds: dict[str, float] = field(default_factory=dict)  # compile, native
+
+
+def _plan_to_pddl(result, problem) -> list[tuple[str, ...]]:
+    steps = []
+    for st in result.plan[:-1]:
+        steps.append((st.action.id,) + tuple(problem.names.pddl(st.args[r]) for r in st.action.args))
+    steps.append((problem.target.name,) + problem.target_args)
+    return steps
+
+
+def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
+               knowledge_file: str | None = None, timeout: float = 120.0,
+               max_depth: int = 30) -> CaseResult:
+    """Run the whole cross-check on one problem (see module docstring)."""
+    from secplan.pddl.compile import compile_problem, domain_pddl, problem_pddl
+    from secplan.pddl.planners import OPTIMAL, run_planner
+    from secplan.pddl.validate import simulate_plan, trace_problem
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.planner import plan
+    from secplan.sec.scene import scene_from_dict
+
+    onto = load_ontology(list(overlays))
+    kn = load_knowledge(knowledge_file, ontology=onto) if case.knowledge else None
+    scene = scene_from_dict(case.scene, source=case.name)
+    t0 = time.perf_counter()
+    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout)
+    t_native = time.perf_counter() - t0
+    native = {"status": res.status, "length": len(res.plan) if res.solved else None,
+              "seconds": t_native, "expanded": res.expanded,
+              "plan": [s.label() for s in res.plan]}
+    out = CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
+    t0 = time.perf_counter()
+    prob = compile_problem(scene, case.goal, onto, kn)
+    dom_text, prob_text = domain_pddl(prob.domain), problem_pddl(prob)
+    out.seconds["compile"] = time.perf_counter() - t0
+    out.seconds["native"] = t_native
+    undecided = res.status == "limit"
+    with tempfile.TemporaryDirectory(prefix="secplan-x-") as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(dom_text)
+        p.write_text(prob_text)
+        for name in planners:
+            r = run_planner(name, d, p, timeout=timeout)
+            info = {"status": r.status, "length": r.length, "seconds": r.seconds + out.seconds["compile"],
+                    "expanded": r.expanded, "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in r.plan],
+                    "message": r.message}
+            if r.status == "solved":
+                v = simulate_plan(scene, case.goal, onto, r.plan, kn)
+                info["native_check"] = v.message()
+                if not v.valid:
+                    out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
+                if res.status == "unsolvable":
+                    out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
+                elif res.solved and OPTIMAL[name] and r.length != len(res.plan):
+                    out.problems.append(f"{name} optimal length {r.length} != native {len(res.plan)}")
+            elif r.status == "unsolvable":
+                if res.solved:
+                    out.problems.append(f"{name} says unsolvable; native found {len(res.plan)} steps")
+            elif r.status in ("timeout", "error"):
+                undecided = True
+                if r.status == "error":
+                    out.problems.append(f"{name} failed: {r.message}")
+            out.planners[name] = info
+        if res.solved:
+            steps = _plan_to_pddl(res, prob)
+            td, tp = trace_problem(prob, steps)
+            d.write_text(td)
+            p.write_text(tp)
+            tr = run_planner("fast-downward-opt", d, p, timeout=timeout)
+            if tr.status == "solved":
+                out.native_on_pddl = "valid"
+            elif tr.status == "unsolvable":
+                out.native_on_pddl = "invalid"
+                out.problems.append("the native plan is not a plan of the PDDL problem")
+            else:
+                out.native_on_pddl = "undecided"
+                undecided = True
+    if any("failed:" in p for p in out.problems) and all("failed:" in p for p in out.problems):
+        out.verdict = "undecided"
+    elif out.problems:
+        out.verdict = "disagree"
+    elif undecided:
+        out.verdict = "undecided"
+    return out
+
+
+def _run(args) -> CaseResult:
+    case, planners, kw = args
+    return check_case(case, planners, **kw)
+
+
+def crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
+               progress: Callable[[CaseResult], None] | None = None, **kw: Any) -> list[CaseResult]:
+    """Check every case, ``jobs`` processes in parallel; results in the order of ``cases``."""
+    if jobs < 1:
+        raise InputError(f"--jobs: expected a positive number, got {jobs}")
+    results: dict[int, CaseResult] = {}
+    if jobs == 1:
+        for i, c in enumerate(cases):
+            results[i] = _run((c, planners, kw))
+            if progress:
+                progress(results[i])
+    else:
+        with ProcessPoolExecutor(max_workers=jobs) as pool:
+            futs = {pool.submit(_run, (c, planners, kw)): i for i, c in enumerate(cases)}
+            for fut in as_completed(futs):
+                results[futs[fut]] = fut.result()
+                if progress:
+                    progress(results[futs[fut]])
+    return [results[i] for i in range(len(cases))]
+
+
+def write_reproduction(case: Case, result: CaseResult, folder: str | Path) -> Path:
+    """A minimal reproduction of a disagreement: scene, goal and every plan."""
+    import yaml
+    from secplan.pddl.names import sanitise
+
+    out = Path(folder) / sanitise(case.name)
+    scene = dict(case.scene)
+    scene["goal"] = case.goal
+    write_text(out / "scene.yaml", yaml.safe_dump(scene, sort_keys=False))
+    lines = [f"goal: {case.goal}", f"knowledge: {case.knowledge}", *result.problems]
+    write_text(out / "README.txt", "\n".join(lines) + "\n")
+    write_text(out / "native.plan", "\n".join(result.native["plan"]) + "\n")
+    for name, info in result.planners.items():
+        write_text(out / f"{name}.plan", "\n".join(f"({s})" for s in info["plan"]) + "\n")
+    return out
+
+
+def results_json(results: Sequence[CaseResult]) -> str:
+    return json.dumps([asdict(r) for r in results], indent=2)
