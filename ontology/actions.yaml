@@ -543,7 +543,7 @@ actions:
     sec:
       hand-main:              N T T T N
       main-primary:           T T N N N
-      main-secondary_support: "* N N T T"
+      main-secondary_support: "* * N T T"
       secondary-main:         N N N A A
     structure_pre: {main: [yes, yes, no], secondary: [yes, no, no]}
     structure_post: [yes, yes, no]

@@ -129,7 +129,7 @@ def test_recognition_reports_equal_templates_as_ties(ontology):
 
 def test_executions_match_their_own_templates(ontology):
     """Every action executed on the kinematic cell yields an SEC its template matches (the
-    loop relies on this); put_over is a known gap of the cell (see docs/robot.md)."""
+    loop relies on this)."""
     from secplan.robot.recognition import record_execution
 
     failing = []
@@ -137,7 +137,7 @@ def test_executions_match_their_own_templates(ontology):
         frames, roles = record_execution(action)
         if not match(frames, action, roles).ok:
             failing.append(action.id)
-    assert failing == ["put_over"]
+    assert failing == []
 
 
 def test_recognition_of_executions_up_to_equal_templates(ontology):
