@@ -54,6 +54,19 @@ def test_board_onto_plate_end_to_end_in_the_sim(ontology):
         cell.close()
 
 
+@pytest.mark.parametrize("name", ["cut_cucumber", "pour_into_bowl", "push_apple_to_pedestal"])
+def test_other_thesis_scenarios_end_to_end_in_the_sim(name, ontology):
+    scene = load_scene(EXAMPLES / f"{name}.yaml")
+    cell = SimCell(scene, dmp=False)
+    try:
+        res = run_loop(cell, scene.goal, ontology)
+        assert res.status == "done", res.reason
+        assert res.final == plan(scene, scene.goal, ontology).to_json()["final"]
+        assert cell.perceive().relations() == res.final  # the cameras see the goal reached
+    finally:
+        cell.close()
+
+
 def test_dropped_board_falls_and_is_replanned_in_the_sim(ontology):
     scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
     cell = SimCell(scene, dmp=False)
