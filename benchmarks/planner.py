@@ -46,16 +46,6 @@ def timed(fn, repeats: int = 5) -> tuple[float, object]:
     return statistics.median(times), out
 
 
-def tower_scene(height: int, clutter: int) -> dict:
-    objs = ["table", "board", "plate"] + [f"block{i}" for i in range(height)]
-    rel = ["board on table", "plate on table", "block0 on board"]
-    rel += [f"block{i} on block{i - 1}" for i in range(1, height)]
-    for k in range(clutter):
-        objs.append(f"cup{k}")
-        rel.append(f"cup{k} on table")
-    return {"objects": objs, "supports": ["table"], "relations": rel}
-
-
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, default=4, help="problems per family and size")
@@ -162,7 +152,7 @@ def main() -> int:
            "| objects | generated | seconds | generated/s |", "|---|---|---|---|"]
     print("generation rate")
     for height, clutter in [(3, 3), (5, 4), (6, 7)]:
-        s = scene_from_dict(tower_scene(height, clutter))
+        s = scene_from_dict(board_tower(height, clutter))
         t = time.perf_counter()
         r = plan(s, "put_on_top(board, plate)", onto, search="bfs", max_nodes=3000, timeout=120)
         dt = time.perf_counter() - t
@@ -170,7 +160,7 @@ def main() -> int:
         md.append(f"| {len(s.names)} | {r.generated} | {dt:.2f} | {r.generated / dt:,.0f} |")
 
     # -- the 12-object, 6-action scene ------------------------------------------------------
-    s = scene_from_dict(tower_scene(5, 4))
+    s = scene_from_dict(board_tower(5, 4))
     t_opt, r = timed(lambda: plan(s, "put_on_top(board, plate)", onto), 5)
     md += ["", "### 12 objects, 6 actions (target: optimal in < 1 s)", "",
            "A tower of 5 blocks on a board, 4 cups around, goal `put_on_top(board, plate)`:", "",

@@ -41,6 +41,24 @@ class Generated(NamedTuple):
     knowledge: bool
 
 
+def board_tower(height: int, clutter: int = 0) -> dict[str, Any]:
+    """A fixed worst case: ``height`` blocks stacked on a board, a free plate and ``clutter``
+    cups on the table; with goal ``put_on_top(board, plate)`` it needs ``height + 1`` actions.
+
+    >>> len(board_tower(5, 4)["objects"])
+    12
+    """
+    objs = ["table", "board", "plate"] + [f"block{i}" for i in range(height)]
+    rel = ["board on table", "plate on table"]
+    if height:
+        rel.append("block0 on board")
+    rel += [f"block{i} on block{i - 1}" for i in range(1, height)]
+    for k in range(clutter):
+        objs.append(f"cup{k}")
+        rel.append(f"cup{k} on table")
+    return {"objects": objs, "supports": ["table"], "relations": rel}
+
+
 def _rng(rng_or_seed: Any) -> random.Random:
     if isinstance(rng_or_seed, random.Random):
         return rng_or_seed

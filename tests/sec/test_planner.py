@@ -6,6 +6,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from sec_strategies import scenes_with_goal  # type: ignore[import-not-found]
 from secplan.sec.engine import try_action
+from secplan.sec.generate import board_tower
 from secplan.sec.planner import plan
 from secplan.sec.scene import scene_from_dict
 from secplan.sec.state import Analysis
@@ -74,14 +75,7 @@ relations: ["red_apple on cutting_board", "green_apple on cutting_board",
     assert labels(r)[0] == "put_on_top(green_apple, table)"
 
 
-def _tower(height: int, clutter: int = 0) -> dict:
-    objs = ["table", "board", "plate"] + [f"block{i}" for i in range(height)]
-    rel = ["board on table", "plate on table", "block0 on board"]
-    rel += [f"block{i} on block{i - 1}" for i in range(1, height)]
-    for k in range(clutter):
-        objs.append(f"cup{k}")
-        rel.append(f"cup{k} on table")
-    return {"objects": objs, "supports": ["table"], "relations": rel}
+_tower = board_tower
 
 
 @pytest.mark.parametrize("height", [1, 2, 3, 4])
