@@ -29,6 +29,17 @@ def test_thesis_scenarios_agree_with_fast_downward(example):
         assert r.planners["fast-downward-opt"]["length"] == r.native["length"]
 
 
+def test_symbolic_layer_gives_the_native_knowledge_plan(example):
+    """With the knowledge rules in the domain, Fast Downward plays the thesis's symbolic
+    planner (Fig. 3.22) and returns the native cucumber plan step for step: action costs
+    1000 + number break ties between equally long plans as the native planner does here."""
+    (r,) = cc.crosscheck([_case(example, "cut_cucumber", True)], ["fast-downward-opt"], jobs=1,
+                         timeout=120)
+    fd_plan = [step.split()[0].removeprefix("goal-") for step in r.planners["fast-downward-opt"]["plan"]]
+    assert fd_plan == [step.split("(")[0] for step in r.native["plan"]]
+    assert fd_plan == ["put_on_top", "put_on_top", "cut"]
+
+
 @settings(max_examples=3, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(seed=st.integers(0, 10**6), family=st.sampled_from(["tower", "clutter", "container", "unsolvable"]))
 def test_generated_small_problems_agree(seed, family):
