@@ -1,8 +1,8 @@
 """Render a plan as a storyboard of scene graphs (SVG or PNG, needs matplotlib).
 
-One panel per keyframe of the plan: the start scene and the scene after each action. Objects
-are drawn by level (supports at the bottom), touching relations as lines; relations that the
-step just made are red, relations it just broke are dashed grey.
+One panel per keyframe of the plan: the start scene and the scene after each action. Every
+object keeps its column in all panels and is drawn at its level (supports at the bottom);
+touching relations are lines, those the step just made red, those it just broke dashed grey.
 """
 
 from __future__ import annotations
@@ -13,16 +13,24 @@ from pathlib import Path
 from secplan.sec.state import Analysis, State, World, bits
 
 
-def _layout(world: World, state: State) -> dict[int, tuple[float, float]]:
+def _layout(world: World, state: State, columns: dict[int, float]) -> dict[int, tuple[float, float]]:
+    """Objects keep their column in every panel (``columns``); the row is the level."""
     an = Analysis(state, world.supports)
-    by_level: dict[int, list[int]] = {}
-    for i in bits(an.present):
-        by_level.setdefault(an.level[i], []).append(i)
-    pos = {}
-    for lv, objs in by_level.items():
-        for k, i in enumerate(sorted(objs)):
-            pos[i] = (k - (len(objs) - 1) / 2, float(lv))
-    return pos
+    return {i: (columns.get(i, 0.0), float(an.level[i])) for i in bits(an.present)}
+
+
+def _columns(world: World, states: list[State]) -> dict[int, float]:
+    """One fixed x position per object over the whole plan: supports in the middle, the other
+    objects side by side in id order."""
+    n = max(len(s.adj) for s in states)
+    movers = [i for i in range(n) if not world.is_support(i)]
+    width = 5.0
+    step = width / max(1, len(movers) - 1) if len(movers) > 1 else 0.0
+    cols = {i: -width / 2 + k * step if len(movers) > 1 else 0.0 for k, i in enumerate(movers)}
+    for i in range(n):
+        if world.is_support(i):
+            cols[i] = 0.0
+    return cols
 
 
 def render_plan(scene, result, path: str) -> Path:
@@ -39,9 +47,10 @@ def render_plan(scene, result, path: str) -> Path:
     for step in result.plan:
         frames.append((step.after, step.label(), step.before))
     fig, axes = plt.subplots(1, len(frames), figsize=(3.2 * len(frames), 3.4), squeeze=False)
+    columns = _columns(world, [f[0] for f in frames])
     for ax, (state, title, before) in zip(axes[0], frames):
         names = world.all_names(state)
-        pos = _layout(world, state)
+        pos = _layout(world, state, columns)
         for i in range(len(state.adj)):
             for j in bits(state.adj[i] >> (i + 1)):
                 j += i + 1
@@ -64,7 +73,7 @@ def render_plan(scene, result, path: str) -> Path:
             ax.text(x, y, names[i].replace("_", "\n"), ha="center", va="center", fontsize=7,
                     zorder=3)
         ax.set_title(title, fontsize=8)
-        ax.set_xlim(-3, 3)
+        ax.set_xlim(-3.2, 3.2)
         ax.set_ylim(-0.8, max([y for _, y in pos.values()] + [2]) + 0.8)
         ax.axis("off")
     fig.suptitle(f"{scene.name}: {result.goal}", fontsize=10)
