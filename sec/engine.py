@@ -26,7 +26,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from secplan.sec.ontology import HAND, Action
+from secplan.sec.ontology import Action
 from secplan.sec.state import Analysis, State, World, bits, structure_bits, structures_of_bits
 
 ROLE_ORDER = ("rests_on", "ground", "contents", "new", "touching")
@@ -226,19 +226,6 @@ def _layer2(c: Compiled, world: World, state: State, an: Analysis, b: list,
     return None
 
 
-def check_layer1(action: Action, world: World, state: State, b: Binding) -> Denial | None:
-    """The first keyframe of every non-hand row must hold in ``state``."""
-    c = compiled(action)
-    return _layer1(c, world, state, [b.get(r, ()) for r in c.roles], True)
-
-
-def check_layer2(action: Action, world: World, state: State, an: Analysis,
-                 b: Binding) -> Denial | None:
-    """Every role with a structure precondition has only allowed structures."""
-    c = compiled(action)
-    return _layer2(c, world, state, an, [b.get(r, ()) for r in c.roles], True)
-
-
 def _structure_words(structs: Sequence[int]) -> str:
     words = {1: "alone on its support", 2: "something beside it", 3: "something on top of it"}
     return "; ".join(words[s] for s in structs)
@@ -320,12 +307,6 @@ def _effect(c: Compiled, world: World, new: State, b: list,
     return None, an
 
 
-def check_effect(action: Action, world: World, new: State, b: Binding) -> tuple[Denial | None, Analysis]:
-    """The outcome must keep everything supported and give main an allowed structure."""
-    c = compiled(action)
-    return _effect(c, world, new, [b.get(r, ()) for r in c.roles], True)
-
-
 @dataclass
 class Outcome:
     """Result of :func:`try_action`."""
@@ -403,8 +384,3 @@ def try_action(action: Action, world: World, state: State, an: Analysis,
     c = compiled(action)
     return try_args(c, world, state, an, [args[r] for r in action.args], knowledge,
                     simulate=simulate, explain=explain)
-
-
-def hand_rows(action: Action) -> list:
-    """Template rows that involve the hand (used for recognition, not for the scene)."""
-    return [r for r in action.rows if HAND in (r.a, r.b)]

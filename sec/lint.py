@@ -68,9 +68,10 @@ def canonical_check(action: Action) -> str | None:
 def lint_actions(actions: Sequence[Action]) -> list[dict[str, str]]:
     problems = []
     for a in actions:
-        for msg in check_action(a):
+        found = check_action(a)
+        for msg in found:
             problems.append({"where": a.source, "action": a.id, "message": msg})
-        if not check_action(a):
+        if not found:  # the canonical run needs a structurally sound template
             msg = canonical_check(a)
             if msg:
                 problems.append({"where": a.source, "action": a.id, "message": msg})

@@ -357,12 +357,3 @@ def _builtin_line(aid: str) -> str:
             if m:
                 _BUILTIN_LINES[m.group(1)] = i
     return f"ontology/actions.yaml:{_BUILTIN_LINES.get(aid, 0)}"
-
-
-def parse_ontology_file(path: str | Path) -> list[Action]:
-    """Parse one ontology file on its own (for lint); entries must be complete actions."""
-    data, src = _read(path)
-    out = []
-    for e in data["actions"]:
-        out.append(_parse_action(e, yamlio.line_of(src, f"id: {e['id']}")))
-    return out

@@ -30,7 +30,7 @@ from secplan.sec.engine import Binding, compiled, successor, try_args
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
 
-ALL_STRUCTURES = S1_S2_S3 = 7
+ALL_STRUCTURES = 7  # structure bits of 1, 2 and 3: no structure precondition
 
 
 @dataclass(frozen=True)
@@ -100,9 +100,9 @@ class PlanningTask:
         for a in self.actions:
             others = []
             for role in a.args[1:]:
-                allowed = structure_bits(a.structure_pre[role]) if role in a.structure_pre else 7
+                allowed = structure_bits(a.structure_pre[role]) if role in a.structure_pre else ALL_STRUCTURES
                 others.append((role, allowed, a.roles[role].kind == "arg_or_support"))
-            main_mask = structure_bits(a.structure_pre["main"]) if "main" in a.structure_pre else 7
+            main_mask = structure_bits(a.structure_pre["main"]) if "main" in a.structure_pre else ALL_STRUCTURES
             self._plan_actions.append((a, compiled(a), main_mask, others))
         self._cache: dict[State, Analysis] = {}
         self._goal_cache: dict[State, tuple | None] = {}
