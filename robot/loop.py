@@ -97,6 +97,17 @@ def _tick(timings: dict, key: str, t0: float) -> float:
     return t
 
 
+def _escalate(res: RunResult, cell, rec: Recorder, status: str, reason: str) -> RunResult:
+    """Stop the loop with ``status``: the cell puts down what it holds, the scene it then sees
+    is the final one, and the error goes up to the human (Fig. 3.11)."""
+    res.status = status
+    res.reason = reason
+    cell.recover()
+    res.final = cell.perceive().relations()
+    rec.close()
+    return res
+
+
 def run_loop(cell, goal: str, ontology, *, knowledge=None, fault=None, max_replans: int = 4,
              recorder: Recorder | None = None, progress: Callable[[str], None] | None = None,
              max_depth: int = 10, timeout: float = 60.0) -> RunResult:
@@ -152,19 +163,10 @@ def run_loop(cell, goal: str, ontology, *, knowledge=None, fault=None, max_repla
             ok, reason = _execute_step(cell, step, scene, fault, rec, tm)
             res.executed.append({"action": step.label(), "ok": ok, **({"reason": reason} if reason else {})})
             if not ok and reason.startswith("unreachable"):
-                res.status = "unreachable"
-                res.reason = f"{step.label()}: {reason}"
-                cell.recover()
-                res.final = cell.perceive().relations()
-                rec.close()
-                return res
+                return _escalate(res, cell, rec, "unreachable", f"{step.label()}: {reason}")
             if not ok and reason == last_failure:
-                res.status = "failed"
-                res.reason = f"{step.label()} failed again after replanning: {reason}"
-                cell.recover()
-                res.final = cell.perceive().relations()
-                rec.close()
-                return res
+                return _escalate(res, cell, rec, "failed",
+                                 f"{step.label()} failed again after replanning: {reason}")
             if not ok:
                 last_failure = reason
                 rec.log(f"{step.label()} failed: {reason}; replanning")
