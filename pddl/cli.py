@@ -235,6 +235,13 @@ def _crosscheck(args) -> int:
         Console().print(t)
         counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
         print(f"{counts['agree']} agree, {counts['disagree']} disagree, {counts['undecided']} undecided")
+        for p in planners:
+            pairs = [(r.native.get("cost"), r.planners[p]["cost"]) for r in results
+                     if r.native.get("cost") is not None and r.planners[p]["cost"] is not None]
+            if pairs:
+                same = sum(a == b for a, b in pairs)
+                print(f"{p}: plan cost equal to the native plan's on {same} of {len(pairs)} solved "
+                      f"problems (the rest: a cheaper choice among equally short plans)")
         for c, r in bad:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:

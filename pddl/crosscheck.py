@@ -8,9 +8,13 @@ For every problem (scene + goal, knowledge rules on or off):
 3. every PDDL plan is run through the native simulator (:func:`simulate_plan`);
 4. the native plan is checked on the PDDL semantics: Fast Downward must find a plan for the
    problem restricted to exactly the native steps (:func:`trace_problem`);
-5. optimal planners must report the native length; unsolvable must be unsolvable for all.
+5. optimal planners must report the native length; unsolvable must be unsolvable for all;
+6. an optimal planner's plan cost (``1000 + action number`` per step, the domain's metric) may
+   be lower than the native plan's - the native ranking breaks ties between equally short plans
+   by more than action numbers - but never higher, since the native plan is a plan of the PDDL
+   problem too.
 
-A disagreement is any failure of 3-5. A planner timeout or a native search limit leaves the
+A disagreement is any failure of 3-6. A planner timeout or a native search limit leaves the
 problem *undecided* (reported, not a disagreement).
 """
 
@@ -63,6 +67,13 @@ def _plan_to_pddl(result, problem) -> list[tuple[str, ...]]:
     return steps
 
 
+def plan_cost(problem, steps: Sequence[Sequence[str]]) -> int:
+    """Cost of a PDDL plan (``(schema, arg, ...)`` steps) under the domain's metric."""
+    from secplan.pddl.compile import action_cost
+
+    return sum(action_cost(problem.domain.schema(step[0]).action) for step in steps)
+
+
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
                max_depth: int = 30) -> CaseResult:
@@ -97,7 +108,9 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
         p.write_text(prob_text)
         for name in planners:
             r = run_planner(name, d, p, timeout=timeout)
-            info = {"status": r.status, "length": r.length, "seconds": r.seconds + out.seconds["compile"],
+            info = {"status": r.status, "length": r.length,
+                    "cost": plan_cost(prob, r.plan) if r.status == "solved" else None,
+                    "seconds": r.seconds + out.seconds["compile"],
                     "expanded": r.expanded, "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in r.plan],
                     "message": r.message}
             if r.status == "solved":
@@ -119,12 +132,17 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
             out.planners[name] = info
         if res.solved:
             steps = _plan_to_pddl(res, prob)
+            out.native["cost"] = plan_cost(prob, steps)
             td, tp = trace_problem(prob, steps)
             d.write_text(td)
             p.write_text(tp)
             tr = run_planner("fast-downward-opt", d, p, timeout=timeout)
             if tr.status == "solved":
                 out.native_on_pddl = "valid"
+                for name, info in out.planners.items():
+                    if OPTIMAL[name] and info["cost"] is not None and info["cost"] > out.native["cost"]:
+                        out.problems.append(f"{name} optimal cost {info['cost']} > native plan's cost "
+                                            f"{out.native['cost']}")
             elif tr.status == "unsolvable":
                 out.native_on_pddl = "invalid"
                 out.problems.append("the native plan is not a plan of the PDDL problem")

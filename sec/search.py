@@ -179,18 +179,23 @@ def _path(parent: dict, state: Hashable) -> list[tuple[tuple, int, Any, Any]]:
 def all_plans(task: Task, limits: Limits, max_solutions: int = 50) -> SearchResult:
     """Every plan up to ``limits.max_depth`` actions, best first (thesis: "all solutions").
 
-    Depth-first enumeration; within a branch no state repeats (loop detection) and a branch
-    ends where the target first applies. Ranking as in :func:`best_first`. Stops after
-    ``max_solutions`` plans or at the node/time budget (then ``limit`` says which).
+    Iterative deepening over the plan length: depth-first enumeration of the plans of exactly
+    1, 2, 3, ... actions; within a branch no state repeats (loop detection) and a branch ends
+    where the target first applies. Going by length means that when ``max_solutions`` plans are
+    reached, the ones returned are the best ``max_solutions`` of all (ranking as in
+    :func:`best_first`), never an arbitrary deep-first sample. Stops after the length at which
+    ``max_solutions`` plans exist (``limit == "max-solutions"`` when some were cut), when no
+    branch is longer than the current bound (every plan found), or at the node/time budget.
     """
     t0 = time.perf_counter()
     found: list[tuple[tuple, list]] = []
     expanded = generated = 0
     limit: str | None = None
     on_branch: set = {task.initial}
+    cut = False  # did the current bound stop a branch that might go on?
 
-    def dfs(state, path, changed, keys):
-        nonlocal expanded, generated, limit
+    def dfs(state, path, changed, keys, bound):
+        nonlocal expanded, generated, limit, cut
         if limit is not None:
             return
         if limits.max_nodes is not None and expanded >= limits.max_nodes:
@@ -202,26 +207,37 @@ def all_plans(task: Task, limits: Limits, max_solutions: int = 50) -> SearchResu
         expanded += 1
         g = task.goal_step(state)
         if g is not None:
-            gkey, gchanged, payload = g
-            full = path + [(gkey, gchanged, None, payload)]
-            found.append(((len(full), changed + gchanged, keys + (gkey,)), full))
-            if len(found) >= max_solutions:
-                limit = "max-solutions"
+            if len(path) + 1 == bound:
+                gkey, gchanged, payload = g
+                full = path + [(gkey, gchanged, None, payload)]
+                found.append(((len(full), changed + gchanged, keys + (gkey,)), full))
             return
-        if len(path) + 1 >= limits.max_depth:
+        if len(path) + 1 >= bound:
+            cut = True
             return
         for key, c, nxt, payload in task.successors(state):
             generated += 1
             if nxt in on_branch:
                 continue
             on_branch.add(nxt)
-            dfs(nxt, path + [(key, c, nxt, payload)], changed + c, keys + (key,))
+            dfs(nxt, path + [(key, c, nxt, payload)], changed + c, keys + (key,), bound)
             on_branch.discard(nxt)
             if limit is not None:
                 return
 
-    dfs(task.initial, [], 0, ())
+    for bound in range(1, limits.max_depth + 1):
+        cut = False
+        dfs(task.initial, [], 0, (), bound)
+        if limit is not None or not cut:
+            break
+        if len(found) >= max_solutions:
+            break
     found.sort(key=lambda item: item[0])
+    if len(found) > max_solutions:
+        found = found[:max_solutions]
+        limit = limit or "max-solutions"
+    elif len(found) == max_solutions and cut and limit is None:
+        limit = "max-solutions"
     sols = [p for _, p in found]
     status = "solved" if sols else ("limit" if limit else "unsolvable")
     return SearchResult(status, sols[0] if sols else [], limit, expanded, generated,

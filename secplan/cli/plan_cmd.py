@@ -130,4 +130,8 @@ def _print(result, scene) -> None:
         print(f"  {i}. {step.label():<40} {ch}")
     for k, alt in enumerate(result.alternatives, 2):
         print(f"  alternative {k}: " + " ; ".join(s.label() for s in alt))
+    if result.limit == "max-solutions":
+        print(f"  (the {len(result.alternatives) + 1} best plans; more exist: raise --max-solutions)")
+    elif result.limit:
+        print(f"  (listing stopped at the {result.limit} limit: longer plans were not enumerated)")
     print(f"  ({st})")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 from sec_strategies import scenes_with_goal  # type: ignore[import-not-found]
 from secplan.sec.engine import try_action
 from secplan.sec.generate import board_tower
@@ -143,6 +144,36 @@ def test_all_solutions_are_ranked(example, ontology):
     assert labels(r) == ["put_on_top(red_apple, table)", "put_on_top(green_apple, table)",
                          "put_on_top(cutting_board, plate)"]
     assert len(plans) > 2  # other orders and destinations of the apples rank lower
+
+
+def test_all_solutions_at_the_default_limits_start_with_the_best_plan(example, ontology):
+    """With the CLI's defaults (depth 30, 50 plans) the listing holds the 50 best plans, not the
+    first 50 a depth-first walk meets (those were 6-9 actions long)."""
+    best = plan(example("board_onto_plate"), "put_on_top(cutting_board, plate)", ontology)
+    r = plan(example("board_onto_plate"), "put_on_top(cutting_board, plate)", ontology,
+             all_solutions=True, max_solutions=50)
+    assert labels(r) == labels(best)
+    plans = [r.plan] + r.alternatives
+    assert len(plans) == 50 and r.limit == "max-solutions"
+    assert [len(p) for p in plans] == sorted(len(p) for p in plans)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(scenes_with_goal(), st.integers(1, 6))
+def test_a_shorter_listing_is_a_prefix_of_a_longer_one(case, k):
+    """Best-first listing: the k best plans are the first k of any longer listing, and the
+    first is the A* plan."""
+    from secplan.sec.ontology import load_ontology
+
+    onto = load_ontology()
+    data, goal = case
+    s = scene_from_dict(data)
+    few = plan(s, goal, onto, all_solutions=True, max_depth=4, max_solutions=k)
+    more = plan(s, goal, onto, all_solutions=True, max_depth=4, max_solutions=k + 5)
+    key = lambda r: [[st_.label() for st_ in p] for p in ([r.plan] + r.alternatives) if p]  # noqa: E731
+    assert key(few) == key(more)[:len(key(few))]
+    if few.solved:
+        assert labels(few) == labels(plan(s, goal, onto, max_depth=4))
 
 
 @pytest.mark.parametrize("goal,match", [
