@@ -99,13 +99,10 @@ def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
                str(Path(domain_file).resolve()), str(Path(problem_file).resolve()),
                *TRANSLATE, "--search-options", *_search(planner)]
         t0 = time.perf_counter()
-        try:
-            proc = subprocess.run(cmd, cwd=tmp, capture_output=True, text=True, timeout=timeout, check=False,
-                                  env={**os.environ, "PYTHONHASHSEED": "0"})
-        except subprocess.TimeoutExpired:
+        code, out = _run_group(cmd, tmp, timeout)
+        if code is None:
             return PlannerResult(planner, "timeout", seconds=time.perf_counter() - t0)
         seconds = time.perf_counter() - t0
-        out = proc.stdout + proc.stderr
         expanded = _last_int(r"Expanded (\d+) state", out)
         peak = _max_int(r"Peak memory: (\d+) KB", out)
         tpeak = _max_int(r"Translator peak memory: (\d+) KB", out)
@@ -115,13 +112,43 @@ def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
         if plan_file.exists():
             res.status = "solved"
             res.plan = parse_plan_text(plan_file.read_text(), str(plan_file))
-        elif proc.returncode in (11, 12) or "Search stopped without finding a solution" in out \
+        elif code in (11, 12) or "Search stopped without finding a solution" in out \
                 or "No solution" in out or "unsolvable" in out.lower():
             res.status = "unsolvable"
         else:
             tail = [ln for ln in out.splitlines() if ln.strip()][-3:]
-            res.message = f"exit code {proc.returncode}: " + " | ".join(tail)
+            res.message = f"exit code {code}: " + " | ".join(tail)
         return res
+
+
+def _run_group(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, str]:
+    """Run a planner in its own process group; on timeout kill the whole group.
+
+    The driver scripts start the translator and the search as child processes; killing only
+    the driver (what ``subprocess.run(timeout=...)`` does) leaves the search running as an
+    orphan that keeps a core busy. Returns ``(exit code, stdout + stderr)``, or ``(None, "")``
+    on timeout.
+    """
+    import signal
+
+    proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            env={**os.environ, "PYTHONHASHSEED": "0"}, start_new_session=True)
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        proc.communicate()
+        return None, ""
+    except BaseException:  # Ctrl-C or a cancelled worker: leave no planner behind
+        try:
+            os.killpg(proc.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        raise
+    return proc.returncode, out
 
 
 def _last_int(pattern: str, text: str) -> int | None:
