@@ -232,7 +232,7 @@ def _crosscheck(args) -> int:
                 cells.append(_cell(i["status"], i["length"], i["seconds"]))
             cells += [r.native_on_pddl, r.verdict]
             t.add_row(*cells)
-        Console().print(t)
+        Console(width=None if sys.stdout.isatty() else 160).print(t)
         counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
         print(f"{counts['agree']} agree, {counts['disagree']} disagree, {counts['undecided']} undecided")
         for p in planners:
@@ -240,8 +240,8 @@ def _crosscheck(args) -> int:
                      if r.native.get("cost") is not None and r.planners[p]["cost"] is not None]
             if pairs:
                 same = sum(a == b for a, b in pairs)
-                print(f"{p}: plan cost equal to the native plan's on {same} of {len(pairs)} solved "
-                      f"problems (the rest: a cheaper choice among equally short plans)")
+                rest = "" if same == len(pairs) else " (the rest: a cheaper choice among equally short plans)"
+                print(f"{p}: plan cost equal to the native plan's on {same} of {len(pairs)} solved problems{rest}")
         for c, r in bad:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:
