@@ -1,6 +1,7 @@
 """Benchmark of the geometric reasoning and the relations on synthetic scenes with ground truth.
 
 Run:  .venv/bin/python benchmarks/geometry.py [--scenes N] [--quick]
+      .venv/bin/python benchmarks/geometry.py --relations 200 227   (relations only, other seeds)
 
 Writes the ``geometry`` section of docs/benchmarks.md and pictures under docs/img/geometry/.
 For each setting of noise (scale of the Xtion-like model; 1 = Xtion) and point density
@@ -147,11 +148,39 @@ def pictures(console: Console) -> list[str]:
     return lines
 
 
+def relation_report(first: int, last: int, *, noise: float = 1.0, views: int = 1) -> int:
+    """Print relation precision / recall / F1 over seeds ``first..last`` and every miss.
+
+    For developing the relation rules on scenes other than the benchmark's (seeds 100 and
+    up); writes nothing.
+    """
+    total = SetScore(0, 0, 0)
+    for seed in range(first, last + 1):
+        scene = make_scene(seed, n_groups=5)
+        clouds = {k: v for k, v in observe(scene, camera_ring(views, seed=seed), noise=noise, seed=seed).items()
+                  if len(v) >= MIN_POINTS}
+        truth = scene_truth(scene)
+        true = {r for r in relation_strings(truth) if r.split()[0] in clouds and r.split()[2] in clouds}
+        got = set(perceive(clouds).scene["relations"])
+        total = total + score_sets(got, true)
+        for r in sorted(true - got):
+            print(f"seed {seed}: missed {r!r}")
+        for r in sorted(got - true):
+            print(f"seed {seed}: extra  {r!r}")
+    print(f"seeds {first}-{last}, noise {noise:g}, {views} view(s): relation P {total.precision:.3f} "
+          f"R {total.recall:.3f} F1 {total.f1:.3f} (tp {total.tp}, fp {total.fp}, fn {total.fn})")
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenes", type=int, default=6, help="scenes per setting (default 6)")
     ap.add_argument("--quick", action="store_true", help="two scenes per setting, no pictures")
+    ap.add_argument("--relations", type=int, nargs=2, metavar=("FIRST", "LAST"),
+                    help="only score the relations on seeds FIRST..LAST and list the misses")
     args = ap.parse_args(argv)
+    if args.relations:
+        return relation_report(*args.relations)
     n_scenes = 2 if args.quick else args.scenes
     console = Console(stderr=True)
     settings = [  # (noise, density, views, methods)

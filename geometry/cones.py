@@ -103,8 +103,12 @@ def clearance(directions: np.ndarray, cones) -> np.ndarray:
     if len(cones) == 0:
         return np.full(len(d), np.pi)
     axes, half = _axes_and_cosines(cones)
-    angles = np.arccos(np.clip(d @ axes.T, -1.0, 1.0))
-    return np.min(angles - half[None, :], axis=1)
+    cos = np.clip(d @ axes.T, -1.0, 1.0)
+    if np.all(half == half[0]):
+        # equal cones (the usual case): the nearest boundary belongs to the nearest axis,
+        # and arccos is decreasing, so one arccos per direction gives the same numbers
+        return np.arccos(np.max(cos, axis=1)) - half[0]
+    return np.min(np.arccos(cos) - half[None, :], axis=1)
 
 
 def free_direction(cones, *, samples: int = 2000, prefer: np.ndarray = UP) -> tuple[np.ndarray, float]:

@@ -64,10 +64,25 @@ def validate_points(
             f"need at least {min_points} distinct points, got {len(distinct)}", where=where
         )
     centred = arr - arr.mean(axis=0)
-    sv = np.linalg.svd(centred, compute_uv=False)
-    if sv[0] <= 1e-12 or sv[1] <= 1e-9 * max(sv[0], 1e-12):
-        raise InputError("all points lie on one line; a surface is needed", where=where)
+    # the squared singular values are the eigenvalues of the 3 x 3 scatter matrix, which
+    # is cheap; only when it leaves the answer in doubt (second eigenvalue under 1e-6 of
+    # the first, far above its rounding error) is the exact SVD of the whole cloud taken
+    ev = np.linalg.eigvalsh(centred.T @ centred)
+    if not (ev[2] > 1e-20 and ev[1] > 1e-6 * ev[2]):
+        sv = np.linalg.svd(centred, compute_uv=False)
+        if sv[0] <= 1e-12 or sv[1] <= 1e-9 * max(sv[0], 1e-12):
+            raise InputError("all points lie on one line; a surface is needed", where=where)
     return np.ascontiguousarray(arr)
+
+
+def box_mask(points: np.ndarray, lo, hi) -> np.ndarray:
+    """Which rows of ``points`` lie in the axis-aligned box ``[lo, hi]`` (bounds included).
+
+    Column by column: several times faster than comparing whole ``(N, 3)`` arrays.
+    """
+    x, y, z = points[:, 0], points[:, 1], points[:, 2]
+    return ((x >= lo[0]) & (x <= hi[0]) & (y >= lo[1]) & (y <= hi[1])
+            & (z >= lo[2]) & (z <= hi[2]))
 
 
 def read_cloud(path: str | os.PathLike[str]) -> np.ndarray:

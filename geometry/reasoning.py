@@ -43,7 +43,7 @@ import numpy as np
 from secplan.errors import InputError
 
 from .cones import UP, BlockedCone, free_direction
-from .pointcloud_io import validate_points
+from .pointcloud_io import box_mask, validate_points
 
 METHODS = ("hybrid", "displacement", "normals")
 DEFAULT_RADIUS = 0.10  # metres: room a hand needs around an object (hardware dependent)
@@ -110,25 +110,73 @@ def prepare_cloud(points, *, where: str = "points", knn: int = 16) -> Cloud:
     The noise is the median, over a sample of about 800 points, of the RMS distance of a
     point's ``knn`` neighbours from their best-fit plane (square root of the smallest
     eigenvalue of their covariance); the spacing is the median nearest-neighbour distance.
+    Exact duplicate points are dropped.
     """
     from scipy.spatial import cKDTree
 
     if int(knn) < 3:
         raise InputError(f"knn: need at least 3 neighbours for a normal, got {knn}")
     pts = validate_points(points, where=where, dedupe=False)
-    tree = cKDTree(pts)
-    if tree.query_pairs(0.0, output_type="ndarray").size:  # exact duplicates: drop them
+    if has_duplicates(pts):
         pts = validate_points(pts, where=where)
-        tree = cKDTree(pts)
+    # an unbalanced, uncompacted tree builds two to three times faster and answers the
+    # same (exact) queries as fast; the answers are the same nearest neighbours
+    tree = cKDTree(pts, balanced_tree=False, compact_nodes=False)
     kk = min(int(knn), len(pts))
     # noise and spacing need only a sample of the neighbourhoods
     probe = np.arange(0, len(pts), max(1, len(pts) // 800))
     dd, nn = tree.query(pts[probe], k=kk)
-    nb = pts[nn] - pts[nn].mean(axis=1, keepdims=True)
-    evals = np.linalg.eigvalsh(np.einsum("nki,nkj->nij", nb, nb) / kk)
-    noise = float(np.median(np.sqrt(np.clip(evals[:, 0], 0.0, None))))
+    cov = neighbourhood_covariance(pts, np.atleast_2d(nn))
+    noise = float(np.median(np.sqrt(np.clip(smallest_eigenvalue(cov), 0.0, None))))
     spacing = float(np.median(dd[:, 1])) if kk > 1 else 0.0
     return Cloud(points=pts, noise=noise, spacing=spacing, tree=tree, knn=kk)
+
+
+def has_duplicates(points: np.ndarray) -> bool:
+    """Whether some row of ``points`` occurs twice (exactly).
+
+    Two equal points share their x, so sorting x alone settles the usual case (no x
+    repeats) in a fraction of the time of a full row sort or a zero-radius pair search;
+    only when some x repeats are whole rows compared, after a lexicographic sort.
+    """
+    xs = np.sort(points[:, 0])
+    if not np.any(xs[1:] == xs[:-1]):
+        return False
+    rows = points[np.lexsort(points.T[::-1])]
+    return bool(np.any(np.all(rows[1:] == rows[:-1], axis=1)))
+
+
+def neighbourhood_covariance(points: np.ndarray, nn: np.ndarray) -> np.ndarray:
+    """Covariance matrices ``(n, 3, 3)`` of the neighbourhoods ``points[nn]`` (``nn``: ``(n, k)``).
+
+    Written out as the six distinct sums of products over coordinate-major arrays, which
+    is several times faster than a batched ``einsum`` for 3 x 3 results.
+    """
+    X = np.ascontiguousarray(points.T)[:, nn]  # (3, n, k)
+    X -= X.mean(axis=2, keepdims=True)
+    x, y, z = X
+    xx, yy, zz = (x * x).sum(1), (y * y).sum(1), (z * z).sum(1)
+    xy, yz, xz = (x * y).sum(1), (y * z).sum(1), (x * z).sum(1)
+    return np.stack([np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1),
+                     np.stack([xz, yz, zz], -1)], -2) / nn.shape[1]
+
+
+def smallest_eigenvalue(cov: np.ndarray) -> np.ndarray:
+    """Smallest eigenvalue of each symmetric 3 x 3 matrix in ``cov`` (closed form).
+
+    The trigonometric solution of the characteristic cubic (Smith 1961): exact up to
+    rounding (relative error ~1e-15 against LAPACK for the neighbourhoods of a cloud) and
+    free of a per-matrix LAPACK call.
+    """
+    a, b, c = cov[:, 0, 0], cov[:, 1, 1], cov[:, 2, 2]
+    d, e, f = cov[:, 0, 1], cov[:, 1, 2], cov[:, 0, 2]
+    q = (a + b + c) / 3.0
+    aq, bq, cq = a - q, b - q, c - q
+    p = np.sqrt((aq * aq + bq * bq + cq * cq + 2.0 * (d * d + e * e + f * f)) / 6.0)
+    ps = np.where(p > 0, p, 1.0)
+    det = aq * (bq * cq - e * e) - d * (d * cq - e * f) + f * (d * e - bq * f)
+    phi = np.arccos(np.clip(det / (2.0 * ps ** 3), -1.0, 1.0)) / 3.0
+    return np.where(p > 0, q + 2.0 * p * np.cos(phi + 2.0 * np.pi / 3.0), q)
 
 
 def local_normals(points: np.ndarray, tree, idx: np.ndarray, knn: int) -> np.ndarray:
@@ -138,9 +186,7 @@ def local_normals(points: np.ndarray, tree, idx: np.ndarray, knn: int) -> np.nda
     points a pair needs is several times faster than for a whole cloud.
     """
     _, nn = tree.query(points[idx], k=knn)
-    nn = np.atleast_2d(nn)
-    nb = points[nn] - points[nn].mean(axis=1, keepdims=True)
-    _, vecs = np.linalg.eigh(np.einsum("nki,nkj->nij", nb, nb))
+    _, vecs = np.linalg.eigh(neighbourhood_covariance(points, np.atleast_2d(nn)))
     return vecs[:, :, 0]
 
 
@@ -271,16 +317,14 @@ def blocked_directions(
 
 def _side_directions(ca: Cloud, cb: Cloud, radius, noise, spacing, bin_width, method):
     """Contact directions seen from A's side (points of A near B), and the robust gap."""
-    # only points of A inside B's bounding box grown by the radius can be near B
-    lo, hi = cb.bounds
-    inside = np.all((ca.points >= lo - radius) & (ca.points <= hi + radius), axis=1)
-    cand = np.flatnonzero(inside)
-    if len(cand) == 0:
-        return None, float("inf")
-    # a short search first (cheap: the tree prunes); the full radius only when it finds little
+    # a short search first (cheap: the tree prunes); the full radius only when it finds
+    # little. Only points of A inside B's bounding box grown by the search bound can have
+    # a neighbour of B within it, so only those are asked.
     bound = min(float(radius), _FIRST_SEARCH)
+    cand = _inside_box(ca.points, cb.bounds, bound)
     dist, idx = cb.tree.query(ca.points[cand], k=1, distance_upper_bound=bound)
     if np.isfinite(dist).sum() < 12 and bound < radius:
+        cand = _inside_box(ca.points, cb.bounds, float(radius))
         dist, idx = cb.tree.query(ca.points[cand], k=1, distance_upper_bound=float(radius))
     near = np.isfinite(dist)
     if not near.any():
@@ -299,6 +343,11 @@ def _side_directions(ca: Cloud, cb: Cloud, radius, noise, spacing, bin_width, me
     if len(close) > _MAX_CONTACT_POINTS:  # an even subsample is plenty for 8 clusters
         close = close[np.linspace(0, len(close) - 1, _MAX_CONTACT_POINTS).astype(int)]
     return _contact_directions(ca, cb, ia[close], ib[close], method), gap
+
+
+def _inside_box(points: np.ndarray, bounds, grow: float) -> np.ndarray:
+    """Indices of the points inside the box ``bounds`` grown by ``grow`` on every side."""
+    return np.flatnonzero(box_mask(points, bounds[0] - grow, bounds[1] + grow))
 
 
 def _below_first_maximum(distances: np.ndarray, bin_width: float, min_points: int = 12) -> np.ndarray:
@@ -407,22 +456,25 @@ def spherical_kmeans(directions: np.ndarray, *, k: int = DEFAULT_K, seed: int = 
     k = max(1, min(int(k), n))
     rng = np.random.default_rng(seed)
     centres = [d[rng.integers(n)]]
+    best = d @ centres[0]  # each direction's largest dot product with a chosen centre
     for _ in range(1, k):
-        gap = np.clip(1.0 - np.max(d @ np.array(centres).T, axis=1), 0.0, None)
+        gap = np.clip(1.0 - best, 0.0, None)
         total = gap.sum()
         if total <= 1e-12:
             break
         centres.append(d[rng.choice(n, p=gap / total)])
+        best = np.maximum(best, d @ centres[-1])
     c = np.array(centres)
+    dT = np.ascontiguousarray(d.T)
     for _ in range(iters):
         assign = np.argmax(d @ c.T, axis=1)
-        new = np.zeros_like(c)
-        np.add.at(new, assign, d)
+        # per-cluster sums of the members (bincount adds in the same order as np.add.at)
+        new = np.stack([np.bincount(assign, weights=col, minlength=len(c)) for col in dT], axis=1)
         norms = np.linalg.norm(new, axis=1)
         empty = norms < 1e-12
         new[~empty] /= norms[~empty, None]
         new[empty] = c[empty]
-        if np.allclose(new, c):
+        if np.all(np.abs(new - c) <= 1e-8 + 1e-5 * np.abs(c)):  # np.allclose, without its overhead
             break
         c = new
     assign = np.argmax(d @ c.T, axis=1)

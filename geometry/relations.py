@@ -7,9 +7,18 @@
   from the clouds themselves (RMS distance to local planes), so the threshold follows the
   sensor;
 * **on / beside** - from the blocked directions: when the mean contact direction from A to
-  B points within 45 degrees of straight down and A's bottom is not below B's, "A on B";
-  within 45 degrees of straight up (and the heights agree), "B on A"; otherwise
-  "A beside B";
+  B points within 45 degrees of straight down and A's bottom is not below B's top around
+  A, "A on B"; within 45 degrees of straight up (and the heights agree), "B on A";
+  otherwise "A beside B" - except that nothing stands beside the support plane: an
+  object touching it with its bottom at the plane's height rests on it;
+* **gravity completion** - nothing floats: an object that no "on" relation holds up rests
+  on the object standing around it (a knife in a block) or else on the one with the
+  highest points around its footprint among those wholly below it, however large the
+  visible gap (the part in between is hidden from the camera);
+* **hidden side contacts** - two objects on the same object, with no relation between
+  them, touch beside when their outlines seen from above (convex hulls in x, y) come
+  within the touching threshold: resting under gravity, an object fills the column
+  under its visible outline, and a contact behind an object is seen by no camera;
 * **the support** - named in ``supports``; else the object whose cloud is a level plane
   (RANSAC, >= 80 % inliers, normal within 15 degrees of z) with the largest area, lying
   below the others; else a level plane found by RANSAC in the unlabelled background
@@ -29,7 +38,7 @@ import yaml
 
 from secplan.errors import InputError
 
-from .pointcloud_io import validate_points, voxel_downsample
+from .pointcloud_io import box_mask, validate_points, voxel_downsample
 from .reasoning import (
     DEFAULT_RADIUS,
     Cloud,
@@ -63,19 +72,54 @@ def touch_threshold(result: PairDirections) -> float:
     return max(2.5 * result.spacing, 4.0 * result.noise)
 
 
-def classify(result: PairDirections, a: Cloud, b: Cloud) -> str | None:
-    """"on" (A on B), "under" (B on A), "beside", or None (not touching)."""
+def classify(result: PairDirections, a: Cloud, b: Cloud, *, b_is_support: bool = False) -> str | None:
+    """"on" (A on B), "under" (B on A), "beside", or None (not touching).
+
+    ``b_is_support``: B is the scene's support plane. Nothing stands *beside* a table top:
+    a touching object whose lowest points lie at or above the plane's height under it
+    rests on it, whatever the contact directions say (a cup's foot seen from the side
+    gives horizontal directions towards the table points next to it).
+    """
     if not result.within_radius or result.gap > touch_threshold(result):
         return None
     axis = result.contact_axis
-    if axis is None:
-        return "beside"
     slack = max(0.01, 3.0 * result.noise)
-    if axis[2] <= -_COS45 and a.bottom >= b.bottom - slack:
+    # "A on B" needs A's lowest points at (or above) B's top around A, not just above
+    # B's bottom: a mug behind a low crate, its foot hidden, shows a rim above the crate
+    # and downward contact directions, but its bottom lies below the crate's top
+    if axis is not None and axis[2] <= -_COS45 and a.bottom >= _top_or_bottom(a, b) - slack:
         return "on"
-    if axis[2] >= _COS45 and b.bottom >= a.bottom - slack:
+    if axis is not None and axis[2] >= _COS45 and b.bottom >= _top_or_bottom(b, a) - slack:
         return "under"
+    if b_is_support:
+        top = top_under(a, b)
+        if top is not None and a.bottom >= top - 3.0 * result.noise:
+            return "on"
     return "beside"
+
+
+def _top_or_bottom(a: Cloud, b: Cloud) -> float:
+    """B's top around A, or B's bottom when B has no points around A's footprint."""
+    top = top_under(a, b)
+    return b.bottom if top is None else top
+
+
+def footprint_mask(a: Cloud, points: np.ndarray) -> np.ndarray:
+    """Which ``points`` lie over A's footprint: its box in x and y, grown by 2 cm or a
+    quarter of its width (the part right under an object is hidden by the object itself,
+    so the points around it have to stand in for it)."""
+    lo, hi = a.bounds
+    grow = max(0.02, 0.25 * float(np.max(hi[:2] - lo[:2])))
+    x, y = points[:, 0], points[:, 1]
+    return (x >= lo[0] - grow) & (x <= hi[0] + grow) & (y >= lo[1] - grow) & (y <= hi[1] + grow)
+
+
+def top_under(a: Cloud, b: Cloud) -> float | None:
+    """Height of B's top around A's footprint (98th percentile of z), None if B is not there."""
+    under = footprint_mask(a, b.points)
+    if under.sum() < 5:
+        return None
+    return float(np.percentile(b.points[under, 2], 98.0))
 
 
 def level_plane(points: np.ndarray, *, threshold: float, seed: int = 0):
@@ -216,7 +260,7 @@ def perceive(
             continue
         ba = mirror(ab)
         pairs[(a, b)], pairs[(b, a)] = ab, ba
-        rel = classify(ab, prepared[a], prepared[b])
+        rel = classify(ab, prepared[a], prepared[b], b_is_support=b in support_names)
         if rel == "on":
             relations.append(f"{a} on {b}")
         elif rel == "under":
@@ -231,7 +275,16 @@ def perceive(
                          "free": [round(float(x), 4) for x in r.free]})
 
     for a, b in _rest_unsupported(prepared, order, support_names, relations):
+        x, y = sorted((a, b))
+        if f"{x} beside {y}" in relations:  # the same contact, read from the clouds alone
+            relations.remove(f"{x} beside {y}")
         relations.append(f"{a} on {b}")
+        for e in esec:
+            if {e["a"], e["b"]} == {a, b}:
+                e["relation"] = "T"
+
+    for a, b in _hidden_side_contacts(prepared, pairs, relations):
+        relations.append(f"{a} beside {b}")
         for e in esec:
             if {e["a"], e["b"]} == {a, b}:
                 e["relation"] = "T"
@@ -260,7 +313,7 @@ def _crop_supports(arrays: dict[str, np.ndarray], extent, supports: list[str], r
         pts = arrays[s]
         keep = np.zeros(len(pts), dtype=bool)
         for lo, hi in others:
-            keep |= np.all((pts >= lo - radius) & (pts <= hi + radius), axis=1)
+            keep |= box_mask(pts, lo - radius, hi + radius)
         if keep.sum() >= 50:
             arrays[s] = pts[keep]
 
@@ -269,11 +322,15 @@ def _rest_unsupported(prepared: dict[str, Cloud], order: list[str], supports: li
                       relations: list[str]) -> list[tuple[str, str]]:
     """Gravity completion: an object resting on nothing goes onto what lies right below it.
 
-    A camera never sees the underside of a ball: its lowest visible point hangs about a
-    third of the radius above the contact, more than any touching threshold. So an object
-    that no "on" relation holds up is put on the object with the highest points inside its
-    footprint (grown by 2 cm or a quarter of its width), among objects lying wholly below
-    its bottom, when the vertical gap is at most half the object's visible height.
+    Nothing floats, so an object that no "on" relation holds up rests on something, and
+    the part of it between its lowest visible points and that something is hidden from
+    the camera - by the object itself (the underside of a ball: its lowest visible point
+    hangs about a third of the radius above the contact) or by objects in front of it (a
+    mug behind a crate shows only its rim). A visible gap is therefore no evidence
+    against the contact, whatever its size. The object is put into an object that stands
+    around it (:func:`_encloses`) and reaches above its bottom, else on the object with
+    the highest points around its footprint (:func:`top_under`) among the objects lying
+    wholly below its bottom.
     """
     held = {r.split(" ")[0] for r in relations if " on " in r}
     out = []
@@ -281,28 +338,109 @@ def _rest_unsupported(prepared: dict[str, Cloud], order: list[str], supports: li
         if a in supports or a in held:
             continue
         ca = prepared[a]
-        lo, hi = ca.bounds
         best, best_top = None, -np.inf
         slack = max(0.005, 3.0 * ca.noise)
-        grow = max(0.02, 0.25 * float(np.max(hi[:2] - lo[:2])))
         for b in order:
-            # a support lies wholly below the object's bottom; its points near the
-            # footprint (the part right under the object is hidden by the object itself)
-            if b == a or prepared[b].bounds[1][2] > ca.bottom + slack:
+            if b == a:
                 continue
-            pb = prepared[b].points
-            under = np.all((pb[:, :2] >= lo[:2] - grow) & (pb[:, :2] <= hi[:2] + grow), axis=1)
-            if under.sum() < 5:
+            if prepared[b].bounds[1][2] > ca.bottom + slack:
+                if _encloses(prepared[b], ca):  # standing inside B (a knife in a block)
+                    best, best_top = b, np.inf
                 continue
-            top = float(np.percentile(pb[under, 2], 98.0))
-            if top > best_top:
+            top = top_under(ca, prepared[b])
+            if top is not None and top > best_top:
                 best, best_top = b, top
-        if best is None:
-            continue
-        allowed = max(0.5 * (hi[2] - lo[2]), 2.5 * ca.spacing, 4.0 * ca.noise)
-        if ca.bottom - best_top <= allowed:
+        if best is not None:
             out.append((a, best))
     return out
+
+
+def _hidden_side_contacts(prepared: dict[str, Cloud], pairs: dict, relations: list[str]) -> list[tuple[str, str]]:
+    """Side contacts that the clouds cannot show: two objects standing on the same object
+    whose outlines seen from above touch.
+
+    Resting under gravity, an object fills the column under its visible outline down to
+    what it stands on (its hidden part lies below or behind its visible surface). Two
+    objects on the same support whose columns share heights touch beside when their
+    outlines (convex hulls of their points in x, y) come within the touching threshold
+    - a mug behind a crate, touching its back face, shows a rim that is 4 cm from the
+    crate's visible faces but whose outline meets the outline of the crate's top.
+    """
+    support_of: dict[str, set[str]] = {}
+    related: set[frozenset] = set()
+    for r in relations:
+        a, kind, b = r.split(" ")
+        related.add(frozenset((a, b)))
+        if kind == "on":
+            support_of.setdefault(a, set()).add(b)
+    out = []
+    for (a, b), res in pairs.items():
+        if a > b or frozenset((a, b)) in related:
+            continue
+        if not (support_of.get(a, set()) & support_of.get(b, set())):
+            continue
+        if _outline_distance(prepared[a], prepared[b]) <= touch_threshold(res):
+            out.append((a, b))
+    return out
+
+
+def _outline(c: Cloud) -> np.ndarray | None:
+    """Vertices (counter-clockwise) of the convex hull of a cloud's points in x, y."""
+    from scipy.spatial import ConvexHull, QhullError
+
+    xy = c.points[:, :2]
+    try:
+        return xy[ConvexHull(xy).vertices]
+    except QhullError:
+        return None
+
+
+def _outline_distance(a: Cloud, b: Cloud) -> float:
+    """Distance between the outlines of two clouds seen from above (0 when they overlap)."""
+    pa, pb = _outline(a), _outline(b)
+    if pa is None or pb is None:
+        return float("inf")
+    if not (_separated(pa, pb) or _separated(pb, pa)):
+        return 0.0
+    return min(_points_to_edges(pa, pb), _points_to_edges(pb, pa))
+
+
+def _separated(p: np.ndarray, q: np.ndarray) -> bool:
+    """Whether an edge of the convex polygon ``p`` (counter-clockwise) has all of ``q``
+    strictly outside it (the separating axis test, one polygon's half)."""
+    edges = np.roll(p, -1, axis=0) - p
+    outward = np.c_[edges[:, 1], -edges[:, 0]]
+    gap = np.min(outward @ q.T, axis=1) - np.einsum("ij,ij->i", outward, p)
+    return bool(np.any(gap > 0.0))
+
+
+def _points_to_edges(points: np.ndarray, poly: np.ndarray) -> float:
+    """Smallest distance from ``points`` to the edges of the closed polygon ``poly``."""
+    start, d = poly, np.roll(poly, -1, axis=0) - poly
+    rel = points[:, None, :] - start[None, :, :]  # (points, edges, 2)
+    t = np.clip(np.einsum("kij,ij->ki", rel, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-18), 0.0, 1.0)
+    return float(np.sqrt(np.min(np.sum((rel - t[:, :, None] * d[None]) ** 2, axis=2))))
+
+
+def _encloses(b: Cloud, a: Cloud) -> bool:
+    """Whether the centre of A's footprint lies inside B's outline seen from above.
+
+    An object standing inside another one's outline (a knife in a knife block, a spoon in
+    a cup) and reaching down below its top is held by it, not by what lies under both.
+    """
+    from scipy.spatial import ConvexHull, QhullError
+
+    lo, hi = a.bounds
+    c = (lo[:2] + hi[:2]) / 2.0
+    blo, bhi = b.bounds
+    if np.any(c < blo[:2]) or np.any(c > bhi[:2]):
+        return False
+    xy = b.points[:: max(1, len(b.points) // 2000), :2]
+    try:
+        eq = ConvexHull(xy).equations
+    except QhullError:
+        return False
+    return bool(np.all(eq[:, :2] @ c + eq[:, 2] <= 0.0))
 
 
 def _rounded(v) -> list[float]:

@@ -117,3 +117,48 @@ def test_kmeans_finds_separate_directions():
     centres, shares = spherical_kmeans(d, k=8)
     assert len(centres) == 2 and np.allclose(shares, [0.75, 0.25])
     assert np.allclose(centres[0], [1, 0, 0])
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(3, 60), st.integers(0, 5), st.integers(0, 2**31 - 1))
+def test_duplicate_check_agrees_with_a_full_row_sort(n, repeats, seed):
+    from secplan.geometry.reasoning import has_duplicates
+
+    rng = np.random.default_rng(seed)
+    pts = rng.integers(0, 4, size=(n, 3)).astype(float)  # few values: x repeats often
+    pts = pts if repeats == 0 else np.vstack([pts, pts[:repeats]])
+    assert has_duplicates(pts) == (len(np.unique(pts, axis=0)) < len(pts))
+    assert not has_duplicates(rng.random((n, 3)))
+
+
+@settings(max_examples=25, deadline=None)
+@given(st.integers(0, 2**31 - 1), st.floats(1e-4, 1.0))
+def test_closed_form_smallest_eigenvalue_matches_lapack(seed, flatness):
+    from secplan.geometry.reasoning import smallest_eigenvalue
+
+    rng = np.random.default_rng(seed)
+    m = rng.normal(size=(50, 16, 3)) * [1.0, 0.5, flatness]
+    m = m @ np.linalg.qr(rng.normal(size=(3, 3)))[0]
+    cov = np.einsum("nki,nkj->nij", m - m.mean(1, keepdims=True), m - m.mean(1, keepdims=True)) / 16
+    expected = np.linalg.eigvalsh(cov)[:, 0]
+    assert np.allclose(smallest_eigenvalue(cov), expected, rtol=1e-9, atol=1e-12 * np.abs(cov).max())
+
+
+def test_clearance_with_equal_cones_matches_the_general_formula():
+    from secplan.geometry.cones import BlockedCone, clearance, fibonacci_sphere
+
+    axes = fibonacci_sphere(7)
+    dirs = fibonacci_sphere(300)
+    same = [BlockedCone(a, 90.0) for a in axes]
+    general = np.min(np.arccos(np.clip(dirs @ axes.T, -1, 1)) - np.radians(90.0), axis=1)
+    assert np.array_equal(clearance(dirs, same), general)
+    mixed = [BlockedCone(a, 90.0 + i) for i, a in enumerate(axes)]
+    half = np.radians(90.0 + np.arange(7))
+    assert np.allclose(clearance(dirs, mixed), np.min(np.arccos(np.clip(dirs @ axes.T, -1, 1)) - half, axis=1))
+
+
+def test_prepare_cloud_drops_exact_duplicates():
+    pts = table(300)
+    doubled = np.vstack([pts, pts[:50]])
+    c = prepare_cloud(doubled)
+    assert len(c) == len(np.unique(doubled, axis=0)) == len(pts)
