@@ -115,6 +115,10 @@ def main(argv: list[str] | None = None) -> int:
             window_rows.append((k, t))  # best of the repeats: the least disturbed by load
             progress.advance(task)
 
+        # the spreading step only visits subwindows without a colour edge: more pass at
+        # a larger tau, so time the same frame where three quarters of them pass
+        many_pass, _ = seconds_per_call(lambda: denoise(img, 10, 30.0, channel_axis=-1), reps)
+
         threads = numba.get_num_threads()
         numba.set_num_threads(1)
         one_core, _ = seconds_per_call(lambda: denoise(img, 10, 10.0, channel_axis=-1), reps)
@@ -192,7 +196,8 @@ def main(argv: list[str] | None = None) -> int:
         console.print("window", *row)
     t640 = rows[3][2]
     console.print(
-        f"640x480: {1 / t640:.1f} Hz on {threads} threads, {1 / one_core:.1f} Hz on one; "
+        f"640x480: {1 / t640:.1f} Hz on {threads} threads, {1 / one_core:.1f} Hz on one, "
+        f"{1 / many_pass:.1f} Hz at tau 30; "
         f"peak memory {peak / 2**20:.1f} MiB = {peak / big.nbytes:.1f} x the uint8 frame; "
         f"first call {jit_cold:.1f} s compiling, {jit_warm:.2f} s from the cache; "
         f"load average {load_before:.1f} -> {load_after:.1f}"
@@ -247,6 +252,10 @@ def main(argv: list[str] | None = None) -> int:
         (
             f"- 640 x 480 on one thread: {1 / one_core:.1f} Hz ({one_core / t640:.2f}x the "
             f"{threads}-thread time)."
+        ),
+        (
+            f"- 640 x 480 at tau 30, where about three quarters of the subwindows pass the "
+            f"edge test and are spread (4 % at tau 10): {1 / many_pass:.1f} Hz median."
         ),
         (
             f"- Peak memory of one call on a new 1024 x 766 frame (tracemalloc, includes the "

@@ -31,6 +31,7 @@ that change numbers are:
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 import threading
@@ -50,6 +51,15 @@ UPDATE_RULES: dict[str, str] = {
 }
 
 _RUN_LENGTH = 2048  # longest run of samples one thread handles at a time
+#: bytes of the weight table (centres x window offsets, float32) of one run: small
+#: enough to stay in a core's L2 cache (2 MiB here) between the two steps
+_WEIGHT_TABLE = 2**19
+_BRIDGE = 24  # edge subwindows between two kept ones that the spreading step crosses
+#: dtypes the compiled load and store read and write directly (others go through numpy)
+_COMPILED_DTYPES = frozenset(
+    np.dtype(t)
+    for t in (np.uint8, np.int8, np.uint16, np.int16, np.uint32, np.int32, np.float32, np.float64)
+)
 _SERIAL_WORK = 2_000_000  # below this many sample visits, one thread is faster
 
 
@@ -124,8 +134,9 @@ def denoise(
     work = np.float64 if _needs_double(arr.dtype) else np.float32
     out = np.empty(arr.shape, dtype=arr.dtype)
     weight = _filter(
-        _channels_first(arr, channel),
-        _channels_first(out, channel),
+        arr,
+        out,
+        channel,
         sizes,
         work(tau_f),
         sigma,
@@ -140,6 +151,13 @@ def denoise(
 def _channels_first(arr: np.ndarray, channel: int | None) -> np.ndarray:
     """A view with the channels first (a new axis of length one when there are none)."""
     return np.moveaxis(arr, channel, 0) if channel is not None else arr[np.newaxis]
+
+
+def _after_channels(shape: Sequence[int], channel: int | None) -> int:
+    """Samples per channel stride in a C-contiguous array: the product of the axes after
+    the channel axis (1 when the channels are last or absent). The compiled load and store
+    read and write the caller's layout, ``(before, channels, after)``, with it."""
+    return 1 if channel is None else int(np.prod(shape[channel + 1 :]))
 
 
 # --------------------------------------------------------------------------- validation
@@ -285,6 +303,17 @@ def _runs(
     return np.ascontiguousarray(starts), np.ascontiguousarray(lengths.ravel())
 
 
+@functools.lru_cache(maxsize=64)
+def _box_runs(
+    shape: tuple[int, ...], lo: tuple[int, ...], hi: tuple[int, ...], chunk: int = _RUN_LENGTH
+) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`_runs`, remembered: frames of a video ask for the same runs every time.
+
+    The arrays are shared between calls and must not be modified.
+    """
+    return _runs(shape, lo, hi, chunk)
+
+
 def _flat_strides(shape: Sequence[int]) -> list[int]:
     strides = [1] * len(shape)
     for ax in range(len(shape) - 2, -1, -1):
@@ -293,8 +322,9 @@ def _flat_strides(shape: Sequence[int]) -> list[int]:
 
 
 def _filter(
-    data: np.ndarray,
+    arr: np.ndarray,
     out: np.ndarray,
+    channel: int | None,
     sizes: tuple[int, ...],
     tau,
     sigma: float,
@@ -303,20 +333,22 @@ def _filter(
     protect_border: bool,
     want_weight: bool = False,
 ) -> np.ndarray | None:
-    """EPF of channel-first ``data`` ``(C, *spatial)`` into ``out`` (same shape, any dtype).
+    """EPF of ``arr`` (channels on axis ``channel``, or none) into ``out`` (same shape).
 
     ``tau`` carries the work dtype (float32 or float64) that all arithmetic runs in.
-    Returns the weight ``Omega - 1`` (shape ``spatial``) when ``want_weight``.
+    Returns the weight ``Omega - 1`` (the non-channel shape) when ``want_weight``.
     """
     from secplan.perception import epf_kernels
 
-    visits = int(np.prod([n + 2 * k for n, k in zip(data.shape[1:], sizes)])) * int(np.prod(sizes))
+    spatial = [n for ax, n in enumerate(arr.shape) if ax != channel]
+    visits = int(np.prod([n + 2 * k for n, k in zip(spatial, sizes)])) * int(np.prod(sizes))
     # waking a second thread costs more than it saves on small data
     kernels = epf_kernels.SERIAL if visits < _SERIAL_WORK else epf_kernels.PARALLEL
     return _filter_body(
         kernels,
-        data,
+        arr,
         out,
+        channel,
         sizes,
         tau,
         sigma,
@@ -327,10 +359,97 @@ def _filter(
     )
 
 
+def _scatter_run(length: int, n_offsets: int) -> int:
+    """Run length for :func:`classify_scatter`: long runs, cut evenly, table in cache.
+
+    Every run costs a fixed set-up per window offset (measured on one thread at 640 x 480:
+    runs of 128 centres instead of whole 649-centre rows took 9 % longer per frame at
+    tau 10 and 23 % at tau 30), so runs are as long as the weight table allows, and a row
+    is cut into equal pieces rather than a long one and a stub.
+    """
+    longest = max(64, min(1024, _WEIGHT_TABLE // (4 * n_offsets)))
+    pieces = -(-length // longest)
+    return -(-length // pieces)
+
+
+def _groups(
+    starts: np.ndarray, stride: int, lo: int, size: int, ndim: int, chunk: int
+) -> np.ndarray:
+    """CSR pointer grouping the runs into slabs along axis 0 for :func:`classify_scatter`.
+
+    A slab is ``max(1, size - 1)`` centres thick (rounded up to whole runs for 1-D data),
+    so the subwindows of slab ``j`` and slab ``j + 2`` never cover the same sample.
+    """
+    thick = max(1, size - 1)
+    if ndim == 1:
+        thick = chunk * -(-thick // chunk)
+    slab = (starts // stride - lo) // thick
+    return np.searchsorted(slab, np.arange(int(slab[-1]) + 2)).astype(np.int64)
+
+
+@functools.lru_cache(maxsize=64)
+def _deal(n_groups: int, parity: int, threads: int) -> np.ndarray:
+    """The groups of one parity, dealt out so each thread's share spans the whole data.
+
+    numba hands each thread one contiguous block of a ``prange``; in natural order one
+    thread would get the top of an image and the other the bottom, and where the two
+    differ in texture (how many subwindows pass the edge test) one would wait for the
+    other. Dealing round-robin keeps the shares alike. (Shared between calls: read only.)
+    """
+    mine = np.arange(parity, n_groups, 2, dtype=np.int64)
+    threads = max(1, threads)
+    return np.concatenate([mine[t::threads] for t in range(threads)])
+
+
+def _threads() -> int:
+    import numba
+
+    return numba.get_num_threads()
+
+
+def _serial_kernels() -> dict:
+    from secplan.perception import epf_kernels
+
+    return epf_kernels.SERIAL
+
+
+@functools.lru_cache(maxsize=64)
+def _window(
+    sizes: tuple[int, ...],
+    strides: tuple[int, ...],
+    protect_border: bool,
+    smooth_neither: bool,
+    work: str,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Window offsets as flat offsets, and the two class factors of each (Eq. 2.8).
+
+    ``allow_noise`` is 0 for offsets on the subwindow border when the border rule is on
+    (an offset is on the border if it is extreme along any axis whose window is longer
+    than one); ``allow_neither`` is 1 everywhere when unremarkable samples are smoothed
+    too. (Shared between calls: read only.)
+    """
+    ndim = len(sizes)
+    before = [k // 2 for k in sizes]
+    after = [k - 1 - b for k, b in zip(sizes, before)]
+    grids = np.meshgrid(
+        *[np.arange(-before[ax], after[ax] + 1) for ax in range(ndim)], indexing="ij"
+    )
+    offsets = np.zeros(grids[0].size, dtype=np.int64)
+    on_border = np.zeros(offsets.size, dtype=bool)
+    for ax, gr in enumerate(grids):
+        offsets += gr.ravel().astype(np.int64) * strides[ax]
+        if sizes[ax] > 1:  # an axis of extent one has no border to speak of
+            on_border |= (gr.ravel() == -before[ax]) | (gr.ravel() == after[ax])
+    allow_noise = np.where(on_border & protect_border, 0.0, 1.0).astype(work)
+    allow_neither = np.full(offsets.size, 1.0 if smooth_neither else 0.0, dtype=work)
+    return offsets, allow_noise, allow_neither
+
+
 def _filter_body(
     K: dict,
-    data: np.ndarray,
+    arr: np.ndarray,
     out: np.ndarray,
+    channel: int | None,
     sizes: tuple[int, ...],
     tau,
     sigma: float,
@@ -340,7 +459,8 @@ def _filter_body(
     want_weight: bool,
 ) -> np.ndarray | None:
     work = np.dtype(type(tau))
-    channels, spatial = data.shape[0], data.shape[1:]
+    channels = 1 if channel is None else arr.shape[channel]
+    spatial = tuple(n for ax, n in enumerate(arr.shape) if ax != channel)
     ndim = len(spatial)
     before = [k // 2 for k in sizes]  # window covers c - before .. c + after
     after = [k - 1 - a for k, a in zip(sizes, before)]
@@ -349,10 +469,20 @@ def _filter_body(
     # pad by k - 1 (every centre whose window touches the data) plus the smoothing radius
     pads = [sizes[ax] - 1 + (r if ax in smooth_axes else 0) for ax in range(ndim)]
     shape = tuple(n + 2 * p for n, p in zip(spatial, pads))
-    x, pool, keep = _workspace(channels, shape, work)
+    x, pool, omega = _workspace(channels, shape, work)
     padded = x.reshape((channels,) + shape)
     inside = (slice(None),) + tuple(slice(p, p + n) for p, n in zip(pads, spatial))
-    padded[inside] = data
+    # runs over the data's samples: flat index in the padded array and in the data
+    real_hi = [pads[ax] + spatial[ax] for ax in range(ndim)]
+    pstarts, plengths = _box_runs(shape, tuple(pads), tuple(real_hi))
+    qstarts, _ = _box_runs(spatial, (0,) * ndim, spatial)
+    compiled_io = arr.dtype in _COMPILED_DTYPES
+    if compiled_io:
+        src = np.ascontiguousarray(arr).reshape(-1)
+        inner = _after_channels(arr.shape, channel)
+        K["load_padded"](src, inner, x, pstarts, plengths, qstarts)
+    else:
+        padded[inside] = _channels_first(arr, channel)
     _mirror(padded, pads, spatial)
     strides = _flat_strides(shape)
     full_lo = [0] * ndim
@@ -364,64 +494,110 @@ def _filter_body(
     def spare(*busy: np.ndarray) -> np.ndarray:
         return next(b for b in pool if all(b is not other for other in busy))
 
+    def separable(src, axes, taps, before, out_lo, out_hi, lo, hi, busy):
+        """Filter ``src`` with ``taps[ax]`` along each of ``axes`` in turn (region ``lo``,
+        ``hi`` narrowed to ``out_lo``, ``out_hi`` along each filtered axis); the last two
+        axes of an image go through one fused pass."""
+        lo, hi = list(lo), list(hi)
+        fuse = ndim >= 2 and list(axes[-2:]) == [ndim - 2, ndim - 1]
+        for ax in axes[:-2] if fuse else axes:
+            lo[ax], hi[ax] = out_lo[ax], out_hi[ax]
+            shifts = (np.arange(taps[ax].size, dtype=np.int64) - before[ax]) * strides[ax]
+            starts, lengths = _box_runs(shape, tuple(lo), tuple(hi))
+            dst = spare(*busy, src)
+            K["correlate_flat"](src, dst, taps[ax], shifts, starts, lengths)
+            src = dst
+        if fuse:
+            a, b = ndim - 2, ndim - 1
+            lo[a], hi[a], lo[b], hi[b] = out_lo[a], out_hi[a], out_lo[b], out_hi[b]
+            shifts = (np.arange(taps[a].size, dtype=np.int64) - before[a]) * strides[a]
+            starts, lengths = _box_runs(shape, tuple(lo), tuple(hi))
+            dst = spare(*busy, src)
+            K["correlate_rows"](src, dst, taps[a], shifts, taps[b], before[b], starts, lengths)
+            src = dst
+        return src
+
     g = x
     if r:
-        taps = gaussian_taps(smoothing_size, sigma).astype(work)
-        lo, hi = list(full_lo), list(full_hi)
-        for ax in smooth_axes:
-            lo[ax], hi[ax] = valid_lo[ax], valid_hi[ax]
-            shifts = np.arange(-r, r + 1, dtype=np.int64) * strides[ax]
-            starts, lengths = _runs(shape, lo, hi)
-            dst = spare(x, g)
-            K["correlate_flat"](g, dst, taps, shifts, starts, lengths)
-            g = dst
+        gauss = gaussian_taps(smoothing_size, sigma).astype(work)
+        g = separable(
+            x,
+            smooth_axes,
+            {ax: gauss for ax in smooth_axes},
+            {ax: r for ax in smooth_axes},
+            valid_lo,
+            valid_hi,
+            full_lo,
+            full_hi,
+            (x,),
+        )
 
     # box means over the subwindows, for every centre that some window of the data needs
     centre_lo = [pads[ax] - after[ax] for ax in range(ndim)]
     centre_hi = [pads[ax] + spatial[ax] + before[ax] for ax in range(ndim)]
-    mean = g
-    lo, hi = list(valid_lo), list(valid_hi)
-    for ax in (ax for ax in range(ndim) if sizes[ax] > 1):
-        lo[ax], hi[ax] = centre_lo[ax], centre_hi[ax]
-        taps = np.full(sizes[ax], 1.0 / sizes[ax], dtype=work)
-        shifts = np.arange(-before[ax], after[ax] + 1, dtype=np.int64) * strides[ax]
-        starts, lengths = _runs(shape, lo, hi)
-        dst = spare(x, g, mean)
-        K["correlate_flat"](mean, dst, taps, shifts, starts, lengths)
-        mean = dst
+    box_axes = [ax for ax in range(ndim) if sizes[ax] > 1]
+    box = {ax: np.full(sizes[ax], 1.0 / sizes[ax], dtype=work) for ax in box_axes}
+    mean = separable(g, box_axes, box, before, centre_lo, centre_hi, valid_lo, valid_hi, (x, g))
 
-    # window offsets as flat offsets, and which of them lie on the subwindow border
-    grids = np.meshgrid(
-        *[np.arange(-before[ax], after[ax] + 1) for ax in range(ndim)], indexing="ij"
+    offsets, allow_noise, allow_neither = _window(
+        tuple(sizes), tuple(strides), protect_border, smooth_neither, work.str
     )
-    offsets = sum(gr.ravel().astype(np.int64) * strides[ax] for ax, gr in enumerate(grids))
-    offsets = np.ascontiguousarray(np.asarray(offsets, dtype=np.int64).reshape(-1))
-    on_border = np.zeros(offsets.size, dtype=bool)
-    for ax, gr in enumerate(grids):
-        if sizes[ax] > 1:  # an axis of extent one has no border to speak of
-            on_border |= (gr.ravel() == -before[ax]) | (gr.ravel() == after[ax])
-    allow_noise = np.where(on_border & protect_border, 0.0, 1.0).astype(work)
-    allow_neither = np.full(offsets.size, 1.0 if smooth_neither else 0.0, dtype=work)
 
-    starts, lengths = _runs(shape, centre_lo, centre_hi)
-    K["mean_distance_keep"](g, mean, offsets, tau, starts, lengths, keep)
+    # Theta - x and Omega - 1, added up from the subwindows in two conflict-free sweeps
+    theta = spare(x, g, mean)
+    theta.fill(0.0)
+    omega.fill(0.0)
+    run = _scatter_run(centre_hi[-1] - centre_lo[-1], offsets.size)
+    starts, lengths = _box_runs(shape, tuple(centre_lo), tuple(centre_hi), run)
+    groups = _groups(starts, strides[0], centre_lo[0], sizes[0], ndim, run)
+    threads = _threads() if K is not _serial_kernels() else 1
+    for parity in (0, 1):
+        K["classify_scatter"](
+            g,
+            mean,
+            offsets,
+            allow_noise,
+            allow_neither,
+            tau,
+            starts,
+            lengths,
+            groups,
+            _deal(groups.size - 1, parity, threads),
+            theta,
+            omega,
+            _BRIDGE,
+        )
 
-    real_lo = list(pads)
-    real_hi = [pads[ax] + spatial[ax] for ax in range(ndim)]
-    starts, lengths = _runs(shape, real_lo, real_hi)
-    # the result overwrites x in place: each run reads x only at its own samples
-    weight = spare(x, g, mean)[0]  # a free row: the scratch arrays are done with
-    K["gather_update"](
-        x, g, mean, keep, offsets, allow_noise, allow_neither, tau, starts, lengths, x, weight
-    )
-    total_weight = weight.reshape(shape)[inside[1:]].copy() if want_weight else None
-    result = padded[inside]
-    if np.issubdtype(out.dtype, np.integer):
+    integer = np.issubdtype(out.dtype, np.integer)
+    if compiled_io:
+        info = np.iinfo(out.dtype) if integer else None
+        lo_v, hi_v = (info.min, info.max) if integer else (0, 0)
+        weight = np.empty(int(np.prod(spatial)) if want_weight else 0, dtype=work)
+        K["normalise_store"](
+            x,
+            theta,
+            omega,
+            pstarts,
+            plengths,
+            qstarts,
+            out.reshape(-1),
+            _after_channels(out.shape, channel),
+            work.type(1),
+            integer,
+            work.type(lo_v),
+            work.type(hi_v),
+            weight,
+            want_weight,
+        )
+        return weight.reshape(spatial) if want_weight else None
+    total = omega.reshape(shape)[inside[1:]]
+    result = (padded[inside] + theta.reshape((channels,) + shape)[inside]) / (1 + total)
+    if integer:
         info = np.iinfo(out.dtype)
         np.rint(result, out=result)
         np.clip(result, info.min, info.max, out=result)
-    np.copyto(out, result, casting="unsafe")
-    return total_weight
+    np.copyto(_channels_first(out, channel), result, casting="unsafe")
+    return total.copy() if want_weight else None
 
 
 def _mirror(padded: np.ndarray, pads: Sequence[int], spatial: Sequence[int]) -> None:
@@ -449,7 +625,7 @@ _WORKSPACE_LIMIT = 256 * 2**20  # bytes kept between calls (per thread)
 def _workspace(
     channels: int, shape: tuple[int, ...], work: np.dtype
 ) -> tuple[np.ndarray, list[np.ndarray], np.ndarray]:
-    """Buffers for one call: the padded input, three scratch arrays and the edge mask.
+    """Buffers for one call: the padded input, three scratch arrays and ``Omega``.
 
     The buffers of the last size are kept per thread, so filtering a video does not pay
     for fresh pages on every frame (about a quarter of the time at 640 x 480).
@@ -461,7 +637,7 @@ def _workspace(
     size = int(np.prod(shape))
     x = np.empty((channels, size), dtype=work)
     pool = [np.empty_like(x) for _ in range(3)]
-    keep = np.empty(size, dtype=work)
-    buffers = (x, pool, keep)
-    _LOCAL.buffers = (key, buffers) if 4 * x.nbytes + keep.nbytes <= _WORKSPACE_LIMIT else None
+    omega = np.empty(size, dtype=work)
+    buffers = (x, pool, omega)
+    _LOCAL.buffers = (key, buffers) if 4 * x.nbytes + omega.nbytes <= _WORKSPACE_LIMIT else None
     return buffers
