@@ -11,6 +11,11 @@ the accelerometer and gyroscope biases ``ba``, ``bg``; the error state is
   over ``(dtheta, dp)`` from the least-squares solution. That covariance ignores the map's
   own (slowly drifting) error, so the rotation gets a floor of ``vo_floor_rot`` = 10 mrad: the
   gyro leads on short time scales, vision pins its bias (docs/evo.md has the measurements).
+* :meth:`ImuEkf.clone_anchor` / :meth:`ImuEkf.update_relative_rotation` (optional,
+  ``EkfNoise.rel_window`` > 0): stochastic cloning of the orientation at an anchor frame and a
+  relative visual heading from the anchor to now, solved against one map so that the map's
+  common drift cancels (the thesis' inverse estimation over the last L frames). Off by
+  default: on the tuning world it helped one IMU noise draw of three (docs/evo.md).
 
 Without updates the same propagation is IMU-only dead reckoning (a benchmark peer).
 """
@@ -40,6 +45,9 @@ class EkfNoise:
     vo_inflation: float = 4.0  # the LS covariance ignores map errors; inflate it
     vo_floor_pos: float = 1e-3  # m, minimal position std of a visual pose
     vo_floor_rot: float = 1e-2  # rad: visual rotation is only as good as the drifting map (docs/evo.md)
+    rel_window: int = 0  # frames between anchors of the relative visual rotation (0: off)
+    rel_floor_rot: float = 0.0  # rad, minimal std of a relative visual rotation
+    rel_yaw_only: bool = True
 
 
 class ImuEkf:
@@ -52,7 +60,10 @@ class ImuEkf:
         self.ba = np.zeros(3)
         self.bg = np.zeros(3)
         self.noise = noise or EkfNoise()
-        self.P = np.diag([1e-6] * 3 + [1e-4] * 3 + [1e-6] * 3 + [0.1**2] * 3 + [0.01**2] * 3)
+        # 15 error states plus a clone of the orientation error at the window's anchor frame
+        self.P = np.zeros((18, 18))
+        self.P[:15, :15] = np.diag([1e-6] * 3 + [1e-4] * 3 + [1e-6] * 3 + [0.1**2] * 3 + [0.01**2] * 3)
+        self.R_anchor: np.ndarray | None = None
         self.last_nis = 0.0
 
     def propagate(self, f: np.ndarray, w: np.ndarray, dt: float) -> None:
@@ -64,14 +75,14 @@ class ImuEkf:
         self.p = self.p + self.v * dt + 0.5 * a * dt * dt
         self.v = self.v + a * dt
         self.R = Rm @ exp_so3(wb * dt)
-        F = np.eye(15)
+        F = np.eye(18)
         F[0:3, 3:6] = np.eye(3) * dt
         F[3:6, 6:9] = -Rm @ skew(fb) * dt
         F[3:6, 9:12] = -Rm * dt
         F[6:9, 6:9] = exp_so3(-wb * dt)
         F[6:9, 12:15] = -np.eye(3) * dt
         n = self.noise
-        Q = np.zeros(15)
+        Q = np.zeros(18)
         Q[3:6] = n.accel**2 * dt
         Q[6:9] = n.gyro**2 * dt
         Q[9:12] = n.accel_walk**2 * dt
@@ -84,9 +95,42 @@ class ImuEkf:
         V = np.asarray(cov, float) * n.vo_inflation
         V = V + np.diag([n.vo_floor_rot**2] * 3 + [n.vo_floor_pos**2] * 3)
         r = np.concatenate([log_so3(self.R.T @ np.asarray(R_vo, float)), np.asarray(c_vo, float) - self.p])
-        H = np.zeros((6, 15))
+        H = np.zeros((6, 18))
         H[0:3, 6:9] = np.eye(3)
         H[3:6, 0:3] = np.eye(3)
+        return self._update(r, H, V)
+
+    def clone_anchor(self) -> None:
+        """Stochastic cloning: keep the current orientation (and its error) as the anchor."""
+        self.R_anchor = self.R.copy()
+        self.P[15:18, :] = self.P[6:9, :]
+        self.P[:, 15:18] = self.P[:, 6:9]
+        self.P[15:18, 15:18] = self.P[6:9, 6:9]
+
+    def update_relative_rotation(self, dR: np.ndarray, cov: np.ndarray) -> float:
+        """Fuse a visual rotation from the anchor frame to now (``R_anchor^T R``).
+
+        The visual rotation is solved against one map for both frames, so the map's own slow
+        drift cancels; what remains is the measurement noise ``cov`` (3x3, inflated like the
+        absolute pose). This is what makes the gyro bias observable without following the map.
+        """
+        if self.R_anchor is None:
+            raise ValueError("update_relative_rotation: no anchor cloned")
+        n = self.noise
+        V = np.asarray(cov, float) * n.vo_inflation + np.eye(3) * n.rel_floor_rot**2
+        pred = self.R_anchor.T @ self.R
+        r = log_so3(pred.T @ np.asarray(dR, float))
+        H = np.zeros((3, 18))
+        H[:, 6:9] = np.eye(3)
+        H[:, 15:18] = -pred.T
+        if n.rel_yaw_only:
+            # only the heading: roll and pitch are seen by the accelerometer (gravity), and the
+            # visual roll/pitch over a window are biased by the translation they trade with
+            ez = self.R.T[:, 2:3].T  # world z in the body frame, as a row
+            r, H, V = ez @ r, ez @ H, ez @ V @ ez.T
+        return self._update(r, H, V)
+
+    def _update(self, r: np.ndarray, H: np.ndarray, V: np.ndarray) -> float:
         S = H @ self.P @ H.T + V
         K = np.linalg.solve(S, H @ self.P).T
         dx = K @ r
@@ -95,7 +139,9 @@ class ImuEkf:
         self.R = self.R @ exp_so3(dx[6:9])
         self.ba = self.ba + dx[9:12]
         self.bg = self.bg + dx[12:15]
-        IKH = np.eye(15) - K @ H
+        if self.R_anchor is not None:
+            self.R_anchor = self.R_anchor @ exp_so3(dx[15:18])
+        IKH = np.eye(18) - K @ H
         self.P = IKH @ self.P @ IKH.T + K @ V @ K.T
         self.last_nis = float(r @ np.linalg.solve(S, r))
         return self.last_nis

@@ -280,20 +280,16 @@ class EmbeddedVisualOdometry:
         J[bad] = 0.0
         return Winv, J, r, e, bad
 
-    def _motion(self, R0: np.ndarray, c0: np.ndarray) -> FrameResult:
+    def _gauss_newton(self, X, C, obs, R0: np.ndarray, c0: np.ndarray):
+        """Robust Gauss-Newton pose of one frame against fixed points ``X`` (covariances ``C``).
+
+        Returns ``(R, c, inliers, covariance or None)``; the covariance is the inverse of the
+        Gauss-Newton matrix over the inliers.
+        """
         cfg = self.cfg
-        sel = np.flatnonzero(self.point_ok)
-        tracked = len(self.px)
-        if len(sel) < cfg.min_points:
-            cov = np.diag([1e-2] * 3 + [1.0] * 3)
-            return FrameResult(R0, c0, cov, tracked, len(sel), 0, True, "too few triangulated features")
-        X = self.points[sel]
-        C = self.point_cov[sel]
-        obs = self.px[sel]
         R, c = R0.copy(), c0.copy()
-        H = np.eye(6)
         s2 = cfg.pixel_sigma**2
-        for it in range(cfg.iterations):
+        for _it in range(cfg.iterations):
             Winv, J, r, e, bad = self._whitened(X, C, obs, R, c, s2)
             w = np.where(e <= cfg.huber, 1.0, cfg.huber / np.maximum(e, 1e-12))
             w[bad] = 0.0
@@ -310,21 +306,60 @@ class EmbeddedVisualOdometry:
                 break
         Winv, J, r, e, bad = self._whitened(X, C, obs, R, c, s2)
         inl = ~bad & (e < cfg.outlier)
+        cov = None
+        if inl.sum() >= cfg.min_points:
+            WJ = np.einsum("nab,nbj->naj", Winv[inl], J[inl])
+            try:
+                cov = np.linalg.inv(np.einsum("nai,naj->ij", J[inl], WJ))
+            except np.linalg.LinAlgError:
+                cov = None
+        return R, c, inl, cov
+
+    def _motion(self, R0: np.ndarray, c0: np.ndarray) -> FrameResult:
+        cfg = self.cfg
+        sel = np.flatnonzero(self.point_ok)
+        tracked = len(self.px)
+        if len(sel) < cfg.min_points:
+            cov = np.diag([1e-2] * 3 + [1.0] * 3)
+            return FrameResult(R0, c0, cov, tracked, len(sel), 0, True, "too few triangulated features")
+        R, c, inl, cov = self._gauss_newton(self.points[sel], self.point_cov[sel], self.px[sel], R0, c0)
         n_in = int(inl.sum())
         if n_in < cfg.min_points:
             cov = np.diag([1e-2] * 3 + [1.0] * 3)
             return FrameResult(R0, c0, cov, tracked, len(sel), n_in, True, "motion did not converge (too few inliers)")
-        WJ = np.einsum("nab,nbj->naj", Winv[inl], J[inl])
-        H = np.einsum("nai,naj->ij", J[inl], WJ)
-        try:
-            cov = np.linalg.inv(H)
-        except np.linalg.LinAlgError:
+        if cov is None:
             cov = np.diag([1e-2] * 3 + [1.0] * 3)
         # drop the outliers' tracks: they are moving things or lost features
         drop = np.zeros(len(self.px), bool)
         drop[sel[~inl]] = True
         self._keep(~drop)
         return FrameResult(R, c, cov, tracked, len(sel), n_in, False)
+
+    # -- relative rotation over a window (inverse estimation over the last L frames) ----------
+    def mark_anchor(self, rotation: np.ndarray, position: np.ndarray) -> None:
+        """Remember this frame's feature pixels and visual pose as the anchor of a window."""
+        self._anchor = (self.ids.copy(), self.px.copy(), np.asarray(rotation, float).copy(), np.asarray(position, float).copy())
+
+    def anchor_rotation(self, rotation: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+        """Visual rotation from the anchor frame to now, both solved against the *current* map.
+
+        The anchor's pose is re-estimated from its stored pixels against today's points, so an
+        error common to the whole map (its slow drift) is in both poses and cancels in
+        ``R_anchor^T R_now``. Returns ``(relative rotation, 3x3 covariance)`` or None when
+        fewer than ``min_points`` triangulated features are shared.
+        """
+        anchor = getattr(self, "_anchor", None)
+        if anchor is None:
+            return None
+        ids_a, px_a, R_a, c_a = anchor
+        _common, ia, ib = np.intersect1d(ids_a, self.ids[self.point_ok], return_indices=True)
+        if len(ia) < self.cfg.min_points:
+            return None
+        sel = np.flatnonzero(self.point_ok)[ib]
+        R_a2, _c, _inl, cov_a = self._gauss_newton(self.points[sel], self.point_cov[sel], px_a[ia], R_a, c_a)
+        if cov_a is None:
+            return None
+        return R_a2.T @ np.asarray(rotation, float), cov_a[:3, :3]
 
     def _depth_update(self) -> None:
         """Forward estimation: add this frame's ray of every track to its depth filter.

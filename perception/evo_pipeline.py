@@ -80,6 +80,8 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
     cloud: dict[int, np.ndarray] = {}
     initialised = False
     t_prev = None
+    window = ekf.noise.rel_window if ekf is not None else 0
+    anchor_k = 0
     with _progress(progress, "EVO", n_frames) as advance:
         for k, t, img, problem in frames:
             dt = 0.0 if t_prev is None else t - t_prev
@@ -98,13 +100,21 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
                 if preprocess is not None:
                     img = preprocess(img)
 
-                def fuse(res):
+                def fuse(res, k=k, anchor_k=anchor_k):
                     if ekf is None or res.degraded:
                         return res.rotation, res.position
+                    if window and ekf.R_anchor is not None and k - anchor_k >= window:
+                        rel = vo.anchor_rotation(res.rotation)
+                        if rel is not None:
+                            ekf.update_relative_rotation(rel[0], rel[1] + res.covariance[:3, :3])
                     ekf.update_pose(res.rotation, res.position, res.covariance)
                     return ekf.R, ekf.p
 
                 res = vo.step(img, prior, fuse)
+                if window and not res.degraded and (ekf.R_anchor is None or k - anchor_k >= window):
+                    vo.mark_anchor(res.rotation, res.position)
+                    ekf.clone_anchor()
+                    anchor_k = k
                 if res.degraded:
                     if initialised:
                         degraded.append((k, res.reason))

@@ -15,6 +15,7 @@ from secplan.perception.evo_dataset import iter_frames, load_dataset, read_tum
 from secplan.perception.evo_eval import evaluate_arrays
 from secplan.perception.evo_odometry import EmbeddedVisualOdometry, EvoConfig
 from secplan.perception.evo_pipeline import run_evo
+from secplan.perception.evo_so3 import exp_so3, log_so3
 
 from secplan.cli.main import main
 from secplan.errors import InputError
@@ -188,3 +189,55 @@ def test_visual_rotation_does_not_override_the_gyro_but_position_is_fused():
     moved_deg = np.degrees(np.linalg.norm(log_so3(ekf.R)))
     assert 0.0 < moved_deg < 0.1  # the gyro's 1 mrad beats a 10 mrad floor
     assert ekf.p[0] > 0.005  # the position follows the visual estimate
+
+
+def test_anchor_rotation_cancels_a_drift_common_to_the_map(line_set):
+    """Relative rotation over a window: both poses are solved against one map, so a rotation
+    of the whole map (its slow drift) shows in the absolute pose but not in the relative one."""
+    ds = load_dataset(line_set)
+    _t, p, R = read_tum(line_set / "groundtruth.txt")
+    vo = EmbeddedVisualOdometry(ds.camera)
+    vo.reset(R[0], p[0])
+    a, k = 15, 30
+    for j, _, img, _ in iter_frames(ds):
+        vo.step(img, (R[max(j - 1, 0)], p[max(j - 1, 0)]), lambda r, j=j: (R[j], p[j]))
+        if j == a:
+            vo.mark_anchor(R[a], p[a])
+        if j == k:
+            break
+    drift = exp_so3(np.radians([0.0, 0.0, 2.0]))
+    vo.points = p[k] + (vo.points - p[k]) @ drift.T
+    sel = np.flatnonzero(vo.point_ok)
+    R_k, _c, inl, _cov = vo._gauss_newton(vo.points[sel], vo.point_cov[sel], vo.px[sel], R[k], p[k])
+    assert inl.sum() >= 12
+    assert np.degrees(np.linalg.norm(log_so3(R[k].T @ R_k))) > 1.5  # the absolute pose follows the map
+    rel, cov = vo.anchor_rotation(R_k)
+    err = np.linalg.norm(log_so3((R[a].T @ R[k]).T @ rel))
+    assert err < 1e-3  # rad: the common drift cancels
+    assert np.all(np.linalg.eigvalsh(cov) > 0)
+
+
+def test_relative_heading_teaches_the_gyro_bias_but_not_roll_and_pitch():
+    """EKF decision (docs/evo.md): the windowed visual rotation is fused for the heading only."""
+    from secplan.perception.evo_ekf import EkfNoise, ImuEkf
+
+    bias = np.array([0.0, 0.0, 3e-3])
+    ekf = ImuEkf(np.eye(3), np.zeros(3), np.zeros(3), EkfNoise(vo_floor_rot=1.0, vo_floor_pos=1.0))
+    for _ in range(5):
+        ekf.clone_anchor()
+        for _ in range(100):  # 0.5 s hovering; the gyro reads only its bias
+            ekf.propagate(np.array([0.0, 0.0, 9.81]), bias, 0.005)
+        # truth: no rotation, but the visual pitch is off by 1 mrad (ignored: gravity sees it)
+        ekf.update_relative_rotation(exp_so3(np.array([0.0, 1e-3, 0.0])), np.eye(3) * 1e-8)
+    assert ekf.bg[2] == pytest.approx(3e-3, rel=0.2)
+    assert abs(ekf.bg[1]) < 1e-5
+
+
+def test_pipeline_with_windowed_relative_heading_follows_the_ground_truth(line_set, tmp_path):
+    from secplan.perception.evo_ekf import EkfNoise
+
+    res = run_evo(load_dataset(line_set), noise=EkfNoise(rel_window=10))
+    _t, p, R = read_tum(line_set / "groundtruth.txt")
+    m = evaluate_arrays((res.times, res.positions, res.rotations), (_t, p, R))
+    assert res.degraded == []
+    assert 0 < m["ape_rmse"] < 0.03
