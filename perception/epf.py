@@ -340,127 +340,14 @@ def _filter(
     """
     from secplan.perception import epf_kernels
 
-    spatial = [n for ax, n in enumerate(arr.shape) if ax != channel]
+    spatial = tuple(n for ax, n in enumerate(arr.shape) if ax != channel)
     visits = int(np.prod([n + 2 * k for n, k in zip(spatial, sizes)])) * int(np.prod(sizes))
     # waking a second thread costs more than it saves on small data
-    kernels = epf_kernels.SERIAL if visits < _SERIAL_WORK else epf_kernels.PARALLEL
-    return _filter_body(
-        kernels,
-        arr,
-        out,
-        channel,
-        sizes,
-        tau,
-        sigma,
-        smoothing_size,
-        smooth_neither,
-        protect_border,
-        want_weight,
-    )
-
-
-def _scatter_run(length: int, n_offsets: int) -> int:
-    """Run length for :func:`classify_scatter`: long runs, cut evenly, table in cache.
-
-    Every run costs a fixed set-up per window offset (measured on one thread at 640 x 480:
-    runs of 128 centres instead of whole 649-centre rows took 9 % longer per frame at
-    tau 10 and 23 % at tau 30), so runs are as long as the weight table allows, and a row
-    is cut into equal pieces rather than a long one and a stub.
-    """
-    longest = max(64, min(1024, _WEIGHT_TABLE // (4 * n_offsets)))
-    pieces = -(-length // longest)
-    return -(-length // pieces)
-
-
-def _groups(
-    starts: np.ndarray, stride: int, lo: int, size: int, ndim: int, chunk: int
-) -> np.ndarray:
-    """CSR pointer grouping the runs into slabs along axis 0 for :func:`classify_scatter`.
-
-    A slab is ``max(1, size - 1)`` centres thick (rounded up to whole runs for 1-D data),
-    so the subwindows of slab ``j`` and slab ``j + 2`` never cover the same sample.
-    """
-    thick = max(1, size - 1)
-    if ndim == 1:
-        thick = chunk * -(-thick // chunk)
-    slab = (starts // stride - lo) // thick
-    return np.searchsorted(slab, np.arange(int(slab[-1]) + 2)).astype(np.int64)
-
-
-@functools.lru_cache(maxsize=64)
-def _deal(n_groups: int, parity: int, threads: int) -> np.ndarray:
-    """The groups of one parity, dealt out so each thread's share spans the whole data.
-
-    numba hands each thread one contiguous block of a ``prange``; in natural order one
-    thread would get the top of an image and the other the bottom, and where the two
-    differ in texture (how many subwindows pass the edge test) one would wait for the
-    other. Dealing round-robin keeps the shares alike. (Shared between calls: read only.)
-    """
-    mine = np.arange(parity, n_groups, 2, dtype=np.int64)
-    threads = max(1, threads)
-    return np.concatenate([mine[t::threads] for t in range(threads)])
-
-
-def _threads() -> int:
-    import numba
-
-    return numba.get_num_threads()
-
-
-def _serial_kernels() -> dict:
-    from secplan.perception import epf_kernels
-
-    return epf_kernels.SERIAL
-
-
-@functools.lru_cache(maxsize=64)
-def _window(
-    sizes: tuple[int, ...],
-    strides: tuple[int, ...],
-    protect_border: bool,
-    smooth_neither: bool,
-    work: str,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Window offsets as flat offsets, and the two class factors of each (Eq. 2.8).
-
-    ``allow_noise`` is 0 for offsets on the subwindow border when the border rule is on
-    (an offset is on the border if it is extreme along any axis whose window is longer
-    than one); ``allow_neither`` is 1 everywhere when unremarkable samples are smoothed
-    too. (Shared between calls: read only.)
-    """
-    ndim = len(sizes)
-    before = [k // 2 for k in sizes]
-    after = [k - 1 - b for k, b in zip(sizes, before)]
-    grids = np.meshgrid(
-        *[np.arange(-before[ax], after[ax] + 1) for ax in range(ndim)], indexing="ij"
-    )
-    offsets = np.zeros(grids[0].size, dtype=np.int64)
-    on_border = np.zeros(offsets.size, dtype=bool)
-    for ax, gr in enumerate(grids):
-        offsets += gr.ravel().astype(np.int64) * strides[ax]
-        if sizes[ax] > 1:  # an axis of extent one has no border to speak of
-            on_border |= (gr.ravel() == -before[ax]) | (gr.ravel() == after[ax])
-    allow_noise = np.where(on_border & protect_border, 0.0, 1.0).astype(work)
-    allow_neither = np.full(offsets.size, 1.0 if smooth_neither else 0.0, dtype=work)
-    return offsets, allow_noise, allow_neither
-
-
-def _filter_body(
-    K: dict,
-    arr: np.ndarray,
-    out: np.ndarray,
-    channel: int | None,
-    sizes: tuple[int, ...],
-    tau,
-    sigma: float,
-    smoothing_size: int,
-    smooth_neither: bool,
-    protect_border: bool,
-    want_weight: bool,
-) -> np.ndarray | None:
+    serial = visits < _SERIAL_WORK
+    K = epf_kernels.SERIAL if serial else epf_kernels.PARALLEL
+    threads = 1 if serial else _threads()
     work = np.dtype(type(tau))
     channels = 1 if channel is None else arr.shape[channel]
-    spatial = tuple(n for ax, n in enumerate(arr.shape) if ax != channel)
     ndim = len(spatial)
     before = [k // 2 for k in sizes]  # window covers c - before .. c + after
     after = [k - 1 - a for k, a in zip(sizes, before)]
@@ -550,7 +437,6 @@ def _filter_body(
     run = _scatter_run(centre_hi[-1] - centre_lo[-1], offsets.size)
     starts, lengths = _box_runs(shape, tuple(centre_lo), tuple(centre_hi), run)
     groups = _groups(starts, strides[0], centre_lo[0], sizes[0], ndim, run)
-    threads = _threads() if K is not _serial_kernels() else 1
     for parity in (0, 1):
         K["classify_scatter"](
             g,
@@ -598,6 +484,86 @@ def _filter_body(
         np.clip(result, info.min, info.max, out=result)
     np.copyto(_channels_first(out, channel), result, casting="unsafe")
     return total.copy() if want_weight else None
+
+
+def _scatter_run(length: int, n_offsets: int) -> int:
+    """Run length for :func:`classify_scatter`: long runs, cut evenly, table in cache.
+
+    Every run costs a fixed set-up per window offset (measured on one thread at 640 x 480:
+    runs of 128 centres instead of whole 649-centre rows took 9 % longer per frame at
+    tau 10 and 23 % at tau 30), so runs are as long as the weight table allows, and a row
+    is cut into equal pieces rather than a long one and a stub.
+    """
+    longest = max(64, min(1024, _WEIGHT_TABLE // (4 * n_offsets)))
+    pieces = -(-length // longest)
+    return -(-length // pieces)
+
+
+def _groups(
+    starts: np.ndarray, stride: int, lo: int, size: int, ndim: int, chunk: int
+) -> np.ndarray:
+    """CSR pointer grouping the runs into slabs along axis 0 for :func:`classify_scatter`.
+
+    A slab is ``max(1, size - 1)`` centres thick (rounded up to whole runs for 1-D data),
+    so the subwindows of slab ``j`` and slab ``j + 2`` never cover the same sample.
+    """
+    thick = max(1, size - 1)
+    if ndim == 1:
+        thick = chunk * -(-thick // chunk)
+    slab = (starts // stride - lo) // thick
+    return np.searchsorted(slab, np.arange(int(slab[-1]) + 2)).astype(np.int64)
+
+
+@functools.lru_cache(maxsize=64)
+def _deal(n_groups: int, parity: int, threads: int) -> np.ndarray:
+    """The groups of one parity, dealt out so each thread's share spans the whole data.
+
+    numba hands each thread one contiguous block of a ``prange``; in natural order one
+    thread would get the top of an image and the other the bottom, and where the two
+    differ in texture (how many subwindows pass the edge test) one would wait for the
+    other. Dealing round-robin keeps the shares alike. (Shared between calls: read only.)
+    """
+    mine = np.arange(parity, n_groups, 2, dtype=np.int64)
+    threads = max(1, threads)
+    return np.concatenate([mine[t::threads] for t in range(threads)])
+
+
+def _threads() -> int:
+    import numba
+
+    return numba.get_num_threads()
+
+
+@functools.lru_cache(maxsize=64)
+def _window(
+    sizes: tuple[int, ...],
+    strides: tuple[int, ...],
+    protect_border: bool,
+    smooth_neither: bool,
+    work: str,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Window offsets as flat offsets, and the two class factors of each (Eq. 2.8).
+
+    ``allow_noise`` is 0 for offsets on the subwindow border when the border rule is on
+    (an offset is on the border if it is extreme along any axis whose window is longer
+    than one); ``allow_neither`` is 1 everywhere when unremarkable samples are smoothed
+    too. (Shared between calls: read only.)
+    """
+    ndim = len(sizes)
+    before = [k // 2 for k in sizes]
+    after = [k - 1 - b for k, b in zip(sizes, before)]
+    grids = np.meshgrid(
+        *[np.arange(-before[ax], after[ax] + 1) for ax in range(ndim)], indexing="ij"
+    )
+    offsets = np.zeros(grids[0].size, dtype=np.int64)
+    on_border = np.zeros(offsets.size, dtype=bool)
+    for ax, gr in enumerate(grids):
+        offsets += gr.ravel().astype(np.int64) * strides[ax]
+        if sizes[ax] > 1:  # an axis of extent one has no border to speak of
+            on_border |= (gr.ravel() == -before[ax]) | (gr.ravel() == after[ax])
+    allow_noise = np.where(on_border & protect_border, 0.0, 1.0).astype(work)
+    allow_neither = np.full(offsets.size, 1.0 if smooth_neither else 0.0, dtype=work)
+    return offsets, allow_noise, allow_neither
 
 
 def _mirror(padded: np.ndarray, pads: Sequence[int], spatial: Sequence[int]) -> None:
