@@ -129,26 +129,27 @@ def _run_group(cmd: list[str], cwd: str, timeout: float) -> tuple[int | None, st
     orphan that keeps a core busy. Returns ``(exit code, stdout + stderr)``, or ``(None, "")``
     on timeout.
     """
-    import signal
-
     proc = subprocess.Popen(cmd, cwd=cwd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             env={**os.environ, "PYTHONHASHSEED": "0"}, start_new_session=True)
     try:
         out, _ = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
+        _kill_group(proc.pid)
         proc.communicate()
         return None, ""
     except BaseException:  # Ctrl-C or a cancelled worker: leave no planner behind
-        try:
-            os.killpg(proc.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
+        _kill_group(proc.pid)
         raise
     return proc.returncode, out
+
+
+def _kill_group(pid: int) -> None:
+    import signal
+
+    try:
+        os.killpg(pid, signal.SIGKILL)
+    except ProcessLookupError:  # the group has already gone
+        pass
 
 
 def _last_int(pattern: str, text: str) -> int | None:
