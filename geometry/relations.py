@@ -373,13 +373,20 @@ def _hidden_side_contacts(prepared: dict[str, Cloud], pairs: dict, relations: li
         related.add(frozenset((a, b)))
         if kind == "on":
             support_of.setdefault(a, set()).add(b)
+    outlines: dict[str, np.ndarray | None] = {}  # each cloud's hull once, not once per pair
+
+    def outline(name: str) -> np.ndarray | None:
+        if name not in outlines:
+            outlines[name] = _outline(prepared[name])
+        return outlines[name]
+
     out = []
     for (a, b), res in pairs.items():
         if a > b or frozenset((a, b)) in related:
             continue
         if not (support_of.get(a, set()) & support_of.get(b, set())):
             continue
-        if _outline_distance(prepared[a], prepared[b]) <= touch_threshold(res):
+        if _outline_distance(outline(a), outline(b)) <= touch_threshold(res):
             out.append((a, b))
     return out
 
@@ -395,9 +402,9 @@ def _outline(c: Cloud) -> np.ndarray | None:
         return None
 
 
-def _outline_distance(a: Cloud, b: Cloud) -> float:
-    """Distance between the outlines of two clouds seen from above (0 when they overlap)."""
-    pa, pb = _outline(a), _outline(b)
+def _outline_distance(pa: np.ndarray | None, pb: np.ndarray | None) -> float:
+    """Distance between two outlines (:func:`_outline`; 0 when they overlap, inf when one
+    has none)."""
     if pa is None or pb is None:
         return float("inf")
     if not (_separated(pa, pb) or _separated(pb, pa)):
