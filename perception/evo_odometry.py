@@ -57,7 +57,7 @@ class EvoConfig:
     window: int | None = None  # L: rays fade with 1 - 1/L per frame; None keeps them all
     min_track: int = 3  # frames a feature must be seen before it carries motion
     min_parallax_deg: float = 1.0
-    pixel_sigma: float = 0.3  # px, assumed tracking noise (rays and residuals)
+    pixel_sigma: float = 0.5  # px, tracking noise (rays and residuals), measured from the residuals (docs/evo.md)
     max_rel_depth_sd: float = 0.3  # points whose depth is less certain are not used for motion
     max_ray_chi2: float = 4.0  # per degree of freedom: rays of a track must meet in a point
     huber: float = 2.0  # Mahalanobis distance where the Huber weight starts to fall

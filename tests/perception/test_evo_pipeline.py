@@ -241,3 +241,38 @@ def test_pipeline_with_windowed_relative_heading_follows_the_ground_truth(line_s
     m = evaluate_arrays((res.times, res.positions, res.rotations), (_t, p, R))
     assert res.degraded == []
     assert 0 < m["ape_rmse"] < 0.03
+
+
+
+def test_tracks_that_jump_are_outliers_and_do_not_move_the_pose(line_set):
+    """Robustness of the inverse estimation: at frame 12 every tenth track jumps 8 px (it
+    slid onto another feature, or the feature moved). The Huber weight keeps the pose on the
+    other tracks, and the outlier gate takes the jumped ones out of the inliers and drops them."""
+    ds = load_dataset(line_set)
+    _t, p, R = read_tum(line_set / "groundtruth.txt")
+
+    class Jumpy(EmbeddedVisualOdometry):
+        jumped = np.zeros(0, np.int64)
+
+        def _track(self, prev, img, guess=None):
+            super()._track(prev, img, guess)
+            if self.frames == 12:
+                hit = self.point_ok & (self.ids % 10 == 0)
+                self.px[hit] += np.array([8.0, -4.0])
+                Jumpy.jumped = self.ids[hit].copy()
+
+    vo = Jumpy(ds.camera)
+    vo.reset(R[0], p[0])
+    for k, _, img, _ in iter_frames(ds):
+        used_before = int(vo.point_ok.sum())
+        res = vo.step(img, (R[max(k - 1, 0)], p[max(k - 1, 0)]), lambda r, k=k: (R[k], p[k]))
+        if k == 12:
+            assert len(Jumpy.jumped) >= 5
+            assert not res.degraded
+            # least squares without the Huber weight is off by 3 cm here
+            assert np.linalg.norm(res.position - p[k]) < 0.008
+            assert res.inliers <= used_before - len(Jumpy.jumped) + 1
+            assert np.isin(Jumpy.jumped, vo.ids).sum() <= 1
+            break
+    else:
+        pytest.fail("frame 12 not reached")
