@@ -15,6 +15,7 @@ examples:
   secplan evo render --scenario urban -o /tmp/urban            # ~1500 frames, 480x480
   secplan evo render --scenario line -o /tmp/line --frames 60 --noise 5
   secplan evo run /tmp/urban -o /tmp/urban/traj.txt --cloud /tmp/urban/cloud.ply
+  secplan evo run /tmp/line -o /tmp/line/traj.txt --pixel-sigma 0.3 --derotate
   secplan evo eval /tmp/urban/traj.txt /tmp/urban/groundtruth.txt --json
 scenarios: urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed
 """
@@ -50,6 +51,8 @@ def register(subparsers, common) -> None:
     u.add_argument("--no-imu", action="store_true", help="vision only (constant-velocity prediction)")
     u.add_argument("--cloud", metavar="PLY", help="also write the triangulated point cloud")
     u.add_argument("--epf", action="store_true", help="denoise every frame with the EPF first (needs the epf plugin)")
+    u.add_argument("--pixel-sigma", type=float, default=None, metavar="PX", help="tracking noise the odometry assumes (default 0.5 px, measured on the urban canyon; 0.3 suits the indoor and short flights)")
+    u.add_argument("--derotate", action="store_true", help="turn the previous image with the predicted turn before tracking (docs/evo.md)")
     u.add_argument("--json", action="store_true", help="print the run summary as JSON")
     u.add_argument("--quiet", action="store_true", help="no progress bar")
     u.set_defaults(func=_run)
@@ -87,10 +90,19 @@ def _render(args) -> int:
 def _run(args) -> int:
     from .evo import run
 
+    from secplan.errors import InputError
+
+    from .evo_odometry import EvoConfig
+
+    if args.pixel_sigma is not None and not (0.0 < args.pixel_sigma <= 10.0):
+        raise InputError(f"--pixel-sigma: must be in (0, 10] px, got {args.pixel_sigma}")
+    opts = {"derotate": args.derotate}
+    if args.pixel_sigma is not None:
+        opts["pixel_sigma"] = args.pixel_sigma
     pre = None
     if args.epf:
         pre = _epf_preprocess()
-    res = run(args.dataset, args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre)
+    res = run(args.dataset, args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre, config=EvoConfig(**opts))
     summary = {
         "frames": len(res.times),
         "degraded_frames": len(res.degraded),

@@ -4,7 +4,8 @@ One :class:`EmbeddedVisualOdometry` object consumes omnidirectional frames one a
 
 1. **Features and optical flow** (Fig. 2.7 b): FAST corners, tracked frame to frame with
    pyramidal Lucas-Kanade (OpenCV), started where the prior pose (the IMU prediction)
-   puts each feature; a forward-backward check drops lost tracks. New corners
+   puts each feature (optionally with the previous image turned by the predicted turn about
+   the mirror axis, ``derotate``); a forward-backward check drops lost tracks. New corners
    are added in empty cells of a grid so features stay spread over the whole ring.
 2. **Motion - the inverse estimation**: the global points of the tracked features are
    projected into the new frame with T_H^-1 and the 6-DoF pose (translation and rotation) is
@@ -66,6 +67,7 @@ class EvoConfig:
     min_points: int = 12  # fewer motion points than this -> degraded frame, prior kept
     ring_margin: float = 6.0  # px kept clear of the ring's edges
     predict_flow: bool = True  # start LK at the pixel the prior pose predicts (gyro-aided tracking)
+    derotate: bool = False  # turn the previous image by the predicted turn before LK (docs/evo.md)
 
     def __post_init__(self) -> None:
         if self.min_track < 3:
@@ -226,9 +228,36 @@ class EmbeddedVisualOdometry:
         ok &= jump < 40.0
         return np.where(ok[:, None], uv, self.px)
 
+    def _image_turn(self, guess: np.ndarray) -> np.ndarray | None:
+        """The rotation about the image centre that best moves the tracks to their predictions.
+
+        A turn of the robot about its z axis (the mirror's axis) turns the whole image about its
+        centre. LK's translation-only window does not turn with it, and each track then slides a
+        little in every frame (about 2 % of the flow, measured on a camera turning in place).
+        Returns the 2x3 affine map, or None when the turn is negligible.
+        """
+        c = np.array([self.camera.cx, self.camera.cy])
+        a, b = self.px - c, guess - c
+        moved = np.linalg.norm(b - a, axis=1) > 0
+        if moved.sum() < self.cfg.min_points:
+            return None
+        ang = np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.einsum("ni,ni->n", a, b))[moved]
+        theta = float(np.median(ang))
+        if abs(theta) < np.radians(0.05):
+            return None
+        co, si = np.cos(theta), np.sin(theta)
+        Rm = np.array([[co, -si], [si, co]])
+        return np.hstack([Rm, (c - Rm @ c)[:, None]])
+
     def _track(self, prev: np.ndarray, img: np.ndarray, guess: np.ndarray | None = None) -> None:
         cv2 = self.cv2
-        p0 = self.px.astype(np.float32).reshape(-1, 1, 2)
+        start = self.px
+        if guess is not None and self.cfg.derotate:
+            M = self._image_turn(guess)
+            if M is not None:
+                prev = cv2.warpAffine(prev, M, (prev.shape[1], prev.shape[0]), flags=cv2.INTER_LINEAR)
+                start = self.px @ M[:, :2].T + M[:, 2]
+        p0 = start.astype(np.float32).reshape(-1, 1, 2)
         crit = (cv2.TERM_CRITERIA_EPS | cv2.TERM_CRITERIA_COUNT, 20, 0.03)
         win = (self.cfg.lk_window, self.cfg.lk_window)
         if guess is None:
@@ -240,7 +269,7 @@ class EmbeddedVisualOdometry:
             )
         pb, st2, _ = cv2.calcOpticalFlowPyrLK(img, prev, p1, None, winSize=win, maxLevel=self.cfg.lk_levels, criteria=crit)
         p1 = p1.reshape(-1, 2).astype(np.float64)
-        fb = np.linalg.norm(pb.reshape(-1, 2) - self.px, axis=1)
+        fb = np.linalg.norm(pb.reshape(-1, 2) - start, axis=1)
         keep = (st.ravel() == 1) & (st2.ravel() == 1) & (fb < self.cfg.fb_threshold) & self._in_ring(p1)
         self.px = p1
         self._keep(keep)

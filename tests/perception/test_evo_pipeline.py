@@ -132,6 +132,18 @@ def test_cli_run_and_eval_json(line_set, tmp_path, capsys):
     assert {"ape_rmse", "rpe_rmse", "final_displacement", "path_length"} <= set(m)
 
 
+def test_cli_run_takes_the_tracking_options(line_set, tmp_path, capsys):
+    a, b = tmp_path / "a.txt", tmp_path / "b.txt"
+    assert main(["evo", "run", str(line_set), "-o", str(a), "--quiet"]) == 0
+    assert main(["evo", "run", str(line_set), "-o", str(b), "--quiet", "--pixel-sigma", "0.3", "--derotate"]) == 0
+    capsys.readouterr()
+    pa, pb = read_tum(a)[1], read_tum(b)[1]
+    assert pa.shape == pb.shape and not np.allclose(pa, pb)  # the options reach the odometry
+    assert main(["evo", "run", str(line_set), "-o", str(tmp_path / "c.txt"), "--pixel-sigma", "-1"]) == 2
+    assert "--pixel-sigma" in capsys.readouterr().err
+    assert not (tmp_path / "c.txt").exists()
+
+
 def test_cli_errors_are_one_line_exit_2(tmp_path, capsys):
     assert main(["evo", "run", str(tmp_path / "nope"), "-o", str(tmp_path / "x.txt")]) == 2
     err = capsys.readouterr().err
