@@ -88,10 +88,9 @@ def _render(args) -> int:
 
 
 def _run(args) -> int:
-    from .evo import run
-
     from secplan.errors import InputError
 
+    from .evo import run
     from .evo_odometry import EvoConfig
 
     if args.pixel_sigma is not None and not (0.0 < args.pixel_sigma <= 10.0):

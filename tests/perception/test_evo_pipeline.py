@@ -255,7 +255,6 @@ def test_pipeline_with_windowed_relative_heading_follows_the_ground_truth(line_s
     assert 0 < m["ape_rmse"] < 0.03
 
 
-
 def test_tracks_that_jump_are_outliers_and_do_not_move_the_pose(line_set):
     """Robustness of the inverse estimation: at frame 12 every tenth track jumps 8 px (it
     slid onto another feature, or the feature moved). The Huber weight keeps the pose on the

@@ -45,22 +45,19 @@ def test_turning_the_previous_image_stops_tracks_sliding_in_a_turn():
     kps = cv2.FastFeatureDetector_create(10, True).detect(imgs[0], vo0._mask)
     pts = np.array([k.pt for k in kps], float)
     # where the features are: the exact image of each corner's ray, turned with the camera
-    m, e = cam.pixel_rays(pts)
-    ray = e @ R[0].T
+    _m, e = cam.pixel_rays(pts)
+    far = p[0] + (e @ R[0].T) * 1e4  # a far point along each ray: only the turn moves it
     errs = {}
     for derotate in (False, True):
         vo = EmbeddedVisualOdometry(cam, EvoConfig(derotate=derotate))
-        vo.px = pts.copy()
-        vo.ids = np.arange(len(pts))
         n = len(pts)
-        for name in ("count", "info_c", "point_ok"):
-            setattr(vo, name, np.zeros(n, getattr(vo, name).dtype))
-        for name in ("info_b", "first_origin", "first_dir", "points"):
-            setattr(vo, name, np.zeros((n, 3)))
-        for name in ("info_A", "point_cov"):
-            setattr(vo, name, np.zeros((n, 3, 3)))
+        # fresh, untriangulated tracks at the corners: every per-track array gets n rows
+        for name in ("count", "info_A", "info_b", "info_c", "first_origin", "first_dir", "points", "point_cov", "point_ok"):
+            a = getattr(vo, name)
+            setattr(vo, name, np.zeros((n,) + a.shape[1:], a.dtype))
+        vo.px = pts.copy()
+        vo.ids = np.arange(n)
         for j in range(1, 9):
-            far = p[0] + ray * 1e4  # a far point along each ray: only the turn moves it
             guess, _ok = cam.world_to_image(far[vo.ids], p[0], poses[j])
             vo._track(imgs[j - 1], imgs[j], guess)
         truth, ok = cam.world_to_image(far[vo.ids], p[0], poses[8])
