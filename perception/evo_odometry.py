@@ -76,6 +76,8 @@ class EvoConfig:
             raise InputError("window: must be at least min_track (or None)")
         if self.max_features < 8:
             raise InputError("max_features: need at least 8")
+        if not self.pixel_sigma > 0:
+            raise InputError(f"pixel_sigma: must be a positive number of pixels, got {self.pixel_sigma}")
 
 
 @dataclass

@@ -120,6 +120,8 @@ def test_metrics_of_a_shifted_trajectory():
 def test_config_refuses_too_short_tracks():
     with pytest.raises(InputError, match="at least 3 frames"):
         EvoConfig(min_track=2)
+    with pytest.raises(InputError, match="pixel_sigma: must be a positive"):
+        EvoConfig(pixel_sigma=0.0)
 
 
 def test_cli_run_and_eval_json(line_set, tmp_path, capsys):
