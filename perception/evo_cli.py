@@ -51,8 +51,9 @@ def register(subparsers, common) -> None:
     u.add_argument("--no-imu", action="store_true", help="vision only (constant-velocity prediction)")
     u.add_argument("--cloud", metavar="PLY", help="also write the triangulated point cloud")
     u.add_argument("--epf", action="store_true", help="denoise every frame with the EPF first (needs the epf plugin)")
-    u.add_argument("--pixel-sigma", type=float, default=None, metavar="PX", help="tracking noise the odometry assumes (default 0.5 px, measured on the urban canyon; 0.3 suits the indoor and short flights)")
+    u.add_argument("--pixel-sigma", type=float, default=None, metavar="PX", help="tracking noise the odometry assumes (default 0.4 px, chosen on urban tuning worlds; docs/evo.md)")
     u.add_argument("--derotate", action="store_true", help="turn the previous image with the predicted turn before tracking (docs/evo.md)")
+    u.add_argument("--refine", action=argparse.BooleanOptionalAction, default=None, help="align each track with its first view, warped by the geometry, after LK (default: on; docs/evo.md)")
     u.add_argument("--json", action="store_true", help="print the run summary as JSON")
     u.add_argument("--quiet", action="store_true", help="no progress bar")
     u.set_defaults(func=_run)
@@ -96,6 +97,8 @@ def _run(args) -> int:
     if args.pixel_sigma is not None and not (0.0 < args.pixel_sigma <= 10.0):
         raise InputError(f"--pixel-sigma: must be in (0, 10] px, got {args.pixel_sigma}")
     opts = {"derotate": args.derotate}
+    if args.refine is not None:
+        opts["refine"] = args.refine
     if args.pixel_sigma is not None:
         opts["pixel_sigma"] = args.pixel_sigma
     pre = None

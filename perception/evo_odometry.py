@@ -5,8 +5,12 @@ One :class:`EmbeddedVisualOdometry` object consumes omnidirectional frames one a
 1. **Features and optical flow** (Fig. 2.7 b): FAST corners, tracked frame to frame with
    pyramidal Lucas-Kanade (OpenCV), started where the prior pose (the IMU prediction)
    puts each feature (optionally with the previous image turned by the predicted turn about
-   the mirror axis, ``derotate``); a forward-backward check drops lost tracks. New corners
-   are added in empty cells of a grid so features stay spread over the whole ring.
+   the mirror axis, ``derotate``); a forward-backward check drops lost tracks. Then every
+   track is aligned with the patch of its first view, warped by the affine map that the
+   geometry (its point, the first and the predicted pose) predicts (``refine``), so that it
+   stays on its physical point instead of sliding a little in every frame; a patch that the
+   warp has scaled by more than ``refine_reanchor`` is replaced by the current view. New
+   corners are added in empty cells of a grid so features stay spread over the whole ring.
 2. **Motion - the inverse estimation**: the global points of the tracked features are
    projected into the new frame with T_H^-1 and the 6-DoF pose (translation and rotation) is
    found by Gauss-Newton on the squared pixel distances to the tracked positions, with a
@@ -58,7 +62,7 @@ class EvoConfig:
     window: int | None = None  # L: rays fade with 1 - 1/L per frame; None keeps them all
     min_track: int = 3  # frames a feature must be seen before it carries motion
     min_parallax_deg: float = 1.0
-    pixel_sigma: float = 0.5  # px, tracking noise (rays and residuals), measured from the residuals (docs/evo.md)
+    pixel_sigma: float = 0.4  # px, tracking noise (rays and residuals), chosen on the tuning worlds (docs/evo.md)
     max_rel_depth_sd: float = 0.3  # points whose depth is less certain are not used for motion
     max_ray_chi2: float = 4.0  # per degree of freedom: rays of a track must meet in a point
     huber: float = 2.0  # Mahalanobis distance where the Huber weight starts to fall
@@ -68,6 +72,10 @@ class EvoConfig:
     ring_margin: float = 6.0  # px kept clear of the ring's edges
     predict_flow: bool = True  # start LK at the pixel the prior pose predicts (gyro-aided tracking)
     derotate: bool = False  # turn the previous image by the predicted turn before LK (docs/evo.md)
+    refine: bool = True  # align each track with its first view, warped by the geometry (docs/evo.md)
+    refine_min_zncc: float = 0.8  # a worse match keeps the LK pixel
+    refine_max_shift: float = 2.0  # px; a refinement that moves the LK pixel further is not trusted
+    refine_reanchor: float = 0.0  # a warp that scales the first view by more than this factor (>1) starts a new first view; 0: never
 
     def __post_init__(self) -> None:
         if self.min_track < 3:
@@ -118,6 +126,13 @@ class EmbeddedVisualOdometry:
         self.points = np.zeros((0, 3))
         self.point_cov = np.zeros((0, 3, 3))
         self.point_ok = np.zeros(0, bool)
+        # the first view of every track (refine): pixel, pose and the patch around the pixel
+        self.birth_px = np.zeros((0, 2))
+        self.birth_R = np.zeros((0, 3, 3))
+        self.birth_c = np.zeros((0, 3))
+        h = self.cfg.lk_window // 2 + 1
+        self._grid = np.arange(-h, h + 1, dtype=np.float64)
+        self.birth_patch = np.zeros((0, (2 * h + 1) ** 2), np.float32)  # flattened windows
         self._next_id = 0
         self._prev: np.ndarray | None = None
         self.R = np.eye(3)
@@ -152,6 +167,8 @@ class EmbeddedVisualOdometry:
         if self._prev is not None and len(self.px):
             guess = self._predicted_pixels(np.asarray(R0, float), np.asarray(c0, float)) if (prior is not None and self.cfg.predict_flow) else None
             self._track(self._prev, img, guess)
+            if self.cfg.refine and len(self.px):
+                self._refine(img, np.asarray(R0, float), np.asarray(c0, float))
         t1 = time.perf_counter()
         timings["optical flow"] = t1 - t0
         res = self._motion(np.asarray(R0, float), np.asarray(c0, float))
@@ -210,6 +227,10 @@ class EmbeddedVisualOdometry:
         self.points = self.points[keep]
         self.point_cov = self.point_cov[keep]
         self.point_ok = self.point_ok[keep]
+        self.birth_px = self.birth_px[keep]
+        self.birth_R = self.birth_R[keep]
+        self.birth_c = self.birth_c[keep]
+        self.birth_patch = self.birth_patch[keep]
 
     def _predicted_pixels(self, R0: np.ndarray, c0: np.ndarray) -> np.ndarray | None:
         """Where each track should appear at the prior pose ``(R0, c0)``.
@@ -275,6 +296,111 @@ class EmbeddedVisualOdometry:
         keep = (st.ravel() == 1) & (st2.ravel() == 1) & (fb < self.cfg.fb_threshold) & self._in_ring(p1)
         self.px = p1
         self._keep(keep)
+
+    def _sample(self, img: np.ndarray, centre: np.ndarray, A: np.ndarray, grid: np.ndarray) -> np.ndarray:
+        """Bilinear samples of float32 ``img`` at ``centre + A w`` for w on ``grid`` x ``grid``.
+
+        Returns ``(n, g*g)`` float32, row-major over the window (v outer, u inner).
+        """
+        g = len(grid)
+        if len(centre) == 0:
+            return np.zeros((0, g * g), np.float32)
+        wu = np.tile(grid, g).astype(np.float32)
+        wv = np.repeat(grid, g).astype(np.float32)
+        c = centre.astype(np.float32)
+        Af = A.astype(np.float32)
+        mx = c[:, 0, None] + Af[:, 0, 0, None] * wu + Af[:, 0, 1, None] * wv
+        my = c[:, 1, None] + Af[:, 1, 0, None] * wu + Af[:, 1, 1, None] * wv
+        return self.cv2.remap(img, mx, my, self.cv2.INTER_LINEAR, borderMode=self.cv2.BORDER_REPLICATE)
+
+    def _birth_warp(self, R0: np.ndarray, c0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The affine map from a track's first view to the view at pose ``(R0, c0)``.
+
+        The point behind each first pixel is taken at its triangulated distance (10 m while it
+        has none); moving the first pixel by one pixel along u and v at that distance and
+        projecting into the new view gives the columns of the 2x2 map (central differences).
+        Returns ``(A, ok)``.
+        """
+        n = len(self.px)
+        m, e = self.camera.pixel_rays(self.birth_px)
+        ob = self.birth_c + np.einsum("nij,nj->ni", self.birth_R, m)
+        db = np.einsum("nij,nj->ni", self.birth_R, e)
+        dist = np.where(self.point_ok, np.einsum("ni,ni->n", self.points - ob, db), 10.0)
+        dist = np.where(np.isfinite(dist) & (dist > 0.1), dist, 10.0)
+        offs = np.array([[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -1.0]])
+        q = (self.birth_px[:, None, :] + offs[None]).reshape(-1, 2)
+        mq, eq = self.camera.pixel_rays(q)
+        Rb = np.repeat(self.birth_R, 4, axis=0)
+        Xq = np.repeat(self.birth_c, 4, axis=0) + np.einsum("nij,nj->ni", Rb, mq + np.repeat(dist, 4)[:, None] * eq)
+        uv, ok = self.camera._project_robot((Xq - c0) @ R0)
+        uv = np.asarray(uv).reshape(n, 4, 2)
+        A = np.stack([(uv[:, 0] - uv[:, 1]) / 2.0, (uv[:, 2] - uv[:, 3]) / 2.0], axis=2)
+        det = A[:, 0, 0] * A[:, 1, 1] - A[:, 0, 1] * A[:, 1, 0]
+        good = np.all(np.asarray(ok, bool).reshape(n, 4), axis=1) & np.all(np.isfinite(A), axis=(1, 2))
+        good &= (det > 0.25) & (det < 4.0)
+        return np.where(good[:, None, None], A, np.eye(2)), good
+
+    def _refine(self, img: np.ndarray, R0: np.ndarray, c0: np.ndarray, iterations: int = 6) -> None:
+        """Align every track's window with the patch of its first view (drift-free tracking).
+
+        Frame-to-frame LK lets each track slide a little in every frame because its
+        translation-only window does not turn or scale with the view (docs/evo.md, session 4).
+        Here the first view's patch is warped by the affine map the geometry predicts
+        (:meth:`_birth_warp`) and only the pixel is solved for: Gauss-Newton on the zero-mean
+        intensity difference, with the template's gradient carried through the warp (inverse
+        compositional, so each track's 2x2 matrix is computed once), starting from the LK
+        pixel. A match worse than ``refine_min_zncc`` or one further than
+        ``refine_max_shift`` from the LK pixel keeps the LK pixel.
+        """
+        cfg = self.cfg
+        n = len(self.px)
+        A, good = self._birth_warp(R0, c0)
+        g = len(self._grid)
+        P = self.birth_patch.reshape(n, g, g)
+        T = P[:, 1:-1, 1:-1].reshape(n, -1).astype(np.float64)
+        gu = (0.5 * (P[:, 1:-1, 2:] - P[:, 1:-1, :-2])).reshape(n, -1)
+        gv = (0.5 * (P[:, 2:, 1:-1] - P[:, :-2, 1:-1])).reshape(n, -1)
+        det = A[:, 0, 0] * A[:, 1, 1] - A[:, 0, 1] * A[:, 1, 0]
+        # d I(p + A w) / d p = A^-T grad T(w), with A^-1 = adj(A) / det
+        gx = (A[:, 1, 1, None] * gu - A[:, 1, 0, None] * gv) / det[:, None]
+        gy = (-A[:, 0, 1, None] * gu + A[:, 0, 0, None] * gv) / det[:, None]
+        gx -= gx.mean(axis=1, keepdims=True)
+        gy -= gy.mean(axis=1, keepdims=True)
+        hxx, hxy, hyy = np.einsum("ni,ni->n", gx, gx), np.einsum("ni,ni->n", gx, gy), np.einsum("ni,ni->n", gy, gy)
+        hdet = hxx * hyy - hxy**2
+        good &= hdet > 1e-6 * np.maximum(hxx + hyy, 1e-12) ** 2
+        Tz = T - T.mean(axis=1, keepdims=True)
+        p = self.px.copy()
+        grid = self._grid[1:-1]
+        imgf = img.astype(np.float32)
+        active = np.flatnonzero(good)
+        for _ in range(iterations):
+            if len(active) == 0:
+                break
+            S = self._sample(imgf, p[active], A[active], grid)
+            r = S - S.mean(axis=1, keepdims=True) - Tz[active]
+            bx, by = np.einsum("ni,ni->n", gx[active], r), np.einsum("ni,ni->n", gy[active], r)
+            du = -(hyy[active] * bx - hxy[active] * by) / hdet[active]
+            dv = -(-hxy[active] * bx + hxx[active] * by) / hdet[active]
+            p[active, 0] += du
+            p[active, 1] += dv
+            active = active[np.maximum(np.abs(du), np.abs(dv)) >= 0.005]
+        S = self._sample(imgf, p, A, grid).astype(np.float64)
+        Sz = S - S.mean(axis=1, keepdims=True)
+        zncc = np.einsum("ni,ni->n", Sz, Tz) / np.sqrt(np.maximum(np.einsum("ni,ni->n", Sz, Sz) * np.einsum("ni,ni->n", Tz, Tz), 1e-12))
+        accept = good & (zncc >= cfg.refine_min_zncc) & (np.linalg.norm(p - self.px, axis=1) <= cfg.refine_max_shift)
+        accept &= self._in_ring(p)
+        self.px = np.where(accept[:, None], p, self.px)
+        self.refined = int(accept.sum())
+        if cfg.refine_reanchor > 1.0:
+            sv = np.linalg.svd(A, compute_uv=False)
+            far = (sv[:, 0] > cfg.refine_reanchor) | (sv[:, 1] < 1.0 / cfg.refine_reanchor)
+            new = np.flatnonzero((accept & far) | ~good)
+            if len(new):
+                self.birth_px[new] = self.px[new]
+                self.birth_R[new] = R0
+                self.birth_c[new] = c0
+                self.birth_patch[new] = self._sample(imgf, self.px[new], np.broadcast_to(np.eye(2), (len(new), 2, 2)), self._grid)
 
     def _project(self, X: np.ndarray, R: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Pixels of world points and the Jacobian d pixel / d robot-frame point."""
@@ -506,3 +632,8 @@ class EmbeddedVisualOdometry:
         self.points = np.vstack([self.points, np.zeros((k, 3))])
         self.point_cov = np.concatenate([self.point_cov, np.zeros((k, 3, 3))])
         self.point_ok = np.concatenate([self.point_ok, np.zeros(k, bool)])
+        self.birth_px = np.vstack([self.birth_px, new])
+        self.birth_R = np.concatenate([self.birth_R, np.broadcast_to(self.R, (k, 3, 3))])
+        self.birth_c = np.vstack([self.birth_c, np.broadcast_to(self.c, (k, 3))])
+        patch = self._sample(img.astype(np.float32), new, np.broadcast_to(np.eye(2), (k, 2, 2)), self._grid)
+        self.birth_patch = np.concatenate([self.birth_patch, patch])

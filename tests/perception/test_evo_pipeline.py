@@ -139,8 +139,11 @@ def test_cli_run_takes_the_tracking_options(line_set, tmp_path, capsys):
     assert main(["evo", "run", str(line_set), "-o", str(a), "--quiet"]) == 0
     assert main(["evo", "run", str(line_set), "-o", str(b), "--quiet", "--pixel-sigma", "0.3", "--derotate"]) == 0
     capsys.readouterr()
-    pa, pb = read_tum(a)[1], read_tum(b)[1]
-    assert pa.shape == pb.shape and not np.allclose(pa, pb)  # the options reach the odometry
+    assert main(["evo", "run", str(line_set), "-o", str(tmp_path / "n.txt"), "--quiet", "--no-refine"]) == 0
+    capsys.readouterr()
+    pa, pb, pn = read_tum(a)[1], read_tum(b)[1], read_tum(tmp_path / "n.txt")[1]
+    assert pa.shape == pb.shape == pn.shape
+    assert not np.allclose(pa, pb) and not np.allclose(pa, pn)  # the options reach the odometry
     assert main(["evo", "run", str(line_set), "-o", str(tmp_path / "c.txt"), "--pixel-sigma", "-1"]) == 2
     assert "--pixel-sigma" in capsys.readouterr().err
     assert not (tmp_path / "c.txt").exists()

@@ -6,28 +6,12 @@ import pytest
 cv2 = pytest.importorskip("cv2")
 pytest.importorskip("numba")
 
+from evo_truth import cast_rays as _cast
 from secplan.perception.evo_camera import HyperbolicCamera
 from secplan.perception.evo_render import Renderer, add_image_noise
 from secplan.perception.evo_scenarios import make_scenario
 
 SMALL = HyperbolicCamera(focal=125.0, cx=119.5, cy=119.5, width=240, height=240, r_min=14.0, r_max=118.0)
-
-
-def _cast(o, d, world):
-    """Reference ray caster in plain numpy (ground, boxes, room) for a few rays."""
-    best = np.where(d[:, 2] < 0, -o[:, 2] / np.where(d[:, 2] < 0, d[:, 2], -1), np.inf)
-    for b in world.boxes:
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t0, t1 = (b[:3] - o) / d, (b[3:] - o) / d
-        tn = np.nanmax(np.minimum(t0, t1), axis=1)
-        tf = np.nanmin(np.maximum(t0, t1), axis=1)
-        hit = (tn < tf) & (tn > 1e-6) & (tn < best)
-        best[hit] = tn[hit]
-    if world.room is not None:
-        with np.errstate(divide="ignore"):
-            t = np.where(d > 0, (world.room[3:] - o) / d, (world.room[:3] - o) / d)
-        best = np.minimum(best, t.min(axis=1))
-    return best
 
 
 @pytest.mark.parametrize("scenario", ["line", "urban"])
