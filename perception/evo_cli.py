@@ -16,6 +16,7 @@ examples:
   secplan evo render --scenario line -o /tmp/line --frames 60 --noise 5
   secplan evo run /tmp/urban -o /tmp/urban/traj.txt --cloud /tmp/urban/cloud.ply
   secplan evo run /tmp/line -o /tmp/line/traj.txt --pixel-sigma 0.3 --derotate
+  secplan evo run /tmp/line -o /tmp/line/lk.txt --no-refine    # frame-to-frame LK only
   secplan evo eval /tmp/urban/traj.txt /tmp/urban/groundtruth.txt --json
 scenarios: urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed
 """
