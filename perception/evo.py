@@ -31,11 +31,12 @@ def render(scenario: str, out_dir: str | Path, **kwargs) -> Path:
     return render_sequence(scenario, out_dir, **kwargs)
 
 
-def run(dataset: str | Path, out: str | Path | None = None, *, use_imu: bool = True, cloud: str | Path | None = None, progress: bool = False, preprocess=None, config=None):
+def run(dataset: str | Path, out: str | Path | None = None, *, use_imu: bool = True, cloud: str | Path | None = None, progress: bool = False, preprocess=None, config=None, map_heading: str = "visual"):
     """Run EVO (+ EKF) on a data set folder; write the TUM trajectory to ``out``.
 
     ``config`` is an :class:`~secplan.perception.evo_odometry.EvoConfig` (default: the
-    benchmark's settings).
+    benchmark's settings); ``map_heading`` says whose heading the map is built with
+    (:data:`~secplan.perception.evo_pipeline.MAP_HEADINGS`).
     """
     from secplan.atomic import write_text
 
@@ -43,7 +44,7 @@ def run(dataset: str | Path, out: str | Path | None = None, *, use_imu: bool = T
     from .evo_pipeline import run_evo, tum_text, write_ply
 
     ds = load_dataset(dataset, need_imu=use_imu)
-    result = run_evo(ds, use_imu=use_imu, progress=progress, preprocess=preprocess, config=config)
+    result = run_evo(ds, use_imu=use_imu, progress=progress, preprocess=preprocess, config=config, map_heading=map_heading)
     if out is not None:
         write_text(out, tum_text(result.times, result.positions, result.rotations))
     if cloud is not None:

@@ -17,6 +17,7 @@ examples:
   secplan evo run /tmp/urban -o /tmp/urban/traj.txt --cloud /tmp/urban/cloud.ply
   secplan evo run /tmp/line -o /tmp/line/traj.txt --pixel-sigma 0.3 --derotate
   secplan evo run /tmp/line -o /tmp/line/lk.txt --no-refine    # frame-to-frame LK only
+  secplan evo run /tmp/urban -o /tmp/urban/fused.txt --map-heading fused   # map with the filter heading
   secplan evo eval /tmp/urban/traj.txt /tmp/urban/groundtruth.txt --json
 scenarios: urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed
 """
@@ -54,6 +55,7 @@ def register(subparsers, common) -> None:
     u.add_argument("--epf", action="store_true", help="denoise every frame with the EPF first (needs the epf plugin)")
     u.add_argument("--pixel-sigma", type=float, default=None, metavar="PX", help="tracking noise the odometry assumes (default 0.4 px, chosen on urban tuning worlds; docs/evo.md)")
     u.add_argument("--derotate", action="store_true", help="turn the previous image with the predicted turn before tracking (docs/evo.md)")
+    u.add_argument("--map-heading", choices=("visual", "fused"), default="visual", help="heading the map is built with in EVO+IMU: the visual one (default) or the filter's, which locks onto the gyro bias (docs/evo.md)")
     u.add_argument("--refine", action=argparse.BooleanOptionalAction, default=None, help="align each track with its first view, warped by the geometry, after LK (default: on; docs/evo.md)")
     u.add_argument("--json", action="store_true", help="print the run summary as JSON")
     u.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -105,7 +107,7 @@ def _run(args) -> int:
     pre = None
     if args.epf:
         pre = _epf_preprocess()
-    res = run(args.dataset, args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre, config=EvoConfig(**opts))
+    res = run(args.dataset, args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre, config=EvoConfig(**opts), map_heading=args.map_heading)
     summary = {
         "frames": len(res.times),
         "degraded_frames": len(res.degraded),

@@ -2,7 +2,11 @@
 
 :func:`run_evo` reads the frames of a :class:`~secplan.perception.evo_dataset.Dataset`,
 predicts every pose with the IMU (EKF propagation), lets the visual odometry refine it,
-fuses both and feeds the fused pose back to the depth filter. Frames that cannot be used
+fuses both and feeds the fused pose back to the depth filter - with the heading the vision
+measured (``map_heading="visual"``, the default; docs/evo.md, session 4): a map built with the
+fused heading inherits the gyro's bias, and the visual rotation measured against it can then
+never show the filter that bias. Roll and pitch, which gravity shows the filter, and the
+position (the IMU's scale) stay the fused ones. Frames that cannot be used
 (missing or unreadable images, too few features) are *flagged*, not fatal: the IMU
 prediction carries the pose, and :class:`RunResult` lists them with the reason.
 Without an IMU (``use_imu=False``) a constant-velocity model predicts the pose, started from
@@ -19,9 +23,11 @@ import numpy as np
 from .evo_dataset import Dataset, iter_frames
 from .evo_ekf import EkfNoise, ImuClock, ImuEkf
 from .evo_odometry import STAGES, EmbeddedVisualOdometry, EvoConfig
-from .evo_so3 import exp_so3, log_so3, matrix_to_quat
+from .evo_so3 import exp_so3, log_so3, matrix_to_quat, with_heading_of
 
-__all__ = ["RunResult", "run_evo", "run_frames", "tum_text"]
+__all__ = ["MAP_HEADINGS", "RunResult", "run_evo", "run_frames", "tum_text"]
+
+MAP_HEADINGS = ("visual", "fused")  # whose heading the map is triangulated with (EVO+IMU)
 
 
 @dataclass
@@ -51,15 +57,20 @@ def tum_text(times: np.ndarray, positions: np.ndarray, rotations: np.ndarray) ->
     return "# t x y z qx qy qz qw\n" + "".join(" ".join(f"{x:.9f}" for x in r) + "\n" for r in rows)
 
 
-def run_evo(ds: Dataset, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None) -> RunResult:
+def run_evo(ds: Dataset, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None, map_heading: str = "visual") -> RunResult:
     """Run EVO (+ EKF when ``use_imu``) over the data set; see the module docstring."""
     frames = iter_frames(ds)
-    return run_frames(ds, frames, len(ds.frame_times), use_imu=use_imu, config=config, noise=noise, progress=progress, preprocess=preprocess)
+    return run_frames(ds, frames, len(ds.frame_times), use_imu=use_imu, config=config, noise=noise, progress=progress, preprocess=preprocess, map_heading=map_heading)
 
 
-def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None) -> RunResult:
+def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None, map_heading: str = "visual") -> RunResult:
     """Like :func:`run_evo` over any iterable of ``(k, t, image or None, problem)``."""
     from .evo_render import _progress
+
+    if map_heading not in MAP_HEADINGS:
+        from secplan.errors import InputError
+
+        raise InputError(f"map_heading: expected one of {', '.join(MAP_HEADINGS)}, got {map_heading!r}")
 
     if use_imu and ds.imu is None:
         from secplan.errors import InputError
@@ -108,6 +119,8 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
                         if rel is not None:
                             ekf.update_relative_rotation(rel[0], rel[1] + res.covariance[:3, :3])
                     ekf.update_pose(res.rotation, res.position, res.covariance)
+                    if map_heading == "visual":
+                        return with_heading_of(res.rotation, ekf.R), ekf.p
                     return ekf.R, ekf.p
 
                 res = vo.step(img, prior, fuse)
@@ -123,7 +136,8 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
                 if ekf is None and dt > 0 and not res.degraded:
                     vel = (vo.c - c) / dt
                     omega = log_so3(R.T @ vo.R) / dt
-                R, c = vo.R.copy(), vo.c.copy()
+                # the output is the filter's pose (the map may hold the visual heading)
+                R, c = (ekf.R.copy(), ekf.p.copy()) if ekf is not None else (vo.R.copy(), vo.c.copy())
                 for s in STAGES:
                     timings[s].append(res.timings[s])
                 used.append(res.inliers)

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["exp_so3", "log_so3", "matrix_to_quat", "quat_to_matrix", "rpy_to_matrix", "skew"]
+__all__ = ["exp_so3", "log_so3", "matrix_to_quat", "quat_to_matrix", "rpy_to_matrix", "skew", "with_heading_of"]
 
 
 def skew(v: np.ndarray) -> np.ndarray:
@@ -91,3 +91,16 @@ def rpy_to_matrix(roll, pitch, yaw) -> np.ndarray:
         ],
         -2,
     )
+
+
+def with_heading_of(R_heading: np.ndarray, R_tilt: np.ndarray) -> np.ndarray:
+    """``R_tilt`` turned about the world z axis to the heading of ``R_heading``.
+
+    Returns ``Rz(psi) R_tilt`` where ``psi`` is the turn about world z that best takes
+    ``R_tilt`` to ``R_heading`` (exact when they differ only by such a turn). Roll and pitch -
+    the body's view of gravity, ``R^T e_z`` - stay those of ``R_tilt``.
+    """
+    D = np.asarray(R_heading, float) @ np.asarray(R_tilt, float).T
+    psi = np.arctan2(D[1, 0] - D[0, 1], D[0, 0] + D[1, 1])
+    co, si = np.cos(psi), np.sin(psi)
+    return np.array([[co, -si, 0.0], [si, co, 0.0], [0.0, 0.0, 1.0]]) @ np.asarray(R_tilt, float)

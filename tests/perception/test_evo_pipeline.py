@@ -149,6 +149,29 @@ def test_cli_run_takes_the_tracking_options(line_set, tmp_path, capsys):
     assert not (tmp_path / "c.txt").exists()
 
 
+def test_the_visual_map_heading_lets_the_filter_learn_the_gyro_bias(tmp_path):
+    """A gyro that reads 0.03 rad/s too much about z, over the whole 4 s line. With the map
+    built from the fused poses the heading error goes into the map and the visual rotation
+    agrees with it; with the visual heading in the map the filter sees the error and learns
+    the bias."""
+    evo.render("line", tmp_path / "line", progress=False)
+    ds = load_dataset(tmp_path / "line")
+    ds.imu = dict(ds.imu, gyro=ds.imu["gyro"] + np.array([0.0, 0.0, 0.03]))
+    _t, _p, R_true = read_tum(tmp_path / "line" / "groundtruth.txt")
+    yaw = {}
+    for mode in ("fused", "visual"):
+        res = run_evo(ds, map_heading=mode)
+        E = R_true[-1].T @ res.rotations[-1]
+        yaw[mode] = abs(np.arctan2(E[1, 0], E[0, 0]))
+    assert yaw["fused"] > 0.05  # the bias stays in the end heading (0.12 rad uncorrected; measured 0.099)
+    assert yaw["visual"] < 0.5 * yaw["fused"]  # measured 0.031
+
+
+def test_map_heading_must_be_known(line_set):
+    with pytest.raises(InputError, match="map_heading"):
+        run_evo(load_dataset(line_set), map_heading="gyro")
+
+
 def test_cli_errors_are_one_line_exit_2(tmp_path, capsys):
     assert main(["evo", "run", str(tmp_path / "nope"), "-o", str(tmp_path / "x.txt")]) == 2
     err = capsys.readouterr().err

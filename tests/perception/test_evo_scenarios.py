@@ -2,9 +2,11 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from secplan.perception.evo_ekf import ImuEkf, dead_reckoning
 from secplan.perception.evo_scenarios import ImuNoise, make_scenario, synthesize_imu, true_motion
-from secplan.perception.evo_so3 import exp_so3, log_so3, matrix_to_quat, quat_to_matrix
+from secplan.perception.evo_so3 import exp_so3, log_so3, matrix_to_quat, quat_to_matrix, with_heading_of
 
 from secplan.errors import InputError
 
@@ -72,3 +74,20 @@ def test_quaternion_round_trip():
     R = exp_so3(rng.normal(size=(50, 3)))
     np.testing.assert_allclose(quat_to_matrix(matrix_to_quat(R)), R, atol=1e-12)
     np.testing.assert_allclose(exp_so3(log_so3(R)), R, atol=1e-10)
+
+
+_vec = st.lists(st.floats(-3.0, 3.0), min_size=3, max_size=3).map(np.array)
+
+
+@settings(max_examples=60, deadline=None)
+@given(_vec, st.floats(-3.1, 3.1), _vec)
+def test_with_heading_of_keeps_the_tilt_and_takes_the_heading(tilt, turn, other):
+    """The map's rotation in EVO+IMU: the heading from vision, roll and pitch from the filter."""
+    R_tilt = exp_so3(tilt)
+    Rz = exp_so3(np.array([0.0, 0.0, turn]))
+    # differing only by a turn about world z, the heading is taken exactly
+    np.testing.assert_allclose(with_heading_of(Rz @ R_tilt, R_tilt), Rz @ R_tilt, atol=1e-9)
+    # for any other rotation, the body still sees gravity as R_tilt does
+    out = with_heading_of(exp_so3(other), R_tilt)
+    np.testing.assert_allclose(out.T @ np.array([0.0, 0.0, 1.0]), R_tilt.T @ np.array([0.0, 0.0, 1.0]), atol=1e-9)
+    np.testing.assert_allclose(out @ out.T, np.eye(3), atol=1e-9)
