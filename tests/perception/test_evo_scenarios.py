@@ -6,7 +6,13 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from secplan.perception.evo_ekf import ImuEkf, dead_reckoning
 from secplan.perception.evo_scenarios import ImuNoise, make_scenario, synthesize_imu, true_motion
-from secplan.perception.evo_so3 import exp_so3, log_so3, matrix_to_quat, quat_to_matrix, with_heading_of
+from secplan.perception.evo_so3 import (
+    exp_so3,
+    log_so3,
+    matrix_to_quat,
+    quat_to_matrix,
+    with_heading_of,
+)
 
 from secplan.errors import InputError
 
