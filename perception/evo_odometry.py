@@ -133,6 +133,7 @@ class EmbeddedVisualOdometry:
         h = self.cfg.lk_window // 2 + 1
         self._grid = np.arange(-h, h + 1, dtype=np.float64)
         self.birth_patch = np.zeros((0, (2 * h + 1) ** 2), np.float32)  # flattened windows
+        self.refined = 0  # tracks the last frame's alignment moved to their first-view match
         self._next_id = 0
         self._prev: np.ndarray | None = None
         self.R = np.eye(3)

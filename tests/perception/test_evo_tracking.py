@@ -98,6 +98,7 @@ def test_aligning_with_the_first_view_stops_tracks_drifting(reanchor):
         assert ok.sum() > 100
         errs[refine] = float(np.median(np.linalg.norm(vo.px - truth, axis=1)[ok]))
         if refine:
+            assert vo.refined > len(vo.px) // 2  # most tracks took their first-view match
             renewed = np.any(vo.birth_R != R[0], axis=(1, 2))
             assert renewed.any() == (reanchor > 0)  # new first views only when asked for
     assert errs[False] > 0.4  # the drift is real on these images
