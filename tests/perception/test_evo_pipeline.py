@@ -147,6 +147,12 @@ def test_cli_run_takes_the_tracking_options(line_set, tmp_path, capsys):
     assert main(["evo", "run", str(line_set), "-o", str(tmp_path / "c.txt"), "--pixel-sigma", "-1"]) == 2
     assert "--pixel-sigma" in capsys.readouterr().err
     assert not (tmp_path / "c.txt").exists()
+    assert main(["evo", "run", str(line_set), "-o", str(tmp_path / "f.txt"), "--quiet", "--map-heading", "fused"]) == 0
+    assert read_tum(tmp_path / "f.txt")[1].shape == pa.shape
+    with pytest.raises(SystemExit) as bad:
+        main(["evo", "run", str(line_set), "-o", str(tmp_path / "g.txt"), "--map-heading", "gyro"])
+    assert bad.value.code == 2 and "--map-heading" in capsys.readouterr().err
+    assert not (tmp_path / "g.txt").exists()
 
 
 def test_the_visual_map_heading_lets_the_filter_learn_the_gyro_bias(tmp_path):
