@@ -314,6 +314,10 @@ class EmbeddedVisualOdometry:
         my = c[:, 1, None] + Af[:, 1, 0, None] * wu + Af[:, 1, 1, None] * wv
         return self.cv2.remap(img, mx, my, self.cv2.INTER_LINEAR, borderMode=self.cv2.BORDER_REPLICATE)
 
+    def _first_view_patches(self, imgf: np.ndarray, px: np.ndarray) -> np.ndarray:
+        """The unwarped patch around each pixel of float32 ``imgf``: a track's first view."""
+        return self._sample(imgf, px, np.broadcast_to(np.eye(2), (len(px), 2, 2)), self._grid)
+
     def _birth_warp(self, R0: np.ndarray, c0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The affine map from a track's first view to the view at pose ``(R0, c0)``.
 
@@ -401,7 +405,7 @@ class EmbeddedVisualOdometry:
                 self.birth_px[new] = self.px[new]
                 self.birth_R[new] = R0
                 self.birth_c[new] = c0
-                self.birth_patch[new] = self._sample(imgf, self.px[new], np.broadcast_to(np.eye(2), (len(new), 2, 2)), self._grid)
+                self.birth_patch[new] = self._first_view_patches(imgf, self.px[new])
 
     def _project(self, X: np.ndarray, R: np.ndarray, c: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Pixels of world points and the Jacobian d pixel / d robot-frame point."""
@@ -636,5 +640,4 @@ class EmbeddedVisualOdometry:
         self.birth_px = np.vstack([self.birth_px, new])
         self.birth_R = np.concatenate([self.birth_R, np.broadcast_to(self.R, (k, 3, 3))])
         self.birth_c = np.vstack([self.birth_c, np.broadcast_to(self.c, (k, 3))])
-        patch = self._sample(img.astype(np.float32), new, np.broadcast_to(np.eye(2), (k, 2, 2)), self._grid)
-        self.birth_patch = np.concatenate([self.birth_patch, patch])
+        self.birth_patch = np.concatenate([self.birth_patch, self._first_view_patches(img.astype(np.float32), new)])

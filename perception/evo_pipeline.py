@@ -20,6 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
+from secplan.errors import InputError
+
 from .evo_dataset import Dataset, iter_frames
 from .evo_ekf import EkfNoise, ImuClock, ImuEkf
 from .evo_odometry import STAGES, EmbeddedVisualOdometry, EvoConfig
@@ -68,13 +70,9 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
     from .evo_render import _progress
 
     if map_heading not in MAP_HEADINGS:
-        from secplan.errors import InputError
-
         raise InputError(f"map_heading: expected one of {', '.join(MAP_HEADINGS)}, got {map_heading!r}")
 
     if use_imu and ds.imu is None:
-        from secplan.errors import InputError
-
         raise InputError(f"{ds.root / 'imu.txt'}: needed for EVO+IMU (or run without the IMU)")
     vo = EmbeddedVisualOdometry(ds.camera, config)
     R, c = ds.initial_rotation.copy(), ds.initial_position.copy()

@@ -102,5 +102,4 @@ def with_heading_of(R_heading: np.ndarray, R_tilt: np.ndarray) -> np.ndarray:
     """
     D = np.asarray(R_heading, float) @ np.asarray(R_tilt, float).T
     psi = np.arctan2(D[1, 0] - D[0, 1], D[0, 0] + D[1, 1])
-    co, si = np.cos(psi), np.sin(psi)
-    return np.array([[co, -si, 0.0], [si, co, 0.0], [0.0, 0.0, 1.0]]) @ np.asarray(R_tilt, float)
+    return rpy_to_matrix(0.0, 0.0, psi) @ np.asarray(R_tilt, float)
