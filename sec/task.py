@@ -141,6 +141,11 @@ class PlanningTask:
         return res
 
     def successors(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+        """The search's successors: the afforded intermediate steps (see :meth:`steps`)."""
+        return self.steps(state)
+
+    def steps(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+        """Every afforded intermediate action in ``state``: ``(key, changed, next, info)``."""
         an = self.analysis(state)
         world = self.world
         supports = world.supports
