@@ -27,8 +27,9 @@ from dataclasses import dataclass
 from itertools import product
 
 from secplan.sec.engine import Binding, compiled, successor, try_args
+from secplan.sec.heuristic import OntologyBound, OntologyFacts
 from secplan.sec.ontology import Action, Ontology
-from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
+from secplan.sec.state import Analysis, State, World, bits, structure_bits
 
 ALL_STRUCTURES = 7  # structure bits of 1, 2 and 3: no structure precondition
 
@@ -85,18 +86,6 @@ class PlanningTask:
         self.knowledge = knowledge
         self.actions = [a for a in ontology.intermediate()]
         self._plan_actions = []
-        self.c_break = _break_cost(self.actions)
-        self.c_any = min([_min_changes(a) for a in self.actions] or [0])
-        # can a non-lifting intermediate action make main touch a support? If not, an object
-        # resting on an object that stands on a support can only be cleared by lifting it
-        self.grounds_without_lift = any(
-            not _lift_rows(a) and any(
-                "main" in (r.a, r.b) and r.last == "T"
-                and a.roles.get(r.b if r.a == "main" else r.a) is not None
-                and a.roles[r.b if r.a == "main" else r.a].kind in ("arg_or_support", "ground")
-                for r in a.rows if not r.involves_hand)
-            for a in self.actions)
-        self.target_min_changes = _min_changes(target)
         for a in self.actions:
             others = []
             for role in a.args[1:]:
@@ -108,14 +97,8 @@ class PlanningTask:
         self._goal_cache: dict[State, tuple | None] = {}
         self._target_c = compiled(target)
         self._target_argv = tuple(self.target_args[r] for r in target.args)
-        covers = [_pivot_roles(a) for a in self.actions]
-        self.pivots = None if any(c is None for c in covers) else max([1, *map(len, covers)])
-        # can an object with something on top have its relations changed by an intermediate
-        # action? (then a blocker's own action is not the only way to clear it)
-        self.stacked_can_move = self.pivots is None or any(
-            3 in a.structure_pre.get(role, {1, 2, 3})
-            for a, cover in zip(self.actions, covers) for role in cover
-        )
+        self.facts = OntologyFacts.of(self.actions)
+        self.bound = OntologyBound(self.facts, world, target, self.target_args, knowledge)
         self.target_key = step_key(target, self.target_args)
 
     # -- helpers -----------------------------------------------------------------------------
@@ -176,148 +159,9 @@ class PlanningTask:
                     yield (main, action.number) + combo, changed, new, StepInfo(action, b)
 
     def heuristic(self, state: State) -> tuple[int, int]:
-        """Lower bounds (actions, changed relations) still needed, the target included."""
-        an = self.analysis(state)
+        """Lower bounds (actions, changed relations) still needed, the target included
+        (:mod:`secplan.sec.heuristic`)."""
         g = self.goal_step(state)
         if g is not None:
             return 1, g[1]
-        if self.pivots is None:
-            return 2, 0
-        world = self.world
-        target = self.target
-        args = self.target_args
-        if any(state.absent >> x & 1 for x in args.values()):
-            return 2, 0
-        # objects that must each be moved by an action of their own: everything stacked above
-        # an argument that must not be in structure 3 (to move a blocker, what lies on it must
-        # go first, recursively)
-        closure = 0
-        if not self.stacked_can_move:
-            for role, allowed in target.structure_pre.items():
-                x = args.get(role)
-                if x is None or world.is_support(x) or structure_bits(allowed) & S3:
-                    continue
-                frontier = an.on_top(x)
-                while frontier & ~closure:
-                    closure |= frontier
-                    nxt = 0
-                    for o in bits(frontier):
-                        nxt |= an.on_top(o)
-                    frontier = nxt
-        reqs: list[int] = []
-        for row in target.rows:
-            if row.involves_hand or row.first == "*" or row.first == "A":
-                continue
-            if row.a in args and row.b in args:
-                x, y = args[row.a], args[row.b]
-                touching = bool(state.adj[x] >> y & 1)
-                if touching != (row.first == "T"):
-                    reqs.append((1 << x) | (1 << y))
-        for role, allowed in target.structure_pre.items():
-            x = args.get(role)
-            if x is None or world.is_support(x):
-                continue
-            mask = structure_bits(allowed)
-            if not mask & S3 and self.stacked_can_move:
-                for o in bits(an.on_top(x)):
-                    reqs.append((1 << o) | (1 << x))
-            if not mask & S2:
-                for o in bits(an.beside(x) & ~world.supports):
-                    reqs.append((1 << o) | (1 << x))
-        if self.knowledge is not None:
-            for rule in self.knowledge.by_action.get(target.id, ()):
-                x = args.get(rule.role)
-                if x is None or rule.condition != "rests_on_kind":
-                    continue
-                if not rule.holds(world, state, an, x):
-                    m = 1 << x
-                    for i in bits(an.present):
-                        if world.kind(state, i) in rule.kinds:
-                            m |= 1 << i
-                    reqs.append(m)
-        reqs.sort(key=lambda m: m.bit_count())
-        used = closure
-        k = 0
-        for m in reqs:
-            if not m & used:
-                used |= m
-                k += 1
-        stacked = closure.bit_count()
-        if self.pivots == 1:
-            actions = stacked + k
-            # clearing an object off one that stands on a support needs a lift; higher up, a
-            # contact that lowers its level may do (push_together), which flips fewer relations
-            changes = k * min(self.c_any, 1)
-            for o in bits(closure):
-                low = all(an.level[y] <= 1 for y in bits(an.rests_on(o)))
-                changes += self.c_break if low and not self.grounds_without_lift else self.c_any
-        else:
-            actions = -(-(stacked + k) // self.pivots)
-            changes = 0
-        return 1 + max(1, actions), changes + self.target_min_changes
-
-
-_NONEMPTY = ("arg", "arg_or_support", "ground", "new", "contents", "rests_on")
-
-
-def _flips(row) -> bool:
-    """A row whose first relation is fixed and whose last one flips touching."""
-    return row.first in ("T", "N", "A") and (row.first == "T") != (row.last == "T")
-
-
-def _min_changes(action: Action, skip_rows=()) -> int:
-    """Touching relations ``action`` flips whenever it applies (a lower bound from its data).
-
-    A row flips at least one pair when layer 1 fixes its first relation, the last one flips
-    touching, and both roles always hold an object (a ``touching`` role may be empty, except
-    main's when every other role is known not to touch main at the start: main rests on
-    something, which then belongs to that role).
-    """
-    kind = {r: b.kind for r, b in action.roles.items()}
-    kind["hand"] = "hand"
-    apart = {r.b if r.a == "main" else r.a for r in action.rows
-             if r.first == "N" and "main" in (r.a, r.b)}
-    absent_roles = {r for r, k in kind.items() if k in ("new", "contents")}
-    others = set(action.roles) - {"main"}
-    count = 0
-    for r in action.rows:
-        if r.involves_hand or r in skip_rows or not _flips(r):
-            continue
-        if kind[r.a] in _NONEMPTY and kind[r.b] in _NONEMPTY:
-            count += 1
-        elif r.first == "T" and "main" in (r.a, r.b):
-            other = r.b if r.a == "main" else r.a
-            if kind[other] == "touching" and action.roles[other].of == "main" and \
-                    all(q in apart or q in absent_roles or q == other for q in others):
-                count += 1
-    return count
-
-
-def _lift_rows(action: Action) -> list:
-    """Rows that can take main off what it rests on, and are not undone by a later row
-    putting main back on its ``rests_on`` role."""
-    rows = [r for r in action.rows if not r.involves_hand]
-    out = []
-    for k, r in enumerate(rows):
-        if "main" not in (r.a, r.b) or r.last not in ("N", "A") or r.first not in ("T", "*"):
-            continue
-        restored = any(
-            "main" in (q.a, q.b) and q.last == "T"
-            and action.roles.get(q.b if q.a == "main" else q.a) is not None
-            and action.roles[q.b if q.a == "main" else q.a].kind == "rests_on"
-            for q in rows[k + 1:]
-        )
-        if not restored:
-            out.append(r)
-    return out
-
-
-def _break_cost(actions: list[Action]) -> int:
-    """Fewest touching relations an intermediate action flips when it takes main off an
-    object main rests on: that contact itself plus the flips the action always makes."""
-    costs = []
-    for a in actions:
-        lifts = _lift_rows(a)
-        if lifts:
-            costs.append(1 + _min_changes(a, skip_rows=lifts))
-    return min(costs) if costs else 1
+        return self.bound(state, self.analysis(state))

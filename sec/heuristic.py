@@ -1,0 +1,298 @@
+"""Admissible lower bounds for the SEC planner, read off the ontology's data.
+
+The search (:mod:`secplan.sec.search`) ranks plans by (actions, changed touching relations,
+step keys). A heuristic here returns ``(actions, changes)`` still needed, the target step
+included, such that for every completion of the plan from the state with ``a`` actions and
+``c`` changes, ``(actions, changes) <= (a, c)`` lexicographically. That is weaker than two
+separate lower bounds: ``changes`` only has to bound completions that use exactly ``actions``
+actions (a completion with more actions is worse whatever its changes). docs/planner.md gives
+the argument; in short:
+
+*Facts checked on the YAML when the bound is built* (:class:`OntologyFacts`):
+
+* **pivot** - every relation an intermediate action changes involves its ``main``
+  (:func:`pivot_roles`); so an object's relations change only in actions whose main it is or
+  whose main touches it afterwards.
+* **no stacked main** - no intermediate action lets ``main`` have something on top of it
+  (``structure_pre.main`` excludes 3).
+* **lifts and drops** - an action *lifts* main when a row takes main off something it rests
+  on and no later row puts it back (:func:`lift_rows`); it flips at least ``1 +`` the
+  relations it always flips besides (``c_lift``). A non-lifting action can bring main lower
+  only through a new contact with a role that must touch what main rests on at the start
+  (then main drops by at most one level) - or the drop is unbounded and the bound falls back.
+
+*Bounds from the state* (:class:`OntologyBound`):
+
+* every object stacked (directly or transitively) on a target argument that may not be in
+  structure 3 must be the main of its own action: a lift, or - only when it lies directly on
+  the argument and the argument's own base can receive it - a drop;
+* every other unmet requirement of the target (a layer-1 relation between two arguments, a
+  neighbour beside an argument that may not be in structure 2, a ``rests_on_kind`` knowledge
+  rule) needs an action moving one of a few objects; disjoint ones need different actions;
+* the target flips at least the relations its template always flips.
+
+With fewer facts (an overlay that breaks one) the bounds fall back to weaker, still admissible
+ones; with none of the pivot fact, to ``(2, 0)`` for a state where the target does not apply.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+
+from secplan.sec.ontology import Action, Row
+from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
+
+UNBOUNDED = 10**9  # a level drop the data cannot bound
+_NONEMPTY = ("arg", "arg_or_support", "ground", "new", "contents", "rests_on")
+
+
+def pivot_roles(action: Action) -> set[str] | None:
+    """Roles such that every relation ``action`` changes involves one of them.
+
+    ``None`` when no finite set of single-object roles covers the changed rows (a role bound
+    to a set of objects, such as ``touching``, can change many objects' relations at once).
+    """
+    changing = [r for r in action.rows
+                if not r.involves_hand and r.first != r.last and r.first != "A"]
+    hidden = {r.a for r in changing if r.last == "A"}
+    single = {role for role, b in action.roles.items() if b.is_arg or b.kind in ("ground", "new")}
+    cover = set(hidden)
+    for row in changing:
+        if row.a in cover or row.b in cover:
+            continue
+        pick = row.a if row.a in single else (row.b if row.b in single else None)
+        if pick is None:
+            return None
+        cover.add(pick)
+    if not cover <= single:
+        return None
+    return cover
+
+
+def _flips(row: Row) -> bool:
+    """A row whose first relation is fixed and whose last one flips touching."""
+    return row.first in ("T", "N", "A") and (row.first == "T") != (row.last == "T")
+
+
+def min_changes(action: Action, skip_rows: Sequence[Row] = ()) -> int:
+    """Touching relations ``action`` flips whenever it applies (a lower bound from its data).
+
+    A row flips at least one pair when layer 1 fixes its first relation, the last one flips
+    touching, and both roles always hold an object (a ``touching`` role may be empty, except
+    main's when every other role is known not to touch main at the start: main rests on
+    something, which then belongs to that role).
+    """
+    kind = {r: b.kind for r, b in action.roles.items()}
+    kind["hand"] = "hand"
+    apart = {r.b if r.a == "main" else r.a for r in action.rows
+             if r.first == "N" and "main" in (r.a, r.b)}
+    absent_roles = {r for r, k in kind.items() if k in ("new", "contents")}
+    others = set(action.roles) - {"main"}
+    count = 0
+    for r in action.rows:
+        if r.involves_hand or r in skip_rows or not _flips(r):
+            continue
+        if kind[r.a] in _NONEMPTY and kind[r.b] in _NONEMPTY:
+            count += 1
+        elif r.first == "T" and "main" in (r.a, r.b):
+            other = r.b if r.a == "main" else r.a
+            if kind[other] == "touching" and action.roles[other].of == "main" and \
+                    all(q in apart or q in absent_roles or q == other for q in others):
+                count += 1
+    return count
+
+
+def _partner(row: Row) -> str | None:
+    if row.involves_hand or "main" not in (row.a, row.b):
+        return None
+    return row.b if row.a == "main" else row.a
+
+
+def lift_rows(action: Action) -> list[Row]:
+    """Rows that can take main off what it rests on and are not undone by a later row
+    putting main back on its ``rests_on`` role."""
+    rows = [r for r in action.rows if not r.involves_hand]
+    out = []
+    for k, r in enumerate(rows):
+        if "main" not in (r.a, r.b) or r.last not in ("N", "A") or r.first not in ("T", "*"):
+            continue
+        restored = any(
+            _partner(q) is not None and q.last == "T"
+            and action.roles.get(_partner(q)) is not None
+            and action.roles[_partner(q)].kind == "rests_on"
+            for q in rows[k + 1:]
+        )
+        if not restored:
+            out.append(r)
+    return out
+
+
+@dataclass(frozen=True)
+class Drop:
+    """A non-lifting action that may bring main lower through a new contact."""
+
+    action: Action
+    changes: int  # relations it always flips
+    levels: int  # how many levels main can drop at most (UNBOUNDED: not bounded by the data)
+    onto_support: bool  # may the new contact be with a support?
+
+
+def drop_of(action: Action) -> Drop | None:
+    """How far a non-lifting ``action`` can lower main (``None``: it lifts, or adds no contact).
+
+    A new contact of main with role R lowers main only if R lies lower. When R must touch what
+    main rests on at the start (a ``T`` row between R and main's ``rests_on`` role), R is at
+    most two levels below main, so main drops one level at most.
+    """
+    if lift_rows(action):
+        return None
+    supports_of_main = {r for r, b in action.roles.items() if b.kind == "rests_on" and b.of == "main"}
+    levels = 0
+    onto_support = False
+    for row in action.rows:
+        other = _partner(row)
+        if other is None or other == "main" or row.last != "T" or row.first == "T":
+            continue
+        spec = action.roles.get(other)
+        if spec is None:
+            continue
+        if spec.kind == "rests_on" and spec.of == "main":
+            continue  # main already touches it
+        bounded = any(
+            not q.involves_hand and q.first == "T" and {q.a, q.b} == {other, s}
+            for q in action.rows for s in supports_of_main)
+        levels = max(levels, 1 if bounded else UNBOUNDED)
+        onto_support = onto_support or spec.kind not in ("arg", "new", "contents")
+    if levels == 0:
+        return None
+    return Drop(action, min_changes(action), levels, onto_support)
+
+
+@dataclass(frozen=True)
+class OntologyFacts:
+    """What the bounds may assume about the intermediate actions, checked on their data."""
+
+    pivots: int | None  # most pivot roles of one action (None: some action has no finite cover)
+    stacked_can_move: bool  # may an object with something on top be a pivot?
+    c_lift: int  # fewest flips of an action that lifts main
+    c_any: int  # fewest flips of any intermediate action
+    drops: tuple[Drop, ...]
+
+    @classmethod
+    def of(cls, actions: Sequence[Action]) -> OntologyFacts:
+        covers = [pivot_roles(a) for a in actions]
+        pivots = None if any(c is None for c in covers) else max([1, *map(len, covers)])
+        stacked_can_move = pivots is None or any(
+            3 in a.structure_pre.get(role, {1, 2, 3})
+            for a, cover in zip(actions, covers) for role in cover)
+        lifts = [1 + min_changes(a, skip_rows=lift_rows(a)) for a in actions if lift_rows(a)]
+        c_any = min([min_changes(a) for a in actions] or [0])
+        drops = tuple(d for d in map(drop_of, actions) if d is not None)
+        return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops)
+
+    def leave_cost(self, height: int, base_is_support: bool) -> int:
+        """Fewest flips of one action taking an object ``height`` levels above a target
+        argument out of the stack on it (``base_is_support``: the argument stands on a
+        support, so a drop would have to make the object touch that support)."""
+        cost = self.c_lift
+        for d in self.drops:
+            if d.levels >= height and (d.onto_support or not base_is_support):
+                cost = min(cost, d.changes)
+        return cost
+
+
+class OntologyBound:
+    """The heuristic of a planning task with a target action (see the module docstring)."""
+
+    def __init__(self, facts: OntologyFacts, world: World, target: Action,
+                 target_args: Mapping[str, int], knowledge=None) -> None:
+        self.facts = facts
+        self.world = world
+        self.target = target
+        self.args = dict(target_args)
+        self.knowledge = knowledge
+        self.target_min_changes = min_changes(target)
+        # target arguments that may not have anything on top (their stacks must go)
+        self.clear_top = tuple(
+            x for role, allowed in target.structure_pre.items()
+            if (x := self.args.get(role)) is not None and not world.is_support(x)
+            and not structure_bits(allowed) & S3)
+        self.clear_side = tuple(
+            x for role, allowed in target.structure_pre.items()
+            if (x := self.args.get(role)) is not None and not world.is_support(x)
+            and not structure_bits(allowed) & S2)
+        self.arg_rows = tuple(
+            (self.args[r.a], self.args[r.b], r.first == "T") for r in target.rows
+            if not r.involves_hand and r.first in ("T", "N")
+            and r.a in self.args and r.b in self.args)
+        self.rules = tuple(
+            (self.args[rule.role], rule) for rule in
+            (knowledge.by_action.get(target.id, ()) if knowledge is not None else ())
+            if rule.condition == "rests_on_kind" and rule.role in self.args)
+
+    def stacked(self, an: Analysis) -> list[tuple[int, int, bool]]:
+        """``(object, height above the argument, argument stands on a support)`` for every
+        object stacked on a clear-top argument (each once, at its first argument)."""
+        out = []
+        seen = 0
+        for x in self.clear_top:
+            base_support = an.level[x] <= 1
+            frontier = an.on_top(x)
+            height = 1
+            while frontier & ~seen:
+                frontier &= ~seen
+                seen |= frontier
+                nxt = 0
+                for o in bits(frontier):
+                    out.append((o, height, base_support))
+                    nxt |= an.on_top(o)
+                frontier = nxt
+                height += 1
+        return out
+
+    def __call__(self, state: State, an: Analysis) -> tuple[int, int]:
+        """Lower bounds (actions, changes) for a state in which the target does not apply."""
+        facts = self.facts
+        if facts.pivots is None:
+            return 2, 0
+        if any(state.absent >> x & 1 for x in self.args.values()):
+            return 2, 0
+        stack = self.stacked(an) if not facts.stacked_can_move else []
+        closure = 0
+        for o, _h, _b in stack:
+            closure |= 1 << o
+        reqs: list[int] = []
+        for x, y, want in self.arg_rows:
+            if bool(state.adj[x] >> y & 1) != want:
+                reqs.append((1 << x) | (1 << y))
+        if facts.stacked_can_move:
+            for x in self.clear_top:
+                for o in bits(an.on_top(x)):
+                    reqs.append((1 << o) | (1 << x))
+        for x in self.clear_side:
+            for o in bits(an.beside(x) & ~self.world.supports):
+                reqs.append((1 << o) | (1 << x))
+        for x, rule in self.rules:
+            if not rule.holds(self.world, state, an, x):
+                m = 1 << x
+                for i in bits(an.present):
+                    if self.world.kind(state, i) in rule.kinds:
+                        m |= 1 << i
+                reqs.append(m)
+        reqs.sort(key=int.bit_count)
+        used = closure
+        k = 0
+        for m in reqs:
+            if not m & used:
+                used |= m
+                k += 1
+        if facts.pivots == 1:
+            actions = len(stack) + k
+            changes = k * min(facts.c_any, 1)
+            for _o, height, base_support in stack:
+                changes += facts.leave_cost(height, base_support)
+        else:
+            actions = -(-(len(stack) + k) // facts.pivots)
+            changes = 0
+        return 1 + max(1, actions), changes + self.target_min_changes
