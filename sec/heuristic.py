@@ -178,6 +178,15 @@ class OntologyFacts:
     c_lift: int  # fewest flips of an action that lifts main
     c_any: int  # fewest flips of any intermediate action
     drops: tuple[Drop, ...]
+    can_hide: bool = True  # may an intermediate action make an object absent?
+    can_reveal: bool = True  # ... or make an absent object appear?
+
+    @property
+    def local(self) -> bool:
+        """Does an intermediate action change the relations and level of its main only?
+        (pivot main, nothing on top of main, every drop bounded by the data)"""
+        return self.pivots == 1 and not self.stacked_can_move and \
+            all(d.levels != UNBOUNDED for d in self.drops)
 
     @classmethod
     def of(cls, actions: Sequence[Action]) -> OntologyFacts:
@@ -189,7 +198,11 @@ class OntologyFacts:
         lifts = [1 + min_changes(a, skip_rows=lift_rows(a)) for a in actions if lift_rows(a)]
         c_any = min([min_changes(a) for a in actions] or [0])
         drops = tuple(d for d in map(drop_of, actions) if d is not None)
-        return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops)
+        rows = [r for a in actions for r in a.rows if not r.involves_hand]
+        can_hide = any(r.last == "A" and r.first != "A" for r in rows)
+        can_reveal = any(r.first in ("A", "*") and r.last != "A" for r in rows)
+        return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops,
+                   can_hide, can_reveal)
 
     def leave_cost(self, height: int, base_is_support: bool) -> int:
         """Fewest flips of one action taking an object ``height`` levels above a target
@@ -256,7 +269,8 @@ class OntologyBound:
         facts = self.facts
         if facts.pivots is None:
             return 2, 0
-        if any(state.absent >> x & 1 for x in self.args.values()):
+        n = len(state.adj)
+        if any(x >= n or state.absent >> x & 1 for x in self.args.values()):
             return 2, 0
         stack = self.stacked(an) if not facts.stacked_can_move else []
         closure = 0
@@ -296,3 +310,46 @@ class OntologyBound:
             actions = -(-(len(stack) + k) // facts.pivots)
             changes = 0
         return 1 + max(1, actions), changes + self.target_min_changes
+
+
+def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,
+                   unmet: Sequence[tuple[str, tuple[int, ...], bool]]) -> tuple[int, int] | None:
+    """Lower bounds (actions, changes) for making every ``unmet`` relation literal true.
+
+    When every intermediate action changes only its main's relations and level
+    (:attr:`OntologyFacts.local`), a literal over objects X changes truth only in an action
+    whose main is in X - or, for an object hidden inside a holder, whose main is the holder
+    (pouring or uncovering makes it appear). Literals with disjoint object sets therefore need
+    different actions (greedy packing, as for the target's requirements), each flipping at
+    least ``c_any`` relations. A literal that needs hiding (or revealing) when no intermediate
+    action hides (reveals) anything is out of reach: ``None``.
+    """
+    if not unmet:
+        return 0, 0
+    holder = dict(state.inside)
+    n = len(state.adj)
+    masks = []
+    for name, objs, positive in unmet:
+        if name in ("absent", "inside"):
+            if positive and not facts.can_hide:
+                return None
+            if not positive and not facts.can_reveal:
+                return None
+            if not positive and objs[0] >= n:
+                return None  # a piece not made yet cannot appear by an intermediate step
+        m = 0
+        for x in objs:
+            if x < n:
+                m |= 1 << x
+                if x in holder:
+                    m |= 1 << holder[x]
+        masks.append(m)
+    if not facts.local:
+        return 1, 0
+    masks.sort(key=int.bit_count)
+    used = k = 0
+    for m in masks:
+        if not m & used:
+            used |= m
+            k += 1
+    return max(1, k), max(1, k) * facts.c_any

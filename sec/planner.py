@@ -15,14 +15,34 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from secplan.sec.engine import apply
-from secplan.sec.goal import Goal, parse_goal
+from secplan.sec.goal import AnyGoal, parse_goal_spec
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene, describe
-from secplan.sec.search import Limits, SearchResult, all_plans, best_first, greedy
+from secplan.sec.search import (
+    DEFAULT_LIMITS,
+    Limits,
+    SearchResult,
+    Status,
+    all_plans,
+    anytime,
+    astar_priority,
+    best_first,
+    bfs_priority,
+    greedy_priority,
+    weighted_priority,
+)
 from secplan.sec.state import State, World, bits
-from secplan.sec.task import PlanningTask, StepInfo
+from secplan.sec.task import Final, PlanningTask, StepInfo
 
-SEARCHES = ("astar", "bfs", "greedy")
+SEARCHES = ("astar", "bfs", "greedy", "wastar", "anytime")
+SEARCH_HELP = {
+    "astar": "A* on (actions, changes, keys): the breadth-first plan, found fast (default)",
+    "bfs": "breadth-first (uniform-cost) search: the reference the others are tested against",
+    "greedy": "greedy best-first on the heuristic: a first plan fast, not necessarily best",
+    "wastar": "weighted A* (--weight W, default 2): at most W times longer than the optimum",
+    "anytime": "weighted A* with a falling weight: a first plan fast, improved until --timeout, "
+               "with the proven bound",
+}
 
 
 @dataclass
@@ -49,8 +69,8 @@ class Step:
 class PlanResult:
     """What :func:`plan` found, and the search statistics."""
 
-    status: str  # solved | unsolvable | limit
-    goal: Goal
+    status: Status  # solved | unsolvable | limit (a str enum)
+    goal: AnyGoal
     plan: list[Step] = field(default_factory=list)
     final: State | None = None
     limit: str | None = None
@@ -60,6 +80,9 @@ class PlanResult:
     search: str = "astar"
     alternatives: list[list[Step]] = field(default_factory=list)
     world: World | None = None
+    optimal: bool = False  # proven best under the ranking (A*, BFS, a finished anytime run)
+    bound: int | None = None  # proven lower bound on the plan length
+    improvements: list[tuple[float, int]] = field(default_factory=list)  # anytime: (s, length)
 
     @property
     def solved(self) -> bool:
@@ -70,8 +93,10 @@ class PlanResult:
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {
-            "status": self.status,
+            "status": str(self.status),
             "goal": str(self.goal),
+            "optimal": self.optimal,
+            "bound": self.bound,
             "plan": [s.to_json() for s in self.plan],
             "final": describe(self.world, self.final) if self.final is not None and self.world else None,
             "stats": {"expanded": self.expanded, "generated": self.generated,
@@ -79,6 +104,8 @@ class PlanResult:
         }
         if self.limit:
             out["limit"] = self.limit
+        if self.improvements:
+            out["improvements"] = [{"seconds": t, "length": n} for t, n in self.improvements]
         if self.alternatives:
             out["alternatives"] = [[s.to_json() for s in alt] for alt in self.alternatives]
         return out
@@ -103,13 +130,22 @@ def changed_pairs(world: World, before: State, after: State) -> list[dict[str, s
     return out
 
 
+def _scene_state(state: Any) -> State:
+    """The scene state inside a search state (plain, ``(stage, State)`` or :class:`Final`)."""
+    if isinstance(state, Final):
+        return state.state
+    if isinstance(state, tuple) and len(state) == 2 and isinstance(state[1], State):
+        return state[1]
+    return state
+
+
 def _steps(world: World, initial: State, path: list) -> tuple[list[Step], State]:
     steps = []
     state = initial
     for key, changed, nxt, info in path:
         info: StepInfo
         binding = info.roles()
-        after = nxt if nxt is not None else apply(info.action, world, state, binding)[0]
+        after = _scene_state(nxt) if nxt is not None else apply(info.action, world, state, binding)[0]
         names = world.all_names(after)
         roles = {r: [names[i] for i in objs] for r, objs in binding.items()}
         args = {r: names[binding[r][0]] for r in info.action.args}
@@ -118,38 +154,55 @@ def _steps(world: World, initial: State, path: list) -> tuple[list[Step], State]
     return steps, state
 
 
-def plan(scene: Scene, goal: str | Goal, ontology: Ontology, *, knowledge=None,
-         max_depth: int = 10, max_nodes: int | None = 2_000_000, timeout: float | None = 60.0,
-         search: str = "astar", all_solutions: bool = False, max_solutions: int = 50,
-         progress: Callable[[int, int], None] | None = None) -> PlanResult:
-    """Find the best plan that ends with the goal's target action.
+def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowledge=None,
+         max_depth: int = DEFAULT_LIMITS.max_depth, max_nodes: int | None = DEFAULT_LIMITS.max_nodes,
+         timeout: float | None = DEFAULT_LIMITS.timeout, search: str = "astar",
+         weight: float = 2.0, all_solutions: bool = False, max_solutions: int = 50,
+         progress: Callable[[int, int], None] | None = None,
+         on_plan: Callable[[PlanResult], None] | None = None) -> PlanResult:
+    """Find the best plan that reaches ``goal`` (a target action, relations or a sequence:
+    :mod:`secplan.sec.goal`).
 
     ``max_depth`` counts actions, the target included; ``max_nodes`` counts expanded states;
-    ``timeout`` is in seconds. ``search``: ``astar`` (default; same plans as breadth-first
-    search, found faster), ``bfs``, or ``greedy`` (a first plan fast, not necessarily best).
+    ``timeout`` is in seconds. ``search`` is one of :data:`SEARCHES` (see
+    :data:`SEARCH_HELP`); ``weight`` is weighted A*'s. ``on_plan`` is called with every
+    improving plan of an anytime search.
     """
-    if search not in SEARCHES:
-        from secplan.errors import InputError
+    from secplan.errors import InputError
 
-        raise InputError(f"--search: unknown search {search!r}; choose {', '.join(SEARCHES)}")
+    if search not in SEARCHES:
+        raise InputError(f"search: unknown search {search!r}; choose {', '.join(SEARCHES)}")
+    if not (isinstance(weight, (int, float)) and weight >= 1.0):
+        raise InputError(f"weight: must be a number >= 1, got {weight!r}")
     world = scene.world
-    if isinstance(goal, str):
+    if isinstance(goal, (str, list)):
         supports = {world.names[i] for i in bits(world.supports)}
-        goal = parse_goal(goal, ontology, scene.names, supports)
-    args = {role: scene.index(obj) for role, obj in goal.args.items()}
-    task = PlanningTask(ontology, world, scene.state, goal.action, args, knowledge)
+        goal = parse_goal_spec(goal, ontology, scene.names, supports)
+    task = PlanningTask(ontology, world, scene.state, goal, knowledge)
     limits = Limits(max_depth=max_depth, max_nodes=max_nodes, timeout=timeout)
+
+    def result(res: SearchResult) -> PlanResult:
+        out = PlanResult(res.status, goal, limit=res.limit, expanded=res.expanded,
+                         generated=res.generated, seconds=res.seconds, search=search, world=world,
+                         optimal=res.optimal, bound=res.bound, improvements=res.improvements)
+        if res.status is Status.SOLVED:
+            out.plan, out.final = _steps(world, scene.state, res.path)
+            if all_solutions:
+                out.alternatives = [_steps(world, scene.state, p)[0] for p in res.solutions[1:]]
+        return out
+
     res: SearchResult
     if all_solutions:
         res = all_plans(task, limits, max_solutions=max_solutions)
+    elif search == "anytime":
+        res = anytime(task, limits, progress=progress,
+                      on_plan=None if on_plan is None else (lambda r: on_plan(result(r))))
     elif search == "greedy":
-        res = greedy(task, limits)
+        res = best_first(task, limits, greedy_priority, reopen=False, progress=progress)
+    elif search == "wastar":
+        res = best_first(task, limits, weighted_priority(float(weight)), progress=progress)
+    elif search == "bfs":
+        res = best_first(task, limits, bfs_priority, use_heuristic=False, progress=progress)
     else:
-        res = best_first(task, limits, use_heuristic=(search == "astar"), progress=progress)
-    out = PlanResult(res.status, goal, limit=res.limit, expanded=res.expanded,
-                     generated=res.generated, seconds=res.seconds, search=search, world=world)
-    if res.status == "solved":
-        out.plan, out.final = _steps(world, scene.state, res.path)
-        if all_solutions:
-            out.alternatives = [_steps(world, scene.state, p)[0] for p in res.solutions[1:]]
-    return out
+        res = best_first(task, limits, astar_priority, progress=progress)
+    return result(res)

@@ -3,33 +3,66 @@
 A task offers (pyperplan style):
 
 * ``initial`` - a hashable state,
-* ``goal_step(state)`` -> ``(key, changed, payload)`` when the target action applies in
-  ``state`` (the plan then ends with it), else ``None``,
+* ``is_goal(state)`` - has the plan ended (the target step was taken, the relations hold)?
 * ``successors(state)`` -> iterable of ``(key, changed, next_state, payload)``,
-* ``heuristic(state)`` -> lower bounds ``(actions, changed relations)`` still needed, the
-  target included (``None``: the goal is unreachable from ``state``).
+* ``heuristic(state)`` -> lower bounds ``(actions, changed relations)`` still needed
+  (``None``: the goal is unreachable from ``state``).
 
 Plans are ranked lexicographically by (number of actions, number of changed relations,
 sequence of step keys); a step key is ``(main id, action number, other argument ids)``
 (thesis Sec. 3.2.6: fewest actions, then fewest changed touching relations; ties by object id,
-then action number). :func:`best_first` returns the minimum under that order: it is A* on the
-lexicographic cost with an admissible ``heuristic``; with ``heuristic=None`` it is uniform-cost
-search, i.e. breadth-first search with exact tie-breaking.
+then action number).
+
+There is one loop, :func:`best_first`, over :class:`Node` s; what differs between A*,
+weighted A*, greedy best-first and breadth-first (uniform-cost) search is only the
+*priority* of a node (as in pyperplan's ``search/a_star.py``):
+
+=============  ==========================================================  ==========
+search         priority of a node with cost ``g`` and heuristic ``h``        optimal
+=============  ==========================================================  ==========
+``bfs``        ``g`` (heuristic only prunes by depth)                        yes
+``astar``      ``g + h``                                                     yes
+``wastar``     ``g + w * h``                                                 within w
+``greedy``     ``h``                                                         no
+=============  ==========================================================  ==========
+
+``g`` and ``h`` are (actions, changes) pairs; the step keys so far break ties, so among
+equally good plans the lowest keys win (the breadth-first plan, step for step, when the
+heuristic is admissible: docs/planner.md). :func:`anytime` runs weighted A* with a falling
+weight, pruned by the best plan so far, until the weight is 1 and the plan proven optimal.
+
+Every search stops at :class:`Limits` (depth, expanded nodes, time) and says which one it hit
+(:class:`SearchResult`'s ``status`` is a :class:`Status`).
 """
 
 from __future__ import annotations
 
 import heapq
 import time
-from collections.abc import Callable, Hashable, Iterable
+from collections.abc import Callable, Hashable, Iterable, Sequence
 from dataclasses import dataclass, field
+from enum import Enum
 from typing import Any, Protocol
+
+
+class Status(str, Enum):
+    """How a search ended; the same words in the CLI, JSON and Python API."""
+
+    SOLVED = "solved"  # a plan was found (``optimal`` says whether it is proven best)
+    UNSOLVABLE = "unsolvable"  # the reachable space was exhausted without a depth cut
+    LIMIT = "limit"  # a limit stopped the search first (``limit`` says which)
+
+    def __str__(self) -> str:
+        return self.value
+
+
+LIMIT_NAMES = ("max-depth", "max-nodes", "timeout", "max-solutions")
 
 
 class Task(Protocol):
     initial: Hashable
 
-    def goal_step(self, state: Any) -> tuple[tuple, int, Any] | None: ...
+    def is_goal(self, state: Any) -> bool: ...
 
     def successors(self, state: Any) -> Iterable[tuple[tuple, int, Any, Any]]: ...
 
@@ -38,189 +71,316 @@ class Task(Protocol):
 
 @dataclass
 class Limits:
-    """Search budgets; ``None`` means unlimited."""
+    """Search budgets; ``None`` means unlimited. One set of defaults for every front end."""
 
     max_depth: int = 10  # actions in the plan, the target included
     max_nodes: int | None = 2_000_000  # states expanded
     timeout: float | None = 60.0  # seconds
 
 
+DEFAULT_LIMITS = Limits()
+
+
+class Node:
+    """A search node: a state, how it was reached, and its cost so far."""
+
+    __slots__ = ("changed", "h", "key", "keys", "length", "parent", "payload", "state", "step_changed")
+
+    def __init__(self, state: Hashable, parent: Node | None, key: tuple | None, step_changed: int,
+                 payload: Any, h: tuple[int, int]) -> None:
+        self.state = state
+        self.parent = parent
+        self.key = key
+        self.step_changed = step_changed
+        self.payload = payload
+        self.h = h
+        if parent is None:
+            self.length, self.changed, self.keys = 0, 0, ()
+        else:
+            self.length = parent.length + 1
+            self.changed = parent.changed + step_changed
+            self.keys = parent.keys + (key,)
+
+    @property
+    def g(self) -> tuple[int, int, tuple]:
+        """The node's cost in the plan ranking: (actions, changes, step keys)."""
+        return self.length, self.changed, self.keys
+
+    def f(self) -> tuple[int, int, tuple]:
+        """Admissible estimate of the best plan through this node (A*'s priority)."""
+        return self.length + self.h[0], self.changed + self.h[1], self.keys
+
+    def extract_solution(self) -> list[tuple[tuple, int, Any, Any]]:
+        """The path from the root: ``[(key, changed, state, payload), ...]``."""
+        out = []
+        node = self
+        while node.parent is not None:
+            out.append((node.key, node.step_changed, node.state, node.payload))
+            node = node.parent
+        out.reverse()
+        return out
+
+
+Priority = Callable[[Node], tuple]
+
+
+def astar_priority(node: Node) -> tuple:
+    return node.f()
+
+
+def bfs_priority(node: Node) -> tuple:
+    return node.g
+
+
+def greedy_priority(node: Node) -> tuple:
+    return node.h[0], node.h[1], node.length, node.keys
+
+
+def weighted_priority(weight: float) -> Priority:
+    """Weighted A*: ``g + weight * h`` on actions and on changes."""
+    def priority(node: Node) -> tuple:
+        return (node.length + weight * node.h[0], node.changed + weight * node.h[1], node.keys)
+    return priority
+
+
 @dataclass
 class SearchResult:
     """Outcome of a search: the path (``[(key, changed, state, payload), ...]``) or why not."""
 
-    status: str  # solved | unsolvable | limit
+    status: Status
     path: list[tuple[tuple, int, Any, Any]] = field(default_factory=list)
-    limit: str | None = None  # max-depth | max-nodes | timeout
+    limit: str | None = None  # one of LIMIT_NAMES
     expanded: int = 0
     generated: int = 0
     seconds: float = 0.0
     solutions: list[list[tuple[tuple, int, Any, Any]]] = field(default_factory=list)
+    optimal: bool = False  # is the plan proven best under the ranking?
+    bound: int | None = None  # proven lower bound on the plan length (actions)
+    improvements: list[tuple[float, int]] = field(default_factory=list)  # (seconds, length)
 
 
-_GOAL = object()  # marks a terminal entry in the open list
+class _Budget:
+    """The shared node and time budget of one search (or of an anytime series)."""
+
+    def __init__(self, limits: Limits, t0: float | None = None) -> None:
+        self.limits = limits
+        self.t0 = time.perf_counter() if t0 is None else t0
+        self.expanded = 0
+        self.generated = 0
+
+    def hit(self) -> str | None:
+        lim = self.limits
+        if lim.max_nodes is not None and self.expanded >= lim.max_nodes:
+            return "max-nodes"
+        if lim.timeout is not None and self.elapsed() > lim.timeout:
+            return "timeout"
+        return None
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.t0
 
 
-def best_first(task: Task, limits: Limits, *, use_heuristic: bool = True,
-               progress: Callable[[int, int], None] | None = None) -> SearchResult:
-    """A* (or uniform-cost search) for the lexicographically cheapest plan."""
-    t0 = time.perf_counter()
-    start = task.initial
-    h = task.heuristic if use_heuristic else (lambda s: (1, 0))
-    # best cost seen per state: (length, changed, keys)
-    best: dict[Hashable, tuple[int, int, tuple]] = {start: (0, 0, ())}
-    parent: dict[Hashable, tuple[Hashable, tuple, int, Any] | None] = {start: None}
+def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority = astar_priority, *,
+               reopen: bool = True, use_heuristic: bool = True,
+               incumbent: tuple | None = None,
+               progress: Callable[[int, int], None] | None = None,
+               _budget: _Budget | None = None) -> SearchResult:
+    """Best-first search in ``priority`` order; the first goal node popped is returned.
+
+    ``reopen``: re-queue a state reached again at a lower cost (needed for optimality with an
+    admissible heuristic; greedy search does without). ``use_heuristic=False`` replaces the
+    heuristic by ``(1, 0)`` (breadth-first search keeps only its dead-end and depth pruning
+    of a lower bound of one action). ``incumbent``: the cost ``(actions, changes, keys)`` of a
+    known plan; nodes whose admissible estimate is no better are pruned (anytime search).
+    The result's ``bound`` is a proven lower bound on the plan length when the search stops
+    early, and the plan length when an admissible order (A*, BFS) solved it.
+    """
+    budget = _budget or _Budget(limits)
+    if use_heuristic:
+        heuristic = task.heuristic
+    else:
+        def heuristic(state: Any) -> tuple[int, int]:
+            return (0, 0) if task.is_goal(state) else (1, 0)
+    h0 = heuristic(task.initial)
+    if h0 is None:
+        return _result(budget, Status.UNSOLVABLE, None, [], optimal=False)
+    root = Node(task.initial, None, None, 0, None, h0)
+    best: dict[Hashable, Node] = {root.state: root}
     counter = 0
-    h0, c0 = h(start)
-    open_list: list = [(h0, c0, (), counter, start, None)]
-    expanded = generated = 0
+    open_list: list = [(priority(root), 0, root)]
     depth_cut = False
+    max_depth = limits.max_depth
     while open_list:
-        f, _fc, keys, _, state, terminal = heapq.heappop(open_list)
-        if terminal is not None:
-            path = _path(parent, state) + [terminal]
-            return SearchResult("solved", path, None, expanded, generated,
-                                time.perf_counter() - t0)
-        length = len(keys)
-        changed = best[state][1]
-        if best[state] != (length, changed, keys):
+        _prio, _, node = heapq.heappop(open_list)
+        if best.get(node.state) is not node:
             continue  # a better path reached this state after this entry was queued
-        if limits.max_nodes is not None and expanded >= limits.max_nodes:
-            return SearchResult("limit", [], "max-nodes", expanded, generated,
-                                time.perf_counter() - t0)
-        if limits.timeout is not None and (expanded & 255) == 0 and \
-                time.perf_counter() - t0 > limits.timeout:
-            return SearchResult("limit", [], "timeout", expanded, generated,
-                                time.perf_counter() - t0)
-        expanded += 1
-        if progress is not None and (expanded & 1023) == 0:
-            progress(expanded, generated)
-        g = task.goal_step(state)
-        if g is not None:
-            gkey, gchanged, payload = g
-            counter += 1
-            heapq.heappush(open_list, (length + 1, changed + gchanged, keys + (gkey,), counter,
-                                       state, (gkey, gchanged, None, payload)))
-            continue  # going on from a goal state only makes longer plans
-        if length + 1 >= limits.max_depth:
-            depth_cut = True
-            continue  # no room for an intermediate step plus the target
-        for key, step_changed, nxt, payload in task.successors(state):
-            generated += 1
-            cost = (length + 1, changed + step_changed, keys + (key,))
+        if task.is_goal(node.state):
+            return _result(budget, Status.SOLVED, None, open_list, node=node,
+                           optimal=priority in (astar_priority, bfs_priority))
+        hit = budget.hit()
+        if hit is not None:
+            res = _result(budget, Status.LIMIT, hit, open_list, extra=node)
+            if not reopen:
+                res.bound = None  # without reopening the queue proves no bound
+            return res
+        budget.expanded += 1
+        if progress is not None and (budget.expanded & 1023) == 0:
+            progress(budget.expanded, budget.generated)
+        for key, step_changed, nxt, payload in task.successors(node.state):
+            budget.generated += 1
             old = best.get(nxt)
-            if old is not None and old <= cost:
-                continue
-            hn = h(nxt)
+            if old is not None:
+                if not reopen:
+                    continue
+                length = node.length + 1
+                if (old.length, old.changed, old.keys) <= (length, node.changed + step_changed,
+                                                           node.keys + (key,)):
+                    continue
+            hn = heuristic(nxt)
             if hn is None:  # the heuristic proved the goal unreachable from nxt
                 continue
-            if length + 1 + hn[0] > limits.max_depth:
+            if node.length + 1 + hn[0] > max_depth:
                 depth_cut = True
                 continue
-            best[nxt] = cost
-            parent[nxt] = (state, key, step_changed, payload)
+            child = Node(nxt, node, key, step_changed, payload, hn)
+            if incumbent is not None and child.f() >= incumbent:
+                continue
+            best[nxt] = child
             counter += 1
-            heapq.heappush(open_list, (length + 1 + hn[0], cost[1] + hn[1], cost[2], counter,
-                                       nxt, None))
-    status, limit = ("limit", "max-depth") if depth_cut else ("unsolvable", None)
-    return SearchResult(status, [], limit, expanded, generated, time.perf_counter() - t0)
+            heapq.heappush(open_list, (priority(child), counter, child))
+    if depth_cut:
+        return _result(budget, Status.LIMIT, "max-depth", [])
+    return _result(budget, Status.UNSOLVABLE, None, [], exhausted=True)
 
 
-def greedy(task: Task, limits: Limits) -> SearchResult:
-    """Greedy best-first search on the heuristic: a first plan, fast, not necessarily best."""
-    t0 = time.perf_counter()
-    start = task.initial
-    parent: dict[Hashable, tuple[Hashable, tuple, int, Any] | None] = {start: None}
-    depth = {start: 0}
-    counter = 0
-    open_list: list = [(task.heuristic(start), counter, start)]
-    expanded = generated = 0
-    while open_list:
-        _h, _, state = heapq.heappop(open_list)
-        if limits.max_nodes is not None and expanded >= limits.max_nodes:
-            return SearchResult("limit", [], "max-nodes", expanded, generated,
-                                time.perf_counter() - t0)
-        if limits.timeout is not None and time.perf_counter() - t0 > limits.timeout:
-            return SearchResult("limit", [], "timeout", expanded, generated,
-                                time.perf_counter() - t0)
-        expanded += 1
-        g = task.goal_step(state)
-        if g is not None:
-            gkey, gchanged, payload = g
-            path = _path(parent, state) + [(gkey, gchanged, None, payload)]
-            return SearchResult("solved", path, None, expanded, generated,
-                                time.perf_counter() - t0)
-        if depth[state] + 1 >= limits.max_depth:
+def _result(budget: _Budget, status: Status, limit: str | None, open_list: list, *,
+            node: Node | None = None, optimal: bool = False, extra: Node | None = None,
+            exhausted: bool = False) -> SearchResult:
+    res = SearchResult(status, [], limit, budget.expanded, budget.generated, budget.elapsed())
+    if node is not None:
+        res.path = node.extract_solution()
+        res.optimal = optimal
+        if optimal:
+            res.bound = node.length
+    if status is Status.LIMIT:
+        res.bound = open_bound(open_list, extra)
+    return res
+
+
+def open_bound(open_list: Sequence, extra: Node | None = None) -> int | None:
+    """The least admissible plan length over the queued nodes: a proven lower bound."""
+    lows = [entry[2].length + entry[2].h[0] for entry in open_list]
+    if extra is not None:
+        lows.append(extra.length + extra.h[0])
+    return min(lows) if lows else None
+
+
+WEIGHTS = (5.0, 3.0, 2.0, 1.5, 1.25, 1.0)
+
+
+def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float] = WEIGHTS, *,
+            on_plan: Callable[[SearchResult], None] | None = None,
+            progress: Callable[[int, int], None] | None = None) -> SearchResult:
+    """Weighted A* with a falling weight (restarting), each round pruned by the best plan so
+    far; the last weight is 1 (A*), so a round that finishes proves the plan optimal.
+
+    Returns the best plan found when the budget runs out (``optimal`` False, ``bound`` the
+    proven lower bound on its length), or the proven optimum. ``on_plan`` is called with
+    every improving plan (for printing the first plan fast).
+    """
+    budget = _Budget(limits)
+    best: SearchResult | None = None
+    incumbent: tuple | None = None
+    bound = 0
+    improvements: list[tuple[float, int]] = []
+    weights = list(weights)
+    if not weights or weights[-1] != 1.0:
+        weights.append(1.0)
+    for w in weights:
+        prio = astar_priority if w == 1.0 else weighted_priority(w)
+        res = best_first(task, limits, prio, incumbent=incumbent, progress=progress,
+                         _budget=budget)
+        if res.status is Status.SOLVED:
+            cost = _cost(res.path)
+            if incumbent is None or cost < incumbent:
+                incumbent = cost
+                best = res
+                improvements.append((round(budget.elapsed(), 6), len(res.path)))
+                if on_plan is not None:
+                    on_plan(res)
+            if w == 1.0:  # A* with an admissible heuristic: the plan is optimal
+                best.optimal = True
+                bound = len(best.path)
+                break
             continue
-        for key, step_changed, nxt, payload in task.successors(state):
-            generated += 1
-            if nxt in parent:
-                continue
-            hn = task.heuristic(nxt)
-            if hn is None:
-                continue
-            parent[nxt] = (state, key, step_changed, payload)
-            depth[nxt] = depth[state] + 1
-            counter += 1
-            heapq.heappush(open_list, (hn, counter, nxt))
-    return SearchResult("unsolvable", [], None, expanded, generated, time.perf_counter() - t0)
+        if res.status is Status.UNSOLVABLE or (res.status is Status.LIMIT and res.limit == "max-depth"):
+            # every node better than the incumbent was expanded: the incumbent is optimal
+            if best is not None:
+                best.optimal = True
+                bound = len(best.path)
+            else:
+                best = res
+            break
+        # a node or time limit: report the incumbent with the bound this round proved
+        if res.bound is not None:
+            bound = max(bound, res.bound)
+        if best is None:
+            best = res
+        break
+    assert best is not None
+    best.expanded, best.generated, best.seconds = budget.expanded, budget.generated, budget.elapsed()
+    best.improvements = improvements
+    if best.status is Status.SOLVED:
+        best.bound = len(best.path) if best.optimal else min(bound, len(best.path))
+    else:
+        best.bound = bound or best.bound
+    return best
 
 
-def _path(parent: dict, state: Hashable) -> list[tuple[tuple, int, Any, Any]]:
-    out = []
-    while parent[state] is not None:
-        prev, key, changed, payload = parent[state]
-        out.append((key, changed, state, payload))
-        state = prev
-    out.reverse()
-    return out
+def _cost(path: list) -> tuple[int, int, tuple]:
+    return len(path), sum(step[1] for step in path), tuple(step[0] for step in path)
 
 
-def all_plans(task: Task, limits: Limits, max_solutions: int = 50) -> SearchResult:
+def all_plans(task: Task, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 50) -> SearchResult:
     """Every plan up to ``limits.max_depth`` actions, best first (thesis: "all solutions").
 
     Iterative deepening over the plan length: depth-first enumeration of the plans of exactly
     1, 2, 3, ... actions; within a branch no state repeats (loop detection) and a branch ends
-    where the target first applies. Going by length means that when ``max_solutions`` plans are
-    reached, the ones returned are the best ``max_solutions`` of all (ranking as in
-    :func:`best_first`), never an arbitrary deep-first sample. Stops after the length at which
-    ``max_solutions`` plans exist (``limit == "max-solutions"`` when some were cut), when no
-    branch is longer than the current bound (every plan found), or at the node/time budget.
+    at a goal. Going by length means that when ``max_solutions`` plans are reached, the ones
+    returned are the best ``max_solutions`` of all (ranking as in :func:`best_first`), never
+    an arbitrary deep-first sample. Stops after the length at which ``max_solutions`` plans
+    exist (``limit == "max-solutions"`` when some were cut), when no branch is longer than
+    the current bound (every plan found), or at the node/time budget.
     """
-    t0 = time.perf_counter()
+    budget = _Budget(limits)
     found: list[tuple[tuple, list]] = []
-    expanded = generated = 0
     limit: str | None = None
     on_branch: set = {task.initial}
     cut = False  # did the current bound stop a branch that might go on?
 
     def dfs(state, path, changed, keys, bound):
-        nonlocal expanded, generated, limit, cut
+        nonlocal limit, cut
         if limit is not None:
             return
-        if limits.max_nodes is not None and expanded >= limits.max_nodes:
-            limit = "max-nodes"
+        if task.is_goal(state):
+            if len(path) == bound:
+                found.append(((len(path), changed, keys), list(path)))
             return
-        if limits.timeout is not None and time.perf_counter() - t0 > limits.timeout:
-            limit = "timeout"
+        limit = budget.hit()
+        if limit is not None:
             return
-        expanded += 1
-        g = task.goal_step(state)
-        if g is not None:
-            if len(path) + 1 == bound:
-                gkey, gchanged, payload = g
-                full = path + [(gkey, gchanged, None, payload)]
-                found.append(((len(full), changed + gchanged, keys + (gkey,)), full))
-            return
-        if len(path) + 1 >= bound:
+        budget.expanded += 1
+        if len(path) >= bound:
             cut = True
             return
         for key, c, nxt, payload in task.successors(state):
-            generated += 1
+            budget.generated += 1
             if nxt in on_branch:
                 continue
             on_branch.add(nxt)
-            dfs(nxt, path + [(key, c, nxt, payload)], changed + c, keys + (key,), bound)
+            path.append((key, c, nxt, payload))
+            dfs(nxt, path, changed + c, keys + (key,), bound)
+            path.pop()
             on_branch.discard(nxt)
             if limit is not None:
                 return
@@ -239,6 +399,6 @@ def all_plans(task: Task, limits: Limits, max_solutions: int = 50) -> SearchResu
     elif len(found) == max_solutions and cut and limit is None:
         limit = "max-solutions"
     sols = [p for _, p in found]
-    status = "solved" if sols else ("limit" if limit else "unsolvable")
-    return SearchResult(status, sols[0] if sols else [], limit, expanded, generated,
-                        time.perf_counter() - t0, sols)
+    status = Status.SOLVED if sols else (Status.LIMIT if limit else Status.UNSOLVABLE)
+    return SearchResult(status, sols[0] if sols else [], limit, budget.expanded, budget.generated,
+                        budget.elapsed(), sols, optimal=bool(sols))

@@ -1,33 +1,34 @@
 """The planning task built from ontology, scene and goal (thesis Sec. 3.2.6, Fig. 3.12).
 
-It answers the search's questions (:mod:`secplan.sec.search`): is the target action
-afforded in this state, which afforded structure-changing actions lead where, and how many
-actions are still needed at least. All semantics come from :mod:`secplan.sec.engine`.
+It answers the search's questions (:mod:`secplan.sec.search`): which afforded actions lead
+where from a state, has the plan ended, and how many actions are still needed at least. All
+semantics come from :mod:`secplan.sec.engine`; the lower bounds from
+:mod:`secplan.sec.heuristic`.
 
-The heuristic (docs/planner.md) counts goal requirements that need distinct actions:
+A goal is a sequence of *stages* (:mod:`secplan.sec.goal`): a target action, or a set of
+relations. With one target-action stage (the thesis's case) states are plain :class:`State`
+s; otherwise a state is ``(stage index, State)``. Either way the plan's end is a
+:class:`Final` state, so the search only asks ``is_goal``.
 
-* a layer-1 relation of the target between two argument objects that is wrong now needs an
-  action that changes a relation of one of them;
-* an object on top of an argument role that must not be in structure 3 needs an action that
-  moves that object (the argument itself cannot move while something is on it when no
-  intermediate action allows structure 3 for a role whose relations it changes);
-* an object beside a role that must not be in structure 2 needs an action moving either;
-* a knowledge rule ``rests_on_kind`` needs an action moving the object or one of that kind.
-
-Requirements with disjoint object sets need different actions unless one action changes the
-relations of several present objects; the bound divides by that number ``p`` (computed from the
-ontology: 2 for put_over, which moves main and hides secondary). With ``--search bfs`` the
-heuristic is off, which is plain breadth-first order with exact tie-breaking.
+* A target stage that applies in a state yields the target step; for the **last** stage it is
+  then the only successor (any continuation is longer: a branch stops where the target first
+  applies), for an earlier stage the intermediate steps stay available too (applying the
+  target later may make the rest shorter).
+* A relation stage is passed the moment its relations hold (passing at once never makes the
+  rest longer: the same steps remain possible).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import product
+from typing import Any, NamedTuple
 
+from secplan.errors import InputError
 from secplan.sec.engine import Binding, compiled, successor, try_args
-from secplan.sec.heuristic import OntologyBound, OntologyFacts
+from secplan.sec.goal import AnyGoal, Goal, RelationGoal, stages_of
+from secplan.sec.heuristic import OntologyBound, OntologyFacts, min_changes, relation_bound
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.state import Analysis, State, World, bits, structure_bits
 
@@ -48,41 +49,131 @@ class StepInfo:
         return dict(zip(compiled(self.action).roles, self.binding))
 
 
+class Final(NamedTuple):
+    """The scene after the plan's last step: the search's goal."""
+
+    state: State
+
+
 def step_key(action: Action, args: Mapping[str, int]) -> tuple:
     """Tie-break key: (main id, action number, other argument ids in role order)."""
     return (args["main"], action.number) + tuple(args[r] for r in action.args[1:])
 
 
-def _pivot_roles(action: Action) -> set[str] | None:
-    """Roles such that every relation the action changes involves one of them (None: no
-    finite set of single objects does)."""
-    changing = [r for r in action.rows
-                if not r.involves_hand and r.first != r.last and r.first != "A"]
-    hidden = {r.a for r in changing if r.last == "A"}
-    single = {role for role, b in action.roles.items() if b.is_arg or b.kind in ("ground", "new")}
-    cover = set(hidden)
-    for row in changing:
-        if row.a in cover or row.b in cover:
+class TargetStage:
+    """A target action with its argument objects (indices): does it apply, what it leaves."""
+
+    def __init__(self, facts: OntologyFacts, world: World, action: Action,
+                 args: Mapping[str, int], knowledge=None) -> None:
+        self.action = action
+        self.args = dict(args)
+        self.world = world
+        self.knowledge = knowledge
+        self.compiled = compiled(action)
+        self.argv = tuple(self.args[r] for r in action.args)
+        self.key = step_key(action, self.args)
+        self.bound = OntologyBound(facts, world, action, self.args, knowledge)
+        self.min_changes = min_changes(action)
+        self._cache: dict[State, tuple | None] = {}
+
+    def step(self, state: State, an: Analysis) -> tuple[tuple, int, StepInfo, State] | None:
+        """``(key, changed, info, state after)`` when the target applies in ``state``."""
+        cache = self._cache
+        if state in cache:
+            return cache[state]
+        n = len(state.adj)
+        res = None
+        if all(x < n for x in self.argv):
+            out = try_args(self.compiled, self.world, state, an, self.argv, self.knowledge)
+            if out.ok:
+                res = (self.key, out.changed, StepInfo(self.action, out.binding), out.state)
+        if len(cache) > 200_000:
+            cache.clear()
+        cache[state] = res
+        return res
+
+
+class RelationStage:
+    """Relations the scene must hold: ``(name, object indices, positive)`` literals."""
+
+    def __init__(self, literals: Sequence[tuple[str, tuple[int, ...], bool]]) -> None:
+        self.literals = tuple(literals)
+
+    @staticmethod
+    def literal_holds(name: str, objs: tuple[int, ...], state: State, an: Analysis,
+                      supports: int) -> bool:
+        n = len(state.adj)
+        x = objs[0]
+        if name == "absent":
+            return x >= n or bool(state.absent >> x & 1)
+        y = objs[1]
+        if x >= n or y >= n:
+            return False
+        if name == "inside":
+            return (x, y) in state.inside
+        if state.absent >> x & 1 or state.absent >> y & 1:
+            return False
+        if name == "touching":
+            return bool(state.adj[x] >> y & 1)
+        if name == "on":
+            return bool(an.rests_on(x) >> y & 1)
+        # beside: touching at the same level, neither a support
+        return not (supports >> x & 1 or supports >> y & 1) and bool(an.beside(x) >> y & 1)
+
+    def unmet(self, state: State, an: Analysis, supports: int) -> list[tuple[str, tuple[int, ...], bool]]:
+        return [lit for lit in self.literals
+                if self.literal_holds(lit[0], lit[1], state, an, supports) != lit[2]]
+
+
+def resolve_stages(goal: AnyGoal, world: World, initial: State, facts: OntologyFacts,
+                   knowledge=None) -> list[TargetStage | RelationStage]:
+    """Turn a goal's object names into indices, naming the pieces each target will make as
+    the engine names them (``<parent>_piece<k>``, indices appended in order)."""
+    names = world.all_names(initial)
+    index = {name: i for i, name in enumerate(names)}
+    name_of = dict(enumerate(names))
+    count: dict[int, int] = {}
+    for parent in initial.origin:
+        count[parent] = count.get(parent, 0) + 1
+    n = len(initial.adj)
+
+    def idx(name: str, where: str) -> int:
+        if name not in index:
+            raise InputError(f"--goal: {where} names {name!r}, which is neither in the scene nor "
+                             "made by an earlier stage")
+        return index[name]
+
+    out: list[TargetStage | RelationStage] = []
+    for stage in stages_of(goal):
+        if isinstance(stage, RelationGoal):
+            out.append(RelationStage([(r.name, tuple(idx(a, str(r)) for a in r.args), r.positive)
+                                      for r in stage.relations]))
             continue
-        pick = row.a if row.a in single else (row.b if row.b in single else None)
-        if pick is None:
-            return None  # only set-valued roles cover this row: no finite bound
-        cover.add(pick)
-    if not cover <= single:
-        return None
-    return cover
+        assert isinstance(stage, Goal)
+        args = {role: idx(obj, str(stage)) for role, obj in stage.args.items()}
+        out.append(TargetStage(facts, world, stage.action, args, knowledge))
+        c = compiled(stage.action)
+        for _i, kind, of in c.derived:
+            if kind != "new":
+                continue
+            parent = args.get(c.roles[of])
+            if parent is None:
+                continue
+            count[parent] = count.get(parent, 0) + 1
+            base = name_of[parent]
+            name_of[n] = f"{base}_piece{count[parent]}"
+            index[name_of[n]] = n
+            n += 1
+    return out
 
 
 class PlanningTask:
-    """Search task: states are :class:`State`; steps are afforded intermediate actions."""
+    """Search task: afforded intermediate actions, and the goal's stages."""
 
-    def __init__(self, ontology: Ontology, world: World, initial: State, target: Action,
-                 target_args: Mapping[str, int], knowledge=None) -> None:
+    def __init__(self, ontology: Ontology, world: World, initial: State, goal: AnyGoal,
+                 knowledge=None) -> None:
         self.ontology = ontology
         self.world = world
-        self.initial = initial
-        self.target = target
-        self.target_args = dict(target_args)
         self.knowledge = knowledge
         self.actions = [a for a in ontology.intermediate()]
         self._plan_actions = []
@@ -94,12 +185,18 @@ class PlanningTask:
             main_mask = structure_bits(a.structure_pre["main"]) if "main" in a.structure_pre else ALL_STRUCTURES
             self._plan_actions.append((a, compiled(a), main_mask, others))
         self._cache: dict[State, Analysis] = {}
-        self._goal_cache: dict[State, tuple | None] = {}
-        self._target_c = compiled(target)
-        self._target_argv = tuple(self.target_args[r] for r in target.args)
         self.facts = OntologyFacts.of(self.actions)
-        self.bound = OntologyBound(self.facts, world, target, self.target_args, knowledge)
-        self.target_key = step_key(target, self.target_args)
+        self.stages = resolve_stages(goal, world, initial, self.facts, knowledge)
+        self.single = len(self.stages) == 1 and isinstance(self.stages[0], TargetStage)
+        # what every stage after stage k still costs at least: (actions, changes)
+        self._later: list[tuple[int, int]] = [(0, 0)] * len(self.stages)
+        acc = (0, 0)
+        for k in range(len(self.stages) - 1, -1, -1):
+            self._later[k] = acc
+            st = self.stages[k]
+            if isinstance(st, TargetStage):
+                acc = (acc[0] + 1, acc[1] + st.min_changes)
+        self.initial: Any = initial if self.single else self._enter(0, initial)
 
     # -- helpers -----------------------------------------------------------------------------
     def analysis(self, state: State) -> Analysis:
@@ -111,21 +208,51 @@ class PlanningTask:
             self._cache[state] = an
         return an
 
-    # -- the search's questions --------------------------------------------------------------
-    def goal_step(self, state: State) -> tuple[tuple, int, StepInfo] | None:
-        if state in self._goal_cache:
-            return self._goal_cache[state]
-        out = try_args(self._target_c, self.world, state, self.analysis(state),
-                       self._target_argv, self.knowledge)
-        res = None if not out.ok else (self.target_key, out.changed, StepInfo(self.target, out.binding))
-        if len(self._goal_cache) > 200_000:
-            self._goal_cache.clear()
-        self._goal_cache[state] = res
-        return res
+    def _enter(self, k: int, state: State) -> Any:
+        """The search state for reaching stage ``k`` in ``state``: relation stages that hold
+        are passed at once; past the last stage the plan has ended."""
+        stages = self.stages
+        while k < len(stages) and isinstance(stages[k], RelationStage) and \
+                not stages[k].unmet(state, self.analysis(state), self.world.supports):
+            k += 1
+        return Final(state) if k == len(stages) else (k, state)
 
-    def successors(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
-        """The search's successors: the afforded intermediate steps (see :meth:`steps`)."""
-        return self.steps(state)
+    @property
+    def target(self) -> Action | None:
+        """The last stage's target action (None for a relational goal)."""
+        last = self.stages[-1]
+        return last.action if isinstance(last, TargetStage) else None
+
+    # -- the search's questions --------------------------------------------------------------
+    def is_goal(self, state: Any) -> bool:
+        return type(state) is Final
+
+    def goal_step(self, state: State) -> tuple[tuple, int, StepInfo] | None:
+        """The single target's step when it applies in ``state`` (single-target tasks)."""
+        g = self.stages[0].step(state, self.analysis(state))
+        return None if g is None else g[:3]
+
+    def successors(self, state: Any) -> Iterator[tuple[tuple, int, Any, StepInfo]]:
+        """Target steps where a target stage applies, and the afforded intermediate steps."""
+        if type(state) is Final:
+            return
+        if self.single:
+            g = self.stages[0].step(state, self.analysis(state))
+            if g is not None:
+                yield g[0], g[1], Final(g[3]), g[2]
+                return
+            yield from self.steps(state)
+            return
+        k, inner = state
+        stage = self.stages[k]
+        if isinstance(stage, TargetStage):
+            g = stage.step(inner, self.analysis(inner))
+            if g is not None:
+                yield g[0], g[1], self._enter(k + 1, g[3]), g[2]
+                if k == len(self.stages) - 1:
+                    return
+        for key, changed, nxt, info in self.steps(inner):
+            yield key, changed, self._enter(k, nxt), info
 
     def steps(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
         """Every afforded intermediate action in ``state``: ``(key, changed, next, info)``."""
@@ -158,10 +285,23 @@ class PlanningTask:
                         self._cache[new] = an2
                     yield (main, action.number) + combo, changed, new, StepInfo(action, b)
 
-    def heuristic(self, state: State) -> tuple[int, int]:
-        """Lower bounds (actions, changed relations) still needed, the target included
-        (:mod:`secplan.sec.heuristic`)."""
-        g = self.goal_step(state)
-        if g is not None:
-            return 1, g[1]
-        return self.bound(state, self.analysis(state))
+    def heuristic(self, state: Any) -> tuple[int, int] | None:
+        """Lower bounds (actions, changed relations) still needed, the last step included
+        (:mod:`secplan.sec.heuristic`); ``None`` when the goal is out of reach."""
+        if type(state) is Final:
+            return 0, 0
+        if self.single:
+            k, inner = 0, state
+        else:
+            k, inner = state
+        stage = self.stages[k]
+        an = self.analysis(inner)
+        if isinstance(stage, TargetStage):
+            g = stage.step(inner, an)
+            h = (1, g[1]) if g is not None else stage.bound(inner, an)
+        else:
+            h = relation_bound(self.facts, self.world, inner, an, stage.unmet(inner, an, self.world.supports))
+        if h is None:
+            return None
+        later = self._later[k]
+        return h[0] + later[0], h[1] + later[1]
