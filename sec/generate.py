@@ -19,6 +19,19 @@ Families (thesis Sec. 3.3.3 scenarios, scaled up):
 * ``unsolvable`` - goals no plan reaches: cutting with the rules on but no cutting board,
   uncovering an object that hides nothing (3-5 objects: proving it explores every state).
 
+Scale families (``SCALE_FAMILIES``, 10-40 objects, plans of about 5-15 actions; kitchen-sized
+scenes for the planner at scale, see docs/generators.md):
+
+* ``tray_towers``  - :func:`tray_towers` with random sizes: towers on a tray that goes onto a
+  plate, cups around.
+* ``board_towers`` - towers on a board or tray (and a few things on the destination) that
+  must be cleared before the board moves; clutter around.
+* ``nested``       - a box on a tray holding a bowl with things on it, holders hiding
+  contents (``contains:``); goals that need unstacking and uncovering.
+* ``mixed``        - both of the above in one kitchen, the goal from one of them.
+
+Their optimal plan length is exact by construction: :func:`expected_length`.
+
 >>> g = generate_problem(7, 6, "tower")
 >>> g.goal.startswith("put_on_top(")
 True
@@ -28,11 +41,19 @@ True
 
 from __future__ import annotations
 
+import itertools
 import random
+import re
+from collections.abc import Callable, Sequence
 from typing import Any, NamedTuple
 
 FAMILIES = ("tower", "clutter", "container", "board", "unsolvable")
 MIN_OBJECTS, MAX_OBJECTS = 3, 16
+SCALE_FAMILIES = ("tray_towers", "board_towers", "nested", "mixed")
+SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS = 10, 40
+MAX_BLOCKERS = 14  # scale plans stay at most MAX_BLOCKERS + 1 actions long
+# the fewest objects an old family can have (suite() has always used these floors)
+_FAMILY_MIN = {"container": 4, "board": 5}
 
 
 class Generated(NamedTuple):
@@ -56,6 +77,42 @@ def board_tower(height: int, clutter: int = 0) -> dict[str, Any]:
     for k in range(clutter):
         objs.append(f"cup{k}")
         rel.append(f"cup{k} on table")
+    return {"objects": objs, "supports": ["table"], "relations": rel}
+
+
+def tray_towers(towers: int, height: int, cups: int) -> dict[str, Any]:
+    """The kitchen-scale benchmark: ``towers`` towers of ``height`` blocks on a tray, a free
+    plate and ``cups`` cups on the table, every second cup beside the one before (cup1 beside
+    cup0, cup3 beside cup2, ...). Goal ``put_on_top(tray, plate)``.
+
+    ``3 + towers*height + cups`` objects; the blocks come tower by tower, bottom first
+    (``block{t}_{h}``, ids 3, 4, ...). The optimal plan has exactly ``towers*height + 1``
+    actions. Lower bound: put_on_top needs the tray free (not structure 3), and an object with
+    something on it is never the main of an intermediate action, while every intermediate action
+    of the built-in ontology changes only its main's relations, so every block must be moved by
+    an action of its own, a tower's top first. Upper bound: each block onto the table, then the
+    tray onto the plate. Sizes of the issue: (3, 3, 8) 20 objects, (4, 3, 12) 27, (5, 4, 15) 38.
+
+    >>> scene = tray_towers(3, 3, 8)
+    >>> len(scene["objects"]), scene["objects"][3:6]
+    (20, ['block0_0', 'block0_1', 'block0_2'])
+    """
+    for name, value in (("towers", towers), ("height", height), ("cups", cups)):
+        if not isinstance(value, int) or value < 0:
+            raise ValueError(f"{name}: expected a whole number >= 0, got {value!r}")
+    objs = ["table", "tray", "plate"]
+    rel = ["tray on table", "plate on table"]
+    for t in range(towers):
+        below = "tray"
+        for h in range(height):
+            objs.append(f"block{t}_{h}")
+            rel.append(f"block{t}_{h} on {below}")
+            below = f"block{t}_{h}"
+    for k in range(cups):
+        objs.append(f"cup{k}")
+        rel.append(f"cup{k} on table")
+        if k % 2:
+            rel.append(f"cup{k} beside cup{k - 1}")
     return {"objects": objs, "supports": ["table"], "relations": rel}
 
 
@@ -88,15 +145,28 @@ def _stack_relations(towers: list[list[str]], base: str = "table") -> list[str]:
     return rel
 
 
+def object_range(family: str) -> tuple[int, int]:
+    """The object counts ``generate_problem`` accepts for ``family`` (floors of small families
+    included: a container needs 4 objects, a cutting board 5; scale families 10-40)."""
+    if family in SCALE_FAMILIES:
+        return SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS
+    if family in FAMILIES:
+        return _FAMILY_MIN.get(family, MIN_OBJECTS), MAX_OBJECTS
+    raise ValueError(f"family: unknown {family!r}; choose {', '.join(FAMILIES + SCALE_FAMILIES)}")
+
+
 def generate_problem(rng_or_seed: Any, n_objects: int, family: str | None = None) -> Generated:
-    """One random problem of ``family`` (random family when ``None``) with ``n_objects`` objects."""
-    if not isinstance(n_objects, int) or not MIN_OBJECTS <= n_objects <= MAX_OBJECTS:
-        raise ValueError(f"n_objects: expected {MIN_OBJECTS}..{MAX_OBJECTS}, got {n_objects!r}")
+    """One random problem of ``family`` (random old family when ``None``) with ``n_objects``
+    objects: 3..16 for :data:`FAMILIES`, 10..40 for :data:`SCALE_FAMILIES`."""
+    low, high = (SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS) if family in SCALE_FAMILIES \
+        else (MIN_OBJECTS, MAX_OBJECTS)
+    if not isinstance(n_objects, int) or not low <= n_objects <= high:
+        raise ValueError(f"n_objects: expected {low}..{high}, got {n_objects!r}")
     rng = _rng(rng_or_seed)
     if family is None:
         family = rng.choice(FAMILIES)
-    if family not in FAMILIES:
-        raise ValueError(f"family: unknown {family!r}; choose {', '.join(FAMILIES)}")
+    if family not in FAMILIES + SCALE_FAMILIES:
+        raise ValueError(f"family: unknown {family!r}; choose {', '.join(FAMILIES + SCALE_FAMILIES)}")
     scene, goal, knowledge = globals()[f"_{family}"](rng, n_objects)
     count = len(scene["objects"]) + len(scene.get("contains", {}))
     scene["name"] = f"{family}-{count}"
@@ -192,31 +262,327 @@ def _unsolvable(rng: random.Random, n: int):
     return scene, f"{action}({rng.choice(blocks)})", False
 
 
-def suite(n: int, seed: int, max_objects: int = MAX_OBJECTS) -> list[tuple[str, Generated]]:
-    """``n`` problems cycling through the families, object counts spread over 3..max_objects."""
+# ---------------------------------------------------------------- scale families (10-40 objects)
+#
+# Every scale scene is built so that its optimal plan length is known exactly: the goal's
+# arguments have "blockers" (everything stacked on them) and at most one beside-neighbour to
+# separate; nothing else touches them, and everything else stands apart on the table. See
+# expected_length() for the argument.
+
+_CLUTTER_KINDS = ("cup", "mug", "apple", "spoon", "jar", "lid")
+
+
+class _Builder:
+    """A scene under construction: objects in id order, relation strings, hidden contents."""
+
+    def __init__(self) -> None:
+        self.objects: list[str] = ["table"]
+        self.relations: list[str] = []
+        self.contains: dict[str, str] = {}
+        self.kinds: dict[str, str] = {}
+        self._used: set[str] = {"table"}
+        self._counter: dict[str, int] = {}
+
+    def count(self) -> int:
+        """Objects so far, hidden contents included (what ``n_objects`` counts)."""
+        return len(self.objects) + len(self.contains)
+
+    def _name(self, base: str, numbered: bool) -> str:
+        if not numbered and base not in self._used:
+            name = base
+        else:
+            k = self._counter.get(base, 0 if numbered else 2)
+            while f"{base}{k}" in self._used:
+                k += 1
+            self._counter[base] = k + 1
+            name = f"{base}{k}"
+        self._used.add(name)
+        return name
+
+    def add(self, base: str, on: str, *, numbered: bool = True) -> str:
+        """A new object resting on ``on``: ``base0``, ``base1``, ... (or ``base`` itself when
+        ``numbered`` is false and the name is free)."""
+        name = self._name(base, numbered)
+        self.objects.append(name)
+        self.relations.append(f"{name} on {on}")
+        return name
+
+    def hide(self, holder: str, base: str) -> str:
+        """Hide a new content inside ``holder`` (absent until uncovered or poured)."""
+        name = self._name(base, True)
+        self.contains[holder] = name
+        return name
+
+    def stacks(self, rng: random.Random, base: str, k: int, prefix: str, max_stacks: int) -> list[list[str]]:
+        """``k`` new objects in 1..max_stacks towers on ``base`` (bottom first)."""
+        if k <= 0:
+            return []
+        towers = _towers(rng, [""] * k, rng.randint(1, max(1, min(max_stacks, k))))
+        out = []
+        for t in towers:
+            below, names = base, []
+            for _ in t:
+                below = self.add(prefix, below)
+                names.append(below)
+            out.append(names)
+        return out
+
+    def scene(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"objects": list(self.objects), "supports": ["table"],
+                               "relations": list(self.relations)}
+        if self.contains:
+            out["contains"] = dict(self.contains)
+        if self.kinds:
+            out["kinds"] = dict(self.kinds)
+        return out
+
+
+def _blocker_budget(rng: random.Random, room: int) -> int:
+    """How many blockers a goal gets: 4..14 (plans of 5..15 actions) where ``room`` allows."""
+    high = max(0, min(MAX_BLOCKERS, room))
+    return rng.randint(min(4, high), high)
+
+
+def _scatter(b: _Builder, rng: random.Random, k: int) -> None:
+    """``k`` objects on the table away from everything else: singles, small piles and pairs
+    standing side by side (only among themselves, so they never block a goal)."""
+    level1: list[str] = []
+    tops: dict[str, int] = {}  # top of a pile -> its height
+    for _ in range(k):
+        r = rng.random()
+        kind = rng.choice(_CLUTTER_KINDS)
+        piles = [t for t, h in tops.items() if h < 3]
+        if piles and r < 0.3:
+            base = rng.choice(piles)
+            name = b.add(kind, base)
+            tops[name] = tops.pop(base) + 1
+            continue
+        name = b.add(kind, "table")
+        if level1 and r > 0.7:
+            b.relations.append(f"{name} beside {rng.choice(level1)}")
+        level1.append(name)
+        tops[name] = 1
+
+
+def _board_part(b: _Builder, rng: random.Random, blockers: int) -> str:
+    """A board (or tray) with ``blockers`` objects in towers on it and on its destination;
+    returns the goal ``put_on_top(board, destination)`` (optimal: blockers + 1 actions)."""
+    holder = b.add(rng.choice(("board", "tray")), "table", numbered=False)
+    dest = b.add(rng.choice(("plate", "mat")), "table", numbered=False)
+    on_dest = rng.randint(0, min(2, blockers - 1)) if blockers > 1 else 0
+    towers = b.stacks(rng, holder, blockers - on_dest, "block", 4)
+    for left, right in itertools.pairwise(towers):
+        if rng.random() < 0.3:  # tower bottoms side by side on the board
+            b.relations.append(f"{right[0]} beside {left[0]}")
+    b.stacks(rng, dest, on_dest, "item", 1)
+    return f"put_on_top({holder}, {dest})"
+
+
+_NESTED_GOALS = ("uncover", "bowl", "box", "pour")
+
+
+def _nested_fixed(kind: str) -> int:
+    """Objects a nested part needs besides its blockers: tray, box, bowl and the goal's extras
+    (a hidden content and its holder, a plate, a jug of milk, a neighbour)."""
+    return 3 + {"uncover": 3, "bowl": 1, "box": 1, "pour": 2}[kind]
+
+
+def _nested_part(b: _Builder, rng: random.Random, kind: str, blockers: int) -> str:
+    """Tray on the table, box on the tray, bowl on the box, and the goal ``kind``:
+
+    * ``uncover`` - a cup hiding a bead, on the table or the tray, under a pile, perhaps beside
+      one neighbour: ``uncover_*(cup)``; optimal: pile + (1 if a neighbour) + 1.
+    * ``bowl`` / ``box`` - ``put_on_top(bowl|box, plate)``, ``blockers`` things on the bowl (and
+      the box); optimal: everything above it + 1 (for the box the bowl counts too: blockers + 2).
+    * ``pour`` - a jug of milk under a pile, the bowl under another: ``pour(jug, bowl)``;
+      optimal: both piles + 1.
+    """
+    tray = b.add("tray", "table", numbered=False)
+    box = b.add("box", tray, numbered=False)
+    bowl = b.add("bowl", box, numbered=False)
+    if kind == "uncover":
+        beside = rng.random() < 0.5
+        pile = blockers - beside
+        where = rng.choice(("table", tray))
+        cup = b.add("cup", where)
+        b.hide(cup, "bead")
+        b.stacks(rng, cup, pile, "thing", 1)
+        if beside:
+            other = box if where == tray else b.add("mug", "table")
+            b.relations.append(f"{cup} beside {other}")
+        else:  # the neighbour's object stands apart
+            b.add("mug", "table")
+        return f"{rng.choice(('uncover_pick_place', 'uncover_push'))}({cup})"
+    if kind in ("bowl", "box"):
+        plate = b.add("plate", "table", numbered=False)
+        if kind == "box":  # the bowl is a blocker of its own
+            blockers = min(blockers, MAX_BLOCKERS - 1)
+        on_box = rng.randint(0, min(2, blockers)) if kind == "box" else 0
+        on_bowl = blockers - on_box
+        b.stacks(rng, bowl, on_bowl, "thing", 2)
+        b.stacks(rng, box, on_box, "item", 1)
+        return f"put_on_top({bowl if kind == 'bowl' else box}, {plate})"
+    jug = b.add("jug", rng.choice(("table", tray)), numbered=False)
+    b.hide(jug, "milk")
+    b.kinds["milk0"] = "milk"
+    on_jug = rng.randint(0, blockers)
+    b.stacks(rng, jug, on_jug, "item", 1)
+    b.stacks(rng, bowl, blockers - on_jug, "thing", 2)
+    return f"pour({jug}, {bowl})"
+
+
+def _tray_towers(rng: random.Random, n: int):
+    """:func:`tray_towers` with random sizes: towers*height blockers (4..14 where ``n``
+    allows; a single tower where nothing else fits), the rest cups."""
+    blockers = _blocker_budget(rng, n - 3)
+    shapes = [(t, blockers // t) for t in range(1, 6) if blockers // t >= 1]
+    towers, height = rng.choice(shapes)
+    return tray_towers(towers, height, n - 3 - towers * height), "put_on_top(tray, plate)", False
+
+
+def _board_towers(rng: random.Random, n: int):
+    b = _Builder()
+    goal = _board_part(b, rng, _blocker_budget(rng, n - 3))
+    _scatter(b, rng, n - b.count())
+    return b.scene(), goal, False
+
+
+def _nested(rng: random.Random, n: int):
+    b = _Builder()
+    kind = rng.choice(_NESTED_GOALS)
+    goal = _nested_part(b, rng, kind, _blocker_budget(rng, n - 1 - _nested_fixed(kind)))
+    _scatter(b, rng, n - b.count())
+    return b.scene(), goal, False
+
+
+def _mixed(rng: random.Random, n: int):
+    """A kitchen with a board part and a nested part in random order; the goal comes from one of
+    them (its blockers get the budget), the other is scenery with up to 3 blockers of its own.
+    Both parts' fixed objects leave room for only 2-6 blockers below about 14 objects."""
+    b = _Builder()
+    active = rng.choice(("board", "nested"))
+    kind = rng.choice(_NESTED_GOALS if active == "nested" else ("bowl", "box"))
+    fixed = 1 + 2 + _nested_fixed(kind)
+    scenery = rng.randint(0, max(0, min(3, n - fixed - 4)))
+    blockers = _blocker_budget(rng, n - fixed - scenery - (kind == "box"))
+    counts = {"board": blockers, "nested": scenery} if active == "board" \
+        else {"board": scenery, "nested": blockers}
+    parts = ["board", "nested"] if rng.random() < 0.5 else ["nested", "board"]
+    goal = ""
+    for part in parts:
+        g = _board_part(b, rng, counts[part]) if part == "board" \
+            else _nested_part(b, rng, kind, counts[part])
+        if part == active:
+            goal = g
+    _scatter(b, rng, n - b.count())
+    return b.scene(), goal, False
+
+
+_GOAL_ARGS = re.compile(r"^\s*(\w+)\s*\((.*)\)\s*$")
+
+
+def expected_length(scene: dict[str, Any], goal: str) -> int | None:
+    """The optimal plan length of a scale-family problem, or ``None`` for goals it has no
+    argument for (the old families', knowledge rules, scenes in matrix form).
+
+    ``put_on_top(m, s)`` and ``pour(m, s)``: |above(m) ∪ above(s)| + 1, ``uncover_*(m)``:
+    |above(m)| + (1 if something stands beside m) + 1, where above(x) is everything stacked on
+    x through ``"A on B"`` relations. Lower bound (any scene given by such relations): the
+    target needs its arguments free (not structure 3; uncovering also not structure 2); an
+    object with something on it is never the main of an intermediate action, and every
+    intermediate action of the built-in ontology changes only its main's relations, so each
+    object above must be moved by an action of its own, and a beside relation of m needs one
+    more action moving m or its neighbour. Upper bound (the scale families, where nothing else
+    touches the arguments and they do not touch each other): move each object above onto the
+    table, top first, push m apart from its neighbour, then the target.
+    """
+    m = _GOAL_ARGS.match(goal)
+    if not m or "relations" not in scene:
+        return None
+    action, args = m.group(1), [a.strip() for a in m.group(2).split(",")]
+    on: dict[str, list[str]] = {}
+    beside: set[str] = set()
+    for rel in scene["relations"]:
+        a, verb, c = rel.split()
+        if verb == "on":
+            on.setdefault(c, []).append(a)
+        elif verb == "beside":
+            beside.update((a, c))
+
+    def above(x: str) -> set[str]:
+        out, todo = set(), list(on.get(x, []))
+        while todo:
+            y = todo.pop()
+            if y not in out:
+                out.add(y)
+                todo += on.get(y, [])
+        return out
+
+    if action in ("put_on_top", "pour") and len(args) == 2:
+        return len(above(args[0]) | above(args[1])) + 1
+    if action in ("uncover_pick_place", "uncover_push") and len(args) == 1:
+        return len(above(args[0])) + (args[0] in beside) + 1
+    return None
+
+
+def suite(n: int, seed: int, max_objects: int = MAX_OBJECTS, *,
+          families: Sequence[str] | None = None,
+          objects: tuple[int, int] | None = None) -> list[tuple[str, Generated]]:
+    """``n`` problems cycling through ``families`` (default: the old :data:`FAMILIES`), object
+    counts drawn uniformly from ``objects`` = (low, high) (default: 3..max_objects) clipped to
+    each family's limits (:func:`object_range`).
+
+    The defaults draw exactly what they always drew: cross-check suites are regenerated from
+    their seeds. A range outside a family's limits is a ``ValueError`` naming the family.
+    """
+    fams = tuple(families) if families is not None else FAMILIES
+    if not fams:
+        raise ValueError("families: give at least one family")
+    if objects is None and not MIN_OBJECTS <= max_objects <= MAX_OBJECTS:
+        raise ValueError(f"max_objects: expected {MIN_OBJECTS}..{MAX_OBJECTS}, got {max_objects!r}")
+    lo, hi = objects if objects is not None else (MIN_OBJECTS, max_objects)
+    if lo > hi:
+        raise ValueError(f"objects: empty range {lo}-{hi}")
+    for family in dict.fromkeys(fams):
+        flo, fhi = object_range(family)
+        if objects is not None and (hi < flo or lo > fhi):
+            raise ValueError(f"objects: {family} takes {flo}..{fhi} objects, not {lo}-{hi}")
     rng = random.Random(seed)
     out = []
     for k in range(n):
-        family = FAMILIES[k % len(FAMILIES)]
-        low = {"container": 4, "board": 5}.get(family, MIN_OBJECTS)
-        g = generate_problem(rng, rng.randint(low, max(low, max_objects)), family)
+        family = fams[k % len(fams)]
+        flo, fhi = object_range(family)
+        low = max(lo, flo)  # below a family's floor: the floor (as suite() always did)
+        g = generate_problem(rng, rng.randint(low, max(low, min(hi, fhi))), family)
         out.append((f"{k:04d}-{g.scene['name']}", g))
     return out
 
 
-def write_suite(n: int, seed: int, folder, *, max_objects: int = MAX_OBJECTS, write, dump) -> list[dict]:
-    """Write ``suite(n, seed)`` as one scene file per problem plus ``suite.yaml``.
+def write_suite(n: int, seed: int, folder, *, max_objects: int = MAX_OBJECTS, write, dump,
+                families: Sequence[str] | None = None, objects: tuple[int, int] | None = None,
+                progress: Callable[[], None] | None = None) -> list[dict]:
+    """Write ``suite(n, seed, ...)`` as one scene file per problem plus ``suite.yaml``.
 
     ``write(path, text)`` and ``dump(data) -> str`` are passed in (atomic writes, YAML) to keep
-    this module free of I/O dependencies.
+    this module free of I/O dependencies; ``progress()`` is called after each problem file.
+    ``suite.yaml`` records ``families`` and ``objects`` only when they were given, so a
+    default suite's files are byte for byte what they always were.
     """
     from pathlib import Path
 
     entries = []
-    for name, g in suite(n, seed, max_objects):
+    for name, g in suite(n, seed, max_objects, families=families, objects=objects):
         scene = dict(g.scene)
         scene["goal"] = g.goal
         write(Path(folder) / f"{name}.yaml", dump(scene))
         entries.append({"scene": f"{name}.yaml", "goal": g.goal, "knowledge": g.knowledge})
-    write(Path(folder) / "suite.yaml", dump({"seed": seed, "problems": entries}))
+        if progress is not None:
+            progress()
+    manifest: dict[str, Any] = {"seed": seed}
+    if families is not None:
+        manifest["families"] = list(families)
+    if objects is not None:
+        manifest["objects"] = list(objects)
+    manifest["problems"] = entries
+    write(Path(folder) / "suite.yaml", dump(manifest))
     return entries
