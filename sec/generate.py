@@ -432,10 +432,11 @@ def _nested_part(b: _Builder, rng: random.Random, kind: str, blockers: int) -> s
 
 
 def _tray_towers(rng: random.Random, n: int):
-    """:func:`tray_towers` with random sizes: towers*height blockers (4..14 where ``n``
-    allows; a single tower where nothing else fits), the rest cups."""
+    """:func:`tray_towers` with random sizes: 1-5 towers, towers*height between 4 and the drawn
+    budget of 4..14 blocks (less where ``n`` leaves no room), the rest cups."""
     blockers = _blocker_budget(rng, n - 3)
-    shapes = [(t, blockers // t) for t in range(1, 6) if blockers // t >= 1]
+    low = min(4, blockers)
+    shapes = [(t, h) for t in range(1, 6) for h in range(1, blockers + 1) if low <= t * h <= blockers]
     towers, height = rng.choice(shapes)
     return tray_towers(towers, height, n - 3 - towers * height), "put_on_top(tray, plate)", False
 
