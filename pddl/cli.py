@@ -35,7 +35,12 @@ exit codes: 0 all agree (undecided problems are listed), 1 a disagreement, 2 bad
 """
 SUITE_EXAMPLES = """\
 examples:
-  secplan suite generate --n 300 --seed 1 -o suite/
+  secplan suite generate --n 300 --seed 1 -o suite/                  # the old families, 3-16 objects
+  secplan suite generate --n 40 --family tray_towers,nested --objects 20-38 -o scale/
+  secplan suite generate --n 1000 --family board_towers,nested,mixed --objects 10-40 -o big/
+  secplan suite generate --n 10 --family tower --objects 8 -o towers8/
+families: tower, clutter, container, board, unsolvable (3-16 objects);
+  scale: tray_towers, board_towers, nested, mixed (10-40 objects, plans of about 5-15 actions)
 """
 
 
@@ -88,11 +93,19 @@ def register(subparsers, common) -> None:
     ssub = s.add_subparsers(dest="suite_command", metavar="COMMAND")
     g = ssub.add_parser("generate", parents=[common], help="write N random problems",
                         description="Write N scenes with goals (towers, clutter, containers, "
-                        "cutting boards, unsolvable cases; 3-16 objects) and suite.yaml.",
+                        "cutting boards, unsolvable cases; 3-16 objects; or the scale families, "
+                        "10-40 objects) and suite.yaml. See docs/generators.md.",
                         epilog=SUITE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     g.add_argument("--n", type=int, required=True, help="number of problems")
     g.add_argument("--seed", type=int, default=0)
-    g.add_argument("--max-objects", type=int, default=16, help="largest scenes (3-16)")
+    g.add_argument("--max-objects", type=int, default=None,
+                   help="largest scenes (3-16; default 16); the smallest are 3")
+    g.add_argument("--family", metavar="NAME[,NAME...]",
+                   help="families to cycle through (default: tower, clutter, container, board, "
+                   "unsolvable)")
+    g.add_argument("--objects", metavar="LOW-HIGH",
+                   help="object counts, e.g. 10-40 or 12 (default: 3-16, or 3-MAX with "
+                   "--max-objects); clipped to each family's limits")
     g.add_argument("-o", "--out", required=True, metavar="DIR")
     g.set_defaults(func=_suite_generate)
     s.set_defaults(func=lambda a: (s.print_help(), 2)[1])
@@ -253,17 +266,80 @@ def _cell(status: str, length, seconds: float) -> str:
     return f"{length} ({seconds:.2f}s)" if status == "solved" else f"{status} ({seconds:.2f}s)"
 
 
+PROGRESS_OVER = 200  # suites larger than this show a progress bar
+
+
+def _suite_families(text: str | None) -> tuple[str, ...] | None:
+    """``--family a,b`` as a tuple of known family names (None: the default cycle)."""
+    from secplan.sec.generate import FAMILIES, SCALE_FAMILIES
+
+    from secplan.errors import suggest
+
+    if text is None:
+        return None
+    names = [f.strip() for f in text.split(",")]
+    if not any(names) or not all(names):
+        raise InputError(f"--family: expected NAME[,NAME...], got {text!r}")
+    known = FAMILIES + SCALE_FAMILIES
+    for name in names:
+        if name not in known:
+            raise InputError(f"--family: unknown family {name!r}" + suggest(name, list(known))
+                             + f"; choose from {', '.join(known)}")
+    return tuple(names)
+
+
+def _suite_objects(text: str | None) -> tuple[int, int] | None:
+    """``--objects 10-40`` (or ``12``) as (low, high); None when not given."""
+    if text is None:
+        return None
+    parts = text.split("-")
+    try:
+        if len(parts) not in (1, 2):
+            raise ValueError
+        low, high = int(parts[0]), int(parts[-1])
+    except ValueError:
+        raise InputError(f"--objects: expected LOW-HIGH or N, e.g. 10-40, got {text!r}") from None
+    if low > high:
+        raise InputError(f"--objects: {low} is above {high}; write LOW-HIGH")
+    return low, high
+
+
 def _suite_generate(args) -> int:
     import yaml
-    from secplan.sec.generate import write_suite
+    from rich.console import Console
+    from rich.progress import Progress
+    from secplan.sec.generate import FAMILIES, object_range, write_suite
 
     from secplan.atomic import write_text
 
     if args.n < 1:
         raise InputError(f"--n: expected a positive number, got {args.n}")
-    if not 3 <= args.max_objects <= 16:
+    if args.max_objects is not None and not 3 <= args.max_objects <= 16:
         raise InputError(f"--max-objects: expected 3..16, got {args.max_objects}")
-    entries = write_suite(args.n, args.seed, args.out, max_objects=args.max_objects,
-                          write=write_text, dump=lambda d: yaml.safe_dump(d, sort_keys=False))
+    families = _suite_families(args.family)
+    objects = _suite_objects(args.objects)
+    if objects is not None and args.max_objects is not None:
+        raise InputError("--objects: give --objects or --max-objects, not both")
+    if objects is not None:
+        for family in dict.fromkeys(families or FAMILIES):
+            low, high = object_range(family)
+            if objects[1] < low or objects[0] > high:
+                raise InputError(f"--objects: {family} takes {low}-{high} objects, not "
+                                 f"{args.objects}" + ("" if families else
+                                                      " (choose scale families with --family)"))
+    max_objects = 16 if args.max_objects is None else args.max_objects
+
+    def dump(data) -> str:
+        return yaml.safe_dump(data, sort_keys=False)
+
+    kwargs = {"max_objects": max_objects, "families": families, "objects": objects,
+              "write": write_text, "dump": dump}
+    if args.n > PROGRESS_OVER:
+        with Progress(console=Console(stderr=True), transient=True) as bar:
+            task = bar.add_task("writing problems", total=args.n)
+            entries = write_suite(args.n, args.seed, args.out, progress=lambda: bar.advance(task),
+                                  **kwargs)
+    else:
+        entries = write_suite(args.n, args.seed, args.out, **kwargs)
     print(f"wrote {len(entries)} problems and suite.yaml to {args.out}")
     return 0
