@@ -4,8 +4,9 @@
 tuple ``(scene, goal, knowledge)`` that unpacks as such: ``scene`` is a scene dict in the
 relations form (load it with :func:`secplan.sec.scene.scene_from_dict`), ``goal`` a goal
 string, ``knowledge`` whether the problem is meant for the knowledge rules. ``n_objects``
-counts every object, the table and hidden contents included (3-16). Pure stdlib (and numpy
-generators are accepted): the same seed gives the same problem on every machine.
+counts every object, the table and hidden contents included (3-16; 10-40 for the scale
+families). Pure stdlib (and numpy generators are accepted): the same seed gives the same
+problem on every machine.
 
 Families (thesis Sec. 3.3.3 scenarios, scaled up):
 
@@ -146,8 +147,8 @@ def _stack_relations(towers: list[list[str]], base: str = "table") -> list[str]:
 
 
 def object_range(family: str) -> tuple[int, int]:
-    """The object counts ``generate_problem`` accepts for ``family`` (floors of small families
-    included: a container needs 4 objects, a cutting board 5; scale families 10-40)."""
+    """The object counts :func:`suite` draws for ``family``: the old families 3-16 with their
+    floors (a container needs 4 objects, a cutting board 5), the scale families 10-40."""
     if family in SCALE_FAMILIES:
         return SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS
     if family in FAMILIES:
