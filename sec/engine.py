@@ -384,3 +384,90 @@ def try_action(action: Action, world: World, state: State, an: Analysis,
     c = compiled(action)
     return try_args(c, world, state, an, [args[r] for r in action.args], knowledge,
                     simulate=simulate, explain=explain)
+
+
+# -- the planner's batched fast path (docs/engine-speed.md) -----------------------------------
+_PIVOT_KINDS = ("arg", "arg_or_support", "rests_on", "ground", "touching")
+RESTS_ON, GROUND, TOUCHING = 0, 1, 2
+
+
+class Pivot:
+    """An action whose effect only rewires main, compiled for :meth:`PlanningTask.steps`.
+
+    Built when the action's data has the *pivot-main property*: every template row that can
+    change a relation (first and last keyframe differ, or the first is ``*``) is a row between
+    ``main`` and another role, and starts and ends in ``T``/``N``/``*``; the rows that do not
+    involve main keep a fixed ``T`` or ``N``; no role is ``new`` or ``contents`` (every bound
+    object is present). Then a successor differs from its parent only in main's neighbour
+    mask, which the rows compute as ``mask |= role`` / ``mask &= ~role`` in row order; see
+    :func:`pivot_of` for what else this allows (levels move for main alone).
+    """
+
+    __slots__ = ("arg_rows", "c", "checks", "derived_main", "derived_rest", "guards", "main",
+                 "main_rows", "nroles", "others", "pre", "touch_main")
+
+    def __init__(self, c: Compiled, derived_main: tuple, derived_rest: tuple, checks: tuple,
+                 guards: tuple, main_rows: tuple) -> None:
+        self.c = c
+        self.main = c.args[0]
+        self.others = c.args[1:]
+        self.nroles = len(c.roles)
+        self.arg_rows = c.arg_rows
+        self.derived_main = derived_main  # (role, kind, of) depending on main alone
+        self.derived_rest = derived_rest  # the rest, in ROLE_ORDER
+        self.checks = checks  # layer-1 rows of c.rows_fast as (role a, role b, must touch)
+        self.guards = guards  # rows without main: (role a, role b), must not hold main
+        self.main_rows = main_rows  # (other role, ends touching) in template order
+        self.pre = c.pre_derived
+        # the common case: the only role bound per combination is ``touching: main``
+        self.touch_main = derived_rest[0][0] if len(derived_rest) == 1 and \
+            derived_rest[0][1:] == (TOUCHING, self.main) else -1
+
+
+def pivot_of(action: Action) -> Pivot | None:
+    """The :class:`Pivot` of ``action``, or ``None`` when its data lacks the property."""
+    c = compiled(action)
+    if not c.args or c.roles[c.args[0]] != "main" or "main" not in action.roles:
+        return None
+    kinds = {r: spec.kind for r, spec in action.roles.items()}
+    if any(k not in _PIVOT_KINDS for k in kinds.values()):
+        return None
+    ix = c.index
+    main_rows, guards, checks = [], [], []
+    for ia, ib, first, last, _row in c.rows:
+        if "A" in (first, last):
+            return None
+        if ix["main"] in (ia, ib):
+            if ia == ib:
+                return None
+            main_rows.append((ib if ia == ix["main"] else ia, last == "T"))
+        elif first == last and first in ("T", "N"):
+            guards.append((ia, ib))
+        else:
+            return None
+    for ia, ib, first, _last, _row in c.rows_fast:
+        if first != "*":
+            checks.append((ia, ib, first == "T"))
+    code = {"rests_on": RESTS_ON, "ground": GROUND, "touching": TOUCHING}
+    main_only = {ix["main"]}
+    dm, dr = [], []
+    for i, kind, of in c.derived:
+        if kind != "touching" and of in main_only:
+            main_only.add(i)
+            dm.append((i, code[kind], of))
+        else:
+            dr.append((i, code[kind], of))
+    return Pivot(c, tuple(dm), tuple(dr), tuple(checks), tuple(guards), tuple(main_rows))
+
+
+_TUPLES: dict[int, tuple[int, ...]] = {}
+
+
+def bits_tuple(mask: int) -> tuple[int, ...]:
+    """``tuple(bits(mask))``, memoised (bindings repeat across states)."""
+    t = _TUPLES.get(mask)
+    if t is None:
+        if len(_TUPLES) > 100_000:
+            _TUPLES.clear()
+        t = _TUPLES[mask] = tuple(bits(mask))
+    return t

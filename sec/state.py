@@ -133,6 +133,37 @@ class Analysis:
         self.present = present
         self.n = n
 
+    @classmethod
+    def moved(cls, parent: Analysis, state: State, i: int, depth: int) -> Analysis:
+        """The analysis of ``state``, which differs from ``parent.state`` only in the contacts of
+        object ``i``, when only ``i``'s level changes (to ``depth``).
+
+        The caller guarantees it (docs/engine-speed.md): nothing rested on ``i`` before, so no
+        other level depended on it, and ``i``'s new neighbours lie within one level of
+        ``depth``, so none of them moves. Same result as ``Analysis(state, supports)`` without
+        the BFS: a copy of the parent's levels with one entry changed.
+        """
+        an = cls.__new__(cls)
+        level = parent.level.copy()
+        layers = parent.layers.copy()
+        bit = 1 << i
+        old = level[i]
+        level[i] = depth
+        if old >= 0:
+            layers[old] &= ~bit
+        if depth == len(layers):
+            layers.append(bit)
+        else:
+            layers[depth] |= bit
+        while layers and not layers[-1]:
+            layers.pop()
+        an.state = state
+        an.level = level
+        an.layers = layers
+        an.present = parent.present
+        an.n = parent.n
+        return an
+
     def layer(self, depth: int) -> int:
         return self.layers[depth] if 0 <= depth < len(self.layers) else 0
 

@@ -22,13 +22,24 @@ heuristic is off, which is plain breadth-first order with exact tie-breaking.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from itertools import product
 
-from secplan.sec.engine import Binding, compiled, successor, try_args
+from secplan.sec.engine import (
+    GROUND,
+    RESTS_ON,
+    Binding,
+    Pivot,
+    _effect,
+    bits_tuple,
+    compiled,
+    pivot_of,
+    successor,
+    try_args,
+)
 from secplan.sec.ontology import Action, Ontology
-from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
+from secplan.sec.state import S1, S2, S3, Analysis, State, World, bits, structure_bits
 
 ALL_STRUCTURES = 7  # structure bits of 1, 2 and 3: no structure precondition
 
@@ -117,14 +128,34 @@ class PlanningTask:
             for a, cover in zip(self.actions, covers) for role in cover
         )
         self.target_key = step_key(target, self.target_args)
+        self._compile_steps()
 
     # -- helpers -----------------------------------------------------------------------------
+    def _compile_steps(self) -> None:
+        """Per-task precomputation for :meth:`steps`: the :class:`~secplan.sec.engine.Pivot` of
+        every intermediate action that has the pivot-main property (``None`` for the others,
+        which take the general path), and which of them knowledge rules constrain."""
+        self._pivots: list[Pivot | None] = [pivot_of(a) for a in self.actions]
+        by_action = self.knowledge.by_action if self.knowledge is not None else {}
+        self._ruled = [a.id in by_action for a in self.actions]
+        # actions that bind ``contents: main``: main must hold something, or binding fails
+        self._needs_contents = [any(spec.kind == "contents" and spec.of == "main"
+                                    for spec in a.roles.values()) for a in self.actions]
+        # StepInfo per (action number, role masks): the same binding recurs in many states
+        self._infos: dict[int, dict[tuple[int, ...], StepInfo]] = {a.number: {} for a in self.actions}
+
     def analysis(self, state: State) -> Analysis:
+        """Levels and structures of ``state``, cached. A successor made by the fast path of
+        :meth:`steps` is cached as ``(parent analysis, moved object, its level)`` and turned
+        into an :class:`Analysis` only when asked for (most generated states never are)."""
         an = self._cache.get(state)
         if an is None:
             if len(self._cache) > 200_000:
                 self._cache.clear()
             an = Analysis(state, self.world.supports)
+            self._cache[state] = an
+        elif an.__class__ is tuple:
+            an = Analysis.moved(an[0], state, an[1], an[2])
             self._cache[state] = an
         return an
 
@@ -145,17 +176,32 @@ class PlanningTask:
         return self.steps(state)
 
     def steps(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
-        """Every afforded intermediate action in ``state``: ``(key, changed, next, info)``."""
+        """Every afforded intermediate action in ``state``: ``(key, changed, next, info)``.
+
+        Order: actions by number, main by index, then the other arguments by index in role
+        order. Actions with a :class:`~secplan.sec.engine.Pivot` are expanded by the batched
+        fast path (docs/engine-speed.md); it gives the same steps as
+        :func:`~secplan.sec.engine.successor` (``tests/sec/test_successors.py``).
+        """
         an = self.analysis(state)
         world = self.world
         supports = world.supports
-        n = len(state.adj)
+        adj = state.adj
+        n = len(adj)
         struct = [an.structures(i, supports) for i in range(n)]
         present = an.present
         movable = present & ~supports
-        knowledge = self.knowledge
-        for action, comp, main_mask, others in self._plan_actions:
-            mains = [i for i in bits(movable) if not struct[i] & ~main_mask]
+        # the fast path needs a grounded parent whose absent objects touch nothing
+        fast_state = an.grounded() and not any(adj[i] for i in bits(state.absent))
+        bad: dict[int, int] = {}  # structure mask -> objects whose structures it forbids
+        grounds: dict[int, int] = {}
+        holding = 0
+        for _hidden, holder in state.inside:
+            holding |= 1 << holder
+        for (action, comp, main_mask, others), pivot, ruled, needs_contents in zip(
+                self._plan_actions, self._pivots, self._ruled, self._needs_contents):
+            mains = [i for i in bits(movable & holding if needs_contents else movable)
+                     if not struct[i] & ~main_mask]
             if not mains:
                 continue
             pools = []
@@ -163,17 +209,170 @@ class PlanningTask:
                 pool = [i for i in bits(present if support_ok else movable)
                         if world.is_support(i) or not struct[i] & ~allowed]
                 pools.append(pool)
-            for main in mains:
-                for combo in product(*pools) if pools else [()]:
-                    if main in combo or len(set(combo)) != len(combo):
+            if pivot is None or not fast_state:
+                for main in mains:
+                    yield from self._general(action, comp, state, an, main, pools)
+                continue
+            for _i, m in pivot.pre:
+                if m not in bad:
+                    bad[m] = sum(1 << i for i in range(n) if struct[i] & ~m)
+            yield from self._pivot_steps(action, pivot, ruled, state, an, mains, pools, bad,
+                                         grounds)
+
+    def _general(self, action: Action, comp, state: State, an: Analysis, main: int,
+                 pools: list[list[int]]) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+        """The steps with this main through :func:`~secplan.sec.engine.successor` (any
+        action, any state)."""
+        for combo in product(*pools) if pools else [()]:
+            if main in combo or len(set(combo)) != len(combo):
+                continue
+            out = successor(comp, self.world, state, an, (main, *combo), self.knowledge)
+            if out is None:
+                continue
+            new, changed, an2, b = out
+            if new not in self._cache:
+                self._cache[new] = an2
+            yield (main, action.number) + combo, changed, new, StepInfo(action, b)
+
+    def _pivot_steps(self, action: Action, p: Pivot, ruled: bool, state: State, an: Analysis,
+                     mains: list[int], pools: list[list[int]], bad: dict[int, int],
+                     grounds: dict[int, int]) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+        """The batched fast path for one pivot action (docs/engine-speed.md).
+
+        Per main: the roles bound from main alone. Per combination: the other roles, layer 1
+        and 2 on bitmasks, then main's new neighbour mask from the template rows. Nothing
+        rests on main (checked; otherwise the general path), so removing main's contacts
+        moves no other object's level; when main's new neighbours lie within three
+        consecutive levels, only main's level changes, nothing floats, and main's structure
+        follows from the parent's layers. Anything else falls back to the engine.
+        """
+        world = self.world
+        supports = world.supports
+        knowledge = self.knowledge if ruled else None
+        adj = state.adj
+        absent, inside, origin = state.absent, state.inside, state.origin
+        level, layers = an.level, an.layers
+        lay = layers + [0, 0, 0]  # layer(k) without bounds checks
+        post = p.c.post
+        number = action.number
+        pm = p.main
+        others = p.others
+        cache = self._cache
+        infos = self._infos[number]
+        roles = p.c.roles
+        derived_rest, checks, pre, guards = p.derived_rest, p.checks, p.pre, p.guards
+        main_rows = p.main_rows
+        touch_main = p.touch_main
+        single = len(others) == 1
+        o1 = others[0] if single else -1
+        pool_mask = sum(1 << x for x in pools[0]) if single else 0
+        for main in mains:
+            mbit = 1 << main
+            lv = level[main]
+            am = adj[main]
+            if lv < 0 or am & lay[lv + 1]:
+                yield from self._general(action, p.c, state, an, main, pools)
+                continue
+            base = [0] * p.nroles
+            base[pm] = mbit
+            if not _derive(p.derived_main, base, adj, level, layers, an, grounds):
+                continue
+            taken_base = 0
+            for t in base:
+                taken_base |= t
+            cleared = list(adj)  # main's contacts removed
+            cleared[main] = 0
+            for j in bits(am):
+                cleared[j] ^= mbit
+            if single:  # one other argument: layer-1 rows between the two as a mask
+                cand = pool_mask & ~mbit
+                for _ka, _kb, touch in p.arg_rows:
+                    cand &= am if touch else ~am
+                combos: Iterable[tuple[int, ...]] = [(x,) for x in bits(cand)]
+            elif pools:
+                combos = _combos(main, pools, adj, p.arg_rows)
+            else:
+                combos = [()]
+            for combo in combos:
+                masks = base.copy()
+                if single:
+                    x1 = combo[0]
+                    masks[o1] = 1 << x1
+                    if touch_main >= 0:  # the one role left: what else touches main
+                        masks[touch_main] = am & ~(taken_base | 1 << x1)
+                    elif derived_rest and not _derive(derived_rest, masks, adj, level, layers,
+                                                      an, grounds):
                         continue
-                    out = successor(comp, world, state, an, (main, *combo), knowledge)
-                    if out is None:
+                else:
+                    for ri, x in zip(others, combo):
+                        masks[ri] = 1 << x
+                    if derived_rest and not _derive(derived_rest, masks, adj, level, layers, an,
+                                                    grounds):
                         continue
-                    new, changed, an2, b = out
-                    if new not in self._cache:
-                        self._cache[new] = an2
-                    yield (main, action.number) + combo, changed, new, StepInfo(action, b)
+                ok = True
+                if checks:
+                    for ia, ib, touch in checks:
+                        mb = masks[ib]
+                        for x in bits(masks[ia]):
+                            m = mb & ~(1 << x)
+                            if (m & ~adj[x]) if touch else (m & adj[x]):
+                                ok = False
+                                break
+                        if not ok:
+                            break
+                    if not ok:
+                        continue
+                if pre:
+                    for ri, m in pre:
+                        if masks[ri] & bad[m]:
+                            ok = False
+                            break
+                    if not ok:
+                        continue
+                if guards and any((masks[ia] | masks[ib]) & mbit for ia, ib in guards):
+                    yield from self._general(action, p.c, state, an, main, [[x] for x in combo])
+                    continue
+                if knowledge is not None and knowledge.check(
+                        action, world, state, an,
+                        dict(zip(roles, map(bits_tuple, masks)))) is not None:
+                    continue
+                nb = am
+                for ri, touch in main_rows:
+                    if touch:
+                        nb |= masks[ri] & ~mbit
+                    else:
+                        nb &= ~masks[ri] | mbit
+                if not nb:
+                    continue  # main would rest on nothing
+                low = 0
+                while not nb & layers[low]:
+                    low += 1
+                lst = cleared.copy()
+                lst[main] = nb
+                d = nb
+                while d:
+                    low_bit = d & -d
+                    lst[low_bit.bit_length() - 1] |= mbit
+                    d ^= low_bit
+                new = State(tuple(lst), absent, inside, origin)
+                if nb & ~(lay[low] | lay[low + 1] | lay[low + 2]):
+                    # main bridges levels: others may move, the engine decides
+                    denial, an2 = _effect(p.c, world, new, list(map(bits_tuple, masks)), False)
+                    if denial is not None:
+                        continue
+                    pending: Analysis | tuple = an2
+                else:
+                    o = nb & ~supports
+                    if ((S2 if o & lay[low + 1] else 0) | (S3 if o & lay[low + 2] else 0)
+                            or S1) & ~post:
+                        continue
+                    pending = (an, main, low + 1)
+                cache.setdefault(new, pending)
+                mkey = tuple(masks)
+                info = infos.get(mkey)
+                if info is None:
+                    info = infos[mkey] = StepInfo(action, list(map(bits_tuple, masks)))
+                yield (main, number, *combo), (am ^ nb).bit_count(), new, info
 
     def heuristic(self, state: State) -> tuple[int, int]:
         """Lower bounds (actions, changed relations) still needed, the target included."""
@@ -321,3 +520,52 @@ def _break_cost(actions: list[Action]) -> int:
         if lifts:
             costs.append(1 + _min_changes(a, skip_rows=lifts))
     return min(costs) if costs else 1
+
+
+def _combos(main: int, pools: list[list[int]], adj: tuple[int, ...],
+            arg_rows: tuple) -> Iterator[tuple[int, ...]]:
+    """The other arguments' combinations in ``product`` order: distinct, without main, and
+    passing the layer-1 rows between argument roles."""
+    for combo in product(*pools):
+        if main in combo or len(set(combo)) != len(combo):
+            continue
+        argv = (main, *combo)
+        if all(bool(adj[argv[ka]] >> argv[kb] & 1) == touch for ka, kb, touch in arg_rows):
+            yield combo
+
+
+def _derive(derived: tuple, masks: list[int], adj: tuple[int, ...], level: list[int],
+            layers: list[int], an: Analysis, grounds: dict[int, int]) -> bool:
+    """Bind derived roles as bitmasks into ``masks`` (as :func:`~secplan.sec.engine.bind_list`
+    does with tuples); ``False`` where a binding fails (``rests_on`` nothing, no ground)."""
+    for ri, kind, of in derived:
+        base = masks[of]
+        if kind == RESTS_ON:
+            m = 0
+            for x in bits(base):
+                lv = level[x]
+                if lv > 0:
+                    m |= adj[x] & layers[lv - 1]
+            if not m:
+                return False
+        elif kind == GROUND:
+            if not base:
+                return False
+            m = 0
+            for x in bits(base):
+                g = grounds.get(x)
+                if g is None:
+                    g = grounds[x] = an.ground(x)
+                if g < 0:
+                    return False
+                m |= 1 << g
+        else:  # touching: everything touching `of` that no other role holds
+            taken = 0
+            for t in masks:
+                taken |= t
+            m = 0
+            for x in bits(base):
+                m |= adj[x]
+            m &= ~taken
+        masks[ri] = m
+    return True

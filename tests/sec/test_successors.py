@@ -89,6 +89,10 @@ def check(data: dict, ontology: Ontology, knowledge, walk_seed: int, walk: int) 
         # the per-step binding still names the roles the engine bound
         for (_key, _c, nxt, info), (_k2, _c2, ref) in zip(task.steps(state), want):
             assert nxt == ref and set(info.roles()) == set(info.action.roles)
+            # the cached analysis of a successor (possibly derived from the parent's) is exact
+            got_an, want_an = task.analysis(nxt), Analysis(nxt, scene.world.supports)
+            assert (got_an.level, got_an.layers, got_an.present) == \
+                (want_an.level, want_an.layers, want_an.present)
         if not want:
             break
         state = rng.choice(want)[2]
