@@ -188,34 +188,45 @@ class PlanningTask:
         supports = world.supports
         adj = state.adj
         n = len(adj)
-        struct = [an.structures(i, supports) for i in range(n)]
         present = an.present
         movable = present & ~supports
+        # structure bits of every object, as Analysis.structures (0 for supports and absent)
+        level = an.level
+        lay = an.layers + [0, 0]
+        struct = [0] * n
+        for i in bits(movable):
+            lv = level[i]
+            if lv > 0:
+                nb = adj[i] & ~supports
+                struct[i] = (S2 if nb & lay[lv] else 0) | (S3 if nb & lay[lv + 1] else 0) or S1
         # the fast path needs a grounded parent whose absent objects touch nothing
         fast_state = an.grounded() and not any(adj[i] for i in bits(state.absent))
         bad: dict[int, int] = {}  # structure mask -> objects whose structures it forbids
+
+        def forbidden(m: int) -> int:
+            f = bad.get(m)
+            if f is None:
+                f = bad[m] = sum(1 << i for i in range(n) if struct[i] & ~m)
+            return f
+
         grounds: dict[int, int] = {}
         holding = 0
         for _hidden, holder in state.inside:
             holding |= 1 << holder
         for (action, comp, main_mask, others), pivot, ruled, needs_contents in zip(
                 self._plan_actions, self._pivots, self._ruled, self._needs_contents):
-            mains = [i for i in bits(movable & holding if needs_contents else movable)
-                     if not struct[i] & ~main_mask]
+            mains = list(bits((movable & holding if needs_contents else movable)
+                              & ~forbidden(main_mask)))
             if not mains:
                 continue
-            pools = []
-            for _role, allowed, support_ok in others:
-                pool = [i for i in bits(present if support_ok else movable)
-                        if world.is_support(i) or not struct[i] & ~allowed]
-                pools.append(pool)
+            pools = [list(bits((present if support_ok else movable) & ~forbidden(allowed)))
+                     for _role, allowed, support_ok in others]
             if pivot is None or not fast_state:
                 for main in mains:
                     yield from self._general(action, comp, state, an, main, pools)
                 continue
             for _i, m in pivot.pre:
-                if m not in bad:
-                    bad[m] = sum(1 << i for i in range(n) if struct[i] & ~m)
+                forbidden(m)
             yield from self._pivot_steps(action, pivot, ruled, state, an, mains, pools, bad,
                                          grounds)
 
