@@ -239,10 +239,22 @@ class OntologyBound:
             (self.args[r.a], self.args[r.b], r.first == "T") for r in target.rows
             if not r.involves_hand and r.first in ("T", "N")
             and r.a in self.args and r.b in self.args)
-        self.rules = tuple(
-            (self.args[rule.role], rule) for rule in
-            (knowledge.by_action.get(target.id, ()) if knowledge is not None else ())
-            if rule.condition == "rests_on_kind" and rule.role in self.args)
+        rules = knowledge.by_action.get(target.id, ()) if knowledge is not None else ()
+        self.rules = tuple((self.args[rule.role], rule) for rule in rules
+                           if rule.condition == "rests_on_kind" and rule.role in self.args)
+        # dead ends read off static facts: kinds never change (pieces keep their parent's),
+        # so a rule about an argument's kind, or one asking for a kind the scene lacks, fails
+        # in every state
+        scene_kinds = set(world.kinds)
+        self.never = any(
+            (rule.condition == "kind" and world.kind_of(self.args[rule.role]) not in rule.kinds)
+            or (rule.condition == "rests_on_kind" and not scene_kinds & set(rule.kinds))
+            for rule in rules if rule.role in self.args)
+        # argument roles whose contents the target binds: empty contents stay empty when no
+        # intermediate action hides anything
+        self.needs_contents = tuple(
+            self.args[spec.of] for spec in target.roles.values()
+            if spec.kind == "contents" and spec.of in self.args) if not facts.can_hide else ()
 
     def stacked(self, an: Analysis) -> list[tuple[int, int, bool]]:
         """``(object, height above the argument, argument stands on a support)`` for every
@@ -264,8 +276,14 @@ class OntologyBound:
                 height += 1
         return out
 
-    def __call__(self, state: State, an: Analysis) -> tuple[int, int]:
-        """Lower bounds (actions, changes) for a state in which the target does not apply."""
+    def __call__(self, state: State, an: Analysis) -> tuple[int, int] | None:
+        """Lower bounds (actions, changes) for a state in which the target does not apply;
+        ``None`` where the target can never apply."""
+        if self.never:
+            return None
+        for x in self.needs_contents:
+            if not any(holder == x for _h, holder in state.inside):
+                return None
         facts = self.facts
         if facts.pivots is None:
             return 2, 0

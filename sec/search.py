@@ -84,11 +84,13 @@ DEFAULT_LIMITS = Limits()
 class Node:
     """A search node: a state, how it was reached, and its cost so far."""
 
-    __slots__ = ("changed", "h", "key", "keys", "length", "parent", "payload", "state", "step_changed")
+    __slots__ = ("changed", "evaluated", "h", "key", "keys", "length", "parent", "payload", "state",
+                 "step_changed")
 
     def __init__(self, state: Hashable, parent: Node | None, key: tuple | None, step_changed: int,
-                 payload: Any, h: tuple[int, int]) -> None:
+                 payload: Any, h: tuple[int, int], evaluated: bool = True) -> None:
         self.state = state
+        self.evaluated = evaluated  # False: ``h`` is the parent's bound less this step (lazy A*)
         self.parent = parent
         self.key = key
         self.step_changed = step_changed
@@ -194,6 +196,12 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     known plan; nodes whose admissible estimate is no better are pruned (anytime search).
     The result's ``bound`` is a proven lower bound on the plan length when the search stops
     early, and the plan length when an admissible order (A*, BFS) solved it.
+
+    A* evaluates the heuristic lazily: a new node is queued with its parent's estimate (the
+    parent's bound less the step - "pathmax", still a lower bound) and evaluated when it is
+    popped, then queued again if its estimate rose. Nodes are expanded in the same order as
+    with eager evaluation, but most generated nodes (siblings of the path taken) are never
+    evaluated.
     """
     budget = _budget or _Budget(limits)
     if use_heuristic:
@@ -210,10 +218,29 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     open_list: list = [(priority(root), 0, root)]
     depth_cut = False
     max_depth = limits.max_depth
+    lazy = priority is astar_priority and use_heuristic
     while open_list:
-        _prio, _, node = heapq.heappop(open_list)
+        prio, _, node = heapq.heappop(open_list)
         if best.get(node.state) is not node:
             continue  # a better path reached this state after this entry was queued
+        if not node.evaluated:
+            hn = heuristic(node.state)
+            node.evaluated = True
+            if hn is None:
+                continue
+            if hn < node.h:
+                hn = node.h  # pathmax: the parent's bound less the step still holds
+            node.h = hn
+            if node.length + hn[0] > max_depth:
+                depth_cut = True
+                continue
+            if incumbent is not None and node.f() >= incumbent:
+                continue
+            new = priority(node)
+            if new > prio:
+                counter += 1
+                heapq.heappush(open_list, (new, counter, node))
+                continue
         if task.is_goal(node.state):
             return _result(budget, Status.SOLVED, None, open_list, node=node,
                            optimal=priority in (astar_priority, bfs_priority))
@@ -236,13 +263,17 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 if (old.length, old.changed, old.keys) <= (length, node.changed + step_changed,
                                                            node.keys + (key,)):
                     continue
-            hn = heuristic(nxt)
-            if hn is None:  # the heuristic proved the goal unreachable from nxt
-                continue
-            if node.length + 1 + hn[0] > max_depth:
-                depth_cut = True
-                continue
-            child = Node(nxt, node, key, step_changed, payload, hn)
+            if lazy:
+                child = Node(nxt, node, key, step_changed, payload,
+                             (node.h[0] - 1, node.h[1] - step_changed), evaluated=False)
+            else:
+                hn = heuristic(nxt)
+                if hn is None:  # the heuristic proved the goal unreachable from nxt
+                    continue
+                if node.length + 1 + hn[0] > max_depth:
+                    depth_cut = True
+                    continue
+                child = Node(nxt, node, key, step_changed, payload, hn)
             if incumbent is not None and child.f() >= incumbent:
                 continue
             best[nxt] = child

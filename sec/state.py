@@ -95,6 +95,10 @@ class World:
             i = state.origin[i - self.n]
         return self.kinds[i]
 
+    def kind_of(self, i: int) -> str:
+        """Kind of scene object ``i`` (pieces: see :meth:`kind`)."""
+        return self.kinds[i] if i < self.n else ""
+
     def is_support(self, i: int) -> bool:
         return bool(self.supports >> i & 1)
 
