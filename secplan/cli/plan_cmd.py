@@ -12,6 +12,8 @@ from secplan.cli.common import (
     ontology_from,
 )
 from secplan.errors import InputError
+from secplan.sec.planner import SEARCH_HELP, SEARCHES
+from secplan.sec.search import DEFAULT_LIMITS
 
 EXAMPLES = """\
 examples:
@@ -21,33 +23,45 @@ examples:
   secplan plan examples/pour_into_bowl.yaml --json
   secplan plan examples/board_onto_plate.yaml --all --max-depth 4
   secplan plan examples/board_onto_plate.yaml --render plan.svg
+  secplan plan examples/board_onto_plate.yaml --goal "on(cutting_board, plate), on(red_apple, table)"
+  secplan plan examples/cut_cucumber.yaml --goal "cut(cucumber, knife); put_on_top(cucumber_piece1, plate)"
+  secplan plan examples/kitchen_tray.yaml --search anytime --timeout 10   # 20 objects
+
+goals: a target action ACTION(OBJ, ...) - the plan ends with it; relations the final scene
+must hold - on(x, y), beside(x, y), touching(x, y), inside(x, y), absent(x), each may be
+negated with 'not ' - separated by commas; or stages separated by ';', taken in order.
 
 exit status: 0 solved, 1 no plan within the limits (the message says which), 2 bad input.
 """
 
 
 def register(sub, common) -> None:
-    p = sub.add_parser("plan", parents=[common], help="plan the actions that reach a goal action",
-                       description="Breadth-first planning over afforded structure-changing "
-                       "actions (thesis Sec. 3.2.6). The goal is reached when the target action's "
-                       "preconditions hold; the plan ends with the target action. Plans are the "
-                       "shortest, then those changing the fewest touching relations, ties broken "
-                       "by object id then action number.",
+    p = sub.add_parser("plan", parents=[common], help="plan the actions that reach a goal",
+                       description="Plan over afforded structure-changing actions (thesis Sec. "
+                       "3.2.6) with A* (default), which returns the plan breadth-first search "
+                       "would. A target-action goal is reached when the target's preconditions "
+                       "hold and the plan ends with the target; a relational goal when the "
+                       "relations hold. Plans are the shortest, then those changing the fewest "
+                       "touching relations, ties broken by object id then action number.",
                        epilog=EXAMPLES, formatter_class=formatter())
     p.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
     p.add_argument("--goal", "-g", metavar="G",
-                   help="target action, e.g. 'put_on_top(cutting_board, plate)' (default: the "
-                   "scene's goal: line)")
+                   help="target action 'put_on_top(cutting_board, plate)', relations "
+                   "'on(cutting_board, plate), not touching(cup, box)', or stages separated by "
+                   "';' (default: the scene's goal: line)")
     add_knowledge_option(p)
-    p.add_argument("--max-depth", type=int, default=10, metavar="N",
-                   help="most actions in a plan, the target included (default 10)")
-    p.add_argument("--max-nodes", type=int, default=2_000_000, metavar="N",
-                   help="most states to expand (default 2000000)")
-    p.add_argument("--timeout", type=float, default=60.0, metavar="S",
-                   help="seconds before giving up (default 60)")
-    p.add_argument("--search", choices=("astar", "bfs", "greedy"), default="astar",
-                   help="astar (default; returns the plans breadth-first search would), bfs, "
-                   "or greedy (a first plan quickly, not necessarily the best)")
+    p.add_argument("--max-depth", type=int, default=DEFAULT_LIMITS.max_depth, metavar="N",
+                   help=f"most actions in a plan, the target included (default "
+                   f"{DEFAULT_LIMITS.max_depth})")
+    p.add_argument("--max-nodes", type=int, default=DEFAULT_LIMITS.max_nodes, metavar="N",
+                   help=f"most states to expand (default {DEFAULT_LIMITS.max_nodes})")
+    p.add_argument("--timeout", type=float, default=DEFAULT_LIMITS.timeout, metavar="S",
+                   help=f"seconds before giving up; anytime search improves its plan until then "
+                   f"(default {DEFAULT_LIMITS.timeout:g})")
+    p.add_argument("--search", choices=SEARCHES, default="astar",
+                   help="; ".join(f"{k}: {v}" for k, v in SEARCH_HELP.items()))
+    p.add_argument("--weight", type=float, default=2.0, metavar="W",
+                   help="with --search wastar: the heuristic's weight, >= 1 (default 2)")
     p.add_argument("--all", action="store_true", dest="all_solutions",
                    help="list all plans up to --max-depth, ranked")
     p.add_argument("--max-solutions", type=int, default=50, metavar="N",
@@ -59,28 +73,42 @@ def register(sub, common) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    import math
+
     from secplan.sec.planner import plan
     from secplan.sec.scene import load_scene
 
     for name in ("max_depth", "max_nodes", "max_solutions"):
         if getattr(args, name) < 1:
             raise InputError(f"--{name.replace('_', '-')}: must be at least 1")
-    if args.timeout <= 0:
-        raise InputError("--timeout: must be positive")
+    if not math.isfinite(args.timeout) or args.timeout <= 0:
+        raise InputError(f"--timeout: must be a positive number of seconds, got {args.timeout}")
+    if not math.isfinite(args.weight) or args.weight < 1:
+        raise InputError(f"--weight: must be a number >= 1, got {args.weight}")
+    if args.all_solutions and args.search not in ("astar", "bfs"):
+        raise InputError(f"--all: lists every plan by length; it cannot be combined with "
+                         f"--search {args.search}")
     if args.render and not args.render.lower().endswith((".svg", ".png")):
         raise InputError(f"--render: {args.render!r} must end in .svg or .png")
     onto = ontology_from(args)
     kn = knowledge_from(args, onto)
     scene = load_scene(args.scene)
+    if args.goal is not None and not args.goal.strip():
+        raise InputError("--goal: empty goal; write e.g. 'put_on_top(cutting_board, plate)'")
     goal = args.goal or scene.goal
     if not goal:
         raise InputError(f"{args.scene}: no --goal given and the scene has no goal: line")
     progress, stop = _progress(args)
+    on_plan = None
+    if args.search == "anytime" and not args.json:
+        def on_plan(found) -> None:
+            print(f"  found a plan of {len(found.plan)} action(s) after "
+                  f"{found.seconds:.2f} s", flush=True)
     try:
         result = plan(scene, goal, onto, knowledge=kn, max_depth=args.max_depth,
                       max_nodes=args.max_nodes, timeout=args.timeout, search=args.search,
-                      all_solutions=args.all_solutions, max_solutions=args.max_solutions,
-                      progress=progress)
+                      weight=args.weight, all_solutions=args.all_solutions,
+                      max_solutions=args.max_solutions, progress=progress, on_plan=on_plan)
     finally:
         stop()
     if args.render and result.solved:
@@ -123,8 +151,12 @@ def _print(result, scene) -> None:
             print(f"no plan for {result.goal}: unsolvable - no sequence of afforded actions "
                   f"reaches its preconditions ({st})")
         return
+    quality = ""
+    if not result.optimal:
+        quality = (f"; not proven optimal, the best has at least {result.bound} action(s)"
+                   if result.bound is not None else "; not proven optimal")
     print(f"plan for {result.goal}: {len(result.plan)} action(s), "
-          f"{result.changed_relations()} changed relation(s)")
+          f"{result.changed_relations()} changed relation(s){quality}")
     for i, step in enumerate(result.plan, 1):
         ch = ", ".join(f"{c['objects']} {c['from']}->{c['to']}" for c in step.changed)
         print(f"  {i}. {step.label():<40} {ch}")
