@@ -22,19 +22,34 @@ HEADER = (
 )
 
 
-def machine_line() -> str:
-    """One line naming the machine, Python and commit, for the section header."""
+def commit_line() -> str:
+    """``commit abc1234`` and, when the work tree differs from it, ``(dirty: N files)``."""
     try:
         commit = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True
         ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
+            capture_output=True, text=True).stdout.strip().splitlines()
     except OSError:
-        commit = "?"
+        return "commit ?"
+    return f"commit {commit or '?'}" + (f" (dirty: {len(dirty)} files)" if dirty else "")
+
+
+def command_line() -> str:
+    """The exact command that is running, as one would type it from the repository root."""
+    args = [Path(sys.argv[0]).resolve().relative_to(ROOT).as_posix()
+            if Path(sys.argv[0]).resolve().is_relative_to(ROOT) else sys.argv[0], *sys.argv[1:]]
+    return "python " + " ".join(args)
+
+
+def machine_line() -> str:
+    """One line naming the machine, Python and commit, for the section header."""
     import os
 
     return (
         f"{platform.machine()}, {os.cpu_count()} cores, Python {platform.python_version()}, "
-        f"commit {commit or '?'}, {datetime.now(timezone.utc):%Y-%m-%d}"
+        f"{commit_line()}, {datetime.now(timezone.utc):%Y-%m-%d}"
     )
 
 

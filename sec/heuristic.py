@@ -204,11 +204,16 @@ class OntologyFacts:
         return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops,
                    can_hide, can_reveal)
 
-    def leave_cost(self, height: int, base_is_support: bool) -> int:
+    def leave_cost(self, height: int, base_is_support: bool, side_ok: bool = True) -> int:
         """Fewest flips of one action taking an object ``height`` levels above a target
         argument out of the stack on it (``base_is_support``: the argument stands on a
-        support, so a drop would have to make the object touch that support)."""
+        support, so a drop would have to make the object touch that support; ``side_ok``:
+        the argument may have something beside it - a drop leaves the object touching the
+        argument at its level, so where structure 2 is forbidden only a lift clears it in one
+        action)."""
         cost = self.c_lift
+        if not side_ok:
+            return cost
         for d in self.drops:
             if d.levels >= height and (d.onto_support or not base_is_support):
                 cost = min(cost, d.changes)
@@ -226,6 +231,17 @@ class OntologyBound:
         self.args = dict(target_args)
         self.knowledge = knowledge
         self.target_min_changes = min_changes(target)
+        # main's rows whose partner the state determines while main stays put (see
+        # :meth:`target_changes`); the other rows keep the data-only count
+        kinds = {r: b for r, b in target.roles.items()}
+        self.main_rows = tuple(
+            (r, _partner(r)) for r in target.rows
+            if _partner(r) is not None and _partner(r) != "main"
+            and r.first in ("T", "N", "*") and r.last in ("T", "N")
+            and (kinds[_partner(r)].is_arg or (kinds[_partner(r)].of == "main" and
+                 kinds[_partner(r)].kind in ("rests_on", "ground", "touching"))))
+        self.rest_min_changes = min_changes(target, skip_rows=[r for r, _ in self.main_rows])
+        self.main = self.args.get("main")
         # target arguments that may not have anything on top (their stacks must go)
         self.clear_top = tuple(
             x for role, allowed in target.structure_pre.items()
@@ -256,13 +272,15 @@ class OntologyBound:
             self.args[spec.of] for spec in target.roles.values()
             if spec.kind == "contents" and spec.of in self.args) if not facts.can_hide else ()
 
-    def stacked(self, an: Analysis) -> list[tuple[int, int, bool]]:
-        """``(object, height above the argument, argument stands on a support)`` for every
-        object stacked on a clear-top argument (each once, at its first argument)."""
+    def stacked(self, an: Analysis) -> list[tuple[int, int, bool, bool]]:
+        """``(object, height above the argument, argument stands on a support, argument may
+        be in structure 2)`` for every object stacked on a clear-top argument (each once, at
+        its first argument)."""
         out = []
         seen = 0
         for x in self.clear_top:
             base_support = an.level[x] <= 1
+            side_ok = x not in self.clear_side
             frontier = an.on_top(x)
             height = 1
             while frontier & ~seen:
@@ -270,7 +288,7 @@ class OntologyBound:
                 seen |= frontier
                 nxt = 0
                 for o in bits(frontier):
-                    out.append((o, height, base_support))
+                    out.append((o, height, base_support, side_ok))
                     nxt |= an.on_top(o)
                 frontier = nxt
                 height += 1
@@ -292,7 +310,7 @@ class OntologyBound:
             return 2, 0
         stack = self.stacked(an) if not facts.stacked_can_move else []
         closure = 0
-        for o, _h, _b in stack:
+        for o, _h, _b, _s in stack:
             closure |= 1 << o
         reqs: list[int] = []
         for x, y, want in self.arg_rows:
@@ -322,12 +340,60 @@ class OntologyBound:
         if facts.pivots == 1:
             actions = len(stack) + k
             changes = k * min(facts.c_any, 1)
-            for _o, height, base_support in stack:
-                changes += facts.leave_cost(height, base_support)
+            for _o, height, base_support, side_ok in stack:
+                changes += facts.leave_cost(height, base_support, side_ok)
+            target = self.target_min_changes
+            if facts.local and self.main is not None and not used >> self.main & 1:
+                target = max(target, self.target_changes(state, an, used))
         else:
             actions = -(-(len(stack) + k) // facts.pivots)
             changes = 0
-        return 1 + max(1, actions), changes + self.target_min_changes
+            target = self.target_min_changes
+        return 1 + max(1, actions), changes + target
+
+    def target_changes(self, state: State, an: Analysis, moved: int) -> int:
+        """Relations the target flips, when the completion has exactly the bound's actions.
+
+        Then every action's main is a stacked object or in a requirement (``moved``); main
+        of the target is neither, so it stays where it is, and so do the objects it rests on
+        (something lies on them) and its ground. Relations among such objects change only in
+        an action whose main is one of them (the pivot fact): none. So the target's rows
+        between main and those partners flip exactly as they would now; the other rows count
+        as in :func:`min_changes`.
+        """
+        x = self.main
+        if self.world.is_support(x) or x >= len(state.adj) or state.absent >> x & 1 \
+                or an.level[x] < 0:
+            return self.target_min_changes
+        rests = an.rests_on(x)
+        roles = self.target.roles
+        taken = 0
+        for r, b in roles.items():
+            if b.is_arg:
+                taken |= 1 << self.args[r]
+            elif b.of == "main" and b.kind == "rests_on":
+                taken |= rests
+            elif b.of == "main" and b.kind == "ground":
+                g = an.ground(x)
+                taken |= (1 << g) if g >= 0 else 0
+        final: dict[int, bool] = {}
+        for row, partner in self.main_rows:
+            b = roles[partner]
+            if b.is_arg:
+                objs = 1 << self.args[partner]
+                if objs & moved:
+                    continue
+            elif b.kind == "rests_on":
+                objs = rests
+            elif b.kind == "ground":
+                g = an.ground(x)
+                objs = (1 << g) if g >= 0 else 0
+            else:  # touching: what main rests on that no other role holds
+                objs = rests & ~taken
+            for y in bits(objs):
+                final[y] = row.last == "T"
+        flips = sum(1 for y, t in final.items() if bool(state.adj[x] >> y & 1) != t)
+        return flips + self.rest_min_changes
 
 
 def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,

@@ -83,6 +83,7 @@ class PlanResult:
     optimal: bool = False  # proven best under the ranking (A*, BFS, a finished anytime run)
     bound: int | None = None  # proven lower bound on the plan length
     improvements: list[tuple[float, int]] = field(default_factory=list)  # anytime: (s, length)
+    stored: int = 0  # most states the search kept at once
 
     @property
     def solved(self) -> bool:
@@ -100,7 +101,8 @@ class PlanResult:
             "plan": [s.to_json() for s in self.plan],
             "final": describe(self.world, self.final) if self.final is not None and self.world else None,
             "stats": {"expanded": self.expanded, "generated": self.generated,
-                      "seconds": round(self.seconds, 6), "search": self.search},
+                      "seconds": round(self.seconds, 6), "search": self.search,
+                      "stored": self.stored},
         }
         if self.limit:
             out["limit"] = self.limit
@@ -184,7 +186,8 @@ def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowle
     def result(res: SearchResult) -> PlanResult:
         out = PlanResult(res.status, goal, limit=res.limit, expanded=res.expanded,
                          generated=res.generated, seconds=res.seconds, search=search, world=world,
-                         optimal=res.optimal, bound=res.bound, improvements=res.improvements)
+                         optimal=res.optimal, bound=res.bound, improvements=res.improvements,
+                         stored=res.stored)
         if res.status is Status.SOLVED:
             out.plan, out.final = _steps(world, scene.state, res.path)
             if all_solutions:

@@ -159,12 +159,14 @@ class SearchResult:
     optimal: bool = False  # is the plan proven best under the ranking?
     bound: int | None = None  # proven lower bound on the plan length (actions)
     improvements: list[tuple[float, int]] = field(default_factory=list)  # (seconds, length)
+    stored: int = 0  # states kept in memory at the end (the search's memory is proportional)
 
 
 class _Budget:
     """The shared node and time budget of one search (or of an anytime series)."""
 
     def __init__(self, limits: Limits, t0: float | None = None) -> None:
+        self.stored = 0
         self.limits = limits
         self.t0 = time.perf_counter() if t0 is None else t0
         self.expanded = 0
@@ -277,6 +279,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
             if incumbent is not None and child.f() >= incumbent:
                 continue
             best[nxt] = child
+            budget.stored = max(budget.stored, len(best))
             counter += 1
             heapq.heappush(open_list, (priority(child), counter, child))
     if depth_cut:
@@ -287,7 +290,8 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
 def _result(budget: _Budget, status: Status, limit: str | None, open_list: list, *,
             node: Node | None = None, optimal: bool = False, extra: Node | None = None,
             exhausted: bool = False) -> SearchResult:
-    res = SearchResult(status, [], limit, budget.expanded, budget.generated, budget.elapsed())
+    res = SearchResult(status, [], limit, budget.expanded, budget.generated, budget.elapsed(),
+                       stored=budget.stored)
     if node is not None:
         res.path = node.extract_solution()
         res.optimal = optimal
@@ -360,6 +364,7 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
         break
     assert best is not None
     best.expanded, best.generated, best.seconds = budget.expanded, budget.generated, budget.elapsed()
+    best.stored = budget.stored
     best.improvements = improvements
     if best.status is Status.SOLVED:
         best.bound = len(best.path) if best.optimal else min(bound, len(best.path))
