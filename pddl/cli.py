@@ -17,6 +17,9 @@ EXPORT_EXAMPLES = """\
 examples:
   secplan pddl export examples/board_onto_plate.yaml -o out/     # goal from the scene file
   secplan pddl export examples/cut_cucumber.yaml --knowledge -o out/
+  secplan pddl export examples/board_onto_plate.yaml --goal "on(cutting_board, plate)" -o out/
+  secplan pddl export examples/cut_cucumber.yaml -o out/ \
+      --goal "cut(cucumber, knife); put_on_top(cucumber_piece1, cutting_board)"
   secplan pddl export --domain-only -o out/
   fast-downward.py out/domain.pddl out/problem.pddl --search "astar(blind())"
 """
@@ -53,7 +56,8 @@ def register(subparsers, common) -> None:
                        description="Write domain.pddl (and problem.pddl) that Fast Downward reads.",
                        epilog=EXPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     e.add_argument("scene", nargs="?", metavar="SCENE", help="scene YAML file")
-    e.add_argument("--goal", "-g", help="target action, e.g. 'put_on_top(cutting_board, plate)' "
+    e.add_argument("--goal", "-g", help="target action, e.g. 'put_on_top(cutting_board, plate)', "
+                   "relations, e.g. 'on(a, b), not touching(c, d)', or stages separated by ';' "
                    "(default: the scene's goal)")
     _knowledge_arg(e)
     e.add_argument("--domain-only", action="store_true", help="write domain.pddl only (every target)")
@@ -66,7 +70,8 @@ def register(subparsers, common) -> None:
                               epilog=VALIDATE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     v.add_argument("scene", metavar="SCENE")
     v.add_argument("plan", metavar="PLAN", help="plan file: one '(action arg ...)' per line")
-    v.add_argument("--goal", "-g")
+    v.add_argument("--goal", "-g", help="the plan's goal, any form 'pddl export' takes "
+                   "(default: the scene's goal)")
     _knowledge_arg(v)
     v.add_argument("--json", action="store_true", help="print the result as JSON")
     v.set_defaults(func=_validate)
@@ -132,7 +137,8 @@ def _load(args, scene_path: str | None, goal: str | None):
     scene = load_scene(scene_path)
     goal = goal or scene.goal
     if not goal:
-        raise InputError(f"--goal: {scene_path} has no 'goal:'; give --goal 'ACTION(OBJ, ...)'")
+        raise InputError(f"--goal: {scene_path} has no 'goal:'; give --goal 'ACTION(OBJ, ...)' "
+                         "or relations such as 'on(a, b)'")
     return onto, kn, scene, goal
 
 
@@ -155,7 +161,11 @@ def _export(args) -> int:
     dom_text, prob_text = domain_pddl(prob.domain), problem_pddl(prob)
     write_text(d, dom_text)
     write_text(p, prob_text)
-    print(f"wrote {d} and {p} (target {prob.target.name}, {len(prob.objects)} objects)")
+    if len(prob.stages) == 1 and prob.target is not None:
+        what = f"target {prob.target.name}"
+    else:
+        what = "goal " + "; ".join(str(st.goal) for st in prob.stages)
+    print(f"wrote {d} and {p} ({what}, {len(prob.objects)} objects)")
     return 0
 
 
@@ -175,7 +185,7 @@ def _validate(args) -> int:
 
 def _cases(args):
     import yaml
-    from secplan.pddl.crosscheck import Case
+    from secplan.pddl.crosscheck import Case, goal_text
     from secplan.sec import yamlio
 
     cases = []
@@ -188,7 +198,7 @@ def _cases(args):
         goal = args.goal or data.get("goal")
         if not goal:
             raise InputError(f"--goal: {path} has no 'goal:'")
-        cases.append(Case(Path(path).stem, data, goal, args.knowledge is not None))
+        cases.append(Case(Path(path).stem, data, goal_text(goal, path), args.knowledge is not None))
     if args.suite:
         man = Path(args.suite) / "suite.yaml"
         if not man.is_file():
@@ -198,7 +208,8 @@ def _cases(args):
             if not isinstance(e, dict) or "scene" not in e or "goal" not in e:
                 raise InputError(f"problems[{k}]: needs scene: and goal:", where=str(man))
             data = yamlio.load_file(Path(args.suite) / e["scene"])
-            cases.append(Case(Path(e["scene"]).stem, data, e["goal"], bool(e.get("knowledge"))
+            cases.append(Case(Path(e["scene"]).stem, data, goal_text(e["goal"], f"problems[{k}].goal"),
+                              bool(e.get("knowledge"))
                               or args.knowledge is not None))
     del yaml
     if not cases:

@@ -35,14 +35,24 @@ from dataclasses import dataclass, field
 from secplan.pddl import formula as F
 from secplan.pddl.names import NameMap, sanitise
 from secplan.sec.engine import ROLE_ORDER
-from secplan.sec.goal import Goal, parse_goal
+from secplan.sec.goal import (
+    RELATIONS,
+    AnyGoal,
+    Goal,
+    GoalSequence,
+    Relation,
+    RelationGoal,
+    parse_goal_spec,
+    stages_of,
+)
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
 from secplan.sec.state import bits
 
 from secplan.errors import InputError
 
-OBJ, LVL = "obj", "lvl"
+OBJ, LVL, STG = "obj", "lvl", "stg"
+PASS_STAGE = "pass-stage"  # the zero-cost bookkeeping step of sequence goals
 
 
 @dataclass
@@ -54,13 +64,14 @@ class Derived:
 
 @dataclass
 class Schema:
-    """One PDDL action: an intermediate step or a ``goal-<id>`` target step."""
+    """One PDDL action: an intermediate step, a ``goal-<id>`` target step, or (``action``
+    ``None``) the bookkeeping step ``pass-stage`` of sequence goals, which costs nothing."""
 
     name: str
-    action: Action
+    action: Action | None
     is_goal: bool
     params: tuple[tuple[str, str], ...]  # (?var, type)
-    roles: tuple[str, ...]  # role of each parameter (args, then new pieces)
+    roles: tuple[str, ...]  # role of each object parameter (args, then new pieces)
     pre: tuple  # a conjunction of literals
     effects: list  # flat: [(vars, condition (conjunction of literals), literal)]
     derived: list = field(default_factory=list)  # the complex parts of pre and effects
@@ -75,6 +86,8 @@ class Domain:
     kinds: dict[str, str]  # object kind -> predicate
     max_new: int
     knowledge: bool
+    staged: bool = False  # target facts carry a stage; pass-stage; see compile_domain
+    types: tuple[str, ...] = (OBJ, LVL)
 
     def all_derived(self) -> list[Derived]:
         return self.derived + [d for s in self.actions for d in s.derived]
@@ -95,8 +108,27 @@ class Problem:
     init: set[tuple]  # ground atoms (pred, *args)
     goal: tuple
     names: NameMap
-    target: Schema
-    target_args: tuple[str, ...]  # PDDL names, args then pieces
+    target: Schema | None  # the last stage's target step (None when it is relations)
+    target_args: tuple[str, ...]  # PDDL names, args then pieces (then stage objects)
+    pieces: list[str] = field(default_factory=list)
+    stages: list[CompiledStage] = field(default_factory=list)
+    extra_objects: list[tuple[str, list[str]]] = field(default_factory=list)  # (type, names)
+
+
+@dataclass
+class CompiledStage:
+    """One stage of the goal as the problem encodes it.
+
+    ``obj`` is the stage object of a sequence (``stage0``, ...; ``None`` for a single goal);
+    a target stage has its ``goal-<id>`` schema and the full argument list of that step
+    (args, the pieces it makes, and for sequences the stage and the next stage); a relation
+    stage has neither.
+    """
+
+    goal: Goal | RelationGoal
+    obj: str | None = None
+    schema: Schema | None = None
+    step_args: tuple[str, ...] = ()
     pieces: list[str] = field(default_factory=list)
 
 
@@ -158,6 +190,61 @@ def _derived() -> list[Derived]:
         Derived("ground-of", ((x, OBJ), (g, OBJ)), ground),
         Derived("settled", (), settled),
     ]
+
+
+def relation_formula(name: str, *args: str) -> tuple:
+    """The derived-predicate formula of a goal relation (:class:`secplan.sec.goal.Relation`),
+    as :meth:`secplan.sec.task.RelationStage.literal_holds` reads it: ``on`` is ``rests-on``;
+    ``beside`` is touching at the same level with neither a support; ``touching`` needs both
+    present; ``inside`` the hidden-in fact; ``absent`` also holds for a piece not made yet
+    (its object starts absent)."""
+    a = F.atom
+    if name == "on":
+        return a("rests-on", *args)
+    if name == "beside":
+        x, y = args
+        return F.conj(a("beside", x, y), F.neg(a("support", x)), F.neg(a("support", y)))
+    if name == "touching":
+        x, y = args
+        return F.conj(a("touching", x, y), F.neg(a("absent", x)), F.neg(a("absent", y)))
+    if name == "inside":
+        return a("inside", *args)
+    if name == "absent":
+        return a("absent", *args)
+    raise InputError(f"goal: unknown relation {name!r}")
+
+
+def literal_formula(rel: Relation, names: NameMap) -> tuple:
+    """A relation literal of the goal over the problem's object names."""
+    f = relation_formula(rel.name, *[names.pddl(x) for x in rel.args])
+    return f if rel.positive else F.neg(f)
+
+
+def want_predicate(name: str, positive: bool) -> str:
+    """The problem fact naming a literal of a relation stage: ``want-on``, ``want-not-on``."""
+    return f"want-{name}" if positive else f"want-not-{name}"
+
+
+def _unmet() -> Derived:
+    """``(unmet ?s)``: some literal ``want-...`` of relation stage ``?s`` is false now."""
+    s, parts = "?s", []
+    for name, arity in RELATIONS.items():
+        vs = [("?x", OBJ), ("?y", OBJ)][:arity]
+        args = [v for v, _ in vs]
+        holds = relation_formula(name, *args)
+        parts.append(F.exists(vs, F.conj(F.atom(want_predicate(name, True), s, *args), F.neg(holds))))
+        parts.append(F.exists(vs, F.conj(F.atom(want_predicate(name, False), s, *args), holds)))
+    return Derived("unmet", ((s, STG),), F.disj(*parts))
+
+
+def _pass_stage() -> Schema:
+    """``pass-stage ?s ?t``: leave relation stage ``?s`` for ``?t`` once its relations hold
+    (in a settled state). Cost 0: plan lengths count real actions only."""
+    s, t = "?s", "?t"
+    pre = F.conj(F.atom("cur-stage", s), F.atom("rel-stage", s), F.atom("next-stage", s, t),
+                 F.atom("settled"), F.neg(F.atom("unmet", s)))
+    effects = [((), F.TRUE, ("del", "cur-stage", (s,))), ((), F.TRUE, ("add", "cur-stage", (t,)))]
+    return Schema(PASS_STAGE, None, False, ((s, STG), (t, STG)), (), pre, effects)
 
 
 # -- roles ----------------------------------------------------------------------------------------
@@ -361,7 +448,13 @@ def _effects(action: Action, R: _Roles) -> list:
     return effs
 
 
-def _schema(action: Action, is_goal: bool, knowledge, kinds) -> Schema:
+def _schema(action: Action, is_goal: bool, knowledge, kinds, staged: bool = False) -> Schema:
+    """The PDDL action of ``action``: an intermediate step, or (``is_goal``) its target step.
+
+    A staged target step (sequence goals) takes two more parameters, the stage it completes
+    and the next one: it needs ``(cur-stage ?stg)`` and ``(target-<id> ?stg args pieces)`` and
+    moves ``cur-stage`` on instead of adding ``done``.
+    """
     fresh = _Fresh()
     new_roles = [r for r in bind_order(action) if action.roles[r].kind == "new"]
     if new_roles and not is_goal:
@@ -374,7 +467,12 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds) -> Schema:
     params = {r: f"?{_p(r)}" for r in roles}
     R = _Roles(action, params, fresh)
     pre = []
-    if is_goal:
+    stage_params: tuple[tuple[str, str], ...] = ()
+    if is_goal and staged:
+        stage_params = (("?stg", STG), ("?stg-next", STG))
+        pre += [F.atom("cur-stage", "?stg"), F.atom("next-stage", "?stg", "?stg-next"),
+                F.atom(f"target-{action.id}", "?stg", *[params[r] for r in roles])]
+    elif is_goal:
         pre.append(F.atom(f"target-{action.id}", *[params[r] for r in action.args]))
         for k, r in enumerate(new_roles, 1):
             pre.append(F.atom(f"fresh{k}", params[r]))
@@ -389,7 +487,9 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds) -> Schema:
     pre += [_binding_pre(action, R), _layer1(action, R), _layer2(action, R),
             _knowledge_pre(action, R, knowledge, kinds)]
     effects = _effects(action, R)
-    if is_goal:
+    if is_goal and staged:
+        effects += [("del", "cur-stage", ("?stg",)), ("add", "cur-stage", ("?stg-next",))]
+    elif is_goal:
         effects.append(("add", "done", ()))
     name = f"goal-{action.id}" if is_goal else action.id
     order = [params[r] for r in roles]
@@ -398,15 +498,20 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds) -> Schema:
     flat = [(vs, ax.literalize(c, order + [v for v, _ in vs]), lit)
             for vs, c, lit in F.flatten_effects(effects)]
     extra = [Derived(n, ps, body) for n, ps, body in ax.defs]
-    return Schema(name, action, is_goal, tuple((params[r], OBJ) for r in roles), roles,
-                  pre_f, flat, extra)
+    return Schema(name, action, is_goal, tuple((params[r], OBJ) for r in roles) + stage_params,
+                  roles, pre_f, flat, extra)
 
 
-def compile_domain(ontology: Ontology, knowledge=None, *, goals: Sequence[str] | None = None) -> Domain:
+def compile_domain(ontology: Ontology, knowledge=None, *, goals: Sequence[str] | None = None,
+                   staged: bool = False) -> Domain:
     """The PDDL domain of ``ontology`` (and ``knowledge`` rules, if given).
 
-    ``goals`` limits the ``goal-<id>`` schemas to those action ids (a problem needs one);
-    ``None`` keeps one per action, for ``secplan pddl export --domain-only``.
+    ``goals`` limits the ``goal-<id>`` schemas to those action ids (a problem needs one per
+    target; a relational goal none); ``None`` keeps one per action, for ``secplan pddl export
+    --domain-only``. ``staged`` (sequence goals) adds the stage type ``stg``, the facts
+    ``cur-stage``, ``next-stage``, ``rel-stage`` and ``want-<relation>`` /
+    ``want-not-<relation>``, the derived ``unmet ?s`` and the zero-cost ``pass-stage``; target
+    facts then carry the stage and the pieces (docs/pddl.md, "Relational and sequence goals").
     """
     kinds: dict[str, str] = {}
     if knowledge is not None:
@@ -415,7 +520,9 @@ def compile_domain(ontology: Ontology, knowledge=None, *, goals: Sequence[str] |
                 kinds.setdefault(k, kind_predicate(k))
     actions = [_schema(a, False, knowledge, kinds) for a in ontology.intermediate()]
     wanted = [a for a in ontology if goals is None or a.id in goals]
-    actions += [_schema(a, True, knowledge, kinds) for a in wanted]
+    actions += [_schema(a, True, knowledge, kinds, staged) for a in wanted]
+    if staged:
+        actions.append(_pass_stage())
     max_new = max([sum(1 for b in a.roles.values() if b.kind == "new") for a in ontology] + [0])
     preds: dict[str, tuple[str, ...]] = {
         "touching": (OBJ, OBJ), "absent": (OBJ,), "inside": (OBJ, OBJ), "support": (OBJ,),
@@ -425,44 +532,98 @@ def compile_domain(ontology: Ontology, knowledge=None, *, goals: Sequence[str] |
     for k in range(1, max_new + 1):
         preds[f"fresh{k}"] = (OBJ,)
     for a in wanted:
-        preds[f"target-{a.id}"] = (OBJ,) * len(a.args)
+        if staged:
+            n_new = sum(1 for b in a.roles.values() if b.kind == "new")
+            preds[f"target-{a.id}"] = (STG,) + (OBJ,) * (len(a.args) + n_new)
+        else:
+            preds[f"target-{a.id}"] = (OBJ,) * len(a.args)
+    if staged:
+        preds.update({"cur-stage": (STG,), "next-stage": (STG, STG), "rel-stage": (STG,)})
+        for name, arity in RELATIONS.items():
+            for positive in (True, False):
+                preds[want_predicate(name, positive)] = (STG,) + (OBJ,) * arity
     for pred in sorted(set(kinds.values())):
         preds[pred] = (OBJ,)
-    return Domain("secplan" + ("-knowledge" if knowledge is not None else ""), preds, _derived(),
-                  actions, kinds, max_new, knowledge is not None)
+    derived = _derived() + ([_unmet()] if staged else [])
+    return Domain("secplan" + ("-knowledge" if knowledge is not None else ""), preds, derived,
+                  actions, kinds, max_new, knowledge is not None, staged,
+                  (OBJ, LVL, STG) if staged else (OBJ, LVL))
 
 
-def compile_problem(scene: Scene, goal: str | Goal, ontology: Ontology, knowledge=None,
+@dataclass
+class ProblemNames:
+    """The objects of a problem: scene objects, the pieces the goal's targets make (named and
+    ordered as the engine names and appends them), and their PDDL names."""
+
+    scene: list[str]
+    pieces: list[tuple[str, str]]  # (piece, parent) in the order the targets make them
+    stage_pieces: list[list[str]]  # the pieces each stage's target makes
+    levels: list[str]
+    stages: list[str]  # stage objects of a sequence goal (empty otherwise)
+    names: NameMap
+
+
+def problem_names(scene: Scene, goal: AnyGoal) -> ProblemNames:
+    """Object names of the problem of ``scene`` and ``goal`` (shared by
+    :func:`compile_problem` and :func:`secplan.pddl.validate.simulate_plan`, which rebuilds the
+    map from the scene). A sequence has one stage object per stage, and one more when the last
+    stage is a target (the stage after it); for goals other than a single target the PDDL
+    names of objects keep clear of the level and stage objects."""
+    scene_names = list(scene.world.names)
+    stages = stages_of(goal)
+    count: dict[str, int] = {}
+    pieces: list[tuple[str, str]] = []
+    per_stage: list[list[str]] = []
+    for st in stages:
+        made: list[str] = []
+        if isinstance(st, Goal):
+            for r in bind_order(st.action):
+                if st.action.roles[r].kind != "new":
+                    continue
+                parent = st.args[st.action.roles[r].of]
+                count[parent] = count.get(parent, 0) + 1
+                pname = f"{parent}_piece{count[parent]}"
+                if pname in scene_names:
+                    raise InputError(f"the scene already has an object named {pname!r}, the name "
+                                     f"of the piece {st.action.id} would make")
+                pieces.append((pname, parent))
+                made.append(pname)
+        per_stage.append(made)
+    all_names = scene_names + [p for p, _ in pieces]
+    levels = [f"l{k}" for k in range(max(1, len(all_names)))]
+    if isinstance(goal, Goal):
+        return ProblemNames(scene_names, pieces, per_stage, levels, [], NameMap(all_names))
+    stage_objs: list[str] = []
+    if isinstance(goal, GoalSequence):
+        stage_objs = [f"stage{k}" for k in range(len(stages) + isinstance(stages[-1], Goal))]
+    return ProblemNames(scene_names, pieces, per_stage, levels, stage_objs,
+                        NameMap(all_names, taken=levels + stage_objs))
+
+
+def compile_problem(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, knowledge=None,
                     domain: Domain | None = None) -> Problem:
-    """The PDDL problem of ``scene`` with target ``goal`` (compiles the domain if not given)."""
+    """The PDDL problem of ``scene`` and ``goal`` (compiles the domain if not given).
+
+    ``goal`` is any goal form :func:`secplan.sec.goal.parse_goal_spec` reads: a target action
+    (goal ``(and (done) (settled))``), relations (goal: their derived-predicate literals and
+    ``settled``; no target step) or a sequence of stages (stage objects and facts; goal: the
+    last stage reached, its relations if it is a relation stage, and ``settled``).
+    """
     world, state = scene.world, scene.state
     if state.origin:
         raise InputError("scenes with pieces made during planning cannot be exported")
-    if isinstance(goal, str):
+    if isinstance(goal, (str, list)):
         supports = {world.names[i] for i in bits(world.supports)}
-        goal = parse_goal(goal, ontology, scene.names, supports)
+        goal = parse_goal_spec(goal, ontology, scene.names, supports)
+    stages = stages_of(goal)
+    staged = isinstance(goal, GoalSequence)
     if domain is None:
-        domain = compile_domain(ontology, knowledge, goals=[goal.action.id])
-    action = goal.action
-    target = domain.schema(f"goal-{action.id}")
-    scene_names = list(world.names)
-    # pieces the target makes, named as the engine names them
-    new_roles = [r for r in target.roles if action.roles[r].kind == "new"]
-    count: dict[str, int] = {}
-    piece_of: list[tuple[str, str]] = []
-    for r in new_roles:
-        parent = goal.args[action.roles[r].of]
-        count[parent] = count.get(parent, 0) + 1
-        pname = f"{parent}_piece{count[parent]}"
-        if pname in scene_names:
-            raise InputError(f"the scene already has an object named {pname!r}, the name of the "
-                             f"piece {action.id} would make")
-        piece_of.append((pname, parent))
-    all_names = scene_names + [p for p, _ in piece_of]
-    names = NameMap(all_names)
-    objs = [names.pddl(n) for n in all_names]
+        ids = list(dict.fromkeys(st.action.id for st in stages if isinstance(st, Goal)))
+        domain = compile_domain(ontology, knowledge, goals=ids, staged=staged)
+    pn = problem_names(scene, goal)
+    names, scene_names, levels = pn.names, pn.scene, pn.levels
+    objs = [names.pddl(n) for n in scene_names + [p for p, _ in pn.pieces]]
     n = len(objs)
-    levels = [f"l{k}" for k in range(max(1, n))]
     init: set[tuple] = set()
     for i in range(len(scene_names)):
         for j in bits(state.adj[i]):
@@ -479,21 +640,55 @@ def compile_problem(scene: Scene, goal: str | Goal, ontology: Ontology, knowledg
     for a, b in zip(levels, levels[1:]):
         init.add(("next-lvl", a, b))
     kind_of = {objs[i]: world.kinds[i] for i in range(len(scene_names))}
-    pieces = []
-    for k, (pname, parent) in enumerate(piece_of, 1):
+    for pname, parent in pn.pieces:
         p = names.pddl(pname)
-        pieces.append(p)
         init.add(("absent", p))
-        init.add((f"fresh{k}", p))
         kind_of[p] = kind_of[names.pddl(parent)]
     for o, kind in kind_of.items():
         if kind in domain.kinds:
             init.add((domain.kinds[kind], o))
-    args = tuple(names.pddl(goal.args[r]) for r in action.args)
-    init.add((f"target-{action.id}",) + args)
-    gf = F.conj(F.atom("done"), F.atom("settled"))
-    return Problem(sanitise(scene.name or "scene"), domain, objs, levels, init, gf, names,
-                   target, args + tuple(pieces), pieces)
+    pieces = [names.pddl(p) for p, _ in pn.pieces]
+    pname = sanitise(scene.name or "scene")
+    if isinstance(goal, Goal):
+        action = goal.action
+        target = domain.schema(f"goal-{action.id}")
+        for k, p in enumerate(pieces, 1):
+            init.add((f"fresh{k}", p))
+        args = tuple(names.pddl(goal.args[r]) for r in action.args)
+        init.add((f"target-{action.id}",) + args)
+        gf = F.conj(F.atom("done"), F.atom("settled"))
+        stage = CompiledStage(goal, None, target, args + tuple(pieces), list(pieces))
+        return Problem(pname, domain, objs, levels, init, gf, names, target,
+                       args + tuple(pieces), pieces, [stage])
+    so = pn.stages
+    if staged:
+        init.add(("cur-stage", so[0]))
+        for a, b in zip(so, so[1:]):
+            init.add(("next-stage", a, b))
+    compiled_stages: list[CompiledStage] = []
+    for k, st in enumerate(stages):
+        obj = so[k] if staged else None
+        made = [names.pddl(p) for p in pn.stage_pieces[k]]
+        if isinstance(st, Goal):
+            schema = domain.schema(f"goal-{st.action.id}")
+            args = tuple(names.pddl(st.args[r]) for r in st.action.args) + tuple(made)
+            init.add((f"target-{st.action.id}", obj) + args)
+            compiled_stages.append(CompiledStage(st, obj, schema, args + (obj, so[k + 1]), made))
+            continue
+        if k < len(stages) - 1:  # passed by pass-stage; the last stage's relations are the goal
+            init.add(("rel-stage", obj))
+            for rel in st.relations:
+                init.add((want_predicate(rel.name, rel.positive), obj)
+                         + tuple(names.pddl(a) for a in rel.args))
+        compiled_stages.append(CompiledStage(st, obj))
+    last = stages[-1]
+    parts = [F.atom("cur-stage", so[-1])] if staged else []
+    if isinstance(last, RelationGoal):
+        parts += [literal_formula(rel, names) for rel in last.relations]
+    parts.append(F.atom("settled"))
+    end = compiled_stages[-1]
+    return Problem(pname, domain, objs, levels, init, F.conj(*parts), names, end.schema,
+                   end.step_args, pieces, compiled_stages, [(STG, so)] if staged else [])
 
 
 # -- writing ----------------------------------------------------------------------------------------
@@ -512,6 +707,16 @@ def action_cost(action: Action) -> int:
     return COST_PER_STEP + action.number
 
 
+def schema_cost(schema: Schema) -> int:
+    """Cost of a schema's steps: :func:`action_cost`, or 0 for bookkeeping (``pass-stage``)."""
+    return 0 if schema.action is None else action_cost(schema.action)
+
+
+def real_length(steps: Sequence[Sequence[str]]) -> int:
+    """Actions in a PDDL plan, bookkeeping steps not counted: the native plan length."""
+    return sum(1 for st in steps if st[0].lower() != PASS_STAGE)
+
+
 def domain_pddl(domain: Domain) -> str:
     """``domain.pddl`` text."""
     out = [f"; generated by secplan from the ontology{' and knowledge rules' if domain.knowledge else ''}",
@@ -519,7 +724,7 @@ def domain_pddl(domain: Domain) -> str:
            "  (:requirements :typing :equality :negative-preconditions :disjunctive-preconditions",
            "                 :quantified-preconditions :conditional-effects :derived-predicates",
            "                 :action-costs)",
-           f"  (:types {OBJ} {LVL})", "  (:predicates"]
+           f"  (:types {' '.join(domain.types)})", "  (:predicates"]
     for name, types in domain.predicates.items():
         ps = " ".join(f"?a{k} - {t}" for k, t in enumerate(types))
         out.append(f"    ({name}{' ' + ps if ps else ''})")
@@ -533,10 +738,13 @@ def domain_pddl(domain: Domain) -> str:
         out.append(f"  (:derived ({d.name}{' ' + ps if ps else ''})\n    {F.pddl(d.body)})")
     for s in domain.actions:
         ps = " ".join(f"{v} - {t}" for v, t in s.params)
-        out.append(f"  ; {s.action.signature()}{' (target step)' if s.is_goal else ''}")
+        if s.action is None:
+            out.append(f"  ; {s.name}: bookkeeping, cost 0")
+        else:
+            out.append(f"  ; {s.action.signature()}{' (target step)' if s.is_goal else ''}")
         out.append(f"  (:action {s.name}\n    :parameters ({ps})\n    :precondition {F.pddl(s.pre)}")
         eff = F.pddl_flat(s.effects)
-        out.append(f"    :effect (and {eff[len('(and '):-1]} (increase (total-cost) {action_cost(s.action)})))")
+        out.append(f"    :effect (and {eff[len('(and '):-1]} (increase (total-cost) {schema_cost(s)})))")
     out.append(")")
     return "\n".join(out) + "\n"
 
@@ -547,7 +755,8 @@ def problem_pddl(problem: Problem) -> str:
     for orig, ident in problem.names.to_pddl.items():
         out.append(f"; name {ident} {orig}")
     out += [f"(define (problem {problem.name})", f"  (:domain {problem.domain.name})",
-            f"  (:objects {' '.join(problem.objects)} - {OBJ} {' '.join(problem.levels)} - {LVL})",
+            f"  (:objects {' '.join(problem.objects)} - {OBJ} {' '.join(problem.levels)} - {LVL}"
+            + "".join(f" {' '.join(group)} - {t}" for t, group in problem.extra_objects) + ")",
             "  (:init"]
     for fact in sorted(problem.init):
         out.append(f"    ({' '.join(fact)})")

@@ -59,26 +59,75 @@ class CaseResult:
     seconds: dict[str, float] = field(default_factory=dict)  # compile, native
 
 
-def _plan_to_pddl(result, problem) -> list[tuple[str, ...]]:
-    steps = []
-    for st in result.plan[:-1]:
-        steps.append((st.action.id,) + tuple(problem.names.pddl(st.args[r]) for r in st.action.args))
-    steps.append((problem.target.name,) + problem.target_args)
+def goal_text(spec: Any, where: str = "goal") -> str:
+    """A scene file's ``goal:`` as one goal string (a :class:`Case` keeps its goal a string):
+    a list of stages is joined with ``;``, a stage that is a list of relations with ``,``."""
+    if isinstance(spec, str):
+        return spec
+    if isinstance(spec, list) and spec:
+        parts = []
+        for stage in spec:
+            if isinstance(stage, str):
+                parts.append(stage)
+            elif isinstance(stage, list) and stage and all(isinstance(r, str) for r in stage):
+                parts.append(", ".join(stage))
+            else:
+                raise InputError(f"{where}: a stage is a string or a list of relation strings, "
+                                 f"got {stage!r}")
+        return "; ".join(parts)
+    raise InputError(f"{where}: a goal is a string or a list of stages, got {spec!r}")
+
+
+def _plan_to_pddl(result, problem, initial=None) -> list[tuple[str, ...]]:
+    """The native plan as PDDL steps of ``problem``: target steps as ``goal-<id>`` with their
+    full arguments, and ``pass-stage`` where a relation stage of a sequence holds.
+
+    Which native steps are the targets follows the native stage semantics
+    (:class:`secplan.pddl.validate.StageWalk`, the last stage's target being the last step);
+    ``initial`` is the scene state, needed only when the plan is empty.
+    """
+    from secplan.pddl.compile import PASS_STAGE
+    from secplan.pddl.validate import StageWalk
+    from secplan.sec.goal import GoalSequence
+
+    stages = problem.stages
+    goal = stages[0].goal if len(stages) == 1 else GoalSequence(tuple(s.goal for s in stages))
+    walk = StageWalk(goal, result.world)
+    steps: list[tuple[str, ...]] = []
+
+    def settle(state) -> None:
+        for k in walk.settle(state):
+            steps.append((PASS_STAGE, stages[k].obj, stages[k + 1].obj))
+
+    state = result.plan[0].before if result.plan else initial
+    if state is not None:
+        settle(state)
+    for i, st in enumerate(result.plan):
+        objs = [st.args[r] for r in st.action.args]
+        last = i == len(result.plan) - 1
+        if walk.is_target(st.action.id, objs) and (last or not walk.at_last):
+            cs = stages[walk.k]
+            steps.append((cs.schema.name,) + cs.step_args)
+            if not walk.at_last:
+                walk.k += 1
+        else:
+            steps.append((st.action.id,) + tuple(problem.names.pddl(o) for o in objs))
+        settle(st.after)
     return steps
 
 
 def plan_cost(problem, steps: Sequence[Sequence[str]]) -> int:
     """Cost of a PDDL plan (``(schema, arg, ...)`` steps) under the domain's metric."""
-    from secplan.pddl.compile import action_cost
+    from secplan.pddl.compile import schema_cost
 
-    return sum(action_cost(problem.domain.schema(step[0]).action) for step in steps)
+    return sum(schema_cost(problem.domain.schema(step[0])) for step in steps)
 
 
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
                max_depth: int = 30) -> CaseResult:
     """Run the whole cross-check on one problem (see module docstring)."""
-    from secplan.pddl.compile import compile_problem, domain_pddl, problem_pddl
+    from secplan.pddl.compile import compile_problem, domain_pddl, problem_pddl, real_length
     from secplan.pddl.planners import OPTIMAL, run_planner
     from secplan.pddl.validate import simulate_plan, trace_problem
     from secplan.sec.knowledge import load_knowledge
@@ -108,7 +157,8 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
         p.write_text(prob_text)
         for name in planners:
             r = run_planner(name, d, p, timeout=timeout)
-            info = {"status": r.status, "length": r.length,
+            length = real_length(r.plan) if r.status == "solved" else None
+            info = {"status": r.status, "length": length,
                     "cost": plan_cost(prob, r.plan) if r.status == "solved" else None,
                     "seconds": r.seconds + out.seconds["compile"],
                     "expanded": r.expanded, "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in r.plan],
@@ -120,8 +170,8 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
                     out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
                 if res.status == "unsolvable":
                     out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
-                elif res.solved and OPTIMAL[name] and r.length != len(res.plan):
-                    out.problems.append(f"{name} optimal length {r.length} != native {len(res.plan)}")
+                elif res.solved and OPTIMAL[name] and length != len(res.plan):
+                    out.problems.append(f"{name} optimal length {length} != native {len(res.plan)}")
             elif r.status == "unsolvable":
                 if res.solved:
                     out.problems.append(f"{name} says unsolvable; native found {len(res.plan)} steps")
@@ -131,7 +181,7 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
                     out.problems.append(f"{name} failed: {r.message}")
             out.planners[name] = info
         if res.solved:
-            steps = _plan_to_pddl(res, prob)
+            steps = _plan_to_pddl(res, prob, scene.state)
             out.native["cost"] = plan_cost(prob, steps)
             td, tp = trace_problem(prob, steps)
             d.write_text(td)

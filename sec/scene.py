@@ -46,7 +46,7 @@ class Scene:
     state: State
     source: str = "<scene>"
     name: str = ""
-    goal: str | None = None
+    goal: str | list | None = None  # a goal string, or a list of stages (sec/goal.py)
     positions: dict[str, list[float]] = field(default_factory=dict)
     sizes: dict[str, list[float]] = field(default_factory=dict)
     esec: list[dict[str, Any]] = field(default_factory=list)
@@ -241,8 +241,9 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
                 f"{names[b]} at level {lb}; objects side by side share a level",
                 where=yamlio.line_of(source, text))
     goal = data.get("goal")
-    if goal is not None and not isinstance(goal, str):
-        raise InputError("'goal' must be a string like 'put_on_top(a, b)'", where=source)
+    if goal is not None and not isinstance(goal, (str, list)):
+        raise InputError("'goal' must be a string like 'put_on_top(a, b)' or 'on(a, b)', or a "
+                         f"list of stages, got {type(goal).__name__}", where=source)
     positions = _vectors(data.get("positions"), "positions", index, source)
     sizes = _vectors(data.get("sizes"), "sizes", index, source)
     esec = data.get("esec") or []
