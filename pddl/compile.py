@@ -22,6 +22,12 @@ docs/pddl.md explains each part. In short:
   derived ``settled`` checks them; every action and the goal require ``settled``. A refused
   outcome is thus a dead end, and plan lengths equal the native ones action for action.
 
+* **Goals** - a target action (above; goal ``(and (done) (settled))``), relations (goal: their
+  derived-predicate literals and ``settled``, no target step), or a sequence of stages (stage
+  objects, target facts carrying the stage and pieces, a staged ``goal-<id>`` that moves
+  ``cur-stage`` on, a zero-cost ``pass-stage`` for relation stages); docs/pddl.md, "Relational
+  and sequence goals".
+
 UP 1.3 has no derived predicates, so this module writes the PDDL itself (the trees of
 :mod:`secplan.pddl.formula`), and :mod:`secplan.pddl.evaluate` interprets the same trees.
 """

@@ -8,7 +8,8 @@ For every problem (scene + goal, knowledge rules on or off):
 3. every PDDL plan is run through the native simulator (:func:`simulate_plan`);
 4. the native plan is checked on the PDDL semantics: Fast Downward must find a plan for the
    problem restricted to exactly the native steps (:func:`trace_problem`);
-5. optimal planners must report the native length; unsolvable must be unsolvable for all;
+5. optimal planners must report the native length (real actions: ``pass-stage`` steps of
+   sequence goals are bookkeeping and not counted); unsolvable must be unsolvable for all;
 6. an optimal planner's plan cost (``1000 + action number`` per step, the domain's metric) may
    be lower than the native plan's - the native ranking breaks ties between equally short plans
    by more than action numbers - but never higher, since the native plan is a plan of the PDDL
