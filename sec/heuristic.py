@@ -180,6 +180,7 @@ class OntologyFacts:
     drops: tuple[Drop, ...]
     can_hide: bool = True  # may an intermediate action make an object absent?
     can_reveal: bool = True  # ... or make an absent object appear?
+    lift_breaks_all: bool = False  # does every lift take main off everything it touches?
 
     @property
     def local(self) -> bool:
@@ -201,22 +202,37 @@ class OntologyFacts:
         rows = [r for a in actions for r in a.rows if not r.involves_hand]
         can_hide = any(r.last == "A" and r.first != "A" for r in rows)
         can_reveal = any(r.first in ("A", "*") and r.last != "A" for r in rows)
+        # a lift breaks every contact of main when one of its lift rows runs from main to the
+        # role of everything touching main (put_on_top's ``primary``)
+        breaks_all = bool(lifts) and all(
+            any(action.roles.get(_partner(r)) is not None
+                and action.roles[_partner(r)].kind == "touching"
+                and action.roles[_partner(r)].of == "main" for r in lift_rows(action))
+            for action in actions if lift_rows(action))
         return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops,
-                   can_hide, can_reveal)
+                   can_hide, can_reveal, breaks_all)
 
-    def leave_cost(self, height: int, base_is_support: bool, side_ok: bool = True) -> int:
+    def can_drop(self, height: int, base_is_support: bool, side_ok: bool) -> bool:
+        """May a non-lifting action take an object at ``height`` off the stack (see
+        :meth:`leave_cost`)?"""
+        return side_ok and any(d.levels >= height and (d.onto_support or not base_is_support)
+                               for d in self.drops)
+
+    def leave_cost(self, height: int, base_is_support: bool, side_ok: bool = True,
+                   after_drop: int = 0) -> int:
         """Fewest flips of one action taking an object ``height`` levels above a target
         argument out of the stack on it (``base_is_support``: the argument stands on a
         support, so a drop would have to make the object touch that support; ``side_ok``:
         the argument may have something beside it - a drop leaves the object touching the
         argument at its level, so where structure 2 is forbidden only a lift clears it in one
-        action)."""
+        action; ``after_drop``: flips a dropped object costs later, e.g. when the target breaks
+        every contact of the argument, which a dropped object still touches)."""
         cost = self.c_lift
         if not side_ok:
             return cost
         for d in self.drops:
             if d.levels >= height and (d.onto_support or not base_is_support):
-                cost = min(cost, d.changes)
+                cost = min(cost, d.changes + after_drop)
         return cost
 
 
@@ -242,6 +258,13 @@ class OntologyBound:
                  kinds[_partner(r)].kind in ("rests_on", "ground", "touching"))))
         self.rest_min_changes = min_changes(target, skip_rows=[r for r, _ in self.main_rows])
         self.main = self.args.get("main")
+        # does the target take main off everything it touches? (then an object dropped
+        # beside main costs the target one more flip)
+        self.breaks_main_contacts = any(
+            p is not None and p != "main" and kinds.get(p) is not None
+            and kinds[p].kind == "touching" and kinds[p].of == "main"
+            and r.first in ("T", "*") and r.last == "N"
+            for r in target.rows for p in [_partner(r)])
         # target arguments that may not have anything on top (their stacks must go)
         self.clear_top = tuple(
             x for role, allowed in target.structure_pre.items()
@@ -272,15 +295,16 @@ class OntologyBound:
             self.args[spec.of] for spec in target.roles.values()
             if spec.kind == "contents" and spec.of in self.args) if not facts.can_hide else ()
 
-    def stacked(self, an: Analysis) -> list[tuple[int, int, bool, bool]]:
+    def stacked(self, an: Analysis) -> list[tuple[int, int, bool, bool, int]]:
         """``(object, height above the argument, argument stands on a support, argument may
-        be in structure 2)`` for every object stacked on a clear-top argument (each once, at
-        its first argument)."""
+        be in structure 2, flips a drop costs the target later)`` for every object stacked on
+        a clear-top argument (each once, at its first argument)."""
         out = []
         seen = 0
         for x in self.clear_top:
             base_support = an.level[x] <= 1
             side_ok = x not in self.clear_side
+            after_drop = int(x == self.main and self.breaks_main_contacts)
             frontier = an.on_top(x)
             height = 1
             while frontier & ~seen:
@@ -288,7 +312,7 @@ class OntologyBound:
                 seen |= frontier
                 nxt = 0
                 for o in bits(frontier):
-                    out.append((o, height, base_support, side_ok))
+                    out.append((o, height, base_support, side_ok, after_drop))
                     nxt |= an.on_top(o)
                 frontier = nxt
                 height += 1
@@ -310,7 +334,7 @@ class OntologyBound:
             return 2, 0
         stack = self.stacked(an) if not facts.stacked_can_move else []
         closure = 0
-        for o, _h, _b, _s in stack:
+        for o, *_rest in stack:
             closure |= 1 << o
         reqs: list[int] = []
         for x, y, want in self.arg_rows:
@@ -339,9 +363,7 @@ class OntologyBound:
                 k += 1
         if facts.pivots == 1:
             actions = len(stack) + k
-            changes = k * min(facts.c_any, 1)
-            for _o, height, base_support, side_ok in stack:
-                changes += facts.leave_cost(height, base_support, side_ok)
+            changes = k * min(facts.c_any, 1) + self.stack_changes(state, stack, used & ~closure)
             target = self.target_min_changes
             if facts.local and self.main is not None and not used >> self.main & 1:
                 target = max(target, self.target_changes(state, an, used))
@@ -350,6 +372,40 @@ class OntologyBound:
             changes = 0
             target = self.target_min_changes
         return 1 + max(1, actions), changes + target
+
+    def stack_changes(self, state: State, stack: list[tuple[int, int, bool, bool, int]],
+                      movers: int) -> int:
+        """Flips of the actions that clear the stacks, one action per stacked object
+        (``movers``: the objects of the other requirements, whose actions count apart).
+
+        An object that only a lift can take off flips at least ``c_lift``. When every lift
+        takes main off everything it touches, more is known. With exactly the bound's actions,
+        an object that is neither stacked nor a mover is never a main, so its contact with a
+        lifted object is broken by that lift and nothing else; a contact between two lifted
+        objects by the first of the two lifts. So the lifts flip at least ``c_lift - 1`` each
+        (what a lift flips besides its broken contacts) plus the larger of one broken contact
+        per lift and the number of such distinct contacts.
+        """
+        facts = self.facts
+        changes = 0
+        lifted = droppable = 0
+        for o, height, base_support, side_ok, after_drop in stack:
+            if facts.can_drop(height, base_support, side_ok):
+                droppable |= 1 << o
+                changes += facts.leave_cost(height, base_support, side_ok, after_drop)
+            else:
+                lifted |= 1 << o
+        count = lifted.bit_count()
+        if not count:
+            return changes
+        if not facts.lift_breaks_all:
+            return changes + count * facts.c_lift
+        frozen = ~(lifted | droppable | movers)
+        pairs = 0
+        for o in bits(lifted):
+            nb = state.adj[o]
+            pairs += (nb & frozen).bit_count() + (nb & lifted & ~((2 << o) - 1)).bit_count()
+        return changes + count * (facts.c_lift - 1) + max(count, pairs)
 
     def target_changes(self, state: State, an: Analysis, moved: int) -> int:
         """Relations the target flips, when the completion has exactly the bound's actions.
