@@ -91,11 +91,12 @@ def main() -> int:
     ap.add_argument("--quick", action="store_true", help="small sizes only, for a smoke run")
     ap.add_argument("--seeds", type=int, default=2, help="suite problems per family and size bin")
     ap.add_argument("--fd-timeout", type=float, default=None, metavar="S",
-                    help="Fast Downward's budget per problem (default 60, quick 10)")
+                    help="Fast Downward's budget per problem (default 60, quick 3)")
     ap.add_argument("--no-fd", action="store_true", help="skip Fast Downward (no [pddl] extra)")
     ap.add_argument("--no-write", action="store_true", help="print only")
     args = ap.parse_args()
-    fd_timeout = args.fd_timeout or (10.0 if args.quick else 60.0)
+    fd_timeout = args.fd_timeout or (3.0 if args.quick else 60.0)
+    reps = 3 if args.quick else 20
     onto = load_ontology()
     rules = load_knowledge(ontology=onto)
     raw: dict[str, list] = {"scenarios": [], "tray": [], "length": [], "suite": [], "rate": []}
@@ -105,14 +106,14 @@ def main() -> int:
 
     # -- 1. thesis scenarios -------------------------------------------------------------------
     md += ["### Thesis scenarios (target: < 5 ms each)", "",
-           "| scenario | plan length | A* ms (median of 20) | BFS ms | expanded A* / BFS |",
+           f"| scenario | plan length | A* ms (median of {reps}) | BFS ms | expanded A* / BFS |",
            "|---|---|---|---|---|"]
     print("thesis scenarios")
     for name, kn in SCENARIOS:
         s = load_scene(ROOT / "examples" / f"{name}.yaml")
         k = rules if kn else None
-        ta, ra = timed(lambda: plan(s, s.goal, onto, knowledge=k), 20)
-        tb, rb = timed(lambda: plan(s, s.goal, onto, knowledge=k, search="bfs"), 20)
+        ta, ra = timed(lambda: plan(s, s.goal, onto, knowledge=k), reps)
+        tb, rb = timed(lambda: plan(s, s.goal, onto, knowledge=k, search="bfs"), reps)
         assert [x.label() for x in ra.plan] == [x.label() for x in rb.plan]
         label = name + (" + knowledge" if kn else "")
         print(f"  {label:<32} {len(ra.plan)} actions  A* {ta * 1e3:7.2f} ms  BFS {tb * 1e3:7.2f} ms")
@@ -227,14 +228,15 @@ def main() -> int:
 
     # -- 5. generation rate --------------------------------------------------------------------
     md += ["", "### Successor generation rate (issue target: >= 250,000 generated/s at 16 objects)",
-           "", "`board_tower(height, clutter)`, 3,000 expansions (BFS) or to the optimum (A*, which "
+           "", "`board_tower(height, clutter)`, 3,000 expansions (BFS; 300 with --quick) or to "
+           "the optimum (A*, which "
            "evaluates the heuristic lazily); one core. `benchmarks/successor_rate.py` has the "
            "engine's own table.", "",
            "| objects | search | generated | seconds | generated/s |", "|---|---|---|---|---|"]
     print("generation rate")
     for height, clutter in [(6, 7), (10, 17)]:
         s = scene_from_dict(board_tower(height, clutter))
-        for search, nodes in (("bfs", 3000), ("astar", None)):
+        for search, nodes in (("bfs", 300 if args.quick else 3000), ("astar", None)):
             t = time.perf_counter()
             r = plan(s, "put_on_top(board, plate)", onto, search=search, max_nodes=nodes,
                      max_depth=height + 5, timeout=120)
