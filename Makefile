@@ -6,7 +6,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: setup system-deps demo test bench lint clean
+.PHONY: setup system-deps demo test bench bench-smoke lint clean
 
 setup: $(STAMP)
 
@@ -35,7 +35,14 @@ demo: setup
 	$(BIN)/secplan demo
 
 test: setup
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -n 2
+	$(MAKE) bench-smoke
+
+# every planner benchmark must still run (small sizes, nothing written): a script that rots fails CI
+bench-smoke: setup
+	$(BIN)/python benchmarks/planner.py --quick --no-write > /dev/null
+	$(BIN)/python benchmarks/successor_rate.py --quick > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py

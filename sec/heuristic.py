@@ -357,16 +357,22 @@ class OntologyBound:
         reqs.sort(key=int.bit_count)
         used = closure
         k = 0
+        main_req = 0  # the chosen requirement that holds the target's main, if any
         for m in reqs:
             if not m & used:
                 used |= m
                 k += 1
+                if self.main is not None and m >> self.main & 1:
+                    main_req = m
         if facts.pivots == 1:
             actions = len(stack) + k
             changes = k * min(facts.c_any, 1) + self.stack_changes(state, stack, used & ~closure)
             target = self.target_min_changes
             if facts.local and self.main is not None and not used >> self.main & 1:
                 target = max(target, self.target_changes(state, an, used))
+            elif facts.local and main_req and self._only_main_can_move(an, main_req, used):
+                target = max(target, self.moved_main_changes(state, an, used, main_req)
+                             - facts.c_any)
         else:
             actions = -(-(len(stack) + k) // facts.pivots)
             changes = 0
@@ -406,6 +412,30 @@ class OntologyBound:
             nb = state.adj[o]
             pairs += (nb & frozen).bit_count() + (nb & lifted & ~((2 << o) - 1)).bit_count()
         return changes + count * (facts.c_lift - 1) + max(count, pairs)
+
+    def _only_main_can_move(self, an: Analysis, req: int, used: int) -> bool:
+        """Is the target's main the only object of ``req`` that can be a main (the others
+        carry something that never moves, under the exact count)?"""
+        for o in bits(req & ~(1 << self.main)):
+            tops = an.on_top(o)
+            if not tops or tops & used:
+                return False
+        return True
+
+    def moved_main_changes(self, state: State, an: Analysis, moved: int, req: int) -> int:
+        """Flips of the one action that moves the target's main plus the target's, when main
+        must move (its requirement's other objects cannot): a non-lifting move keeps what main
+        rests on, so the target then flips as :meth:`target_changes` counts; a lift breaks
+        every contact of main (``lift_breaks_all``) and the target flips at least its
+        data-only count. The contacts a lift breaks are counted only with objects that never
+        move (``req``'s others included): stacked objects break theirs themselves."""
+        facts = self.facts
+        stay = facts.c_any + self.target_changes(state, an, moved & ~(1 << self.main))
+        x = self.main
+        keep = ~moved | (req & ~(1 << x))
+        contacts = (state.adj[x] & keep).bit_count() if x < len(state.adj) else 0
+        lift = (facts.c_lift - 1 + max(1, contacts)) if facts.lift_breaks_all else facts.c_lift
+        return min(stay, lift + self.target_min_changes)
 
     def target_changes(self, state: State, an: Analysis, moved: int) -> int:
         """Relations the target flips, when the completion has exactly the bound's actions.
