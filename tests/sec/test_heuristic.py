@@ -271,3 +271,17 @@ def test_final_state_is_the_goal_of_the_task(example):
     task = PlanningTask(ONTO, s.world, s.state, g)
     (key, _c, nxt, _info), = task.successors(task.initial)
     assert isinstance(nxt, Final) and task.is_goal(nxt) and task.heuristic(nxt) == (0, 0)
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(["tray_towers", "board_towers", "nested", "mixed"]), st.integers(10, 24),
+       st.integers(0, 10_000))
+def test_scale_families_are_solved_optimally_expanding_little(family, n, seed):
+    """On the generated kitchen families A* reaches the length the generator argues is
+    optimal (an independent count of blockers) and expands at most 3 nodes per step."""
+    from secplan.sec.generate import expected_length, generate_problem
+
+    g = generate_problem(seed, n, family)
+    r = plan(scene_from_dict(g.scene), g.goal, ONTO, max_depth=40, timeout=60)
+    assert r.solved and len(r.plan) == expected_length(g.scene, g.goal)
+    assert r.expanded <= 3 * len(r.plan)
