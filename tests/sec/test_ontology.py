@@ -10,7 +10,7 @@ from secplan.sec.ontology import load_ontology
 
 from secplan.errors import InputError
 
-REFERENCE = Path(__file__).resolve().parents[3] / "shared" / "reference" / "tables.yaml"
+REFERENCE = Path(__file__).resolve().parents[1] / "data" / "thesis_tables.yaml"
 
 ISSUE_IDS = ["punch", "flick", "poke", "chop", "bore", "cut", "scratch", "scissor_cut", "squash", "draw", "push", "stir", "knead", "rub", "lever", "scoop", "take_down", "push_down", "rip_off", "break_off", "uncover_pick_place", "uncover_push", "put_on_top", "push_on_top", "put_over", "push_over", "push_apart", "push_together", "push_from_to", "grasp", "pour", "fill"]
 
@@ -35,8 +35,6 @@ def test_unknown_action_suggests_nearest(ontology):
 
 
 def _reference():
-    if not REFERENCE.exists():
-        pytest.skip("thesis reference tables not available")
     return yaml.safe_load(REFERENCE.read_text())
 
 
