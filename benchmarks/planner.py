@@ -42,8 +42,9 @@ from secplan.sec.scene import load_scene, scene_from_dict  # noqa: E402
 
 SCENARIOS = [("push_apple_to_pedestal", False), ("board_onto_plate", False),
              ("pour_into_bowl", False), ("cut_cucumber", False), ("cut_cucumber", True)]
-TRAY = [(2, 2, 4), (2, 3, 4), (3, 2, 6), (3, 3, 8), (4, 3, 12), (5, 4, 15), (6, 4, 18)]
-TRAY_QUICK = [(2, 2, 4), (3, 3, 8)]
+TRAY = [(1, 1, 0), (1, 2, 2), (1, 3, 2), (2, 2, 0), (2, 2, 2), (2, 2, 4), (2, 3, 4), (3, 2, 6),
+        (3, 3, 8), (4, 3, 12), (5, 4, 15), (6, 4, 18)]  # Fast Downward decides the small ones
+TRAY_QUICK = [(1, 2, 2), (3, 3, 8)]
 LENGTHS = [4, 8, 12, 16, 20]  # board_tower heights at 30 objects
 BINS = [(10, 19), (20, 29), (30, 40)]
 
@@ -74,7 +75,7 @@ def fast_downward(scene_dict: dict, goal: str, knowledge: bool, timeout: float) 
     from secplan.pddl.crosscheck import Case, check_case
 
     r = check_case(Case("bench", scene_dict, goal, knowledge), ["fast-downward-opt"],
-                   timeout=timeout, max_depth=40)
+                   timeout=timeout, max_depth=40, trace_timeout=max(timeout, 300.0))
     fd = r.planners["fast-downward-opt"]
     return {"status": fd["status"], "length": fd["length"], "seconds": fd["seconds"],
             "native_on_pddl": r.native_on_pddl, "verdict": r.verdict, "problems": r.problems}

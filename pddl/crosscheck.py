@@ -126,8 +126,10 @@ def plan_cost(problem, steps: Sequence[Sequence[str]]) -> int:
 
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
-               max_depth: int = 30) -> CaseResult:
-    """Run the whole cross-check on one problem (see module docstring)."""
+               max_depth: int = 30, trace_timeout: float | None = None) -> CaseResult:
+    """Run the whole cross-check on one problem (see module docstring); ``trace_timeout``
+    bounds the native plan's trace check (default: ``timeout``; on big scenes translating the
+    domain takes longer than searching the one-plan problem)."""
     from secplan.pddl.compile import compile_problem, domain_pddl, problem_pddl, real_length
     from secplan.pddl.planners import OPTIMAL, run_planner
     from secplan.pddl.validate import simulate_plan, trace_problem
@@ -187,7 +189,8 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
             td, tp = trace_problem(prob, steps)
             d.write_text(td)
             p.write_text(tp)
-            tr = run_planner("fast-downward-opt", d, p, timeout=timeout)
+            tr = run_planner("fast-downward-opt", d, p,
+                             timeout=timeout if trace_timeout is None else trace_timeout)
             if tr.status == "solved":
                 out.native_on_pddl = "valid"
                 for name, info in out.planners.items():
