@@ -249,15 +249,17 @@ def run_1d(
     filters: Mapping[str, Callable[[np.ndarray], np.ndarray]] = FILTERS_1D,
     progress: Callable[[int], None] | None = None,
     noises: Mapping[str, Callable[[np.ndarray, np.random.Generator], np.ndarray]] = NOISES_1D,
+    signals: Mapping[str, Callable[[], np.ndarray]] = SIGNALS,
 ) -> Table:
     """Sec. 2.3.4: every signal x noise, ``trials`` draws; mean (RMSE, PSNR) per filter.
 
     Returns ``{(signal, noise): {"Original": (rmse, psnr), filter: (rmse, psnr), ...}}``;
-    "Original" scores the noisy input itself.
+    "Original" scores the noisy input itself. ``signals`` replaces the three test lines
+    (the 1-D benchmark also runs the thesis's levels read other ways).
     """
     rng = np.random.default_rng(seed)
     table: Table = {}
-    for signal_name, make in SIGNALS.items():
+    for signal_name, make in signals.items():
         clean = make()
         for noise_name, corrupt in noises.items():
             scores: dict[str, list[tuple[float, float]]] = {"Original": []}

@@ -1,0 +1,307 @@
+"""The EPF on 1-D signals (thesis Sec. 2.3.4): where the error is, and the readings of Sec. 2.2.2.
+
+1. Error by distance to the nearest step of the clean signal (bins 0, 1-2, 3-5, 6-10, >10
+   samples) and how the EPF classed the samples of each bin (alternating line and sawtooth).
+2. Every reading of :data:`secplan.perception.epf_analysis.READINGS` on the nine settings
+   of Sec. 2.3.4, with the Gaussian, bilateral and median baselines on the same draws.
+3. Protocol readings: OpenCV's 2-D bilateral on a one-row image, "variance of sigma = 10",
+   an alternating line of 0/255, a unit sinusoid.
+
+Prints the tables and writes the ``epf-1d`` section of docs/benchmarks.md.
+
+    .venv/bin/python benchmarks/epf_1d.py            # full run (a few minutes, 2 cores)
+    .venv/bin/python benchmarks/epf_1d.py --quick    # 10 trials, under 30 s, no report
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+BASELINES = ("Gaussian", "Bilateral", "Median")
+
+
+def reading_filters(names: list[str]) -> dict[str, Callable[[np.ndarray], np.ndarray]]:
+    """EPF N = 11, tau = 30 under each named reading, as ``signal -> filtered`` callables."""
+    from secplan.perception import epf_analysis as A
+
+    return {
+        f"EPF {name}": (lambda x, r=A.READINGS[name]: A.epf_1d(x, 11, 30.0, r).out)
+        for name in names
+    }
+
+
+def opencv_bilateral_row(x: np.ndarray) -> np.ndarray:
+    """``cv2.bilateralFilter`` (d = -1, sigma_c = sigma_s = 30) on a one-row float image:
+    how a user of OpenCV's 2-D filters would run the thesis's "bilateral filter" on a line."""
+    import cv2
+
+    row = np.ascontiguousarray(x, dtype=np.float32).reshape(1, -1)
+    return cv2.bilateralFilter(row, -1, 30.0, 30.0).ravel().astype(np.float64)
+
+
+def analysis_tables(trials: int, readings: list[str], seed: int = 5) -> list[str]:
+    """Markdown: error by distance to the nearest step, and class counts, per reading."""
+    from secplan.perception import epf_analysis as A
+    from secplan.perception import epf_quality as Q
+
+    blocks = []
+    rng = np.random.default_rng(seed)
+    for signal in ("alternating line", "sawtooth"):
+        clean = Q.SIGNALS[signal]()
+        for noise in ("gaussian", "s&p", "both"):
+            draws = [Q.NOISES_1D[noise](clean, rng) for _ in range(trials)]
+            median = [Q.FILTERS_1D["Median"](d) for d in draws]
+            tm = A.error_by_edge_distance(clean, median)
+            rows = []
+            for name in readings:
+                res = [A.epf_1d(d, 11, 30.0, A.READINGS[name]) for d in draws]
+                t = A.error_by_edge_distance(clean, [r.out for r in res], res)
+                for b, (lo, hi) in enumerate(t.bins):
+                    rows.append(
+                        [
+                            name if b == 0 else "",
+                            A.bin_label(lo, hi),
+                            int(t.samples[b]),
+                            float(t.rmse[b]),
+                            float(t.mse_share[b]),
+                            f"{100 * t.mse_share[b] / t.mse:.0f} %",
+                            float(tm.rmse[b]),
+                        ]
+                        + [f"{c:.2f}" for c in t.counts[b]]
+                        + [f"{100 * t.noise_weight_share[b]:.0f} %"]
+                    )
+                rows.append(
+                    ["", "**all**", int(t.samples.sum()), t.total_rmse, t.mse, "100 %",
+                     tm.total_rmse] + [""] * (len(A.CLASSES) + 1)
+                )
+            blocks.append(
+                f"**{signal}, {noise}** ({trials} trials, pooled MSE):\n\n"
+                + Q.markdown_table(
+                    ["reading", "distance", "samples", "RMSE in bin", "MSE share", "of MSE",
+                     "median: RMSE in bin"]
+                    + [f"#{c}" for c in A.CLASSES]
+                    + ["weight from noise"],
+                    rows,
+                )
+            )
+    return blocks
+
+
+def settings_table(
+    table: Mapping[tuple[str, str], Mapping[str, tuple[float, float]]], columns: list[str]
+) -> tuple[str, dict[str, int]]:
+    """Markdown RMSE table (best per row in bold) and, per EPF column, the number of rows
+    in which it beats all three baselines."""
+    from secplan.perception import epf_quality as Q
+
+    wins = {c: 0 for c in columns if c.startswith("EPF")}
+    rows = []
+    for (signal, noise), scores in table.items():
+        best = min(columns, key=lambda c: scores[c][0])
+        base = min(scores[b][0] for b in BASELINES if b in scores)
+        for c in wins:
+            wins[c] += scores[c][0] < base
+        rows.append(
+            [signal, noise]
+            + [f"**{scores[c][0]:.2f}**" if c == best else f"{scores[c][0]:.2f}" for c in columns]
+        )
+    rows.append(["", "**beats all baselines**"] + [
+        f"{wins[c]} / {len(table)}" if c in wins else "" for c in columns
+    ])
+    return Q.markdown_table(["signal", "noise"] + columns, rows), wins
+
+
+def two_d_check(quick: bool) -> str:
+    """Markdown: does the 1-D edge mechanism act on the 2-D protocol (Sec. 2.3.3)?
+
+    For each photograph (one noise draw, sigma 5 + 4 % salt and pepper), at tau 10 (thesis)
+    and 30: the share of the total weight Omega that comes from 'noise' classifications
+    (``update="noise"`` weights over ``update="non-edge"`` weights, both with the border
+    rule), the share of pixels with any weight, and PSNR with the border rule on and off.
+    The pull across an edge needs a 'noise' classification in a subwindow that passed the
+    edge test; where those carry little weight, no reading of the weight can matter.
+    """
+    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import denoise
+
+    images = Q.sample_images()
+    names = ["astronaut"] if quick else [
+        "astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry"]
+    rng = np.random.default_rng(0)
+    rows = []
+    for name in names:
+        image = images[name]
+        noisy = Q.corrupt_image(image, rng)
+        win = Q.epf_window(image.shape)
+        for tau in (10.0, 30.0):
+            out, w_all = denoise(noisy, win, tau, channel_axis=-1, return_weight=True)
+            _, w_noise = denoise(noisy, win, tau, channel_axis=-1, update="noise",
+                                 return_weight=True)
+            off = denoise(noisy, win, tau, channel_axis=-1, protect_border=False)
+            rows.append([
+                name, f"{tau:g}", Q.psnr(image, noisy), Q.psnr(image, out), Q.psnr(image, off),
+                f"{100 * (w_all > 0).mean():.1f} %",
+                f"{100 * w_noise.sum() / max(w_all.sum(), 1e-12):.1f} %",
+            ])
+    return Q.markdown_table(
+        ["image", "tau", "noisy PSNR", "EPF PSNR", "EPF, no border rule", "pixels with weight",
+         "weight from noise"],
+        rows,
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the analysis, the readings and the protocol readings; print and (full) report."""
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="10 trials, no report")
+    parser.add_argument("--trials", type=int, default=None, help="trials per setting")
+    args = parser.parse_args(argv)
+
+    from secplan.perception import epf_analysis as A
+    from secplan.perception import epf_quality as Q
+
+    trials = args.trials or (10 if args.quick else 1000)
+    small = max(5, trials // 10)  # the slow OpenCV bilateral and the analysis
+    started = time.time()
+    readings = list(A.READINGS)
+    default = A.DEFAULT_READING
+    baselines = {b: Q.FILTERS_1D[b] for b in BASELINES}
+
+    analysed = ["secplan", default] if default != "secplan" else ["secplan"]
+    blocks_analysis = analysis_tables(small * 2, analysed)
+
+    filters = dict(baselines) | reading_filters(readings)
+    columns = ["Original", *BASELINES, *reading_filters(readings)]
+    main_table = Q.run_1d(trials, seed=0, filters=filters)
+    md_main, wins = settings_table(main_table, columns)
+
+    # protocol readings: baselines, the current and the chosen EPF on the same draws
+    pair = reading_filters(analysed)
+    pcols = ["Original", *BASELINES, *pair]
+    protocols: list[tuple[str, str]] = []
+
+    table = Q.run_1d(small, seed=1, filters=dict(baselines) | pair
+                     | {"Bilateral (cv2, one row)": opencv_bilateral_row})
+    md, _ = settings_table(table, pcols[:3] + ["Bilateral (cv2, one row)"] + pcols[3:])
+    protocols.append((f"OpenCV's 2-D bilateral on a one-row image ({small} trials)", md))
+
+    s = float(np.sqrt(10.0))
+    var10 = {
+        "gaussian var 10": lambda x, rng: Q.add_gaussian(x, s, rng),
+        "both var 10": lambda x, rng: Q.add_gaussian(Q.add_salt_pepper(x, 0.05, rng), s, rng),
+    }
+    table = Q.run_1d(trials, seed=2, filters=dict(baselines) | pair, noises=var10)
+    md, _ = settings_table(table, pcols)
+    protocols.append((f"'variance of sigma = 10' read as variance: sigma = 3.16 ({trials} trials)",
+                      md))
+
+    table = run_signal(
+        "line 0/255", lambda: 255.0 * Q.alternating_line() / Q.HIGH, trials, 3,
+        dict(baselines) | pair,
+        {
+            "gaussian": Q.NOISES_1D["gaussian"],
+            "s&p 0/255": lambda x, rng: Q.add_salt_pepper(x, 0.05, rng, low=0.0, high=255.0),
+            "both 0/255": lambda x, rng: Q.add_gaussian(
+                Q.add_salt_pepper(x, 0.05, rng, low=0.0, high=255.0), 10.0, rng),
+        },
+    )
+    md, _ = settings_table(table, pcols)
+    protocols.append((f"alternating line at 0 / 255 (8-bit full scale; {trials} trials)", md))
+
+    table = run_signal(
+        "sin(2 pi x / 250)", lambda: np.sin(2 * np.pi * np.arange(Q.SIGNAL_LENGTH) / 250.0),
+        trials, 4, dict(baselines) | pair,
+        {
+            "gaussian": Q.NOISES_1D["gaussian"],
+            "s&p -1/1": lambda x, rng: Q.add_salt_pepper(x, 0.05, rng, low=-1.0, high=1.0),
+        },
+    )
+    md, _ = settings_table(table, pcols)
+    protocols.append((f"the sinusoid as printed, amplitude 1 ({trials} trials)", md))
+
+    md_2d = two_d_check(args.quick)
+
+    elapsed = time.time() - started
+    print(md_2d, end="\n\n")
+    for block in blocks_analysis:
+        print(block, end="\n\n")
+    print(md_main, end="\n\n")
+    for title, md in protocols:
+        print(title + "\n\n" + md, end="\n\n")
+    print(f"{elapsed:.0f} s")
+    if args.quick:
+        return 0
+
+    from _report import command_line, machine_line, write_section
+
+    legend = "\n".join(f"* **EPF {n}**: {r.label()}" for n, r in A.READINGS.items())
+    md = [
+        "## EPF on 1-D signals: error at the edges and the readings of Sec. 2.2.2 "
+        "(`benchmarks/epf_1d.py`)",
+        "",
+        f"Command: `{command_line()}`. Machine: {machine_line()}; {elapsed:.0f} s. "
+        f"Discussion: docs/epf.md, *The 1-D experiments*. Default reading now: **{default}**.",
+        "",
+        "Readings (`perception/epf_analysis.py`, `READINGS`; EPF N = 11, tau = 30 in all):",
+        "",
+        legend,
+        "",
+        f"### RMSE per setting, {trials} trials, the same draws for every filter",
+        "",
+        "Signals 0..100, Gaussian noise sigma 10, salt and pepper on 5 % at 0 / 100 (the "
+        "protocol of `benchmarks/epf_quality.py`). Best per row in bold; last row: in how many "
+        "settings the reading beats all three baselines.",
+        "",
+        md_main,
+        "",
+        "### Where the error is: distance to the nearest step",
+        "",
+        "Per bin: samples per signal, RMSE over the bin, its share of the MSE (the shares sum to "
+        "the MSE), the median filter's RMSE in the same bin, the mean number of the 11 "
+        "subwindows over a sample that classed it as each class, and the share of its weight "
+        "Omega that came from 'noise' classifications.",
+        "",
+        *[b + "\n" for b in blocks_analysis],
+        "### 2-D protocol (Sec. 2.3.3): does the mechanism act at tau = 10?",
+        "",
+        "One noise draw per photograph (sigma 5 + 4 % salt and pepper), subwindow 10 x 10. "
+        "'weight from noise': share of Omega from subwindows that classed the pixel as noise "
+        "(`update=\"noise\"` weights over the default's); 'pixels with weight': pixels that any "
+        "subwindow updated.",
+        "",
+        md_2d,
+        "",
+        "### Protocol readings",
+        "",
+        *[f"**{t}**\n\n{m}\n" for t, m in protocols],
+    ]
+    path = write_section("epf-1d", "\n".join(md))
+    print(f"wrote the 'epf-1d' section of {path}")
+    return 0
+
+
+def run_signal(
+    name: str,
+    make: Callable[[], np.ndarray],
+    trials: int,
+    seed: int,
+    filters: Mapping[str, Callable[[np.ndarray], np.ndarray]],
+    noises: Mapping[str, Callable[[np.ndarray, np.random.Generator], np.ndarray]],
+) -> dict[tuple[str, str], dict[str, tuple[float, float]]]:
+    """:func:`epf_quality.run_1d` for one signal that is not in ``SIGNALS``."""
+    from secplan.perception import epf_quality as Q
+
+    return Q.run_1d(trials, seed=seed, filters=filters, noises=noises, signals={name: make})
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
