@@ -176,7 +176,9 @@ def main(argv: list[str] | None = None) -> int:
     default = A.DEFAULT_READING
     baselines = {b: Q.FILTERS_1D[b] for b in BASELINES}
 
-    analysed = ["secplan", default] if default != "secplan" else ["secplan"]
+    # the default, the readings the text admits that change the edges, and the best repair
+    analysed = list(dict.fromkeys(
+        [default, "secplan", "weight centre (A.5)", "border run", "weight delta_m"]))
     blocks_analysis = analysis_tables(small * 2, analysed)
 
     filters = dict(baselines) | reading_filters(readings)
@@ -185,7 +187,7 @@ def main(argv: list[str] | None = None) -> int:
     md_main, wins = settings_table(main_table, columns)
 
     # protocol readings: baselines, the current and the chosen EPF on the same draws
-    pair = reading_filters(analysed)
+    pair = reading_filters(list(dict.fromkeys([default, "secplan", "weight delta_m"])))
     pcols = ["Original", *BASELINES, *pair]
     protocols: list[tuple[str, str]] = []
 
