@@ -169,6 +169,9 @@ def drop_of(action: Action) -> Drop | None:
     return Drop(action, min_changes(action), levels, onto_support)
 
 
+_FACTS: dict[tuple[int, ...], tuple[list[Action], OntologyFacts]] = {}
+
+
 @dataclass(frozen=True)
 class OntologyFacts:
     """What the bounds may assume about the intermediate actions, checked on their data."""
@@ -181,6 +184,7 @@ class OntologyFacts:
     can_hide: bool = True  # may an intermediate action make an object absent?
     can_reveal: bool = True  # ... or make an absent object appear?
     lift_breaks_all: bool = False  # does every lift take main off everything it touches?
+    lifting: tuple[Action, ...] = ()  # the intermediate actions that lift main
 
     @property
     def local(self) -> bool:
@@ -191,6 +195,20 @@ class OntologyFacts:
 
     @classmethod
     def of(cls, actions: Sequence[Action]) -> OntologyFacts:
+        """The facts of these intermediate actions (cached: an ontology is read once and
+        planned on many times; the key holds the actions, so their ids stay unique)."""
+        key = tuple(map(id, actions))
+        hit = _FACTS.get(key)
+        if hit is not None and all(a is b for a, b in zip(hit[0], actions)):
+            return hit[1]
+        facts = cls._compute(actions)
+        if len(_FACTS) > 64:
+            _FACTS.clear()
+        _FACTS[key] = (list(actions), facts)
+        return facts
+
+    @classmethod
+    def _compute(cls, actions: Sequence[Action]) -> OntologyFacts:
         covers = [pivot_roles(a) for a in actions]
         pivots = None if any(c is None for c in covers) else max([1, *map(len, covers)])
         stacked_can_move = pivots is None or any(
@@ -210,7 +228,8 @@ class OntologyFacts:
                 and action.roles[_partner(r)].of == "main" for r in lift_rows(action))
             for action in actions if lift_rows(action))
         return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops,
-                   can_hide, can_reveal, breaks_all)
+                   can_hide, can_reveal, breaks_all,
+                   tuple(a for a in actions if lift_rows(a)))
 
     def can_drop(self, height: int, base_is_support: bool, side_ok: bool) -> bool:
         """May a non-lifting action take an object at ``height`` off the stack (see
@@ -258,6 +277,9 @@ class OntologyBound:
                  kinds[_partner(r)].kind in ("rests_on", "ground", "touching"))))
         self.rest_min_changes = min_changes(target, skip_rows=[r for r, _ in self.main_rows])
         self.main = self.args.get("main")
+        # does every lift need its destination clear? (each lifting action's new contacts of
+        # main go to roles whose structure precondition forbids 3)
+        self.lift_needs_clear = facts.lift_breaks_all and _lift_destinations_clear(facts)
         # does the target take main off everything it touches? (then an object dropped
         # beside main costs the target one more flip)
         self.breaks_main_contacts = any(
@@ -347,6 +369,7 @@ class OntologyBound:
         for x in self.clear_side:
             for o in bits(an.beside(x) & ~self.world.supports):
                 reqs.append((1 << o) | (1 << x))
+        rule_reqs: dict[int, tuple[int, int]] = {}  # mask -> (object, mask of the kind's objects)
         for x, rule in self.rules:
             if not rule.holds(self.world, state, an, x):
                 m = 1 << x
@@ -354,16 +377,23 @@ class OntologyBound:
                     if self.world.kind(state, i) in rule.kinds:
                         m |= 1 << i
                 reqs.append(m)
+                rule_reqs[m] = (x, m & ~(1 << x))
         reqs.sort(key=int.bit_count)
         used = closure
         k = 0
         main_req = 0  # the chosen requirement that holds the target's main, if any
+        chosen_rules = []
         for m in reqs:
             if not m & used:
                 used |= m
                 k += 1
                 if self.main is not None and m >> self.main & 1:
                     main_req = m
+                if m in rule_reqs:
+                    chosen_rules.append(rule_reqs[m])
+        if facts.local and facts.lift_breaks_all and self.lift_needs_clear:
+            for x, holders in chosen_rules:
+                k += self._rest_on_needs_more(an, x, holders, used)
         if facts.pivots == 1:
             actions = len(stack) + k
             changes = k * min(facts.c_any, 1) + self.stack_changes(state, stack, used & ~closure)
@@ -412,6 +442,21 @@ class OntologyBound:
             nb = state.adj[o]
             pairs += (nb & frozen).bit_count() + (nb & lifted & ~((2 << o) - 1)).bit_count()
         return changes + count * (facts.c_lift - 1) + max(count, pairs)
+
+    def _rest_on_needs_more(self, an: Analysis, x: int, holders: int, used: int) -> int:
+        """1 when making ``x`` rest on one of ``holders`` takes a second action: every
+        holder carries something no counted action moves (a lift's destination may have
+        nothing on top), and none lies low enough for a drop (two levels below ``x``).
+        Under "local" facts and lifts that break every contact, only ``x``'s own action can
+        put it on a holder: a holder's move either leaves it touching its destination only
+        or keeps its support, which ``x`` would have to touch, so ``x`` would not rest on it."""
+        lx = an.level[x]
+        for y in bits(holders):
+            if not an.on_top(y) & ~used:
+                return 0
+            if self.facts.drops and an.level[y] <= lx - 2:
+                return 0
+        return 1 if holders else 0
 
     def _only_main_can_move(self, an: Analysis, req: int, used: int) -> bool:
         """Is the target's main the only object of ``req`` that can be a main (the others
@@ -480,6 +525,28 @@ class OntologyBound:
                 final[y] = row.last == "T"
         flips = sum(1 for y, t in final.items() if bool(state.adj[x] >> y & 1) != t)
         return flips + self.rest_min_changes
+
+
+def _lift_destinations_clear(facts: OntologyFacts) -> bool:
+    """Every lifting action gives main new contacts only with argument roles that may not
+    have anything on top, or with supports (read from the rows and ``structure_pre``)."""
+    return all(_destinations_clear(a) for a in facts.lifting)
+
+
+def _destinations_clear(action: Action) -> bool:
+    for row in action.rows:
+        other = _partner(row)
+        if other is None or other == "main" or row.last != "T" or row.first == "T":
+            continue
+        spec = action.roles.get(other)
+        if spec is None:
+            return False
+        if (spec.kind == "rests_on" and spec.of == "main") or spec.kind == "ground":
+            continue  # main's own support, or the support under its tower: never a holder
+        allowed = action.structure_pre.get(other)
+        if not spec.is_arg or allowed is None or 3 in allowed:
+            return False
+    return True
 
 
 def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,
