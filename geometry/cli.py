@@ -157,7 +157,7 @@ def _cmd_synth(args) -> int:
     import numpy as np
     import yaml
 
-    from secplan.atomic import write_bytes, write_text
+    from secplan.atomic import prepare_dir, write_bytes, write_text
 
     from .ground_truth import relation_strings, scene_truth
     from .pointcloud_io import write_ply
@@ -167,9 +167,7 @@ def _cmd_synth(args) -> int:
     scene = make_scene(args.seed, groups=groups)
     clouds = observe(scene, camera_ring(args.views, seed=args.seed), noise=args.noise, seed=args.seed)
     out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError("exists and is not a folder", where=str(out))
-    out.mkdir(parents=True, exist_ok=True)
+    prepare_dir(out)
     if args.npz:
         import io
 
@@ -188,7 +186,7 @@ def _cmd_synth(args) -> int:
         "objects": scene.names(), "visible": sorted(clouds),
         "supports": [o.name for o in scene.objects if o.support],
         "relations": sorted(relation_strings(truth)),
-        "templates": dict(scene.groups),
+        "templates": {str(k): str(v) for k, v in dict(scene.groups).items()},
     }
     write_text(out / "truth.yaml", yaml.safe_dump(doc, sort_keys=False))
     print(f"wrote {len(clouds)} object clouds and truth.yaml to {out}")

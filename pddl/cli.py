@@ -25,7 +25,7 @@ examples:
 """
 VALIDATE_EXAMPLES = """\
 examples:
-  secplan validate examples/cut_cucumber.yaml --knowledge sas_plan
+  secplan validate examples/cut_cucumber.yaml sas_plan --knowledge
   secplan validate scene.yaml --goal "put_on_top(a, b)" plan.txt --json
 exit codes: 0 valid, 1 invalid (the failing step and precondition are printed), 2 bad input
 """
@@ -117,8 +117,10 @@ def register(subparsers, common) -> None:
 
 
 def _knowledge_arg(p) -> None:
-    p.add_argument("--knowledge", nargs="?", const="default", default=None, metavar="FILE",
-                   help="use knowledge rules (default: the shipped ontology/knowledge.yaml)")
+    """``--knowledge`` / ``--knowledge-file FILE``, the same flags as the core commands."""
+    from secplan.cli.common import add_knowledge_option
+
+    add_knowledge_option(p)
 
 
 def _load(args, scene_path: str | None, goal: str | None):
@@ -143,9 +145,19 @@ def _load(args, scene_path: str | None, goal: str | None):
 
 
 def _export(args) -> int:
-    from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
+    from secplan.atomic import prepare_dir, remove_dirs, write_text
 
-    from secplan.atomic import write_text
+    made = prepare_dir(args.out)  # a bad -o DIR fails before anything is computed or written
+    try:
+        return _export_into(args, write_text)
+    except BaseException:
+        remove_dirs(made)
+        raise
+
+
+def _export_into(args, write_text) -> int:
+    """The body of ``pddl export`` once ``-o DIR`` is known to be a writable folder."""
+    from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
 
     if args.domain_only:
         onto, kn, _, _ = _load(args, None, None)

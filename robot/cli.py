@@ -6,6 +6,7 @@ import argparse
 import json
 import sys
 
+from secplan.cli.common import add_knowledge_option
 from secplan.errors import InputError
 
 EXAMPLES = """\
@@ -37,8 +38,7 @@ def register(subparsers, common) -> None:
     p.add_argument("--backend", choices=BACKENDS, default="kinematic",
                    help="kinematic (fast, no physics; default) or sim (pybullet cell: KUKA iiwa, IK, "
                    "ruckig, DMPs, RGB-D cameras -> geometry perception)")
-    p.add_argument("--knowledge", nargs="?", const="default", metavar="FILE", default=None,
-                   help="turn on knowledge rules (Fig. 3.22): the shipped defaults, or FILE")
+    add_knowledge_option(p)
     p.add_argument("--inject", metavar="FAULT", default=None,
                    help="miss-cut-piece, drop:OBJECT, push:OBJECT or unreachable:OBJECT")
     p.add_argument("--record", metavar="DIR", help="write per-step images, observed SECs, plans and a log")

@@ -60,6 +60,10 @@ class Recorder:
 
     def __init__(self, folder: str | Path | None) -> None:
         self.dir = Path(folder) if folder else None
+        if self.dir is not None:  # a bad --record DIR fails now, before the run
+            from secplan.atomic import prepare_dir
+
+            prepare_dir(self.dir)
         self.lines: list[str] = []
         self.n = 0
 

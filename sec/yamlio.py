@@ -3,8 +3,13 @@
 Three dangers are handled here, once, for all loaders:
 
 * arbitrary objects: only ``yaml.SafeLoader`` (plain data) is used;
-* resource bombs: files above :data:`MAX_BYTES` and documents with more than
-  :data:`MAX_ALIASES` alias references ("billion laughs") are refused before they expand;
+* resource bombs: files above :data:`MAX_BYTES` are refused unread, and a document whose
+  *expanded* size (nodes counted as if every alias were a copy of its anchor) is above
+  :data:`MAX_NODES` is refused after composing and before constructing ("billion
+  laughs": 99 references can stand for 9^12 nodes, so references are not what is counted).
+  Composing costs time and memory linear in the file; the count is linear in the distinct
+  nodes (memoised per anchor), so time and memory stay bounded by the file size;
+  recursive aliases and nesting too deep for the parser are refused too;
 * YAML 1.1 booleans: a bare ``on``/``off``/``yes``/``no`` *key* becomes ``True``/``False`` in
   PyYAML. Mapping keys are kept as the strings the user typed, so ``on: [...]`` means the
   relation, not a boolean.
@@ -23,25 +28,67 @@ import yaml
 from secplan.errors import InputError
 
 MAX_BYTES = 5 * 1024 * 1024
-MAX_ALIASES = 1000
+MAX_NODES = 1_000_000
+
+
+def expanded_size(root: yaml.Node, limit: int = MAX_NODES) -> int:
+    """Number of nodes of ``root`` with every alias expanded (a shared node counted each time).
+
+    Memoised per node object, so the cost is linear in the *distinct* nodes however large
+    the expansion. Raises ``ConstructorError`` (with the offending node's mark) when the
+    size passes ``limit`` or a node contains itself (a recursive alias). Iterative: deep
+    nesting cannot overflow the stack.
+    """
+    size: dict[int, int] = {}
+    active: set[int] = set()
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        key = id(node)
+        if done:
+            active.discard(key)
+            children = _children(node)
+            total = 1 + sum(size[id(c)] for c in children)
+            if total > limit:
+                raise yaml.constructor.ConstructorError(
+                    None, None,
+                    f"the document expands to more than {limit} nodes through aliases "
+                    "(an alias bomb?)", node.start_mark)
+            size[key] = total
+            continue
+        if key in size:
+            continue
+        if key in active:
+            raise yaml.constructor.ConstructorError(
+                None, None, "recursive alias (a node that contains itself)", node.start_mark)
+        active.add(key)
+        stack.append((node, True))
+        for child in _children(node):
+            if id(child) in active:
+                raise yaml.constructor.ConstructorError(
+                    None, None, "recursive alias (a node that contains itself)", child.start_mark)
+            if id(child) not in size:
+                stack.append((child, False))
+    return size[id(root)]
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    """The direct child nodes of a sequence or mapping node (keys and values)."""
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    return []
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader that counts alias expansions and keeps YAML-1.1 bool keys as strings."""
+    """SafeLoader that bounds the expanded size and keeps YAML-1.1 bool keys as strings."""
 
-    def __init__(self, stream: Any) -> None:
-        super().__init__(stream)
-        self._aliases = 0
-
-    def compose_node(self, parent, index):  # type: ignore[override]
-        if self.check_event(yaml.AliasEvent):
-            self._aliases += 1
-            if self._aliases > MAX_ALIASES:
-                mark = self.peek_event().start_mark
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"more than {MAX_ALIASES} alias references (alias bomb?)", mark
-                )
-        return super().compose_node(parent, index)
+    def get_single_node(self):  # type: ignore[override]
+        node = super().get_single_node()
+        if node is not None:
+            expanded_size(node)
+        return node
 
     def construct_mapping(self, node, deep=False):  # type: ignore[override]
         # keys written as plain scalars are kept verbatim (no on->True)
@@ -62,6 +109,8 @@ def loads(text: str, source: str = "<string>") -> Any:
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
         problem = exc.problem or exc.context or "invalid YAML"
         raise InputError(f"invalid YAML: {problem}", where=where) from None
+    except RecursionError:
+        raise InputError("invalid YAML: nested too deeply", where=source) from None
     except yaml.YAMLError as exc:
         raise InputError(f"invalid YAML: {exc}", where=source) from None
 

@@ -18,7 +18,7 @@ def ontology_from(args: argparse.Namespace):
 
 
 def knowledge_from(args: argparse.Namespace, ontology):
-    """``--knowledge`` (default rules) / ``--knowledge FILE`` / absent (None)."""
+    """``--knowledge`` (default rules) / ``--knowledge-file FILE`` / absent (None)."""
     value = getattr(args, "knowledge", None)
     if value is None:
         return None
@@ -28,8 +28,31 @@ def knowledge_from(args: argparse.Namespace, ontology):
 
 
 def add_knowledge_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--knowledge", nargs="?", const="default", metavar="FILE", default=None,
-                   help="turn on knowledge rules (Fig. 3.22): the shipped defaults, or FILE")
+    """Add ``--knowledge`` (a plain switch: the shipped rules) and ``--knowledge-file FILE``.
+
+    Both set ``args.knowledge`` (``None``, ``"default"`` or the file). The switch takes no
+    value, so it can never swallow the positional argument after it (``validate SCENE
+    --knowledge PLAN`` used to read PLAN as the rules file); ``--knowledge=FILE`` still
+    works because :func:`split_knowledge_equals` rewrites it before parsing.
+    """
+    group = p.add_mutually_exclusive_group()
+    group.add_argument("--knowledge", action="store_const", const="default", default=None,
+                       help="turn on knowledge rules (Fig. 3.22): the shipped defaults")
+    group.add_argument("--knowledge-file", dest="knowledge", metavar="FILE", default=None,
+                       help="turn on the knowledge rules of FILE (also --knowledge=FILE)")
+
+
+def split_knowledge_equals(argv: list[str]) -> list[str]:
+    """``--knowledge=FILE`` -> ``--knowledge-file FILE`` (up to a ``--`` separator)."""
+    out: list[str] = []
+    for k, tok in enumerate(argv):
+        if tok == "--":
+            return out + argv[k:]
+        if tok.startswith("--knowledge="):
+            out += ["--knowledge-file", tok.split("=", 1)[1]]
+        else:
+            out.append(tok)
+    return out
 
 
 def emit_json(data: Any, output: str | None = None) -> None:

@@ -105,8 +105,10 @@ def _plugin_entry_points() -> list[metadata.EntryPoint]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the process exit code."""
+    from secplan.cli.common import split_knowledge_equals
+
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(split_knowledge_equals(list(sys.argv[1:] if argv is None else argv)))
     func = getattr(args, "func", None)
     if func is None:
         parser.print_help()
