@@ -131,11 +131,15 @@ def register(subparsers, common) -> None:
 
 
 def _cmd_directions(args) -> int:
+    import numpy as np
+
     from .pointcloud_io import read_cloud, voxel_downsample
     from .reasoning import blocked_directions
 
     a = voxel_downsample(read_cloud(args.a), args.voxel)
     b = voxel_downsample(read_cloud(args.b), args.voxel)
+    if a.shape == b.shape and np.array_equal(a, b):
+        raise InputError(f"the same cloud as {args.a}; give two different objects", where=args.b)
     r = blocked_directions(a, b, radius=args.radius, k=args.k, method=args.method, margin_deg=args.margin)
     if args.json:
         print(json.dumps(r.as_dict()))

@@ -67,11 +67,15 @@ def validate_points(
     # the squared singular values are the eigenvalues of the 3 x 3 scatter matrix, which
     # is cheap; only when it leaves the answer in doubt (second eigenvalue under 1e-6 of
     # the first, far above its rounding error) is the exact SVD of the whole cloud taken
-    ev = np.linalg.eigvalsh(centred.T @ centred)
-    if not (ev[2] > 1e-20 and ev[1] > 1e-6 * ev[2]):
-        sv = np.linalg.svd(centred, compute_uv=False)
-        if sv[0] <= 1e-12 or sv[1] <= 1e-9 * max(sv[0], 1e-12):
-            raise InputError("all points lie on one line; a surface is needed", where=where)
+    try:
+        ev = np.linalg.eigvalsh(centred.T @ centred)
+        if not (ev[2] > 1e-20 and ev[1] > 1e-6 * ev[2]):
+            sv = np.linalg.svd(centred, compute_uv=False)
+            if sv[0] <= 1e-12 or sv[1] <= 1e-9 * max(sv[0], 1e-12):
+                raise InputError("all points lie on one line; a surface is needed", where=where)
+    except np.linalg.LinAlgError:  # coordinates so large that the scatter overflows
+        raise InputError("the coordinates are out of range (too large to fit a surface)",
+                         where=where) from None
     return np.ascontiguousarray(arr)
 
 
@@ -104,16 +108,198 @@ def read_cloud(path: str | os.PathLike[str]) -> np.ndarray:
         except (ValueError, OSError) as exc:
             raise InputError(f"cannot read as .npy ({exc})", where=where) from None
         return validate_points(data, where=where)
-    import open3d as o3d
-
     if p.stat().st_size == 0:
         raise InputError("the file is empty", where=where)
+    expected = check_cloud_header(p)
+    import open3d as o3d
+
     with _quiet_open3d(o3d):
         pcd = o3d.io.read_point_cloud(str(p), format="auto")
     pts = np.asarray(pcd.points, dtype=float)
     if len(pts) == 0:
         raise InputError("no points could be read (corrupt file or no vertices)", where=where)
+    if len(pts) != expected:
+        raise InputError(f"the header promises {expected} points but {len(pts)} could be read "
+                         "(a truncated or corrupt file)", where=where)
     return validate_points(pts, where=where)
+
+
+#: bytes of each PLY scalar type
+_PLY_SIZES = {"char": 1, "uchar": 1, "int8": 1, "uint8": 1, "short": 2, "ushort": 2,
+              "int16": 2, "uint16": 2, "int": 4, "uint": 4, "int32": 4, "uint32": 4,
+              "float": 4, "float32": 4, "double": 8, "float64": 8}
+MAX_HEADER = 64 * 1024
+
+
+def check_cloud_header(path: Path) -> int:
+    """Check a PLY or PCD header against the file's size; return the number of points promised.
+
+    open3d trusts the header: a count of 10^9 allocates gigabytes, and a file cut short is
+    read as a smaller cloud (with only a library message on stderr). This reads the header
+    (at most :data:`MAX_HEADER` bytes) and refuses, as an :class:`InputError` naming the
+    file, a header that is not one, a count that the rest of the file cannot hold (binary:
+    the exact byte size of fixed-size rows; ASCII: one line per row), and files cut short.
+    """
+    with open(path, "rb") as fh:
+        head = fh.read(MAX_HEADER)
+    size = path.stat().st_size
+    if path.suffix.lower() == ".ply":
+        return _check_ply(head, size, path)
+    return _check_pcd(head, size, path)
+
+
+def _header_lines(head: bytes, end: bytes, where: str, kind: str) -> tuple[list[str], int]:
+    """The header's lines up to the one starting with ``end`` (None: the DATA line) and the
+    byte offset where the data begins."""
+    lines: list[str] = []
+    pos = 0
+    while True:
+        nl = head.find(b"\n", pos)
+        if nl < 0:
+            raise InputError(f"not a {kind} file: no complete header in the first "
+                             f"{MAX_HEADER // 1024} KiB", where=where)
+        try:
+            line = head[pos:nl].decode("ascii").strip()
+        except UnicodeDecodeError:
+            raise InputError(f"not a {kind} file: the header is not ASCII text", where=where) from None
+        pos = nl + 1
+        lines.append(line)
+        if line.split(" ")[0] == end.decode():
+            return lines, pos
+
+
+def _count(text: str, what: str, where: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        raise InputError(f"header: {what} {text!r} is not a whole number", where=where) from None
+    if n < 0:
+        raise InputError(f"header: {what} {n} is negative", where=where)
+    return n
+
+
+def _check_ply(head: bytes, size: int, p: Path) -> int:
+    where = str(p)
+    if not head.startswith(b"ply"):
+        raise InputError("not a PLY file (it does not start with 'ply')", where=where)
+    lines, start = _header_lines(head, b"end_header", where, "PLY")
+    fmt = None
+    elements: list[list] = []  # [name, count, fixed row bytes, has list property, n properties]
+    for line in lines[1:-1]:
+        words = line.split()
+        if not words or words[0] in ("comment", "obj_info"):
+            continue
+        if words[0] == "format" and len(words) >= 2:
+            fmt = words[1]
+        elif words[0] == "element" and len(words) == 3:
+            elements.append([words[1], _count(words[2], f"element {words[1]} count", where), 0, False, 0])
+        elif words[0] == "property" and elements:
+            el = elements[-1]
+            el[4] += 1
+            if len(words) == 5 and words[1] == "list":
+                if words[2] not in _PLY_SIZES or words[3] not in _PLY_SIZES:
+                    raise InputError(f"header: unknown property type in {line!r}", where=where)
+                el[2] += _PLY_SIZES[words[2]]
+                el[3] = True
+            elif len(words) == 3 and words[1] in _PLY_SIZES:
+                el[2] += _PLY_SIZES[words[1]]
+            else:
+                raise InputError(f"header: cannot read {line!r}", where=where)
+        else:
+            raise InputError(f"header: cannot read {line!r}", where=where)
+    if fmt not in ("ascii", "binary_little_endian", "binary_big_endian"):
+        raise InputError(f"header: unknown format {fmt!r}", where=where)
+    vertex = next((e for e in elements if e[0] == "vertex"), None)
+    if vertex is None:
+        raise InputError("header: no 'element vertex' (no points)", where=where)
+    data = size - start
+    if fmt == "ascii":
+        rows = sum(e[1] for e in elements)
+        if 2 * rows > data:  # every row is at least one character and a line end
+            raise InputError(f"the header promises {rows} rows but the file holds only {data} "
+                             "bytes after it (truncated?)", where=where)
+        _check_ascii_rows(p, start, [(e[1], 0 if e[3] else e[4]) for e in elements], where)
+    else:
+        need = sum(e[1] * e[2] for e in elements)
+        if need > data:
+            raise InputError(f"truncated: the header promises {vertex[1]} points ({need} bytes) "
+                             f"but {data} bytes follow it", where=where)
+    return vertex[1]
+
+
+def _check_ascii_rows(p: Path, start: int, blocks: list[tuple[int, int]], where: str) -> None:
+    """An ASCII body must hold, for each ``(rows, width)`` block in order, ``rows`` non-empty
+    lines of exactly ``width`` values each (width 0: not checked, as for list properties).
+
+    A row with a value missing or one too many would shift every later value (open3d reads
+    the body as one stream of numbers), giving a wrong cloud without an error.
+    """
+    with open(p, "rb") as fh:
+        fh.seek(start)
+        body = fh.read()
+    lines = [ln for ln in body.split(b"\n") if ln.strip()]
+    rows = sum(n for n, _ in blocks)
+    if len(lines) < rows:
+        raise InputError(f"truncated: the header promises {rows} rows, the file holds "
+                         f"{len(lines)}", where=where)
+    k = 0
+    for n, width in blocks:
+        if width:
+            for i in range(k, k + n):
+                got = len(lines[i].split())
+                if got != width:
+                    raise InputError(f"row {i + 1} after the header holds {got} values, "
+                                     f"expected {width} (a truncated or garbled file)",
+                                     where=where)
+        k += n
+
+
+def _check_pcd(head: bytes, size: int, p: Path) -> int:
+    where = str(p)
+    lines, start = _header_lines(head, b"DATA", where, "PCD")
+    fields: dict[str, list[str]] = {}
+    for line in lines:
+        words = line.split()
+        if words and not words[0].startswith("#"):
+            fields[words[0].upper()] = words[1:]
+    for key in ("FIELDS", "SIZE", "POINTS", "DATA"):
+        if key not in fields or not fields[key]:
+            raise InputError(f"header: no {key} line", where=where)
+    names = fields["FIELDS"]
+    if not {"x", "y", "z"} <= set(names):
+        raise InputError(f"header: FIELDS {' '.join(names)} lack x, y or z", where=where)
+    sizes = [_count(t, "SIZE", where) for t in fields["SIZE"]]
+    counts = [_count(t, "COUNT", where) for t in fields.get("COUNT", ["1"] * len(sizes))]
+    if len(sizes) != len(names) or len(counts) != len(names):
+        raise InputError("header: FIELDS, SIZE and COUNT have different lengths", where=where)
+    n = _count(fields["POINTS"][0], "POINTS", where)
+    row = sum(s * c for s, c in zip(sizes, counts))
+    data = size - start
+    kind = fields["DATA"][0].lower()
+    if kind == "ascii":
+        if 2 * n > data:
+            raise InputError(f"the header promises {n} points but the file holds only {data} "
+                             "bytes after it (truncated?)", where=where)
+        _check_ascii_rows(p, start, [(n, sum(counts))], where)
+    elif kind == "binary":
+        if n * row > data:
+            raise InputError(f"truncated: the header promises {n} points ({n * row} bytes) "
+                             f"but {data} bytes follow it", where=where)
+    elif kind == "binary_compressed":
+        import struct
+
+        with open(p, "rb") as fh:
+            fh.seek(start)
+            sizes8 = fh.read(8)
+        if len(sizes8) < 8:
+            raise InputError("truncated: no compressed block after the header", where=where)
+        packed, unpacked = struct.unpack("<II", sizes8)
+        if packed > data - 8 or unpacked != n * row:
+            raise InputError(f"truncated or corrupt: the compressed block does not hold {n} points",
+                             where=where)
+    else:
+        raise InputError(f"header: unknown DATA {kind!r}", where=where)
+    return n
 
 
 def read_labelled(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
@@ -192,17 +378,33 @@ def write_ply(path: str | os.PathLike[str], points: np.ndarray) -> None:
 
 
 class _quiet_open3d:
-    """Silence open3d's own warnings while reading (we report problems ourselves)."""
+    """Silence open3d and the C readers under it (RPly writes to file descriptor 2 itself)
+    while reading: we report every problem ourselves, as one line."""
 
     def __init__(self, o3d) -> None:
         self._o3d = o3d
+        self._saved: int | None = None
 
     def __enter__(self):
+        import sys
+
         u = self._o3d.utility
         u.set_verbosity_level(u.VerbosityLevel.Error)
+        try:
+            sys.stderr.flush()
+            self._saved = os.dup(2)
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, 2)
+            os.close(devnull)
+        except OSError:  # no real descriptor 2 (embedded use): only the verbosity drops
+            self._saved = None
         return self
 
     def __exit__(self, *exc) -> None:
+        if self._saved is not None:
+            os.dup2(self._saved, 2)
+            os.close(self._saved)
+            self._saved = None
         u = self._o3d.utility
         u.set_verbosity_level(u.VerbosityLevel.Warning)
 

@@ -34,7 +34,8 @@ examples:
   secplan crosscheck examples/*.yaml
   secplan crosscheck examples/cut_cucumber.yaml --knowledge --planners fast-downward-opt,symk-opt
   secplan suite generate --n 300 --seed 1 -o suite/ && secplan crosscheck --suite suite/ --jobs 2
-exit codes: 0 all agree (undecided problems are listed), 1 a disagreement, 2 bad input
+exit codes: 0 all agree (undecided problems are listed), 1 a disagreement or a planner error,
+  2 bad input
 """
 SUITE_EXAMPLES = """\
 examples:
@@ -282,7 +283,13 @@ def _crosscheck(args) -> int:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:
             print(f"reproductions in {args.repro}/", file=sys.stderr)
-    return 1 if bad else 0
+    # a planner that failed (crashed, unreadable output) decides nothing: that is not "all
+    # agree", so it gives exit 1 like a disagreement, with the planner's message on stderr
+    failed = [(r.name, p, i.get("message", "")) for r in results for p, i in r.planners.items()
+              if i["status"] == "error"]
+    for name, p, msg in failed:
+        print(f"{name}: {p} failed: {' '.join(str(msg).split())[:300]}", file=sys.stderr)
+    return 1 if bad or failed else 0
 
 
 def _cell(status: str, length, seconds: float) -> str:

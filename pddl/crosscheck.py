@@ -218,7 +218,7 @@ def crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
                progress: Callable[[CaseResult], None] | None = None, **kw: Any) -> list[CaseResult]:
     """Check every case, ``jobs`` processes in parallel; results in the order of ``cases``."""
     if jobs < 1:
-        raise InputError(f"--jobs: expected a positive number, got {jobs}")
+        raise InputError(f"jobs: expected a positive number, got {jobs}")
     results: dict[int, CaseResult] = {}
     if jobs == 1:
         for i, c in enumerate(cases):

@@ -88,7 +88,7 @@ def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
                 timeout: float = 300.0) -> PlannerResult:
     """Run ``planner`` on the files; wall time includes the planner's own translation."""
     if planner not in OPTIMAL:
-        raise InputError(f"--planners: unknown planner {planner!r}; choose from {', '.join(PLANNERS)}")
+        raise InputError(f"planner: unknown planner {planner!r}; choose from {', '.join(PLANNERS)}")
     if planner == "pyperplan":
         return PlannerResult(planner, "unsupported",
                              message="pyperplan reads STRIPS only: no derived predicates or "

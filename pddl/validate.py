@@ -117,22 +117,37 @@ def simulate_plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology,
                   steps: Sequence[Sequence[str]], knowledge=None) -> Validation:
     """Run IPC plan ``steps`` (``(name, arg, ...)``) through the native simulator.
 
-    ``pass-stage`` steps are bookkeeping and skipped (the replay passes relation stages the
-    moment they hold). A ``goal-<id>`` step must be the current target stage's action with its
-    objects; a plain step that is the current target is taken as the target (for the last
-    stage only as the plan's last step). Valid when every other step is an afforded
-    intermediate action, the targets come in order, and at the end the last stage is done:
-    its target was the last step, or its relations hold.
+    A plan is accepted only if it is a plan of the problem ``pddl export`` writes
+    (:func:`secplan.pddl.compile.compile_problem`), step for step:
+
+    * an intermediate step names an intermediate action and exactly its arguments;
+    * a target is reached only by a ``goal-<id>`` step of the current target stage, with
+      exactly the arguments of the exported step (the goal's objects, the pieces it makes
+      and, in a sequence, the stage and the next stage); a ``goal-`` step anywhere else, a
+      wrong piece, or a plain step where the target should be is refused;
+    * in a sequence a relation stage is left only by a ``pass-stage STAGE NEXT`` step taken
+      while its relations hold (the native planner passes it the moment it holds:
+      :class:`StageWalk`; ``crosscheck`` writes native plans with those steps);
+    * at the end the last stage is done: its ``goal-`` step was the last step, or its
+      relations hold.
+
+    Every step is simulated by :func:`secplan.sec.engine.try_action`, so a step the SEC
+    semantics does not afford fails with its layer and reason.
     """
+    from secplan.pddl.compile import compile_problem
+
     world = scene.world
     goal = _parse_goal(scene, goal, ontology)
-    names = scene_names(scene, goal)
+    problem = compile_problem(scene, goal, ontology, knowledge)
+    names = problem.names
+    stages = problem.stages
     labels: list[str] = []
-    calls = []
+    calls: list[tuple[int, str, object, list[str], tuple[str, ...]]] = []
     for k, (name, *args) in enumerate(steps, 1):
         if name.lower() == PASS_STAGE:
+            calls.append((len(labels) + 1, PASS_STAGE, None, [], tuple(a.lower() for a in args)))
             continue
-        is_goal = name.startswith("goal-")
+        is_goal = name.lower().startswith("goal-")
         aid = name[5:] if is_goal else name
         if aid not in ontology:
             raise InputError(f"plan step {k}: unknown action {name!r}")
@@ -146,66 +161,99 @@ def simulate_plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology,
                 raise InputError(f"plan step {k}: unknown object {a!r}")
             objs.append(names.scene(a))
         labels.append(f"{action.id}({', '.join(objs)})")
-        calls.append((action, objs, is_goal))
+        calls.append((len(labels), "goal" if is_goal else "step", action, objs,
+                      tuple(a.lower() for a in args)))
     out = Validation(False, labels)
     state = scene.state
-    walk = StageWalk(goal, world)
-    walk.settle(state)
-    if not calls and isinstance(walk.current, Goal):
-        out.step, out.reason = 1, "empty plan: it must end with the target action"
+    k = 0  # the current stage
+    n_real = len(labels)
+
+    def fail(step: int, reason: str) -> Validation:
+        out.step, out.reason = step, reason
         return out
-    for k, (action, objs, is_goal) in enumerate(calls, 1):
-        last = k == len(calls)
-        target = walk.is_target(action.id, objs) and (last or not walk.at_last or is_goal)
-        if is_goal and not target:
-            st = walk.current
-            if isinstance(st, RelationGoal):
-                unmet = ", ".join(map(str, relations_unmet(st, world, state)))
-                out.step, out.reason = k, f"stage {walk.k + 1} ({st}) does not hold yet: {unmet}"
-            else:
-                out.step, out.reason = k, f"the next target is {st}"
-            return out
-        if target and walk.at_last and not last:
-            out.step, out.reason = k, f"the target {walk.current} ends the plan; steps follow it"
-            return out
-        if last and walk.at_last and isinstance(walk.current, Goal) and not target:
-            out.step, out.reason = k, f"the last step must be the target {walk.current}"
-            return out
-        if not target and not action.intermediate:
-            out.step, out.reason = k, f"{action.id} is not an intermediate action"
-            return out
+
+    for step, kind, action, objs, args in calls:
+        cur = stages[k] if k < len(stages) else None
+        last_stage = k == len(stages) - 1
+        if kind == PASS_STAGE:
+            if cur is None or not isinstance(cur.goal, RelationGoal) or last_stage:
+                return fail(step, "pass-stage: the current stage is not a relation stage "
+                            "that a later stage follows")
+            want = (str(cur.obj).lower(), str(stages[k + 1].obj).lower())
+            if args != want:
+                return fail(step, f"pass-stage: expected 'pass-stage {want[0]} {want[1]}', "
+                            f"got {' '.join(args) or 'no arguments'!r}")
+            unmet = relations_unmet(cur.goal, world, state)
+            if unmet:
+                return fail(step, f"pass-stage: stage {k + 1} ({cur.goal}) does not hold yet: "
+                            + ", ".join(map(str, unmet)))
+            k += 1
+            continue
+        if kind == "goal":
+            if cur is None:
+                return fail(step, f"the target {stages[-1].goal} ends the plan; steps follow it")
+            if isinstance(cur.goal, RelationGoal):
+                unmet = relations_unmet(cur.goal, world, state)
+                if unmet:
+                    return fail(step, f"stage {k + 1} ({cur.goal}) does not hold yet: "
+                                + ", ".join(map(str, unmet)))
+                return fail(step, f"stage {k + 1} ({cur.goal}) holds but is left only by a "
+                            "pass-stage step")
+            if action.id != cur.goal.action.id or \
+                    list(objs) != [cur.goal.args[r] for r in cur.goal.action.args]:
+                return fail(step, f"the next target is {cur.goal}")
+            want = tuple(a.lower() for a in cur.step_args)
+            if args != want:
+                return fail(step, f"the target step of the exported problem is "
+                            f"'(goal-{action.id} {' '.join(want)})', got "
+                            f"'(goal-{action.id} {' '.join(args)})'")
+        else:
+            if cur is not None and isinstance(cur.goal, Goal) and step == n_real and last_stage:
+                same = action.id == cur.goal.action.id and \
+                    list(objs) == [cur.goal.args[r] for r in cur.goal.action.args]
+                return fail(step, f"the last step must be the target {cur.goal}, written "
+                            f"'(goal-{cur.goal.action.id} {' '.join(cur.step_args).lower()})'"
+                            + (" (this step lacks the 'goal-' prefix)" if same else ""))
+            if not action.intermediate:
+                return fail(step, f"{action.id} is not an intermediate action")
+            if len(args) != len(action.args):
+                return fail(step, f"{action.id} takes {len(action.args)} argument(s), got "
+                            f"{len(args)}")
         present = world.all_names(state)
         if any(o not in present for o in objs):
-            out.step, out.reason = k, "a piece cannot be an argument before it is made"
-            return out
-        args = {r: present.index(o) for r, o in zip(action.args, objs)}
-        if len(set(args.values())) != len(args):
-            out.step, out.reason = k, "roles need different objects"
-            return out
-        res = try_action(action, world, state, Analysis(state, world.supports), args, knowledge)
+            return fail(step, "a piece cannot be an argument before it is made")
+        bound = {r: present.index(o) for r, o in zip(action.args, objs)}
+        if len(set(bound.values())) != len(bound):
+            return fail(step, "roles need different objects")
+        res = try_action(action, world, state, Analysis(state, world.supports), bound, knowledge)
         if not res.ok:
-            out.step, out.reason = k, str(res.denial)
-            return out
+            return fail(step, str(res.denial))
         state = res.state
-        if target and walk.at_last:  # the last stage's target, the last step (checked above)
+        if kind == "goal":
+            k += 1
+        elif cur is None:
+            return fail(step, f"the target {stages[-1].goal} ends the plan; steps follow it")
+    end = n_real + 1
+    if k == len(stages):
+        if calls and calls[-1][1] == "goal":
             out.valid = True
             return out
-        if target:
-            walk.k += 1
-        walk.settle(state)
-    st = walk.current
-    if not walk.at_last:
-        out.step, out.reason = len(calls) + 1, f"the plan ends before stage {walk.k + 1}: {st}"
-    elif isinstance(st, RelationGoal):
+        return fail(end, "steps follow the last target")  # pragma: no cover (caught above)
+    st = stages[k].goal
+    if k < len(stages) - 1:
+        if isinstance(st, RelationGoal):
+            return fail(end, f"the plan ends in stage {k + 1} ({st}); a relation stage is left "
+                        f"only by a 'pass-stage {stages[k].obj} {stages[k + 1].obj}' step")
+        return fail(end, f"the plan ends before stage {k + 1}: {st}")
+    if isinstance(st, RelationGoal):
         unmet = relations_unmet(st, world, state)
         if unmet:
-            out.step = len(calls) + 1
-            out.reason = "the plan ends where " + ", ".join(map(str, unmet)) + " does not hold"
-        else:
-            out.valid = True
-    else:
-        out.step, out.reason = len(calls) + 1, f"the plan ends before the target {st}"
-    return out
+            return fail(end, "the plan ends where " + ", ".join(map(str, unmet)) + " does not hold")
+        out.valid = True
+        return out
+    if not calls:
+        return fail(1, f"empty plan: it must end with the target step goal-{st.action.id}")
+    return fail(end, f"the plan ends before the target {st}")
 
 
 def trace_problem(problem: Problem, steps: Sequence[Sequence[str]]) -> tuple[str, str]:

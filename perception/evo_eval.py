@@ -42,7 +42,7 @@ def evaluate_arrays(est: tuple, gt: tuple, *, rpe_delta: float = 1.0, align: boo
     from evo.core import filters, metrics, sync
 
     if not (rpe_delta > 0):
-        raise InputError(f"--rpe-delta: must be positive, got {rpe_delta}")
+        raise InputError(f"rpe_delta: must be positive, got {rpe_delta}")
     te, pe, Re = est
     tg, pg, Rg = gt
     a = _traj(np.asarray(te, float), np.asarray(pe, float), np.asarray(Re, float))
@@ -59,7 +59,7 @@ def evaluate_arrays(est: tuple, gt: tuple, *, rpe_delta: float = 1.0, align: boo
         try:
             a.align(b, correct_scale=False)
         except GeometryException as exc:
-            raise InputError(f"--align: cannot align these trajectories ({exc})") from None
+            raise InputError(f"align: cannot align these trajectories ({exc})") from None
     pair = (b, a)
     ape = metrics.APE(metrics.PoseRelation.translation_part)
     ape.process_data(pair)

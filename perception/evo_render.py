@@ -280,7 +280,7 @@ def render_sequence(
     sc = make_scenario(scenario, seed=seed) if isinstance(scenario, str) else scenario
     if frames is not None:
         if int(frames) < 1:
-            raise InputError(f"--frames: must be >= 1, got {frames}")
+            raise InputError(f"frames: must be >= 1, got {frames}")
         sc.trajectory.duration = min(sc.trajectory.duration, (int(frames) - 1) / sc.fps)
     if noise_sigma < 0 or not (0 <= salt_pepper < 1):
         raise InputError("noise: sigma must be >= 0 and salt-and-pepper fraction in [0, 1)")

@@ -38,16 +38,16 @@ def parse_fault(text: str, objects: list[str]) -> Fault:
     """``miss-cut-piece``, ``drop:OBJECT``, ``push:OBJECT`` or ``unreachable:OBJECT``."""
     kind, _, obj = text.partition(":")
     if kind not in KINDS:
-        raise InputError(f"--inject: unknown fault {kind!r}; choose miss-cut-piece, drop:OBJECT, "
+        raise InputError(f"fault: unknown fault {kind!r}; choose miss-cut-piece, drop:OBJECT, "
                          "push:OBJECT or unreachable:OBJECT")
     if kind == "miss-cut-piece":
         if obj:
-            raise InputError("--inject: miss-cut-piece takes no object")
+            raise InputError("fault: miss-cut-piece takes no object")
         return Fault(kind)
     if not obj:
-        raise InputError(f"--inject: {kind} needs an object, e.g. {kind}:red_apple")
+        raise InputError(f"fault: {kind} needs an object, e.g. {kind}:red_apple")
     if obj not in objects:
-        raise InputError(f"--inject: unknown object {obj!r}; the scene has {', '.join(objects)}")
+        raise InputError(f"fault: unknown object {obj!r}; the scene has {', '.join(objects)}")
     return Fault(kind, obj)
 
 

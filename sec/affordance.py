@@ -62,9 +62,9 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
     world, state = scene.world, scene.state
     m = scene.index(main, what="main object")
     if world.is_support(m):
-        raise InputError(f"--main: {main!r} is a support; supports do not move and cannot be main")
+        raise InputError(f"main: {main!r} is a support; supports do not move and cannot be main")
     if state.absent >> m & 1:
-        raise InputError(f"--main: {main!r} is absent from the scene")
+        raise InputError(f"main: {main!r} is absent from the scene")
     p = scene.index(primary, what="primary object") if primary else None
     s = scene.index(secondary, what="secondary object") if secondary else None
     an = Analysis(state, world.supports)

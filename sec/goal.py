@@ -53,10 +53,10 @@ class Goal:
 
 
 def parse_goal(text: str, ontology: Ontology, names: list[str] | None = None,
-               supports: set[str] | None = None, *, field: str = "--goal") -> Goal:
+               supports: set[str] | None = None, *, field: str = "goal") -> Goal:
     """Parse and check a target-action goal against the ontology (and the scene's names).
 
-    ``field`` names where the text came from in error messages (``--goal``, ``goal``).
+    ``field`` names where the text came from in error messages (``goal`` by default; the CLI maps it to ``--goal``).
     """
     if not isinstance(text, str) or not text.strip():
         raise InputError(f"{field}: empty goal; write e.g. 'put_on_top(cutting_board, plate)'")
@@ -64,7 +64,10 @@ def parse_goal(text: str, ontology: Ontology, names: list[str] | None = None,
     if not m:
         raise InputError(f"{field}: cannot read {text!r}; write ACTION(OBJECT, ...), "
                          "e.g. 'put_on_top(cutting_board, plate)'")
-    action = ontology.get(m.group(1))
+    try:
+        action = ontology.get(m.group(1))
+    except InputError as exc:
+        raise InputError(f"{field}: {exc}") from None
     inner = m.group(2).strip()
     parts = [p.strip() for p in inner.split(",")] if inner else []
     if any(not p for p in parts):
@@ -192,7 +195,7 @@ def _relation_name(text: str) -> tuple[str, bool, str] | None:
 
 
 def parse_relation(text: str, names: Sequence[str] | None = None, *,
-                   field: str = "--goal") -> Relation:
+                   field: str = "goal") -> Relation:
     """Parse one literal such as ``not on(cup, plate)``."""
     found = _relation_name(text)
     if found is None:
@@ -222,7 +225,7 @@ def pieces_made(goal: Goal) -> list[str]:
 
 
 def parse_goal_spec(spec: Any, ontology: Ontology, names: Sequence[str] | None = None,
-                    supports: set[str] | None = None, *, field: str = "--goal") -> AnyGoal:
+                    supports: set[str] | None = None, *, field: str = "goal") -> AnyGoal:
     """Read any goal form (module docstring): a string, or a YAML list of stages.
 
     A single target action gives a :class:`Goal`, a single set of relations a

@@ -127,25 +127,139 @@ def schema_path() -> Path:
     return Path(str(resources.files("secplan.ontology").joinpath("actions.schema.json")))
 
 
-def _validate_schema(data: Any, source: str) -> None:
+def _field(path: Sequence[Any]) -> str:
+    """``actions[3].structure_pre.main`` for a JSON path (``document`` for the root)."""
+    text = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in path).lstrip(".")
+    return text or "document"
+
+
+def _kind_of(value: Any) -> str:
+    """A short English name of a YAML value's type, for messages."""
+    if value is None:
+        return "nothing (null)"
+    if isinstance(value, bool):
+        return f"a boolean ({str(value).lower()})"
+    if isinstance(value, int):
+        return f"a number ({value})"
+    if isinstance(value, float):
+        return f"a number ({value})"
+    if isinstance(value, str):
+        return f"a string ({value[:40]!r})"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return type(value).__name__
+
+
+_TYPE_WORDS = {"object": "a mapping", "array": "a list", "string": "a string",
+               "integer": "a whole number", "boolean": "true or false", "number": "a number"}
+_PATTERN_WORDS = {
+    "^[a-z][a-z0-9_]*$": "a name of lower-case letters, digits and '_' starting with a letter",
+    "^[a-z][a-z0-9_]*-[a-z][a-z0-9_]*$": "a role pair ROLE-ROLE, e.g. hand-main",
+}
+BINDING_WORDS = ("'arg', 'arg_or_support' or a one-key mapping {KIND: ROLE} with KIND one of "
+                 "rests_on, touching, ground, contents, new")
+#: the largest action number: a PDDL step costs 1000 + number (secplan.pddl.compile), so a
+#: plan's cost divided by 1000 is its length only while numbers stay below 1000
+MAX_NUMBER = 999
+
+
+def _human(err: Any, marks: yamlio.Marks | None, source: str) -> list[tuple[str, str]]:
+    """One or more ``(where, message)`` for a jsonschema error, in words a user can act on."""
+    path = list(err.absolute_path)
+    field = _field(path)
+    inst = err.instance
+    v = err.validator
+
+    def at(p: Sequence[Any], key: bool = False) -> str:
+        if marks is None:
+            return source
+        return marks.key(tuple(p)) if key else marks.value(tuple(p))
+
+    if v == "additionalProperties" and isinstance(inst, dict):
+        known = list(err.schema.get("properties", {}))
+        extras = [k for k in inst if k not in known]
+        return [(at(path + [k], key=True),
+                 f"{_field(path + [k])}: unknown field {k!r}" + suggest(str(k), known)
+                 + ("" if suggest(str(k), known) else f"; the fields are {', '.join(known)}"))
+                for k in extras]
+    if v == "required" and isinstance(inst, dict):
+        return [(at(path), f"{field}: missing field {k!r}")
+                for k in err.validator_value if k not in inst]
+    if "propertyNames" in err.schema_path and isinstance(inst, str):
+        words = _PATTERN_WORDS.get(err.validator_value, f"a key matching {err.validator_value}")
+        return [(at(path + [inst], key=True), f"{_field(path + [inst])}: the key {inst!r} is not {words}")]
+    if v == "type":
+        want = err.validator_value
+        want = " or ".join(_TYPE_WORDS.get(t, t) for t in (want if isinstance(want, list) else [want]))
+        return [(at(path), f"{field}: expected {want}, got {_kind_of(inst)}")]
+    if v == "enum":
+        choices = ", ".join(str(c).lower() if isinstance(c, bool) else str(c) for c in err.validator_value)
+        hint = suggest(inst, [str(c) for c in err.validator_value]) if isinstance(inst, str) else ""
+        return [(at(path), f"{field}: {inst!r} is not one of {choices}{hint}")]
+    if v == "pattern":
+        if "row" in err.schema_path or err.validator_value.startswith("^\\s*[TNA"):
+            words = "a row of T, N, A or * separated by spaces, e.g. 'N T N'"
+        elif "primitive" in str(list(err.schema_path)) or "\\(" in err.validator_value:
+            words = "a movement primitive such as 'move(main, approach)'"
+        else:
+            words = _PATTERN_WORDS.get(err.validator_value, f"text matching {err.validator_value}")
+        return [(at(path), f"{field}: {inst!r} is not {words}")]
+    if v == "minimum":
+        return [(at(path), f"{field}: {inst} is below the minimum {err.validator_value}")]
+    if v == "maximum":
+        why = (" (a PDDL step costs 1000 + number, and a plan's cost divided by 1000 must be "
+               "its length)") if path and path[-1] == "number" else ""
+        return [(at(path), f"{field}: {inst} is above the maximum {err.validator_value}{why}")]
+    if v in ("minItems", "maxItems") and isinstance(inst, list):
+        n = err.validator_value
+        if err.schema.get("minItems") == err.schema.get("maxItems"):
+            return [(at(path), f"{field}: expected {n} marks (structures 1, 2, 3), got {len(inst)}")]
+        return [(at(path), f"{field}: expected {'at least' if v == 'minItems' else 'at most'} {n} "
+                 f"entries, got {len(inst)}")]
+    if v in ("minProperties", "maxProperties") and isinstance(inst, dict):
+        return [(at(path), f"{field}: expected {'at least' if v == 'minProperties' else 'at most'} "
+                 f"{err.validator_value} key(s), got {len(inst)}")]
+    if v == "oneOf" and len(path) >= 2 and path[-2] == "roles":
+        hint = ""
+        if isinstance(inst, str):
+            hint = suggest(inst, ["arg", "arg_or_support"])
+        elif isinstance(inst, dict) and len(inst) == 1:
+            (k,) = inst
+            hint = suggest(str(k), list(BINDING_KINDS))
+        return [(at(path), f"{field}: expected {BINDING_WORDS}, got {_kind_of(inst)}{hint}")]
+    message = " ".join(err.message.split())
+    return [(at(path), f"{field}: {message if len(message) < 160 else message[:160] + '...'}")]
+
+
+def schema_problems(data: Any, source: str, marks: yamlio.Marks | None = None) -> list[tuple[str, str]]:
+    """Every JSON-Schema problem of an ontology document as ``(file:line:col, message)``,
+    in file order."""
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(_schema())
-    errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
-    if errors:
-        err = errors[0]
-        path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.absolute_path)
-        where = source
-        if isinstance(data, dict) and len(err.absolute_path) >= 2 and err.absolute_path[0] == "actions":
-            idx = err.absolute_path[1]
-            try:
-                aid = data["actions"][idx].get("id")
-            except (AttributeError, IndexError, KeyError):
-                aid = None
-            if aid:
-                where = yamlio.line_of(source, f"id: {aid}")
-        message = err.message if len(err.message) < 200 else err.message[:200] + "..."
-        raise InputError(f"{path.lstrip('.') or 'document'}: {message}", where=where)
+    out: list[tuple[str, str]] = []
+    for err in validator.iter_errors(data):
+        out += _human(err, marks, source)
+    return sorted(out, key=lambda wm: _order(wm[0]))
+
+
+def _order(where: str) -> tuple[int, int]:
+    parts = where.rsplit(":", 2)
+    try:
+        return int(parts[-2]), int(parts[-1])
+    except (ValueError, IndexError):
+        return 0, 0
+
+
+def _validate_schema(data: Any, source: str, marks: yamlio.Marks | None = None) -> None:
+    problems = schema_problems(data, source, marks)
+    if problems:
+        where, message = problems[0]
+        more = f" (and {len(problems) - 1} more problem(s); run 'secplan ontology lint {source}')" \
+            if len(problems) > 1 else ""
+        raise InputError(message + more, where=where)
 
 
 def _parse_action(entry: Mapping[str, Any], where: str) -> Action:
@@ -287,17 +401,33 @@ def _norm(name: str) -> str:
 
 
 def _read(path: str | Path | None, text: str | None = None) -> tuple[dict, str]:
+    data, source, _ = read_with_marks(path, text)
+    return data, source
+
+
+def read_with_marks(path: str | Path | None, text: str | None = None
+                    ) -> tuple[dict, str, yamlio.Marks]:
+    """Read one ontology file (None: the built-in) and check it against the schema.
+
+    Returns the data, its source name and the :class:`~secplan.sec.yamlio.Marks` of its
+    values. An unreadable or empty file, or one that is not a mapping, is an InputError.
+    """
     if path is None:
         res = resources.files("secplan.ontology").joinpath("actions.yaml")
         source = "ontology/actions.yaml"
-        data = yamlio.loads(res.read_text("utf-8"), source=source)
+        data, marks = yamlio.loads_with_marks(res.read_text("utf-8"), source=source)
     else:
         source = str(path)
-        data = yamlio.load_file(path) if text is None else yamlio.loads(text, source)
+        data, marks = (yamlio.load_file_with_marks(path) if text is None
+                       else yamlio.loads_with_marks(text, source))
+    if data is None:
+        raise InputError("the file is empty; an ontology file is a mapping with an 'actions' "
+                         "list", where=source)
     if not isinstance(data, dict):
-        raise InputError("an ontology file must be a mapping with an 'actions' list", where=source)
-    _validate_schema(data, source)
-    return data, source
+        raise InputError("an ontology file must be a mapping with an 'actions' list",
+                         where=marks.value(()))
+    _validate_schema(data, source, marks)
+    return data, source, marks
 
 
 def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool = True) -> Ontology:

@@ -150,7 +150,7 @@ def resolve_stages(goal: AnyGoal, world: World, initial: State, facts: OntologyF
 
     def idx(name: str, where: str) -> int:
         if name not in index:
-            raise InputError(f"--goal: {where} names {name!r}, which is neither in the scene nor "
+            raise InputError(f"goal: {where} names {name!r}, which is neither in the scene nor "
                              "made by an earlier stage")
         return index[name]
 

@@ -98,12 +98,81 @@ class _Loader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
-def loads(text: str, source: str = "<string>") -> Any:
-    """Parse YAML text safely; errors name ``source:line:column``."""
+class Marks:
+    """Where each value of a loaded document was written: ``file:line:column`` by path.
+
+    A path is the tuple of keys and indexes from the document's root, e.g.
+    ``("actions", 3, "structure_pre", "main")``. :meth:`value` is the mark of the value,
+    :meth:`key` the mark of the mapping key that names it (where a misspelt field is); a path
+    that was not written (an inherited or missing field) gets the mark of its nearest
+    written ancestor.
+    """
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self._value: dict[tuple, tuple[int, int]] = {}
+        self._key: dict[tuple, tuple[int, int]] = {}
+
+    def _fmt(self, table: dict[tuple, tuple[int, int]], path: tuple) -> str:
+        p = tuple(path)
+        while p:
+            if p in table:
+                line, col = table[p]
+                return f"{self.source}:{line}:{col}"
+            p = p[:-1]
+        if () in self._value:
+            line, col = self._value[()]
+            return f"{self.source}:{line}:{col}"
+        return self.source
+
+    def value(self, path: tuple = ()) -> str:
+        """``file:line:column`` of the value at ``path`` (or its nearest written ancestor)."""
+        return self._fmt(self._value, path)
+
+    def key(self, path: tuple) -> str:
+        """``file:line:column`` of the key naming ``path`` (the value's mark for list items)."""
+        p = tuple(path)
+        if p in self._key:
+            line, col = self._key[p]
+            return f"{self.source}:{line}:{col}"
+        return self._fmt(self._value, p)
+
+    def has(self, path: tuple) -> bool:
+        """Whether ``path`` was written in this document."""
+        return tuple(path) in self._value
+
+    def record(self, root: yaml.Node) -> None:
+        """Collect the marks of ``root``'s tree (a node reached twice through aliases once)."""
+        seen: set[int] = set()
+        stack: list[tuple[yaml.Node, tuple]] = [(root, ())]
+        while stack:
+            node, path = stack.pop()
+            self._value.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+            if id(node) in seen:
+                continue
+            seen.add(id(node))
+            if isinstance(node, yaml.SequenceNode):
+                for i, child in enumerate(node.value):
+                    stack.append((child, path + (i,)))
+            elif isinstance(node, yaml.MappingNode):
+                for k, v in node.value:
+                    if isinstance(k, yaml.ScalarNode):
+                        kp = path + (k.value,)
+                        self._key.setdefault(kp, (k.start_mark.line + 1, k.start_mark.column + 1))
+                        stack.append((v, kp))
+
+
+def _parse(text: str, source: str, marks: Marks | None) -> Any:
     if len(text.encode("utf-8", errors="replace")) > MAX_BYTES:
         raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=source)
+    loader = _Loader(text)
     try:
-        return yaml.load(text, Loader=_Loader)
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        if marks is not None:
+            marks.record(node)
+        return loader.construct_document(node)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
@@ -112,11 +181,24 @@ def loads(text: str, source: str = "<string>") -> Any:
     except RecursionError:
         raise InputError("invalid YAML: nested too deeply", where=source) from None
     except yaml.YAMLError as exc:
-        raise InputError(f"invalid YAML: {exc}", where=source) from None
+        raise InputError(f"invalid YAML: {' '.join(str(exc).split())}", where=source) from None
+    finally:
+        loader.dispose()
 
 
-def load_file(path: str | os.PathLike[str]) -> Any:
-    """Read and parse a YAML file safely."""
+def loads(text: str, source: str = "<string>") -> Any:
+    """Parse YAML text safely; errors name ``source:line:column``."""
+    return _parse(text, source, None)
+
+
+def loads_with_marks(text: str, source: str = "<string>") -> tuple[Any, Marks]:
+    """:func:`loads`, plus the :class:`Marks` of every value (for messages naming lines)."""
+    marks = Marks(source)
+    return _parse(text, source, marks), marks
+
+
+def read_text(path: str | os.PathLike[str]) -> str:
+    """The UTF-8 text of a user's YAML file; every way it cannot be read is an InputError."""
     p = Path(path)
     try:
         size = p.stat().st_size
@@ -129,10 +211,25 @@ def load_file(path: str | os.PathLike[str]) -> Any:
     if size > MAX_BYTES:
         raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=str(p))
     try:
-        text = p.read_text(encoding="utf-8")
+        data = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read: {(exc.strerror or str(exc)).lower()}", where=str(p)) from None
+    if b"\0" in data:
+        raise InputError("a binary file, expected YAML text", where=str(p))
+    try:
+        return data.decode("utf-8")
     except UnicodeDecodeError:
         raise InputError("not a UTF-8 text file", where=str(p)) from None
-    return loads(text, source=str(p))
+
+
+def load_file(path: str | os.PathLike[str]) -> Any:
+    """Read and parse a YAML file safely."""
+    return loads(read_text(path), source=str(path))
+
+
+def load_file_with_marks(path: str | os.PathLike[str]) -> tuple[Any, Marks]:
+    """:func:`load_file`, plus the :class:`Marks` of every value."""
+    return loads_with_marks(read_text(path), source=str(path))
 
 
 def line_of(path: str, text_key: str) -> str:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 from collections.abc import Callable, Sequence
 from importlib import metadata
@@ -116,7 +117,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(func(args) or 0)
     except InputError as exc:
-        print(f"secplan: error: {exc}", file=sys.stderr)
+        print(f"secplan: error: {cli_message(str(exc), args)}", file=sys.stderr)
         return exc.exit_code
     except ModuleNotFoundError as exc:
         top = (exc.name or "").split(".")[0]
@@ -134,6 +135,45 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as exc:
+        # a file the user named that cannot be read (permission, a folder, an I/O error)
+        # and that no loader turned into an InputError: still bad input, one line, exit 2
+        if exc.filename is None:
+            raise
+        reason = (exc.strerror or type(exc).__name__).lower()
+        print(f"secplan: error: {exc.filename}: cannot read or write: {reason}", file=sys.stderr)
+        return 2
+
+
+#: library argument names (as the Python API raises them: ``goal: ...``) -> CLI flag
+LIBRARY_ARGUMENTS = {
+    "goal": ("goal", "--goal"),
+    "main": ("main", "--main"),
+    "planner": ("planners", "--planners"),
+    "jobs": ("jobs", "--jobs"),
+    "frames": ("frames", "--frames"),
+    "rpe_delta": ("rpe_delta", "--rpe-delta"),
+    "align": ("align", "--align"),
+    "fault": ("inject", "--inject"),
+}
+_ARGUMENT_PREFIX = re.compile(r"^([a-z_]+)(?=(?: stage \d+)?: )")
+
+
+def cli_message(message: str, args: argparse.Namespace) -> str:
+    """Name the CLI flag in an error the library raised about one of its arguments.
+
+    The Python API names its own parameters (``secplan.plan(..., goal=...)`` raises
+    ``goal: ...``); when the command line gave that value through a flag (the namespace has
+    it, not ``None``) the message says ``--goal: ...`` instead. A value that came from a file
+    (a scene's ``goal:``) keeps the library's name.
+    """
+    m = _ARGUMENT_PREFIX.match(message)
+    if not m or m.group(1) not in LIBRARY_ARGUMENTS:
+        return message
+    dest, flag = LIBRARY_ARGUMENTS[m.group(1)]
+    if getattr(args, dest, None) is None:
+        return message
+    return flag + message[m.end():]
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -51,7 +51,7 @@ def test_unknown_type_missing_and_corrupt_files(tmp_path):
     with pytest.raises(InputError, match="empty"):
         read_cloud(tmp_path / "empty.ply")
     (tmp_path / "junk.ply").write_bytes(b"this is not a ply file at all")
-    with pytest.raises(InputError, match="no points"):
+    with pytest.raises(InputError, match="not a PLY file"):
         read_cloud(tmp_path / "junk.ply")
 
 

@@ -124,18 +124,28 @@ def test_a_piece_named_like_a_scene_object_is_an_input_error(ontology, write):
 SEQ = "on(red_apple, plate); put_on_top(green_apple, red_apple)"
 
 
+P01 = (PASS_STAGE, "stage0", "stage1")
+
+
 @pytest.mark.parametrize("steps,valid,reason", [
-    ([("put_on_top", "red_apple", "plate"), (PASS_STAGE, "stage0", "stage1"),
+    ([("put_on_top", "red_apple", "plate"), P01,
       ("goal-put_on_top", "green_apple", "red_apple", "stage1", "stage2")], True, ""),
-    # pass-stage is bookkeeping: the replay passes the stage itself; a plain last step is the target
-    ([("put_on_top", "red_apple", "plate"), ("put_on_top", "green_apple", "red_apple")], True, ""),
+    # a plan of the exported problem: the relation stage is left by pass-stage, the target is
+    # a goal- step with the stage arguments
+    ([("put_on_top", "red_apple", "plate"), ("put_on_top", "green_apple", "red_apple")], False,
+     "pass-stage stage0 stage1"),
+    ([("put_on_top", "red_apple", "plate"), P01,
+      ("goal-put_on_top", "green_apple", "red_apple")], False,
+     "(goal-put_on_top green_apple red_apple stage1 stage2)"),
     ([("goal-put_on_top", "green_apple", "red_apple", "stage1", "stage2")], False, "does not hold yet"),
-    ([("put_on_top", "red_apple", "plate")], False, "ends before the target put_on_top"),
+    ([P01], False, "does not hold yet"),
+    ([("put_on_top", "red_apple", "plate"), P01], False, "ends before the target put_on_top"),
     ([("put_on_top", "red_apple", "table"), ("put_on_top", "green_apple", "red_apple")], False,
-     "ends before stage 1: on(red_apple, plate)"),
-    ([("put_on_top", "red_apple", "plate"), ("put_on_top", "green_apple", "table")], False,
+     "ends in stage 1 (on(red_apple, plate))"),
+    ([("put_on_top", "red_apple", "plate"), P01, ("put_on_top", "green_apple", "table")], False,
      "last step must be the target put_on_top(green_apple, red_apple)"),
-    ([("put_on_top", "red_apple", "plate"), ("goal-put_on_top", "green_apple", "red_apple"),
+    ([("put_on_top", "red_apple", "plate"), P01,
+      ("goal-put_on_top", "green_apple", "red_apple", "stage1", "stage2"),
       ("put_on_top", "green_apple", "table")], False, "ends the plan"),
 ])
 def test_sequence_plans_are_replayed_stage_by_stage(example, ontology, steps, valid, reason):
@@ -153,7 +163,8 @@ def test_targets_come_in_order_and_pieces_only_once_made(example, ontology):
     v = simulate_plan(s, goal, ontology, [("put_on_top", "cucumber_piece1", "table"),
                                           ("goal-cut", "cucumber", "knife", "cucumber_piece1")])
     assert not v.valid and v.step == 1 and "before it is made" in v.reason
-    v = simulate_plan(s, goal, ontology, [("goal-cut", "cucumber", "knife", "cucumber_piece1")])
+    v = simulate_plan(s, goal, ontology, [("goal-cut", "cucumber", "knife", "cucumber_piece1",
+                                           "stage0", "stage1")])
     assert not v.valid and "ends before" in v.reason
 
 

@@ -111,7 +111,7 @@ def test_metrics_of_a_shifted_trajectory():
     assert m["final_displacement"] == pytest.approx(0.5)
     assert m["rpe_rmse"] == pytest.approx(0.0, abs=1e-9)
     assert m["path_length"] == pytest.approx(9.9)
-    with pytest.raises(InputError, match="--align"):  # a straight line has no unique alignment
+    with pytest.raises(InputError, match="^align: "):  # a straight line has no unique alignment
         evaluate_arrays((t, p + [0, 0.3, 0.4], R), (t, p, R), align=True)
     curve = np.stack([np.cos(t), np.sin(t), 0.1 * t], 1)
     assert evaluate_arrays((t, curve + [0, 0.3, 0.4], R), (t, curve, R), align=True)["ape_rmse"] < 1e-9

@@ -127,5 +127,5 @@ def test_cli_json_and_record(tmp_path, capsys):
 def test_cli_exit_codes(capsys):
     assert _cli(["run", str(EXAMPLES / "board_onto_plate.yaml"), "--inject", "unreachable:plate"]) == 1
     assert "unreachable" in capsys.readouterr().out
-    with pytest.raises(InputError, match="--inject"):
+    with pytest.raises(InputError, match="^fault: "):
         _cli(["run", str(EXAMPLES / "board_onto_plate.yaml"), "--inject", "drop:unicorn"])
