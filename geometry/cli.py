@@ -244,8 +244,10 @@ def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float
 
 
 def _cmd_perceive(args) -> int:
-    from secplan.atomic import write_text
+    from secplan.atomic import check_writable, write_text
 
+    if args.output:
+        check_writable(args.output)  # a bad -o FILE fails before the clouds are read
     result = _with_progress(lambda cb: perceive_directory(
         args.source, radius=args.radius, voxel=args.voxel, method=args.method, progress=cb))
     for w in result.warnings:

@@ -187,7 +187,12 @@ def _validate(args) -> int:
 
     onto, kn, scene, goal = _load(args, args.scene, args.goal)
     steps = read_plan_file(args.plan)
-    v = simulate_plan(scene, goal, onto, steps, kn)
+    try:
+        v = simulate_plan(scene, goal, onto, steps, kn)
+    except InputError as exc:  # a step naming what the problem lacks: the plan file's fault
+        if exc.where is not None or str(exc).startswith("goal"):
+            raise
+        raise InputError(str(exc), where=args.plan) from None
     if args.json:
         print(json.dumps({"valid": v.valid, "steps": v.steps, "failing_step": v.step,
                           "reason": v.reason}, indent=2))

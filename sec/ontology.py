@@ -33,6 +33,11 @@ REQUIRED_FIELDS = (
 )
 
 
+#: every field an action entry may have (the schema's ``properties`` of an action)
+ACTION_FIELDS = REQUIRED_FIELDS + ("aliases", "goal", "category", "example", "intermediate",
+                                   "needs_knowledge", "primitives")
+
+
 @dataclass(frozen=True)
 class Binding:
     """How a role gets its objects: named by the goal (``arg``) or derived from the scene."""
@@ -236,13 +241,19 @@ def _human(err: Any, marks: yamlio.Marks | None, source: str) -> list[tuple[str,
 def schema_problems(data: Any, source: str, marks: yamlio.Marks | None = None) -> list[tuple[str, str]]:
     """Every JSON-Schema problem of an ontology document as ``(file:line:col, message)``,
     in file order."""
+    return [(w, m) for _, w, m in schema_problems_at(data, source, marks)]
+
+
+def schema_problems_at(data: Any, source: str, marks: yamlio.Marks | None = None
+                       ) -> list[tuple[tuple, str, str]]:
+    """:func:`schema_problems` with the JSON path of each: ``(path, where, message)``."""
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(_schema())
-    out: list[tuple[str, str]] = []
+    out: list[tuple[tuple, str, str]] = []
     for err in validator.iter_errors(data):
-        out += _human(err, marks, source)
-    return sorted(out, key=lambda wm: _order(wm[0]))
+        out += [(tuple(err.absolute_path), w, m) for w, m in _human(err, marks, source)]
+    return sorted(out, key=lambda pwm: _order(pwm[1]))
 
 
 def _order(where: str) -> tuple[int, int]:
@@ -312,53 +323,67 @@ def _parse_action(entry: Mapping[str, Any], where: str) -> Action:
 
 def check_action(action: Action) -> list[str]:
     """Structural checks of one action that the schema cannot express; returns messages."""
-    problems: list[str] = []
+    return [message for _, message in check_action_at(action)]
+
+
+def check_action_at(action: Action) -> list[tuple[tuple, str]]:
+    """:func:`check_action` with the field each problem is about: ``(path, message)``, the
+    path relative to the action's entry (``("sec", "hand-main")``, ``("args",)``; ``()``
+    for the action as a whole), so that lint can point at the line."""
+    problems: list[tuple[tuple, str]] = []
     aid = action.id
     names = set(action.roles) | {HAND}
     if "main" not in action.roles or action.roles["main"].kind != "arg":
-        problems.append(f"{aid}: role 'main' must exist and be bound as 'arg'")
+        problems.append((("roles",), f"{aid}: role 'main' must exist and be bound as 'arg'"))
     if action.args and action.args[0] != "main":
-        problems.append(f"{aid}: args must start with main")
+        problems.append((("args",), f"{aid}: args must start with main"))
     for arg in action.args:
         if arg not in action.roles:
-            problems.append(f"{aid}: args names undeclared role {arg!r}")
+            problems.append((("args",), f"{aid}: args names undeclared role {arg!r}"
+                             + suggest(arg, sorted(action.roles))))
         elif not action.roles[arg].is_arg:
-            problems.append(f"{aid}: role {arg!r} is in args but bound as {action.roles[arg].kind}")
+            problems.append((("roles", arg), f"{aid}: role {arg!r} is in args but bound as "
+                             f"{action.roles[arg].kind}"))
     for role, b in action.roles.items():
         if b.is_arg and role not in action.args:
-            problems.append(f"{aid}: role {role!r} is bound as arg but missing from args")
+            problems.append((("roles", role), f"{aid}: role {role!r} is bound as arg but missing from args"))
         if b.of is not None and b.of not in action.roles:
-            problems.append(f"{aid}: role {role!r} refers to undeclared role {b.of!r}")
+            problems.append((("roles", role), f"{aid}: role {role!r} refers to undeclared role {b.of!r}"
+                             + suggest(b.of, sorted(action.roles))))
     lengths = {len(r.symbols) for r in action.rows}
     if len(lengths) > 1:
-        problems.append(f"{aid}: SEC rows have different numbers of keyframes {sorted(lengths)}")
+        problems.append((("sec",), f"{aid}: SEC rows have different numbers of keyframes {sorted(lengths)}"))
     for row in action.rows:
         for r in (row.a, row.b):
             if r not in names:
-                problems.append(f"{aid}: SEC row {row.a}-{row.b} names undeclared role {r!r}"
-                                + suggest(r, sorted(names)))
+                problems.append((("sec", f"{row.a}-{row.b}"), f"{aid}: SEC row {row.a}-{row.b} names "
+                                 f"undeclared role {r!r}" + suggest(r, sorted(names))))
         if row.a == row.b:
-            problems.append(f"{aid}: SEC row {row.a}-{row.b} relates a role to itself")
+            problems.append((("sec", f"{row.a}-{row.b}"), f"{aid}: SEC row {row.a}-{row.b} relates a role to itself"))
         if row.last == "*":
-            problems.append(f"{aid}: SEC row {row}: the last keyframe is the effect and cannot be '*'")
+            problems.append((("sec", f"{row.a}-{row.b}"),
+                             f"{aid}: SEC row {row}: the last keyframe is the effect and cannot be '*'"))
         if row.involves_hand:
             if row.first != "N" or row.last != "N" or "T" not in row.symbols:
-                problems.append(f"{aid}: SEC row {row}: the hand touches nothing at the start and "
-                                "end and something in between (thesis Sec. 3.2.1)")
+                problems.append((("sec", f"{row.a}-{row.b}"), f"{aid}: SEC row {row}: the hand touches "
+                                 "nothing at the start and end and something in between "
+                                 "(thesis Sec. 3.2.1)"))
     hand_rows = [r for r in action.rows if r.involves_hand]
     touched = {r.b if r.a == HAND else r.a for r in hand_rows}
     if "main" not in touched and not (touched & {r for r, b in action.roles.items() if r == "tool"}):
-        problems.append(f"{aid}: the hand must touch main (or a tool) during the action")
+        problems.append((("sec",), f"{aid}: the hand must touch main (or a tool) during the action"))
     for role in action.structure_pre:
         if role not in action.roles:
-            problems.append(f"{aid}: structure_pre names undeclared role {role!r}")
+            problems.append((("structure_pre", role), f"{aid}: structure_pre names undeclared role {role!r}"
+                             + suggest(role, sorted(action.roles))))
     changes = any(r.first != r.last and not r.involves_hand for r in action.rows)
     if changes != action.changes_structure:
-        problems.append(f"{aid}: changes_structure is {action.changes_structure} but the SEC "
-                        f"template {'changes' if changes else 'does not change'} the SEM "
-                        "between the first and last keyframe")
+        problems.append((("changes_structure",), f"{aid}: changes_structure is "
+                         f"{action.changes_structure} but the SEC template "
+                         f"{'changes' if changes else 'does not change'} the SEM between the "
+                         "first and last keyframe"))
     if action.intermediate and not action.changes_structure:
-        problems.append(f"{aid}: intermediate actions must change structure (Sec. 3.2.6)")
+        problems.append((("intermediate",), f"{aid}: intermediate actions must change structure (Sec. 3.2.6)"))
     return problems
 
 
@@ -447,14 +472,23 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
         where[e["id"]] = _builtin_line(e["id"])
     sources = [base_src]
     for path in overlays or []:
-        data, src = _read(path)
+        data, src, marks = read_with_marks(path)
         sources.append(src)
-        for e in data["actions"]:
+        mine: dict[str, str] = {}
+        for i, e in enumerate(data["actions"]):
             aid = e["id"]
+            here = marks.value(("actions", i, "id"))
+            if aid in mine:
+                raise InputError(f"duplicate id {aid!r} (first at {mine[aid]}); give each "
+                                 "action once per file", where=here)
+            mine[aid] = here
             merged = dict(entries.get(aid, {}))
+            missing = [f for f in REQUIRED_FIELDS if f not in merged and f not in e]
+            if missing:
+                raise InputError(new_action_message(aid, missing, list(entries)), where=here)
             merged.update(e)
             entries[aid] = merged
-            where[aid] = yamlio.line_of(src, f"id: {aid}")
+            where[aid] = here
     actions = [_parse_action(e, where[aid]) for aid, e in entries.items()]
     numbers: dict[int, str] = {}
     for a in actions:
@@ -469,6 +503,16 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
             if problems:
                 raise InputError(problems[0], where=a.source)
     return onto
+
+
+def new_action_message(aid: str, missing: Sequence[str], known: Sequence[str]) -> str:
+    """Message for an overlay entry with a new id that lacks required fields: most often a
+    misspelt id meant to override an existing action (``put_on_topp``)."""
+    text = f"new action {aid!r} lacks field(s) {', '.join(missing)}"
+    hint = suggest(aid, list(known))
+    if hint:
+        text += f"{hint}; an entry with an existing id overrides only the fields it gives"
+    return text
 
 
 def _builtin_path() -> str:

@@ -113,9 +113,44 @@ def _check_name(name: Any, where: str, field_name: str) -> str:
 
 
 def load_scene(path: str | Path) -> Scene:
-    """Read a scene file (YAML)."""
-    data = yamlio.load_file(path)
-    return scene_from_dict(data, source=str(path))
+    """Read a scene file (YAML).
+
+    Errors point at the offending value's ``file:line:column``: every check of
+    :func:`scene_from_dict` names its field first (``relations[2]: ...``, ``sem[1][3]:``,
+    ``positions.cup:``, ``'kinds' must ...``); :func:`_at_field` looks that path up in the
+    document's :class:`~secplan.sec.yamlio.Marks`.
+    """
+    source = str(path)
+    data, marks = yamlio.load_file_with_marks(path)
+    try:
+        return scene_from_dict(data, source=source)
+    except InputError as exc:
+        raise _at_field(exc, source, marks) from None
+
+
+_FIELD_PATH = re.compile(r"^'?([a-z_]+)'?((?:\[\d+\])*)(?: row (\d+))?(?:\.([A-Za-z0-9_-]+))?[: ]")
+_UNKNOWN_FIELD = re.compile(r"^unknown field '([^']+)'")
+
+
+def _at_field(exc: InputError, source: str, marks: yamlio.Marks) -> InputError:
+    """``exc`` with its place narrowed from the file (or a guessed line) to the value's
+    ``line:column``, when its message starts with a field path the document has."""
+    where = exc.where or ""
+    if where != source and not where.startswith(source + ":"):
+        return exc
+    message = str(exc)[len(where) + 2:] if where else str(exc)
+    m = _UNKNOWN_FIELD.match(message)
+    if m:
+        return InputError(message, where=marks.key((m.group(1),)))
+    m = _FIELD_PATH.match(message)
+    if not m or not marks.has((m.group(1),)):
+        return exc
+    path: tuple = (m.group(1),) + tuple(int(i) for i in re.findall(r"\d+", m.group(2) or ""))
+    if m.group(3):
+        path += (int(m.group(3)),)
+    if m.group(4):
+        path += (m.group(4),)
+    return InputError(message, where=marks.value(path))
 
 
 def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:

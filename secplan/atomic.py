@@ -75,28 +75,36 @@ def prepare_dir(path: str | os.PathLike[str]) -> list[Path]:
     if target.exists() and not target.is_dir():
         raise InputError("cannot write: exists and is not a folder", where=where)
     made = _make_parents(target, where)
-    if not os.access(target, os.W_OK | os.X_OK):
+    try:  # permission bits say nothing for root or pseudo file systems: try it
+        fd, tmp = tempfile.mkstemp(prefix=".secplan.", suffix=".tmp", dir=target)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
         remove_dirs(made)
-        raise InputError("cannot write: permission denied", where=where)
+        raise InputError(f"cannot write: {_reason(exc)}", where=where) from None
     return made
 
 
 def check_writable(path: str | os.PathLike[str]) -> None:
     """Raise :class:`InputError` now if a file could not be written at ``path`` later.
 
-    Leaves nothing behind (the folders it would need are not created).
+    It tries for real - makes the missing folders and a temporary file beside ``path`` -
+    and removes both again (permission bits alone say nothing for root or for pseudo file
+    systems such as /sys), so nothing is left behind either way.
     """
     target = Path(path)
     where = str(path)
     if target.is_dir():
         raise InputError("cannot write: is a folder, expected a file name", where=where)
-    p = target.parent
-    while not p.exists() and p.parent != p:
-        p = p.parent
-    if not p.is_dir():
-        raise InputError(f"cannot write: {p} is a file, not a folder", where=where)
-    if not os.access(p, os.W_OK | os.X_OK) or (target.exists() and not os.access(target, os.W_OK)):
-        raise InputError("cannot write: permission denied", where=where)
+    made = _make_parents(target.parent, where)
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        os.close(fd)
+        os.unlink(tmp)
+    except OSError as exc:
+        raise InputError(f"cannot write: {_reason(exc)}", where=where) from None
+    finally:
+        remove_dirs(made)
 
 
 @contextmanager

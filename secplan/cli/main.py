@@ -58,8 +58,18 @@ examples:
 """
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` whose usage errors are one line on stderr (exit 2), like every
+    other bad input: ``secplan plan: error: argument --max-depth: invalid int value: 'x'
+    (see 'secplan plan --help')``. Sub-command parsers inherit the class."""
+
+    def error(self, message: str):  # type: ignore[override]
+        text = " ".join(message.split())
+        self.exit(2, f"{self.prog}: error: {text} (see '{self.prog} --help')\n")
+
+
 def _common_parser() -> argparse.ArgumentParser:
-    common = argparse.ArgumentParser(add_help=False)
+    common = OneLineParser(add_help=False)
     common.add_argument(
         "--ontology",
         metavar="FILE",
@@ -73,7 +83,7 @@ def _common_parser() -> argparse.ArgumentParser:
 
 def build_parser() -> argparse.ArgumentParser:
     """Build the full argument parser, core and plugin commands included."""
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="secplan",
         description="Planning for robot manipulation with Semantic Event Chains.",
         epilog=EPILOG,
@@ -172,6 +182,11 @@ def cli_message(message: str, args: argparse.Namespace) -> str:
         return message
     dest, flag = LIBRARY_ARGUMENTS[m.group(1)]
     if getattr(args, dest, None) is None:
+        scene = getattr(args, "scene", None)
+        if dest == "goal" and isinstance(scene, str):  # the scene file's own goal: field
+            from secplan.sec.yamlio import line_of
+
+            return f"{line_of(scene, 'goal:')}: {message}"
         return message
     return flag + message[m.end():]
 

@@ -70,6 +70,7 @@ def _lint(args: argparse.Namespace) -> int:
             if item["problems"]:
                 for prob in item["problems"]:
                     print(f"{prob['where']}: {prob['message']}")
+                print(f"{item['file']}: {len(item['problems'])} problem(s)")
             else:
                 print(f"{item['file']}: {item['actions']} actions, no problems")
     return 1 if any(i["problems"] for i in report["files"]) else 0

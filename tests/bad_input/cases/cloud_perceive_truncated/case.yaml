@@ -1,0 +1,5 @@
+argv:
+- perceive
+- clouds
+exit: 2
+message: 'clouds/a\.ply: truncated'

@@ -1,0 +1,5 @@
+argv:
+- affordance
+- '{examples}/board_onto_plate.yaml'
+exit: 2
+message: 'required: --main'

@@ -1,0 +1,4 @@
+argv:
+- crosscheck
+exit: 2
+message: give SCENE files or --suite

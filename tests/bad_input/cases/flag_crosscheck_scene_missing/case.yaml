@@ -1,0 +1,5 @@
+argv:
+- crosscheck
+- nothing.yaml
+exit: 2
+message: nothing\.yaml

@@ -1,0 +1,6 @@
+argv:
+- crosscheck
+- --suite
+- nowhere
+exit: 2
+message: '--suite: nowhere'

@@ -1,0 +1,5 @@
+argv:
+- epf
+- nothing.png
+exit: 2
+message: nothing\.png

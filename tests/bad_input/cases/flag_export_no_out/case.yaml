@@ -1,0 +1,6 @@
+argv:
+- pddl
+- export
+- '{examples}/board_onto_plate.yaml'
+exit: 2
+message: 'required: -o/--out'

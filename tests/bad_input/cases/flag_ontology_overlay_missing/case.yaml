@@ -1,0 +1,7 @@
+argv:
+- ontology
+- list
+- --ontology
+- nothing.yaml
+exit: 2
+message: 'nothing\.yaml: no such file'

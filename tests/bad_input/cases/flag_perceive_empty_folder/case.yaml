@@ -1,0 +1,5 @@
+argv:
+- perceive
+- empty
+exit: 2
+message: 'empty: no point clouds'

@@ -1,0 +1,5 @@
+argv:
+- perceive
+- nowhere
+exit: 2
+message: 'nowhere: no such file or folder'

@@ -1,0 +1,4 @@
+argv:
+- plan
+exit: 2
+message: 'required: SCENE'

@@ -1,0 +1,7 @@
+argv:
+- plan
+- '{examples}/board_onto_plate.yaml'
+- --goals
+- x
+exit: 2
+message: 'unrecognized arguments: --goals'

@@ -1,0 +1,7 @@
+argv:
+- run
+- '{examples}/board_onto_plate.yaml'
+- --backend
+- real
+exit: 2
+message: '--backend: invalid choice'

@@ -1,0 +1,10 @@
+argv:
+- pddl
+- export
+- '{examples}/board_onto_plate.yaml'
+- --goal
+- put_on_top(board, plate)
+- -o
+- out
+exit: 2
+message: '--goal: unknown object ''board'''

@@ -1,0 +1,7 @@
+argv:
+- run
+- '{examples}/board_onto_plate.yaml'
+- --goal
+- put_on_top(cutting_board
+exit: 2
+message: '--goal: cannot read'

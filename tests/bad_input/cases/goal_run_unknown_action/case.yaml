@@ -1,0 +1,7 @@
+argv:
+- run
+- '{examples}/board_onto_plate.yaml'
+- --goal
+- put_ontop(cutting_board, plate)
+exit: 2
+message: '--goal: unknown action ''put_ontop''.*did you mean'

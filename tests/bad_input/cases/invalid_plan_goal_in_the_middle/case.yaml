@@ -1,0 +1,6 @@
+argv:
+- validate
+- '{examples}/board_onto_plate.yaml'
+- plan.txt
+exit: 1
+message: invalid at step 1

@@ -1,0 +1,5 @@
+actions:
+  - id: push
+    name: A
+  - id: push
+    name: B

@@ -1,0 +1,5 @@
+actions:
+  - id: push
+    structure_pree: {}
+  - id: pull
+    typ: x

@@ -1,0 +1,8 @@
+argv:
+- pddl
+- export
+- --domain-only
+- -o
+- input.txt/x
+exit: 2
+message: input\.txt/x.*is a file

@@ -1,0 +1,7 @@
+argv:
+- perceive
+- clouds
+- -o
+- clouds
+exit: 2
+message: clouds.*is a folder

@@ -1,0 +1,7 @@
+argv:
+- perceive
+- clouds
+- -o
+- /proc/secplan/x.yaml
+exit: 2
+message: /proc/secplan

@@ -1,0 +1,9 @@
+argv:
+- suite
+- generate
+- --n
+- '2'
+- -o
+- /proc/secplan/x
+exit: 2
+message: /proc/secplan

@@ -1,0 +1,6 @@
+argv:
+- validate
+- '{examples}/board_onto_plate.yaml'
+- plan.txt
+exit: 2
+message: 'plan step 1: unknown object ''banana'''

@@ -1,0 +1,4 @@
+objects: [table, jug]
+supports: [table]
+relations: ['jug on table']
+contains: [milk]

@@ -1,0 +1,5 @@
+argv:
+- plan
+- folder
+exit: 2
+message: folder.*is a folder

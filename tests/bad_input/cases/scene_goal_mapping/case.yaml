@@ -1,0 +1,6 @@
+argv:
+- plan
+- scene.yaml
+- -q
+exit: 2
+message: scene\.yaml.*goal

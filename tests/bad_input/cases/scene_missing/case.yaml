@@ -1,0 +1,5 @@
+argv:
+- plan
+- nothing.yaml
+exit: 2
+message: nothing\.yaml

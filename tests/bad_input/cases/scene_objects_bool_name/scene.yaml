@@ -1,0 +1,2 @@
+objects: [table, yes]
+supports: [table]

@@ -1,0 +1,2 @@
+objects: {a: 1}
+supports: [table]

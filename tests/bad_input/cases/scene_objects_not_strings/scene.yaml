@@ -1,0 +1,2 @@
+objects: [table, 3]
+supports: [table]

@@ -1,0 +1,2 @@
+objects: 3
+supports: [table]

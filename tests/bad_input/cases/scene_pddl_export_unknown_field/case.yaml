@@ -1,0 +1,8 @@
+argv:
+- pddl
+- export
+- scene.yaml
+- -o
+- out
+exit: 2
+message: scene\.yaml.*unknown field 'relation'.*did you mean 'relations'

@@ -1,0 +1,4 @@
+objects: [table, a]
+supports: [table]
+relations: ['a on table']
+positions: {b: [1, 2, 3]}

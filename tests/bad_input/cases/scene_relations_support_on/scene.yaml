@@ -1,0 +1,3 @@
+objects: [table, shelf, a]
+supports: [table, shelf]
+relations: ['shelf on table', 'a on shelf']

@@ -1,0 +1,3 @@
+objects: [table, a]
+supports: [table]
+relations: ['b on table']

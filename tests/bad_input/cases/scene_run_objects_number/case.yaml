@@ -1,0 +1,5 @@
+argv:
+- run
+- scene.yaml
+exit: 2
+message: scene\.yaml.*objects

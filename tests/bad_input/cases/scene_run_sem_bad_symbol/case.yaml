@@ -1,0 +1,5 @@
+argv:
+- run
+- scene.yaml
+exit: 2
+message: 'scene\.yaml.*sem\[0\]\[1\]: expected T, N or A'

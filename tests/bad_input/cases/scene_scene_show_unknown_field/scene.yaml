@@ -1,0 +1,3 @@
+objects: [table, a]
+supports: [table]
+relation: ['a on table']

@@ -1,0 +1,3 @@
+objects: [table, a]
+supports: [table]
+sem: [[5, T], [T, 1]]

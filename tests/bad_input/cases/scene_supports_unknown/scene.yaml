@@ -1,0 +1,3 @@
+objects: [table, a]
+supports: [floor]
+relations: ['a on table']

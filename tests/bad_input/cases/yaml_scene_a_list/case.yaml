@@ -1,0 +1,8 @@
+argv:
+- plan
+- scene.yaml
+- --goal
+- push(a)
+- -q
+exit: 2
+message: scene\.yaml.*mapping

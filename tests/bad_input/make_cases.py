@@ -1,0 +1,415 @@
+"""Write the bad-input corpus: ``python tests/bad_input/make_cases.py`` (re-creates cases/).
+
+The cases are generated systematically - every output flag with every kind of unwritable
+path, every YAML loader with every kind of unreadable document, every scene field with wrong
+types and values, every flag with bad values, every point-cloud format truncated, inflated and
+garbled - and committed, so that the corpus is plain files a reader can run by hand
+(``cd tests/bad_input/cases/NAME && secplan ARGV...``). Edit this script, not the folders.
+"""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+HERE = Path(__file__).parent
+CASES = HERE / "cases"
+EX = "{examples}"
+BOARD = f"{EX}/board_onto_plate.yaml"
+CUC = f"{EX}/cut_cucumber.yaml"
+
+SCENE = """\
+objects: [table, red_apple, green_apple, cutting_board, plate]
+supports: [table]
+relations: ["red_apple on cutting_board", "green_apple on cutting_board", "cutting_board on table", "plate on table"]
+goal: put_on_top(cutting_board, plate)
+"""
+PLAN = "(put_on_top red_apple table)\n(put_on_top green_apple table)\n(goal-put_on_top cutting_board plate)\n"
+ALL: list[tuple[str, dict]] = []
+
+
+def case(name: str, argv: list, message: str, exit: int = 2, files: dict | None = None) -> None:
+    """Register one case: its argv, expected exit code, message regex and input files."""
+    ALL.append((name, {"argv": [str(a) for a in argv], "exit": exit, "message": message,
+                       "files": files or {}}))
+
+
+def bomb(prefix: str = "", indent: str = "  ") -> str:
+    """A billion-laughs document fragment: 99 references, 9^12 nodes once expanded."""
+    lines = [f"{indent}l0: &a0 [x, x, x, x, x, x, x, x, x]"]
+    for i in range(1, 12):
+        lines.append(f"{indent}l{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * 9) + "]")
+    return prefix + "\n".join(lines) + "\n"
+
+
+def ply_binary(n: int = 60, seed: int = 0) -> bytes:
+    pts = np.random.default_rng(seed).random((n, 3)).astype("<f4")
+    head = ("ply\nformat binary_little_endian 1.0\n"
+            f"element vertex {n}\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+    return head.encode() + pts.tobytes()
+
+
+def ply_ascii(n: int = 30, seed: int = 0) -> str:
+    pts = np.random.default_rng(seed).random((n, 3))
+    head = ("ply\nformat ascii 1.0\n"
+            f"element vertex {n}\nproperty float x\nproperty float y\nproperty float z\nend_header\n")
+    return head + "".join(f"{x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in pts)
+
+
+def pcd(n: int = 30, data: str = "ascii", seed: int = 0) -> bytes:
+    pts = np.random.default_rng(seed).random((n, 3))
+    head = ("# .PCD v0.7\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
+            f"WIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {n}\nDATA {data}\n").encode()
+    if data == "ascii":
+        return head + "".join(f"{x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in pts).encode()
+    return head + pts.astype("<f4").tobytes()
+
+
+def other_ply() -> bytes:
+    return ply_binary(60, seed=1)
+
+
+# ---------------------------------------------------------------- unwritable output paths
+BAD_PATHS = {
+    "sys": ("/sys/secplan-out/x", r"/sys/secplan-out"),
+    "under_file": ("input.txt/x", r"input\.txt/x.*is a file"),
+    "proc": ("/proc/secplan/x", r"/proc/secplan"),
+}
+for kind, (path, rx) in BAD_PATHS.items():
+    files = {"input.txt": "not a folder\n"}
+    case(f"out_plan_render_{kind}", ["plan", BOARD, "--render", path + ".svg", "-q"], rx, files=files)
+    case(f"out_pddl_export_{kind}", ["pddl", "export", BOARD, "-o", path], rx, files=files)
+    case(f"out_pddl_domain_only_{kind}", ["pddl", "export", "--domain-only", "-o", path], rx, files=files)
+    case(f"out_suite_generate_{kind}", ["suite", "generate", "--n", "2", "-o", path], rx, files=files)
+    case(f"out_perceive_{kind}", ["perceive", "clouds", "-o", path + ".yaml"], rx,
+         files={**files, "clouds/a.ply": ply_binary(), "clouds/b.ply": other_ply()})
+    case(f"out_epf_{kind}", ["epf", "img.csv", "-o", path + ".csv"], rx,
+         files={**files, "img.csv": "".join(",".join(str((i * j) % 7) for j in range(24)) + "\n" for i in range(24))})
+    case(f"out_run_record_{kind}", ["run", BOARD, "--record", path], rx, files=files)
+    case(f"out_synth_{kind}", ["geometry", "synth", path], rx, files=files)
+case("out_pddl_export_onto_a_file", ["pddl", "export", BOARD, "-o", "input.txt"],
+     r"input\.txt.*not a folder", files={"input.txt": "x\n"})
+case("out_render_is_a_folder", ["plan", BOARD, "--render", "folder.svg", "-q"], r"folder\.svg.*is a folder",
+     files={"folder.svg/keep.txt": "x\n"})
+case("out_perceive_is_a_folder", ["perceive", "clouds", "-o", "clouds"], r"clouds.*is a folder",
+     files={"clouds/a.ply": ply_binary(), "clouds/b.ply": other_ply()})
+case("out_bad_scene_leaves_no_folder", ["pddl", "export", "scene.yaml", "-o", "out/deeper"],
+     r"scene\.yaml", files={"scene.yaml": "objects: 3\n"})
+
+# ---------------------------------------------------------------- YAML documents, every loader
+YAML_DOCS = {
+    "bomb": (None, r"expands to more than 1000000 nodes"),
+    "recursive_alias": ("a: &x [1, *x]\n", r":1:\d+: invalid YAML: recursive alias"),
+    "deep_nesting": ("a: " + "[" * 20000 + "]" * 20000 + "\n", r"nested too deeply|invalid YAML"),
+    "binary": (b"\x7fELF\x02\x01\x01\x00\x00\x00" + bytes(range(256)), r"binary file|not a UTF-8"),
+    "latin1": ("objects: [caf\xe9]\n".encode("latin-1"), r"not a UTF-8 text file"),
+    "tab_indent": ("a:\n\t- b\n", r":2:1: invalid YAML"),
+    "unclosed_bracket": ("a: [1, 2\nb: 3\n", r":\d+:\d+: invalid YAML"),
+    "undefined_alias": ("a: *nothing\n", r":1:4: invalid YAML"),
+    "python_tag": ("a: !!python/object/apply:os.system [ls]\n", r":1:4: invalid YAML"),
+    "two_documents": ("a: 1\n---\nb: 2\n", r"invalid YAML"),
+    "a_list": ("- 1\n- 2\n", r"mapping"),
+    "a_scalar": ("hello\n", r"mapping"),
+    "empty": ("", r"empty|mapping"),
+    "folder": ({"keep.txt": "x"}, r"is a folder"),
+}
+
+
+def loader_files(fname: str, doc) -> dict:
+    if isinstance(doc, dict):
+        return {f"{fname}/{k}": v for k, v in doc.items()}
+    return {fname: doc}
+
+
+for kind, (doc, rx) in YAML_DOCS.items():
+    scene_doc = ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\ndescription:\n"
+                 + bomb()) if doc is None else doc
+    case(f"yaml_scene_{kind}", ["plan", "scene.yaml", "--goal", "push(a)", "-q"], r"scene\.yaml.*" + rx,
+         files=loader_files("scene.yaml", scene_doc))
+    onto_doc = ("actions:\n  - id: push\n    example:\n" + bomb(indent="      ")) if doc is None else doc
+    case(f"yaml_ontology_{kind}", ["plan", BOARD, "--ontology", "mine.yaml", "-q"], r"mine\.yaml.*" + rx,
+         files=loader_files("mine.yaml", onto_doc))
+    know_doc = ("rules: []\nnotes:\n" + bomb()) if doc is None else doc
+    case(f"yaml_knowledge_{kind}", ["plan", CUC, "--knowledge-file", "rules.yaml", "-q"],
+         r"rules\.yaml.*" + rx, files=loader_files("rules.yaml", know_doc))
+for kind in ("bomb", "binary", "empty", "folder", "tab_indent"):
+    doc, rx = YAML_DOCS[kind]
+    onto_doc = ("actions:\n  - id: push\n    example:\n" + bomb(indent="      ")) if doc is None else doc
+    case(f"lint_unreadable_{kind}", ["ontology", "lint", "mine.yaml"], r"mine\.yaml.*" + rx,
+         files=loader_files("mine.yaml", onto_doc))
+case("lint_missing_file", ["ontology", "lint", "nothing.yaml"], r"nothing\.yaml: no such file")
+
+# ---------------------------------------------------------------- scene fields
+SCENE_FIELDS = {
+    "objects_number": ("objects: 3\nsupports: [table]\n", r"objects"),
+    "objects_empty": ("objects: []\nsupports: []\n", r"objects"),
+    "objects_duplicate": ("objects: [table, a, a]\nsupports: [table]\nrelations: ['a on table']\n", r"objects: duplicate"),
+    "objects_not_strings": ("objects: [table, 3]\nsupports: [table]\n", r"objects"),
+    "objects_bad_name": ("objects: [table, 'a b']\nsupports: [table]\n", r"objects: invalid object name"),
+    "objects_mapping": ("objects: {a: 1}\nsupports: [table]\n", r"objects"),
+    "objects_bool_name": ("objects: [table, yes]\nsupports: [table]\n", r"objects"),
+    "supports_unknown": ("objects: [table, a]\nsupports: [floor]\nrelations: ['a on table']\n", r"supports: unknown object 'floor'"),
+    "supports_string": ("objects: [table, a]\nsupports: table\nrelations: ['a on table']\n", r"supports"),
+    "supports_empty": ("objects: [table, a]\nsupports: []\nrelations: ['a on table']\n", r"supports"),
+    "unknown_field": ("objects: [table, a]\nsupports: [table]\nrelation: ['a on table']\n", r"unknown field 'relation'.*did you mean 'relations'"),
+    "sem_and_relations": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nsem: [[0, T], [T, 1]]\n", r"not both"),
+    "sem_not_square": ("objects: [table, a]\nsupports: [table]\nsem: [[0, T]]\n", r"sem"),
+    "sem_short_row": ("objects: [table, a]\nsupports: [table]\nsem: [[0, T], [T]]\n", r"sem row 1"),
+    "sem_bad_symbol": ("objects: [table, a]\nsupports: [table]\nsem: [[0, X], [X, 1]]\n", r"sem\[0\]\[1\]: expected T, N or A"),
+    "sem_bad_diagonal": ("objects: [table, a]\nsupports: [table]\nsem: [[5, T], [T, 1]]\n", r"sem\[0\]\[0\]"),
+    "sem_asymmetric": ("objects: [table, a]\nsupports: [table]\nsem: [[0, T], [N, 1]]\n", r"sem: not symmetric at \[0\]\[1\]"),
+    "sem_string": ("objects: [table, a]\nsupports: [table]\nsem: TTT\n", r"sem"),
+    "relations_string": ("objects: [table, a]\nsupports: [table]\nrelations: 'a on table'\n", r"relations"),
+    "relations_bad_word": ("objects: [table, a]\nsupports: [table]\nrelations: ['a under table']\n", r"relations\[0\]: cannot read 'a under table'"),
+    "relations_unknown_object": ("objects: [table, a]\nsupports: [table]\nrelations: ['b on table']\n", r"relations\[0\]: unknown object 'b'"),
+    "relations_self": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on a']\n", r"relations\[0\]: 'a' cannot rest on itself"),
+    "relations_number": ("objects: [table, a]\nsupports: [table]\nrelations: [3]\n", r"relations\[0\]: expected a string"),
+    "relations_bare_on_key": ("objects: [table, a]\nsupports: [table]\nrelations: [{a: on}]\n", r"relations"),
+    "relations_support_on": ("objects: [table, shelf, a]\nsupports: [table, shelf]\nrelations: ['shelf on table', 'a on shelf']\n", r"support 'shelf' cannot rest on"),
+    "contains_list": ("objects: [table, jug]\nsupports: [table]\nrelations: ['jug on table']\ncontains: [milk]\n", r"contains"),
+    "contains_self": ("objects: [table, jug]\nsupports: [table]\nrelations: ['jug on table']\ncontains: {jug: jug}\n", r"contains"),
+    "contains_unknown_holder": ("objects: [table, jug]\nsupports: [table]\nrelations: ['jug on table']\ncontains: {cup: milk}\n", r"contains"),
+    "kinds_list": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nkinds: [fruit]\n", r"kinds"),
+    "kinds_empty_kind": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nkinds: {a: ''}\n", r"kinds: kind of 'a'"),
+    "kinds_unknown_object": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nkinds: {b: fruit}\n", r"kinds"),
+    "goal_number": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\ngoal: 3\n", r"goal"),
+    "goal_mapping": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\ngoal: {push: a}\n", r"goal"),
+    "goal_unknown_action": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\ngoal: shove(a)\n", r"goal"),
+    "goal_unknown_object": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\ngoal: push(b)\n", r"goal.*unknown object 'b'"),
+    "positions_bad": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\npositions: {a: [1, 2]}\n", r"positions\.a: expected three numbers"),
+    "positions_unknown": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\npositions: {b: [1, 2, 3]}\n", r"positions: unknown object 'b'"),
+    "sizes_list": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nsizes: [1, 2, 3]\n", r"sizes"),
+    "esec_not_list": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nesec: {a: b}\n", r"esec"),
+    "esec_missing_b": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nesec: [{a: a}]\n", r"esec\[0\]"),
+    "absent_unknown": ("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\nabsent: [b]\n", r"absent"),
+    "absent_touching": ("objects: [table, a, b]\nsupports: [table]\nrelations: ['a on table', 'b on a']\nabsent: [b]\n", r"absent"),
+}
+for kind, (text, rx) in SCENE_FIELDS.items():
+    goal = [] if kind.startswith("goal_") else ["--goal", "on(a, table)"]
+    case(f"scene_{kind}", ["plan", "scene.yaml", *goal, "-q"], r"scene\.yaml.*" + rx,
+         files={"scene.yaml": text})
+for cmd in (["scene", "show"], ["affordance"], ["pddl", "export"], ["run"]):
+    extra = {"affordance": ["--main", "a"], "export": ["-o", "out"]}.get(cmd[-1], [])
+    for kind in ("objects_number", "sem_bad_symbol", "relations_unknown_object", "unknown_field"):
+        text, rx = SCENE_FIELDS[kind]
+        case(f"scene_{'_'.join(cmd)}_{kind}", [*cmd, "scene.yaml", *extra], r"scene\.yaml.*" + rx,
+             files={"scene.yaml": text})
+case("scene_missing", ["plan", "nothing.yaml"], r"nothing\.yaml")
+case("scene_folder", ["plan", "folder"], r"folder.*is a folder", files={"folder/x.yaml": SCENE})
+
+# ---------------------------------------------------------------- goals and flags
+GOALS = {
+    "syntax": ("put_on_top(cutting_board", r"--goal: cannot read"),
+    "unknown_action": ("put_ontop(cutting_board, plate)", r"--goal: unknown action 'put_ontop'.*did you mean"),
+    "unknown_object": ("put_on_top(board, plate)", r"--goal: unknown object 'board'"),
+    "too_many_args": ("put_on_top(cutting_board, plate, table)", r"--goal: put_on_top takes 2"),
+    "empty_arg": ("put_on_top(cutting_board, )", r"--goal: empty argument"),
+    "same_object_twice": ("put_on_top(plate, plate)", r"--goal: 'plate' is both"),
+    "support_as_main": ("push(table)", r"--goal: 'table' is a support"),
+    "unknown_role": ("put_on_top(cutting_board, seconday=plate)", r"--goal: put_on_top has no argument role 'seconday'"),
+    "role_twice": ("put_on_top(cutting_board, main=plate)", r"--goal: role 'main' given twice"),
+    "bad_relation": ("under(plate, table)", r"--goal: "),
+    "relation_arity": ("on(plate)", r"--goal: on takes 2"),
+    "relation_unknown_object": ("on(cup, table)", r"--goal: unknown object 'cup'"),
+    "relation_same_object": ("on(plate, plate)", r"--goal: 'on\(plate, plate\)' names the same object twice"),
+    "empty_stage": ("on(plate, table);;push(plate)", r"--goal"),
+}
+for kind, (goal, rx) in GOALS.items():
+    case(f"goal_plan_{kind}", ["plan", BOARD, "--goal", goal, "-q"], rx)
+    if kind in ("syntax", "unknown_action", "unknown_object", "bad_relation", "relation_arity"):
+        case(f"goal_export_{kind}", ["pddl", "export", BOARD, "--goal", goal, "-o", "out"], rx)
+        case(f"goal_validate_{kind}", ["validate", BOARD, "plan.txt", "--goal", goal], rx,
+             files={"plan.txt": PLAN})
+        if not kind.startswith(("relation", "bad_relation")):
+            case(f"goal_run_{kind}", ["run", BOARD, "--goal", goal], rx)
+
+FLAGS = {
+    "plan_max_depth_text": (["plan", BOARD, "--max-depth", "deep"], r"--max-depth: invalid int value: 'deep'"),
+    "plan_search_unknown": (["plan", BOARD, "--search", "dfs"], r"--search: invalid choice: 'dfs'"),
+    "plan_weight_text": (["plan", BOARD, "--weight", "heavy"], r"--weight: invalid float value"),
+    "plan_unknown_flag": (["plan", BOARD, "--goals", "x"], r"unrecognized arguments: --goals"),
+    "plan_no_scene": (["plan"], r"required: SCENE"),
+    "affordance_main_unknown": (["affordance", BOARD, "--main", "banana"], r"banana"),
+    "affordance_main_support": (["affordance", BOARD, "--main", "table"], r"--main: 'table' is a support"),
+    "affordance_no_main": (["affordance", BOARD], r"required: --main"),
+    "scene_show_object_unknown": (["scene", "show", BOARD, "--object", "banana"], r"banana"),
+    "ontology_show_unknown": (["ontology", "show", "put_ontop"], r"unknown action 'put_ontop'.*did you mean"),
+    "ontology_overlay_missing": (["ontology", "list", "--ontology", "nothing.yaml"], r"nothing\.yaml: no such file"),
+    "knowledge_file_missing": (["plan", CUC, "--knowledge-file", "nothing.yaml"], r"nothing\.yaml"),
+    "knowledge_file_and_switch": (["plan", CUC, "--knowledge", "--knowledge-file", "x.yaml"], r"not allowed with"),
+    "knowledge_no_longer_swallows": (["validate", CUC, "--knowledge", "sas_plan"], r"sas_plan"),
+    "knowledge_equals_missing": (["plan", CUC, "--knowledge=nothing.yaml"], r"nothing\.yaml"),
+    "validate_plan_missing": (["validate", BOARD, "nothing.plan"], r"nothing\.plan"),
+    "crosscheck_planner_unknown": (["crosscheck", BOARD, "--planners", "fast-downwards"], r"--planners: unknown planner 'fast-downwards'"),
+    "crosscheck_jobs_zero": (["crosscheck", BOARD, "--jobs", "0"], r"--jobs: expected a positive number"),
+    "crosscheck_nothing": (["crosscheck"], r"give SCENE files or --suite"),
+    "crosscheck_scene_missing": (["crosscheck", "nothing.yaml"], r"nothing\.yaml"),
+    "crosscheck_suite_missing": (["crosscheck", "--suite", "nowhere"], r"--suite: nowhere"),
+    "suite_n_zero": (["suite", "generate", "--n", "0", "-o", "out"], r"--n: expected a positive number"),
+    "suite_family_unknown": (["suite", "generate", "--n", "2", "--family", "towr", "-o", "out"], r"--family: unknown family 'towr'.*did you mean"),
+    "suite_objects_reversed": (["suite", "generate", "--n", "2", "--objects", "9-3", "-o", "out"], r"--objects: 9 is above 3"),
+    "suite_objects_text": (["suite", "generate", "--n", "2", "--objects", "many", "-o", "out"], r"--objects: expected LOW-HIGH"),
+    "suite_max_objects_range": (["suite", "generate", "--n", "2", "--max-objects", "99", "-o", "out"], r"--max-objects: expected 3..16"),
+    "export_no_scene": (["pddl", "export", "-o", "out"], r"SCENE: give a scene file"),
+    "export_no_out": (["pddl", "export", BOARD], r"required: -o/--out"),
+    "run_inject_unknown_object": (["run", BOARD, "--inject", "drop:unicorn"], r"--inject: unknown object 'unicorn'"),
+    "run_inject_unknown_fault": (["run", BOARD, "--inject", "explode"], r"--inject: unknown fault 'explode'"),
+    "run_backend_unknown": (["run", BOARD, "--backend", "real"], r"--backend: invalid choice"),
+    "run_max_replans_text": (["run", BOARD, "--max-replans", "many"], r"--max-replans: invalid int value"),
+    "directions_missing": (["geometry", "directions", "a.ply", "b.ply"], r"a\.ply: no such file"),
+    "directions_radius_negative": (["geometry", "directions", "a.ply", "b.ply", "--radius", "-1"], r"--radius"),
+    "directions_k_zero": (["geometry", "directions", "a.ply", "b.ply", "--k", "0"], r"--k"),
+    "directions_method_unknown": (["geometry", "directions", "a.ply", "b.ply", "--method", "magic"], r"--method: invalid choice"),
+    "directions_voxel_text": (["geometry", "directions", "a.ply", "b.ply", "--voxel", "big"], r"--voxel"),
+    "perceive_missing": (["perceive", "nowhere"], r"nowhere: no such file or folder"),
+    "perceive_empty_folder": (["perceive", "empty"], r"empty: no point clouds"),
+    "synth_views_zero": (["geometry", "synth", "out", "--views", "0"], r"--views"),
+    "epf_missing": (["epf", "nothing.png"], r"nothing\.png"),
+    "top_unknown_command": (["plann", BOARD], r"invalid choice: 'plann'"),
+}
+for kind, (argv, rx) in FLAGS.items():
+    files = {}
+    if kind.startswith("directions_") and kind != "directions_missing":
+        files = {"a.ply": ply_binary(), "b.ply": other_ply()}
+    if kind == "perceive_empty_folder":
+        files = {"empty/readme.txt": "no clouds here\n"}
+    case(f"flag_{kind}", argv, rx, files=files)
+
+# ---------------------------------------------------------------- plan files
+PLANS = {
+    "garbage": ("this is not a plan\n", r"plan\.txt:1"),
+    "unknown_action": ("(fly red_apple table)\n", r"plan step 1: unknown action 'fly'"),
+    "unknown_object": ("(put_on_top banana table)\n", r"plan step 1: unknown object 'banana'"),
+    "too_few_args": ("(put_on_top red_apple)\n", r"plan step 1: put_on_top takes 2"),
+    "binary": (bytes(range(256)), r"plan\.txt"),
+    "unbalanced": ("(put_on_top red_apple table\n", r"plan\.txt:1"),
+}
+for kind, (text, rx) in PLANS.items():
+    case(f"plan_file_{kind}", ["validate", BOARD, "plan.txt"], rx, files={"plan.txt": text})
+INVALID_PLANS = {
+    "no_goal_prefix": (BOARD, PLAN.replace("(goal-put_on_top", "(put_on_top"), r"lacks the 'goal-' prefix"),
+    "goal_in_the_middle": (BOARD, "(goal-put_on_top red_apple table)\n" + PLAN.split("\n", 1)[1], r"invalid at step 1"),
+    "wrong_piece": (CUC, "(goal-cut cucumber knife table)\n", r"goal-cut cucumber knife cucumber_piece1"),
+    "missing_piece": (CUC, "(goal-cut cucumber knife)\n", r"goal-cut cucumber knife cucumber_piece1"),
+    "empty": (BOARD, "; nothing\n", r"empty plan"),
+    "skips_a_step": (BOARD, PLAN.split("\n", 1)[1], r"invalid at step"),
+}
+for kind, (scene, text, rx) in INVALID_PLANS.items():
+    case(f"invalid_plan_{kind}", ["validate", scene, "plan.txt"], rx, exit=1, files={"plan.txt": text})
+
+# ---------------------------------------------------------------- ontology lint problems (exit 1)
+LINT = {
+    "misspelt_field": ("actions:\n  - id: push\n    structure_pree: {main: [yes, yes, yes]}\n", r"mine\.yaml:3:5: .*unknown field 'structure_pree' \(did you mean 'structure_pre'\?\)"),
+    "misspelt_role": ("actions:\n  - id: punch\n    sec:\n      hand-mian: N T N\n      main-main_support: T T T\n", r"mine\.yaml:4:7: .*'mian' \(did you mean 'main'\?\)"),
+    "misspelt_overlay_id": ("actions:\n  - id: put_on_topp\n    number: 23\n", r"mine\.yaml:2:9: new action 'put_on_topp'.*did you mean 'put_on_top'"),
+    "duplicate_id": ("actions:\n  - id: push\n    name: A\n  - id: push\n    name: B\n", r"mine\.yaml:4:9: duplicate id 'push'"),
+    "huge_number": ("actions:\n  - id: push\n    number: 100000000000000000000000\n", r"mine\.yaml:3:13: .*above the maximum 999"),
+    "bad_binding": ("actions:\n  - id: push\n    roles: {main: agr, main_support: {rests_on: main}}\n", r"mine\.yaml:3:19: .*did you mean 'arg'"),
+    "bad_type": ("actions:\n  - id: push\n    type: hand\n", r"mine\.yaml:3:11: .*'hand' is not one of.*did you mean 'hand_only'"),
+    "bad_row": ("actions:\n  - id: push\n    sec: {hand-main: N X N, main-main_support: T T T}\n", r"mine\.yaml:3:\d+: .*row of T, N, A"),
+    "bad_marks": ("actions:\n  - id: push\n    structure_post: [yes]\n", r"mine\.yaml:3:21: .*expected 3 marks"),
+    "number_text": ("actions:\n  - id: push\n    number: one\n", r"mine\.yaml:3:13: .*expected a whole number"),
+    "id_uppercase": ("actions:\n  - id: Push\n", r"mine\.yaml:2:9: .*'Push' is not a name"),
+    "not_a_mapping": ("- id: push\n", r"mine\.yaml:1:1: an ontology file must be a mapping"),
+    "no_actions": ("nothing: here\n", r"mine\.yaml:1:1: .*(unknown field 'nothing'|missing field 'actions')"),
+    "several_problems": ("actions:\n  - id: push\n    structure_pree: {}\n  - id: pull\n    typ: x\n", r"(?s)3:5: .*structure_pree.*4:9: new action 'pull'.*5:5: .*typ.*3 problem"),
+}
+for kind, (text, rx) in LINT.items():
+    case(f"lint_{kind}", ["ontology", "lint", "mine.yaml"], rx, exit=1, files={"mine.yaml": text})
+
+# ---------------------------------------------------------------- point clouds
+binary = ply_binary()
+head_len = binary.index(b"end_header\n") + len(b"end_header\n")
+asc = ply_ascii()
+CLOUDS = {
+    "ply_truncated_binary": (binary[: head_len + (len(binary) - head_len) // 2], r"truncated"),
+    "ply_header_only": (binary[:head_len], r"truncated"),
+    "ply_huge_count": (binary.replace(b"vertex 60", b"vertex 1000000000"), r"1000000000 points"),
+    "ply_negative_count": (binary.replace(b"vertex 60", b"vertex -5"), r"negative"),
+    "ply_count_text": (binary.replace(b"vertex 60", b"vertex many"), r"not a whole number"),
+    "ply_truncated_ascii": (asc[: len(asc) // 2].encode(), r"truncated"),
+    "ply_garbled_row": ((asc[:asc.index("end_header")] + "end_header\n1 2\n"
+                         + asc.split("end_header\n", 1)[1]).encode(), r"row 1 after the header holds 2 values"),
+    "ply_not_ply": (b"this is not a ply file", r"not a PLY file"),
+    "ply_no_end_header": (b"ply\nformat ascii 1.0\nelement vertex 3\n" + b"0 0 0\n" * 3, r"no complete header"),
+    "ply_unknown_format": (asc.replace("format ascii", "format zip").encode(), r"unknown format"),
+    "ply_no_vertex": (b"ply\nformat ascii 1.0\nelement face 0\nproperty list uchar int vertex_indices\nend_header\n", r"no 'element vertex'"),
+    "ply_bad_property": (asc.replace("property float x", "property quaternion x").encode(), r"cannot read 'property quaternion x'"),
+    "ply_empty": (b"", r"empty"),
+    "ply_nan": (ply_ascii(3).replace("0.", "nan", 1).encode() if False else
+                ("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+                 "0 0 0\n1 0 0\nnan 1 0\n0 0 1\n").encode(), r"NaN or inf"),
+    "ply_collinear": (("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+                       "0 0 0\n1 0 0\n2 0 0\n3 0 0\n").encode(), r"one line"),
+    "ply_one_point": (("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
+                       "0 0 0\n").encode(), r"at least 3 distinct points"),
+    "ply_binary_header": (b"ply\nformat ascii 1.0\n\xff\xfe\nend_header\n", r"not ASCII"),
+}
+pcd_a = pcd()
+pcd_b = pcd(data="binary")
+CLOUDS_PCD = {
+    "pcd_truncated_ascii": (pcd_a[: len(pcd_a) // 2], r"truncated"),
+    "pcd_truncated_binary": (pcd_b[:-100], r"truncated"),
+    "pcd_huge_count": (pcd_b.replace(b"POINTS 30", b"POINTS 1000000000"), r"1000000000 points"),
+    "pcd_no_fields": (pcd_a.replace(b"FIELDS x y z\n", b""), r"no FIELDS line"),
+    "pcd_no_xyz": (pcd_a.replace(b"FIELDS x y z", b"FIELDS a b c"), r"lack x, y or z"),
+    "pcd_unknown_data": (pcd_a.replace(b"DATA ascii", b"DATA zip"), r"unknown DATA"),
+    "pcd_no_data_line": (pcd_a.replace(b"DATA ascii\n", b""), r"no complete header|no DATA"),
+    "pcd_compressed_truncated": (pcd_b.replace(b"DATA binary", b"DATA binary_compressed")[:-340], r"truncated|corrupt"),
+    "pcd_empty": (b"", r"empty"),
+}
+for kind, (data, rx) in {**CLOUDS, **CLOUDS_PCD}.items():
+    ext = ".pcd" if kind.startswith("pcd") else ".ply"
+    case(f"cloud_{kind}", ["geometry", "directions", "a" + ext, "b.ply"], r"a\.(ply|pcd): .*" + rx,
+         files={"a" + ext: data, "b.ply": other_ply()})
+case("cloud_same_cloud_twice", ["geometry", "directions", "a.ply", "a.ply"], r"a\.ply: the same cloud as a\.ply",
+     files={"a.ply": ply_binary()})
+case("cloud_same_points_two_files", ["geometry", "directions", "a.ply", "b.ply"], r"b\.ply: the same cloud as a\.ply",
+     files={"a.ply": ply_binary(), "b.ply": ply_binary()})
+case("cloud_wrong_suffix", ["geometry", "directions", "a.xyz", "b.ply"], r"a\.xyz: unknown point cloud type",
+     files={"a.xyz": "0 0 0\n", "b.ply": other_ply()})
+case("cloud_npy_garbage", ["geometry", "directions", "a.npy", "b.ply"], r"a\.npy: cannot read as \.npy",
+     files={"a.npy": b"\x93NUMPY garbage", "b.ply": other_ply()})
+case("cloud_npy_wrong_shape", ["geometry", "directions", "a.npy", "b.ply"], r"a\.npy: expected an \(N, 3\) array",
+     files={"a.npy": None, "b.ply": other_ply()})
+case("cloud_perceive_truncated", ["perceive", "clouds"], r"clouds/a\.ply: truncated",
+     files={"clouds/a.ply": binary[:-100], "clouds/b.ply": other_ply()})
+case("cloud_npz_missing_labels", ["perceive", "scene.npz"], r"scene\.npz: missing array\(s\) labels",
+     files={"scene.npz": None})
+
+
+def write_all() -> int:
+    """Re-create ``cases/`` from :data:`ALL`; return the number of cases."""
+    import io
+
+    if CASES.exists():
+        shutil.rmtree(CASES)
+    for name, spec in ALL:
+        d = CASES / name
+        d.mkdir(parents=True)
+        for rel, data in spec["files"].items():
+            p = d / rel
+            p.parent.mkdir(parents=True, exist_ok=True)
+            if data is None:  # numpy files, made here
+                buf = io.BytesIO()
+                if rel.endswith(".npy"):
+                    np.save(buf, np.zeros((4, 2)))
+                else:
+                    np.savez(buf, points=np.random.default_rng(0).random((10, 3)))
+                data = buf.getvalue()
+            if isinstance(data, str):
+                p.write_text(data, encoding="utf-8")
+            else:
+                p.write_bytes(data)
+        doc = {"argv": spec["argv"], "exit": spec["exit"], "message": spec["message"]}
+        (d / "case.yaml").write_text(yaml.safe_dump(doc, sort_keys=False, width=1000), encoding="utf-8")
+    names = [n for n, _ in ALL]
+    assert len(names) == len(set(names)), "duplicate case names"
+    return len(ALL)
+
+
+if __name__ == "__main__":
+    print(f"wrote {write_all()} cases to {CASES}")
