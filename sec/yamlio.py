@@ -165,7 +165,13 @@ class Marks:
 def _parse(text: str, source: str, marks: Marks | None) -> Any:
     if len(text.encode("utf-8", errors="replace")) > MAX_BYTES:
         raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=source)
-    loader = _Loader(text)
+    try:
+        loader = _Loader(text)
+    except yaml.reader.ReaderError as exc:  # a control character: say where it is
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        raise InputError(f"invalid YAML: character #x{exc.character:04x} is not allowed "
+                         "(a binary or corrupt file?)", where=f"{source}:{line}:{col}") from None
     try:
         node = loader.get_single_node()
         if node is None:
