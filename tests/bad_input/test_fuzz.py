@@ -9,6 +9,7 @@ tokens or numbers dropped in). Whatever comes out must load, or fail with
 
 from __future__ import annotations
 
+import os
 import tempfile
 from pathlib import Path
 
@@ -20,7 +21,8 @@ from hypothesis import strategies as st
 from secplan.errors import InputError
 
 REPO = Path(__file__).resolve().parents[2]
-SETTINGS = settings(max_examples=60, deadline=None,
+#: examples per loader; SECPLAN_FUZZ_EXAMPLES=1000 for a longer hunt
+SETTINGS = settings(max_examples=int(os.environ.get("SECPLAN_FUZZ_EXAMPLES", "60")), deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 TOKENS = [b":", b"- ", b"&a ", b"*a", b"[", b"]", b"{", b"}", b"\t", b"\n", b"!!str ", b"yes",
           b"~", b"1e999", b"'", b'"', b"-1", b"999999999999", b"nan", b",", b"#", b"\x00", b"\xff"]
@@ -162,7 +164,11 @@ def test_plan_file(data: bytes) -> None:
     try:
         steps = read_plan_file(p)
         v = simulate_plan(scene, scene.goal, load_ontology(), steps)
-        assert v.valid == (steps == [tuple(s.strip("()").split()) for s in PLAN.decode().split("\n") if s])
+        if v.valid:  # a plan of the exported problem ends with its exact target step
+            assert steps[-1] == ("goal-put_on_top", "cutting_board", "plate"), steps
+            assert all(not s[0].startswith("goal-") for s in steps[:-1]), steps
+        elif steps == [tuple(s.strip("()").split()) for s in PLAN.decode().split("\n") if s]:
+            pytest.fail(f"the thesis plan was refused: {v.message()}")
     except InputError as exc:
         _check(exc, p)
 
