@@ -18,7 +18,7 @@ from secplan.sec import yamlio
 from secplan.sec.engine import Binding, Denial
 from secplan.sec.state import Analysis, State, World, bits
 
-from secplan.errors import InputError
+from secplan.errors import InputError, suggest
 
 CONDITIONS = ("rests_on_kind", "kind", "contains_kind")
 
@@ -73,40 +73,57 @@ def default_path() -> Path:
 
 
 def load_knowledge(path: str | Path | None = None, ontology=None) -> Knowledge:
-    """Load rules from ``path`` (default: the shipped ``ontology/knowledge.yaml``)."""
+    """Load rules from ``path`` (default: the shipped ``ontology/knowledge.yaml``).
+
+    Errors name the file and the offending field's ``line:column``.
+    """
     src = str(path) if path is not None else "ontology/knowledge.yaml"
-    data = yamlio.load_file(path if path is not None else default_path())
+    data, marks = yamlio.load_file_with_marks(path if path is not None else default_path())
+    marks.source = src
     if not isinstance(data, dict) or not isinstance(data.get("rules"), list):
-        raise InputError("a knowledge file must be a mapping with a 'rules' list", where=src)
+        raise InputError("a knowledge file must be a mapping with a 'rules' list",
+                         where=marks.value(("rules",)))
     rules = []
     for i, entry in enumerate(data["rules"]):
-        where = yamlio.line_of(src, f"id: {entry.get('id')}") if isinstance(entry, dict) else src
+        def at(field: str | None = None, i: int = i) -> str:
+            if field is not None and marks.has(("rules", i, field)):
+                return marks.key(("rules", i, field))
+            return marks.value(("rules", i))
+
         if not isinstance(entry, dict):
-            raise InputError(f"rules[{i}] must be a mapping", where=src)
+            raise InputError(f"rules[{i}] must be a mapping", where=at())
         rid = entry.get("id")
         if not isinstance(rid, str):
-            raise InputError(f"rules[{i}].id must be a string", where=where)
+            raise InputError(f"rules[{i}].id must be a string", where=at("id"))
+        unknown = sorted(set(map(str, entry)) - {"id", "actions", "role", "reason", *CONDITIONS})
+        if unknown:
+            known = ["id", "actions", "role", "reason", *CONDITIONS]
+            raise InputError(f"rule {rid}: unknown field {unknown[0]!r}"
+                             + suggest(unknown[0], known), where=at(unknown[0]))
         actions = entry.get("actions")
         if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
-            raise InputError(f"rule {rid}: 'actions' must be a non-empty list of action ids", where=where)
+            raise InputError(f"rule {rid}: 'actions' must be a non-empty list of action ids",
+                             where=at("actions"))
         conds = [c for c in CONDITIONS if c in entry]
         if len(conds) != 1:
-            raise InputError(f"rule {rid}: give exactly one of {', '.join(CONDITIONS)}", where=where)
+            raise InputError(f"rule {rid}: give exactly one of {', '.join(CONDITIONS)}", where=at())
         kinds = entry[conds[0]]
         if isinstance(kinds, str):
             kinds = [kinds]
         if not isinstance(kinds, list) or not kinds:
-            raise InputError(f"rule {rid}: {conds[0]} must be a kind or a list of kinds", where=where)
-        unknown = set(entry) - {"id", "actions", "role", "reason", *CONDITIONS}
-        if unknown:
-            raise InputError(f"rule {rid}: unknown field(s) {', '.join(sorted(unknown))}", where=where)
+            raise InputError(f"rule {rid}: {conds[0]} must be a kind or a list of kinds",
+                             where=at(conds[0]))
         role = entry.get("role", "main")
         ids = []
         for a in actions:
             if ontology is not None:
-                act = ontology.get(a)
+                try:
+                    act = ontology.get(a)
+                except InputError as exc:
+                    raise InputError(f"rule {rid}: actions: {exc}", where=at("actions")) from None
                 if role not in act.roles:
-                    raise InputError(f"rule {rid}: action {act.id} has no role {role!r}", where=where)
+                    raise InputError(f"rule {rid}: action {act.id} has no role {role!r}"
+                                     + suggest(str(role), list(act.roles)), where=at("role"))
                 ids.append(act.id)
             else:
                 ids.append(a)

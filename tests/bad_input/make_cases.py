@@ -200,6 +200,44 @@ for cmd in (["scene", "show"], ["affordance"], ["pddl", "export"], ["run"]):
 case("scene_missing", ["plan", "nothing.yaml"], r"nothing\.yaml")
 case("scene_folder", ["plan", "folder"], r"folder.*is a folder", files={"folder/x.yaml": SCENE})
 
+# ---------------------------------------------------------------- knowledge rule fields
+KNOWLEDGE = {
+    "not_a_list": ("rules: {a: 1}\n", r"rules\.yaml:1:8: a knowledge file must be a mapping with a 'rules' list"),
+    "rule_scalar": ("rules: [3]\n", r"rules\.yaml:1:9: rules\[0\] must be a mapping"),
+    "id_number": ("rules:\n  - id: 3\n    actions: [cut]\n    kind: [x]\n", r"rules\.yaml:2:5: rules\[0\]\.id must be a string"),
+    "unknown_action": ("rules:\n  - id: r\n    actions: [cutt]\n    kind: [x]\n", r"rules\.yaml:3:5: rule r: actions: unknown action 'cutt' \(did you mean 'cut'\?\)"),
+    "misspelt_field": ("rules:\n  - id: r\n    actons: [cut]\n", r"rules\.yaml:3:5: rule r: unknown field 'actons' \(did you mean 'actions'\?\)"),
+    "unknown_role": ("rules:\n  - id: r\n    actions: [cut]\n    kind: [x]\n    role: tol\n", r"rules\.yaml:5:5: rule r: action cut has no role 'tol' \(did you mean 'tool'\?\)"),
+    "two_conditions": ("rules:\n  - id: r\n    actions: [cut]\n    kind: [x]\n    rests_on_kind: [y]\n", r"rules\.yaml:2:5: rule r: give exactly one of"),
+    "no_condition": ("rules:\n  - id: r\n    actions: [cut]\n", r"rules\.yaml:2:5: rule r: give exactly one of"),
+    "empty_actions": ("rules:\n  - id: r\n    actions: []\n    kind: [x]\n", r"rules\.yaml:3:5: rule r: 'actions' must be a non-empty list"),
+    "kind_mapping": ("rules:\n  - id: r\n    actions: [cut]\n    kind: {a: b}\n", r"rules\.yaml:4:5: rule r: kind must be a kind or a list of kinds"),
+}
+for kind, (text, rx) in KNOWLEDGE.items():
+    case(f"knowledge_{kind}", ["plan", CUC, "--knowledge-file", "rules.yaml", "-q"], rx,
+         files={"rules.yaml": text})
+    if kind in ("unknown_action", "misspelt_field"):
+        case(f"knowledge_validate_{kind}", ["validate", CUC, "plan.txt", "--knowledge=rules.yaml"], rx,
+             files={"rules.yaml": text, "plan.txt": "(goal-cut cucumber knife cucumber_piece1)\n"})
+        case(f"knowledge_export_{kind}", ["pddl", "export", CUC, "--knowledge-file", "rules.yaml", "-o", "out"],
+             rx, files={"rules.yaml": text})
+
+# ---------------------------------------------------------------- ontology overlays (through plan)
+OVERLAYS = {
+    "misspelt_field": ("actions:\n  - id: push\n    structure_pree: {}\n", r"mine\.yaml:3:5: actions\[0\]\.structure_pree: unknown field.*did you mean 'structure_pre'"),
+    "misspelt_id": ("actions:\n  - id: put_on_topp\n    number: 23\n", r"mine\.yaml:2:9: new action 'put_on_topp'.*did you mean 'put_on_top'"),
+    "duplicate_id": ("actions:\n  - id: push\n  - id: push\n", r"mine\.yaml:3:9: duplicate id 'push'"),
+    "huge_number": ("actions:\n  - id: push\n    number: 100000000000000000000000\n", r"mine\.yaml:3:13: .*above the maximum 999"),
+    "bad_row": ("actions:\n  - id: push\n    sec: {hand-main: N Q N}\n", r"mine\.yaml:3:\d+: actions\[0\]\.sec\.hand-main: 'N Q N' is not a row"),
+    "undeclared_role": ("actions:\n  - id: punch\n    sec:\n      hand-mian: N T N\n      main-main_support: T T T\n", r"mine\.yaml:\d+:\d+: punch: .*"),
+    "hand_as_role": ("actions:\n  - id: push\n    roles: {main: arg, hand: arg}\n", r"mine\.yaml"),
+    "shared_number": ("actions:\n  - id: push\n    number: 1\n", r"mine\.yaml.*share number 1"),
+    "actions_mapping": ("actions: {push: {}}\n", r"mine\.yaml:1:10: actions: expected a list"),
+    "primitive_bad": ("actions:\n  - id: push\n    primitives: [move main]\n", r"mine\.yaml:3:18: .*movement primitive"),
+}
+for kind, (text, rx) in OVERLAYS.items():
+    case(f"overlay_{kind}", ["plan", BOARD, "--ontology", "mine.yaml", "-q"], rx, files={"mine.yaml": text})
+
 # ---------------------------------------------------------------- goals and flags
 GOALS = {
     "syntax": ("put_on_top(cutting_board", r"--goal: cannot read"),

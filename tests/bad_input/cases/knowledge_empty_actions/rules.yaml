@@ -1,0 +1,4 @@
+rules:
+  - id: r
+    actions: []
+    kind: [x]

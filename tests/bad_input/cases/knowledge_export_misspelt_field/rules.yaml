@@ -1,0 +1,3 @@
+rules:
+  - id: r
+    actons: [cut]

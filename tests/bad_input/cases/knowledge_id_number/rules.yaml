@@ -1,0 +1,4 @@
+rules:
+  - id: 3
+    actions: [cut]
+    kind: [x]

@@ -1,0 +1,5 @@
+rules:
+  - id: r
+    actions: [cut]
+    kind: [x]
+    rests_on_kind: [y]

@@ -1,0 +1,7 @@
+argv:
+- validate
+- '{examples}/cut_cucumber.yaml'
+- plan.txt
+- --knowledge=rules.yaml
+exit: 2
+message: 'rules\.yaml:3:5: rule r: unknown field ''actons'' \(did you mean ''actions''\?\)'

@@ -1,0 +1,3 @@
+actions:
+  - id: push
+    roles: {main: arg, hand: arg}

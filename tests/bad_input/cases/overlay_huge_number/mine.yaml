@@ -1,0 +1,3 @@
+actions:
+  - id: push
+    number: 100000000000000000000000

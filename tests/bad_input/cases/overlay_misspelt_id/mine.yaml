@@ -1,0 +1,3 @@
+actions:
+  - id: put_on_topp
+    number: 23

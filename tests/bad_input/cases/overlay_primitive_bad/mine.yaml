@@ -1,0 +1,3 @@
+actions:
+  - id: push
+    primitives: [move main]
