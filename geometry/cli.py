@@ -131,11 +131,15 @@ def register(subparsers, common) -> None:
 
 
 def _cmd_directions(args) -> int:
+    import numpy as np
+
     from .pointcloud_io import read_cloud, voxel_downsample
     from .reasoning import blocked_directions
 
     a = voxel_downsample(read_cloud(args.a), args.voxel)
     b = voxel_downsample(read_cloud(args.b), args.voxel)
+    if a.shape == b.shape and np.array_equal(a, b):
+        raise InputError(f"the same cloud as {args.a}; give two different objects", where=args.b)
     r = blocked_directions(a, b, radius=args.radius, k=args.k, method=args.method, margin_deg=args.margin)
     if args.json:
         print(json.dumps(r.as_dict()))
@@ -157,7 +161,7 @@ def _cmd_synth(args) -> int:
     import numpy as np
     import yaml
 
-    from secplan.atomic import write_bytes, write_text
+    from secplan.atomic import prepare_dir, write_bytes, write_text
 
     from .ground_truth import relation_strings, scene_truth
     from .pointcloud_io import write_ply
@@ -167,9 +171,7 @@ def _cmd_synth(args) -> int:
     scene = make_scene(args.seed, groups=groups)
     clouds = observe(scene, camera_ring(args.views, seed=args.seed), noise=args.noise, seed=args.seed)
     out = Path(args.out)
-    if out.exists() and not out.is_dir():
-        raise InputError("exists and is not a folder", where=str(out))
-    out.mkdir(parents=True, exist_ok=True)
+    prepare_dir(out)
     if args.npz:
         import io
 
@@ -188,7 +190,7 @@ def _cmd_synth(args) -> int:
         "objects": scene.names(), "visible": sorted(clouds),
         "supports": [o.name for o in scene.objects if o.support],
         "relations": sorted(relation_strings(truth)),
-        "templates": dict(scene.groups),
+        "templates": {str(k): str(v) for k, v in dict(scene.groups).items()},
     }
     write_text(out / "truth.yaml", yaml.safe_dump(doc, sort_keys=False))
     print(f"wrote {len(clouds)} object clouds and truth.yaml to {out}")
@@ -242,8 +244,10 @@ def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float
 
 
 def _cmd_perceive(args) -> int:
-    from secplan.atomic import write_text
+    from secplan.atomic import check_writable, write_text
 
+    if args.output:
+        check_writable(args.output)  # a bad -o FILE fails before the clouds are read
     result = _with_progress(lambda cb: perceive_directory(
         args.source, radius=args.radius, voxel=args.voxel, method=args.method, progress=cb))
     for w in result.warnings:

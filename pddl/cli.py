@@ -25,7 +25,7 @@ examples:
 """
 VALIDATE_EXAMPLES = """\
 examples:
-  secplan validate examples/cut_cucumber.yaml --knowledge sas_plan
+  secplan validate examples/cut_cucumber.yaml sas_plan --knowledge
   secplan validate scene.yaml --goal "put_on_top(a, b)" plan.txt --json
 exit codes: 0 valid, 1 invalid (the failing step and precondition are printed), 2 bad input
 """
@@ -34,7 +34,8 @@ examples:
   secplan crosscheck examples/*.yaml
   secplan crosscheck examples/cut_cucumber.yaml --knowledge --planners fast-downward-opt,symk-opt
   secplan suite generate --n 300 --seed 1 -o suite/ && secplan crosscheck --suite suite/ --jobs 2
-exit codes: 0 all agree (undecided problems are listed), 1 a disagreement, 2 bad input
+exit codes: 0 all agree (undecided problems are listed), 1 a disagreement or a planner error,
+  2 bad input
 """
 SUITE_EXAMPLES = """\
 examples:
@@ -117,8 +118,10 @@ def register(subparsers, common) -> None:
 
 
 def _knowledge_arg(p) -> None:
-    p.add_argument("--knowledge", nargs="?", const="default", default=None, metavar="FILE",
-                   help="use knowledge rules (default: the shipped ontology/knowledge.yaml)")
+    """``--knowledge`` / ``--knowledge-file FILE``, the same flags as the core commands."""
+    from secplan.cli.common import add_knowledge_option
+
+    add_knowledge_option(p)
 
 
 def _load(args, scene_path: str | None, goal: str | None):
@@ -143,9 +146,19 @@ def _load(args, scene_path: str | None, goal: str | None):
 
 
 def _export(args) -> int:
-    from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
+    from secplan.atomic import prepare_dir, remove_dirs, write_text
 
-    from secplan.atomic import write_text
+    made = prepare_dir(args.out)  # a bad -o DIR fails before anything is computed or written
+    try:
+        return _export_into(args, write_text)
+    except BaseException:
+        remove_dirs(made)
+        raise
+
+
+def _export_into(args, write_text) -> int:
+    """The body of ``pddl export`` once ``-o DIR`` is known to be a writable folder."""
+    from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
 
     if args.domain_only:
         onto, kn, _, _ = _load(args, None, None)
@@ -174,7 +187,12 @@ def _validate(args) -> int:
 
     onto, kn, scene, goal = _load(args, args.scene, args.goal)
     steps = read_plan_file(args.plan)
-    v = simulate_plan(scene, goal, onto, steps, kn)
+    try:
+        v = simulate_plan(scene, goal, onto, steps, kn)
+    except InputError as exc:  # a step naming what the problem lacks: the plan file's fault
+        if exc.where is not None or str(exc).startswith("goal"):
+            raise
+        raise InputError(str(exc), where=args.plan) from None
     if args.json:
         print(json.dumps({"valid": v.valid, "steps": v.steps, "failing_step": v.step,
                           "reason": v.reason}, indent=2))
@@ -270,7 +288,13 @@ def _crosscheck(args) -> int:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:
             print(f"reproductions in {args.repro}/", file=sys.stderr)
-    return 1 if bad else 0
+    # a planner that failed (crashed, unreadable output) decides nothing: that is not "all
+    # agree", so it gives exit 1 like a disagreement, with the planner's message on stderr
+    failed = [(r.name, p, i.get("message", "")) for r in results for p, i in r.planners.items()
+              if i["status"] == "error"]
+    for name, p, msg in failed:
+        print(f"{name}: {p} failed: {' '.join(str(msg).split())[:300]}", file=sys.stderr)
+    return 1 if bad or failed else 0
 
 
 def _cell(status: str, length, seconds: float) -> str:

@@ -3,8 +3,13 @@
 Three dangers are handled here, once, for all loaders:
 
 * arbitrary objects: only ``yaml.SafeLoader`` (plain data) is used;
-* resource bombs: files above :data:`MAX_BYTES` and documents with more than
-  :data:`MAX_ALIASES` alias references ("billion laughs") are refused before they expand;
+* resource bombs: files above :data:`MAX_BYTES` are refused unread, and a document whose
+  *expanded* size (nodes counted as if every alias were a copy of its anchor) is above
+  :data:`MAX_NODES` is refused after composing and before constructing ("billion
+  laughs": 99 references can stand for 9^12 nodes, so references are not what is counted).
+  Composing costs time and memory linear in the file; the count is linear in the distinct
+  nodes (memoised per anchor), so time and memory stay bounded by the file size;
+  recursive aliases and nesting too deep for the parser are refused too;
 * YAML 1.1 booleans: a bare ``on``/``off``/``yes``/``no`` *key* becomes ``True``/``False`` in
   PyYAML. Mapping keys are kept as the strings the user typed, so ``on: [...]`` means the
   relation, not a boolean.
@@ -23,25 +28,67 @@ import yaml
 from secplan.errors import InputError
 
 MAX_BYTES = 5 * 1024 * 1024
-MAX_ALIASES = 1000
+MAX_NODES = 1_000_000
+
+
+def expanded_size(root: yaml.Node, limit: int = MAX_NODES) -> int:
+    """Number of nodes of ``root`` with every alias expanded (a shared node counted each time).
+
+    Memoised per node object, so the cost is linear in the *distinct* nodes however large
+    the expansion. Raises ``ConstructorError`` (with the offending node's mark) when the
+    size passes ``limit`` or a node contains itself (a recursive alias). Iterative: deep
+    nesting cannot overflow the stack.
+    """
+    size: dict[int, int] = {}
+    active: set[int] = set()
+    stack: list[tuple[yaml.Node, bool]] = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        key = id(node)
+        if done:
+            active.discard(key)
+            children = _children(node)
+            total = 1 + sum(size[id(c)] for c in children)
+            if total > limit:
+                raise yaml.constructor.ConstructorError(
+                    None, None,
+                    f"the document expands to more than {limit} nodes through aliases "
+                    "(an alias bomb?)", node.start_mark)
+            size[key] = total
+            continue
+        if key in size:
+            continue
+        if key in active:
+            raise yaml.constructor.ConstructorError(
+                None, None, "recursive alias (a node that contains itself)", node.start_mark)
+        active.add(key)
+        stack.append((node, True))
+        for child in _children(node):
+            if id(child) in active:
+                raise yaml.constructor.ConstructorError(
+                    None, None, "recursive alias (a node that contains itself)", child.start_mark)
+            if id(child) not in size:
+                stack.append((child, False))
+    return size[id(root)]
+
+
+def _children(node: yaml.Node) -> list[yaml.Node]:
+    """The direct child nodes of a sequence or mapping node (keys and values)."""
+    if isinstance(node, yaml.SequenceNode):
+        return list(node.value)
+    if isinstance(node, yaml.MappingNode):
+        return [n for pair in node.value for n in pair]
+    return []
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader that counts alias expansions and keeps YAML-1.1 bool keys as strings."""
+    """SafeLoader that bounds the expanded size and keeps YAML-1.1 bool keys as strings."""
 
-    def __init__(self, stream: Any) -> None:
-        super().__init__(stream)
-        self._aliases = 0
-
-    def compose_node(self, parent, index):  # type: ignore[override]
-        if self.check_event(yaml.AliasEvent):
-            self._aliases += 1
-            if self._aliases > MAX_ALIASES:
-                mark = self.peek_event().start_mark
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"more than {MAX_ALIASES} alias references (alias bomb?)", mark
-                )
-        return super().compose_node(parent, index)
+    def get_single_node(self):  # type: ignore[override]
+        node = super().get_single_node()
+        if node is not None:
+            expanded_size(node)
+        return node
 
     def construct_mapping(self, node, deep=False):  # type: ignore[override]
         # keys written as plain scalars are kept verbatim (no on->True)
@@ -51,23 +98,113 @@ class _Loader(yaml.SafeLoader):
         return super().construct_mapping(node, deep=deep)
 
 
-def loads(text: str, source: str = "<string>") -> Any:
-    """Parse YAML text safely; errors name ``source:line:column``."""
+class Marks:
+    """Where each value of a loaded document was written: ``file:line:column`` by path.
+
+    A path is the tuple of keys and indexes from the document's root, e.g.
+    ``("actions", 3, "structure_pre", "main")``. :meth:`value` is the mark of the value,
+    :meth:`key` the mark of the mapping key that names it (where a misspelt field is); a path
+    that was not written (an inherited or missing field) gets the mark of its nearest
+    written ancestor.
+    """
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+        self._value: dict[tuple, tuple[int, int]] = {}
+        self._key: dict[tuple, tuple[int, int]] = {}
+
+    def _fmt(self, table: dict[tuple, tuple[int, int]], path: tuple) -> str:
+        p = tuple(path)
+        while p:
+            if p in table:
+                line, col = table[p]
+                return f"{self.source}:{line}:{col}"
+            p = p[:-1]
+        if () in self._value:
+            line, col = self._value[()]
+            return f"{self.source}:{line}:{col}"
+        return self.source
+
+    def value(self, path: tuple = ()) -> str:
+        """``file:line:column`` of the value at ``path`` (or its nearest written ancestor)."""
+        return self._fmt(self._value, path)
+
+    def key(self, path: tuple) -> str:
+        """``file:line:column`` of the key naming ``path`` (the value's mark for list items)."""
+        p = tuple(path)
+        if p in self._key:
+            line, col = self._key[p]
+            return f"{self.source}:{line}:{col}"
+        return self._fmt(self._value, p)
+
+    def has(self, path: tuple) -> bool:
+        """Whether ``path`` was written in this document."""
+        return tuple(path) in self._value
+
+    def record(self, root: yaml.Node) -> None:
+        """Collect the marks of ``root``'s tree (a node reached twice through aliases once)."""
+        seen: set[int] = set()
+        stack: list[tuple[yaml.Node, tuple]] = [(root, ())]
+        while stack:
+            node, path = stack.pop()
+            self._value.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+            if id(node) in seen:
+                continue
+            seen.add(id(node))
+            if isinstance(node, yaml.SequenceNode):
+                for i, child in enumerate(node.value):
+                    stack.append((child, path + (i,)))
+            elif isinstance(node, yaml.MappingNode):
+                for k, v in node.value:
+                    if isinstance(k, yaml.ScalarNode):
+                        kp = path + (k.value,)
+                        self._key.setdefault(kp, (k.start_mark.line + 1, k.start_mark.column + 1))
+                        stack.append((v, kp))
+
+
+def _parse(text: str, source: str, marks: Marks | None) -> Any:
     if len(text.encode("utf-8", errors="replace")) > MAX_BYTES:
         raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=source)
     try:
-        return yaml.load(text, Loader=_Loader)
+        loader = _Loader(text)
+    except yaml.reader.ReaderError as exc:  # a control character: say where it is
+        line = text.count("\n", 0, exc.position) + 1
+        col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
+        raise InputError(f"invalid YAML: character #x{exc.character:04x} is not allowed "
+                         "(a binary or corrupt file?)", where=f"{source}:{line}:{col}") from None
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        if marks is not None:
+            marks.record(node)
+        return loader.construct_document(node)
     except yaml.MarkedYAMLError as exc:
         mark = exc.problem_mark or exc.context_mark
         where = f"{source}:{mark.line + 1}:{mark.column + 1}" if mark else source
         problem = exc.problem or exc.context or "invalid YAML"
         raise InputError(f"invalid YAML: {problem}", where=where) from None
+    except RecursionError:
+        raise InputError("invalid YAML: nested too deeply", where=source) from None
     except yaml.YAMLError as exc:
-        raise InputError(f"invalid YAML: {exc}", where=source) from None
+        raise InputError(f"invalid YAML: {' '.join(str(exc).split())}", where=source) from None
+    finally:
+        loader.dispose()
 
 
-def load_file(path: str | os.PathLike[str]) -> Any:
-    """Read and parse a YAML file safely."""
+def loads(text: str, source: str = "<string>") -> Any:
+    """Parse YAML text safely; errors name ``source:line:column``."""
+    return _parse(text, source, None)
+
+
+def loads_with_marks(text: str, source: str = "<string>") -> tuple[Any, Marks]:
+    """:func:`loads`, plus the :class:`Marks` of every value (for messages naming lines)."""
+    marks = Marks(source)
+    return _parse(text, source, marks), marks
+
+
+def read_text(path: str | os.PathLike[str]) -> str:
+    """The UTF-8 text of a user's YAML file; every way it cannot be read is an InputError."""
     p = Path(path)
     try:
         size = p.stat().st_size
@@ -80,10 +217,25 @@ def load_file(path: str | os.PathLike[str]) -> Any:
     if size > MAX_BYTES:
         raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=str(p))
     try:
-        text = p.read_text(encoding="utf-8")
+        data = p.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read: {(exc.strerror or str(exc)).lower()}", where=str(p)) from None
+    if b"\0" in data:
+        raise InputError("a binary file, expected YAML text", where=str(p))
+    try:
+        return data.decode("utf-8")
     except UnicodeDecodeError:
         raise InputError("not a UTF-8 text file", where=str(p)) from None
-    return loads(text, source=str(p))
+
+
+def load_file(path: str | os.PathLike[str]) -> Any:
+    """Read and parse a YAML file safely."""
+    return loads(read_text(path), source=str(path))
+
+
+def load_file_with_marks(path: str | os.PathLike[str]) -> tuple[Any, Marks]:
+    """:func:`load_file`, plus the :class:`Marks` of every value."""
+    return loads_with_marks(read_text(path), source=str(path))
 
 
 def line_of(path: str, text_key: str) -> str:

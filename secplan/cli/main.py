@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 from collections.abc import Callable, Sequence
 from importlib import metadata
@@ -57,8 +58,18 @@ examples:
 """
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An ``ArgumentParser`` whose usage errors are one line on stderr (exit 2), like every
+    other bad input: ``secplan plan: error: argument --max-depth: invalid int value: 'x'
+    (see 'secplan plan --help')``. Sub-command parsers inherit the class."""
+
+    def error(self, message: str):  # type: ignore[override]
+        text = " ".join(message.split())
+        self.exit(2, f"{self.prog}: error: {text} (see '{self.prog} --help')\n")
+
+
 def _common_parser() -> argparse.ArgumentParser:
-    common = argparse.ArgumentParser(add_help=False)
+    common = OneLineParser(add_help=False)
     common.add_argument(
         "--ontology",
         metavar="FILE",
@@ -72,7 +83,7 @@ def _common_parser() -> argparse.ArgumentParser:
 
 def build_parser() -> argparse.ArgumentParser:
     """Build the full argument parser, core and plugin commands included."""
-    parser = argparse.ArgumentParser(
+    parser = OneLineParser(
         prog="secplan",
         description="Planning for robot manipulation with Semantic Event Chains.",
         epilog=EPILOG,
@@ -105,8 +116,10 @@ def _plugin_entry_points() -> list[metadata.EntryPoint]:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the process exit code."""
+    from secplan.cli.common import split_knowledge_equals
+
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(split_knowledge_equals(list(sys.argv[1:] if argv is None else argv)))
     func = getattr(args, "func", None)
     if func is None:
         parser.print_help()
@@ -114,7 +127,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return int(func(args) or 0)
     except InputError as exc:
-        print(f"secplan: error: {exc}", file=sys.stderr)
+        print(f"secplan: error: {cli_message(str(exc), args)}", file=sys.stderr)
         return exc.exit_code
     except ModuleNotFoundError as exc:
         top = (exc.name or "").split(".")[0]
@@ -132,6 +145,50 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
     except BrokenPipeError:
         return 0
+    except OSError as exc:
+        # a file the user named that cannot be read (permission, a folder, an I/O error)
+        # and that no loader turned into an InputError: still bad input, one line, exit 2
+        if exc.filename is None:
+            raise
+        reason = (exc.strerror or type(exc).__name__).lower()
+        print(f"secplan: error: {exc.filename}: cannot read or write: {reason}", file=sys.stderr)
+        return 2
+
+
+#: library argument names (as the Python API raises them: ``goal: ...``) -> CLI flag
+LIBRARY_ARGUMENTS = {
+    "goal": ("goal", "--goal"),
+    "main": ("main", "--main"),
+    "planner": ("planners", "--planners"),
+    "jobs": ("jobs", "--jobs"),
+    "frames": ("frames", "--frames"),
+    "rpe_delta": ("rpe_delta", "--rpe-delta"),
+    "align": ("align", "--align"),
+    "fault": ("inject", "--inject"),
+}
+_ARGUMENT_PREFIX = re.compile(r"^([a-z_]+)(?=(?: stage \d+)?: )")
+
+
+def cli_message(message: str, args: argparse.Namespace) -> str:
+    """Name the CLI flag in an error the library raised about one of its arguments.
+
+    The Python API names its own parameters (``secplan.plan(..., goal=...)`` raises
+    ``goal: ...``); when the command line gave that value through a flag (the namespace has
+    it, not ``None``) the message says ``--goal: ...`` instead. A value that came from a file
+    (a scene's ``goal:``) keeps the library's name.
+    """
+    m = _ARGUMENT_PREFIX.match(message)
+    if not m or m.group(1) not in LIBRARY_ARGUMENTS:
+        return message
+    dest, flag = LIBRARY_ARGUMENTS[m.group(1)]
+    if getattr(args, dest, None) is None:
+        scene = getattr(args, "scene", None)
+        if dest == "goal" and isinstance(scene, str):  # the scene file's own goal: field
+            from secplan.sec.yamlio import line_of
+
+            return f"{line_of(scene, 'goal:')}: {message}"
+        return message
+    return flag + message[m.end():]
 
 
 if __name__ == "__main__":  # pragma: no cover
