@@ -39,6 +39,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from secplan.sec.ontology import Action, Row
 from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
@@ -109,6 +110,18 @@ def _partner(row: Row) -> str | None:
     return row.b if row.a == "main" else row.a
 
 
+def new_contacts(action: Action) -> list[tuple[Row, str, Any]]:
+    """``(row, role, binding)`` for every row that may give main a new contact with another
+    role (it ends ``T`` and does not start ``T``); the binding is ``None`` for an unknown role."""
+    out = []
+    for row in action.rows:
+        other = _partner(row)
+        if other is None or other == "main" or row.last != "T" or row.first == "T":
+            continue
+        out.append((row, other, action.roles.get(other)))
+    return out
+
+
 def lift_rows(action: Action) -> list[Row]:
     """Rows that can take main off what it rests on and are not undone by a later row
     putting main back on its ``rests_on`` role."""
@@ -150,11 +163,7 @@ def drop_of(action: Action) -> Drop | None:
     supports_of_main = {r for r, b in action.roles.items() if b.kind == "rests_on" and b.of == "main"}
     levels = 0
     onto_support = False
-    for row in action.rows:
-        other = _partner(row)
-        if other is None or other == "main" or row.last != "T" or row.first == "T":
-            continue
-        spec = action.roles.get(other)
+    for _row, other, spec in new_contacts(action):
         if spec is None:
             continue
         if spec.kind == "rests_on" and spec.of == "main":
@@ -534,11 +543,7 @@ def _lift_destinations_clear(facts: OntologyFacts) -> bool:
 
 
 def _destinations_clear(action: Action) -> bool:
-    for row in action.rows:
-        other = _partner(row)
-        if other is None or other == "main" or row.last != "T" or row.first == "T":
-            continue
-        spec = action.roles.get(other)
+    for _row, other, spec in new_contacts(action):
         if spec is None:
             return False
         if (spec.kind == "rests_on" and spec.of == "main") or spec.kind == "ground":

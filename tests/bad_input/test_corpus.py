@@ -32,10 +32,17 @@ ERROR_LINE = re.compile(r"^secplan( [a-z-]+)*: error: \S")
 
 @pytest.fixture(scope="module")
 def results(tmp_path_factory) -> dict[str, dict]:
-    """Run the whole corpus once in the bounded runner process."""
-    out = tmp_path_factory.mktemp("corpus") / "results.jsonl"
+    """Run the whole corpus once in the bounded runner process, on a private copy of the
+    case folders (pytest-xdist runs this fixture once per worker: two runs in the same
+    folders would see each other's output folders come and go)."""
+    import shutil
+
+    work = tmp_path_factory.mktemp("corpus")
+    cases = work / "cases"
+    shutil.copytree(CASES, cases)
+    out = work / "results.jsonl"
     budget = 60 + 6 * len(NAMES)
-    proc = subprocess.run([sys.executable, str(HERE / "runner.py"), str(CASES), str(out)],
+    proc = subprocess.run([sys.executable, str(HERE / "runner.py"), str(cases), str(out)],
                           capture_output=True, text=True, timeout=budget)
     got = {}
     if out.exists():
