@@ -90,6 +90,10 @@ def run(args: argparse.Namespace) -> int:
                          f"--search {args.search}")
     if args.render and not args.render.lower().endswith((".svg", ".png")):
         raise InputError(f"--render: {args.render!r} must end in .svg or .png")
+    if args.render:
+        from secplan.atomic import check_writable
+
+        check_writable(args.render)  # fail now, not after a long search
     onto = ontology_from(args)
     kn = knowledge_from(args, onto)
     scene = load_scene(args.scene)
@@ -111,14 +115,22 @@ def run(args: argparse.Namespace) -> int:
                       max_solutions=args.max_solutions, progress=progress, on_plan=on_plan)
     finally:
         stop()
+    import sys
+
+    rendered = None
     if args.render and result.solved:
         from secplan.sec.render import render_plan
 
         render_plan(scene, result, args.render)
+        rendered = f"wrote {args.render}"
+    elif args.render:
+        rendered = f"no plan to draw: {args.render} not written"
     if args.json:
         emit_json(result.to_json())
     else:
         _print(result, scene)
+    if rendered:
+        print(rendered, file=sys.stderr if args.json else sys.stdout)
     return 0 if result.solved else 1
 
 

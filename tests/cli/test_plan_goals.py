@@ -94,3 +94,22 @@ def test_greedy_is_not_claimed_optimal(capsys):
 def test_bad_search_options(capsys, argv, match):
     code, _, err = run(capsys, "plan", EX / "board_onto_plate.yaml", *argv)
     assert code == 2 and match in err
+
+
+def test_render_says_what_it_wrote_and_when_there_is_nothing_to_draw(tmp_path, capsys):
+    out = tmp_path / "plan.svg"
+    code, stdout, _ = run(capsys, "plan", EX / "board_onto_plate.yaml", "--render", out, "-q")
+    assert code == 0 and out.exists() and stdout.strip().endswith(f"wrote {out}")
+    none = tmp_path / "none.svg"
+    code, stdout, _ = run(capsys, "plan", EX / "board_onto_plate.yaml", "--render", none,
+                          "--max-depth", "2", "-q")
+    assert code == 1 and not none.exists() and "no plan to draw" in stdout
+
+
+def test_an_unwritable_render_path_fails_before_planning(tmp_path, capsys):
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    code, stdout, err = run(capsys, "plan", EX / "kitchen_tray.yaml", "--render",
+                            blocker / "plan.svg", "-q")
+    assert code == 2 and stdout == "" and "cannot write" in err
+    assert len(err.strip().splitlines()) == 1
