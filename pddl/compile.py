@@ -53,7 +53,7 @@ from secplan.sec.goal import (
 )
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
-from secplan.sec.state import bits
+from secplan.sec.state import bits, piece_name
 
 from secplan.errors import InputError
 
@@ -588,7 +588,7 @@ def problem_names(scene: Scene, goal: AnyGoal) -> ProblemNames:
                     continue
                 parent = st.args[st.action.roles[r].of]
                 count[parent] = count.get(parent, 0) + 1
-                pname = f"{parent}_piece{count[parent]}"
+                pname = piece_name(parent, count[parent])
                 if pname in scene_names:
                     raise InputError(f"the scene already has an object named {pname!r}, the name "
                                      f"of the piece {st.action.id} would make")

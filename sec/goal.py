@@ -35,6 +35,7 @@ from dataclasses import dataclass
 from typing import Any, Union
 
 from secplan.sec.ontology import Action, Ontology
+from secplan.sec.state import piece_name
 
 from secplan.errors import InputError, suggest
 
@@ -269,7 +270,7 @@ def parse_goal_spec(spec: Any, ontology: Ontology, names: Sequence[str] | None =
         if known is not None:
             for parent in pieces_made(goal):
                 made[parent] = made.get(parent, 0) + 1
-                known.append(f"{parent}_piece{made[parent]}")
+                known.append(piece_name(parent, made[parent]))
     if len(stages) == 1:
         return stages[0]
     return GoalSequence(tuple(stages))

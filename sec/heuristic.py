@@ -240,11 +240,17 @@ class OntologyFacts:
                    can_hide, can_reveal, breaks_all,
                    tuple(a for a in actions if lift_rows(a)))
 
+    def usable_drops(self, height: int, base_is_support: bool, side_ok: bool) -> list[Drop]:
+        """The drops that can take an object at ``height`` off the stack (see
+        :meth:`leave_cost`)."""
+        if not side_ok:
+            return []
+        return [d for d in self.drops
+                if d.levels >= height and (d.onto_support or not base_is_support)]
+
     def can_drop(self, height: int, base_is_support: bool, side_ok: bool) -> bool:
-        """May a non-lifting action take an object at ``height`` off the stack (see
-        :meth:`leave_cost`)?"""
-        return side_ok and any(d.levels >= height and (d.onto_support or not base_is_support)
-                               for d in self.drops)
+        """May a non-lifting action take an object at ``height`` off the stack?"""
+        return bool(self.usable_drops(height, base_is_support, side_ok))
 
     def leave_cost(self, height: int, base_is_support: bool, side_ok: bool = True,
                    after_drop: int = 0) -> int:
@@ -255,13 +261,8 @@ class OntologyFacts:
         argument at its level, so where structure 2 is forbidden only a lift clears it in one
         action; ``after_drop``: flips a dropped object costs later, e.g. when the target breaks
         every contact of the argument, which a dropped object still touches)."""
-        cost = self.c_lift
-        if not side_ok:
-            return cost
-        for d in self.drops:
-            if d.levels >= height and (d.onto_support or not base_is_support):
-                cost = min(cost, d.changes + after_drop)
-        return cost
+        return min([self.c_lift] + [d.changes + after_drop for d in
+                                    self.usable_drops(height, base_is_support, side_ok)])
 
 
 class OntologyBound:

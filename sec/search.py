@@ -284,12 +284,11 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
             heapq.heappush(open_list, (priority(child), counter, child))
     if depth_cut:
         return _result(budget, Status.LIMIT, "max-depth", [])
-    return _result(budget, Status.UNSOLVABLE, None, [], exhausted=True)
+    return _result(budget, Status.UNSOLVABLE, None, [])
 
 
 def _result(budget: _Budget, status: Status, limit: str | None, open_list: list, *,
-            node: Node | None = None, optimal: bool = False, extra: Node | None = None,
-            exhausted: bool = False) -> SearchResult:
+            node: Node | None = None, optimal: bool = False, extra: Node | None = None) -> SearchResult:
     res = SearchResult(status, [], limit, budget.expanded, budget.generated, budget.elapsed(),
                        stored=budget.stored)
     if node is not None:

@@ -34,6 +34,11 @@ def bits(mask: int) -> Iterator[int]:
         mask ^= low
 
 
+def piece_name(parent: str, k: int) -> str:
+    """The name of the ``k``-th piece made from object ``parent`` (1-based)."""
+    return f"{parent}_piece{k}"
+
+
 def structure_bits(structures: frozenset[int] | set[int]) -> int:
     """Structure numbers {1, 2, 3} -> bitmask."""
     out = 0
@@ -78,7 +83,7 @@ class World:
         for parent in state.origin:
             count[parent] = count.get(parent, 0) + 1
             base = self.name(state, parent, _pieces=out)
-            out.append(f"{base}_piece{count[parent]}")
+            out.append(piece_name(base, count[parent]))
         return out
 
     def name(self, state: State, i: int, _pieces: list[str] | None = None) -> str:

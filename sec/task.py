@@ -41,7 +41,7 @@ from secplan.sec.engine import (
 from secplan.sec.goal import AnyGoal, Goal, RelationGoal, stages_of
 from secplan.sec.heuristic import OntologyBound, OntologyFacts, min_changes, relation_bound
 from secplan.sec.ontology import Action, Ontology
-from secplan.sec.state import S1, S2, S3, Analysis, State, World, bits, structure_bits
+from secplan.sec.state import S1, S2, S3, Analysis, State, World, bits, piece_name, structure_bits
 
 ALL_STRUCTURES = 7  # structure bits of 1, 2 and 3: no structure precondition
 
@@ -172,7 +172,7 @@ def resolve_stages(goal: AnyGoal, world: World, initial: State, facts: OntologyF
                 continue
             count[parent] = count.get(parent, 0) + 1
             base = name_of[parent]
-            name_of[n] = f"{base}_piece{count[parent]}"
+            name_of[n] = piece_name(base, count[parent])
             index[name_of[n]] = n
             n += 1
     return out
@@ -257,11 +257,6 @@ class PlanningTask:
     # -- the search's questions --------------------------------------------------------------
     def is_goal(self, state: Any) -> bool:
         return type(state) is Final
-
-    def goal_step(self, state: State) -> tuple[tuple, int, StepInfo] | None:
-        """The single target's step when it applies in ``state`` (single-target tasks)."""
-        g = self.stages[0].step(state, self.analysis(state))
-        return None if g is None else g[:3]
 
     def successors(self, state: Any) -> Iterator[tuple[tuple, int, Any, StepInfo]]:
         """Target steps where a target stage applies, and the afforded intermediate steps."""

@@ -85,13 +85,10 @@ def prepare_dir(path: str | os.PathLike[str]) -> list[Path]:
     return made
 
 
-def check_writable(path: str | os.PathLike[str]) -> None:
-    """Raise :class:`InputError` now if a file could not be written at ``path`` later.
-
-    It tries for real - makes the missing folders and a temporary file beside ``path`` -
-    and removes both again (permission bits alone say nothing for root or for pseudo file
-    systems such as /sys), so nothing is left behind either way.
-    """
+def _temp_beside(path: str | os.PathLike[str]) -> tuple[Path, str, list[Path], int, str]:
+    """Make the missing folders and a temporary file beside ``path``: ``(target, where,
+    folders made, fd, temporary path)``. Any failure is an :class:`InputError` naming
+    ``path``, with what was made removed again."""
     target = Path(path)
     where = str(path)
     if target.is_dir():
@@ -99,12 +96,23 @@ def check_writable(path: str | os.PathLike[str]) -> None:
     made = _make_parents(target.parent, where)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-        os.close(fd)
-        os.unlink(tmp)
     except OSError as exc:
-        raise InputError(f"cannot write: {_reason(exc)}", where=where) from None
-    finally:
         remove_dirs(made)
+        raise InputError(f"cannot write: {_reason(exc)}", where=where) from None
+    return target, where, made, fd, tmp
+
+
+def check_writable(path: str | os.PathLike[str]) -> None:
+    """Raise :class:`InputError` now if a file could not be written at ``path`` later.
+
+    It tries for real - makes the missing folders and a temporary file beside ``path`` -
+    and removes both again (permission bits alone say nothing for root or for pseudo file
+    systems such as /sys), so nothing is left behind either way.
+    """
+    target, _where, made, fd, tmp = _temp_beside(path)
+    os.close(fd)
+    os.unlink(tmp)
+    remove_dirs(made)
 
 
 @contextmanager
@@ -122,16 +130,7 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w", **kwargs) -> Iter
     >>> (d / "x.txt").read_text()
     'hello'
     """
-    target = Path(path)
-    where = str(path)
-    if target.is_dir():
-        raise InputError("cannot write: is a folder, expected a file name", where=where)
-    made = _make_parents(target.parent, where)
-    try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
-    except OSError as exc:
-        remove_dirs(made)
-        raise InputError(f"cannot write: {_reason(exc)}", where=where) from None
+    target, where, made, fd, tmp = _temp_beside(path)
     try:
         # mkstemp creates 0600; give the file the permissions a plain open() would
         umask = os.umask(0)
