@@ -30,13 +30,13 @@ or ``N``, the blocked cones and the free approach direction.
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass, field
 
 import numpy as np
 import yaml
 
 from secplan.errors import InputError
+from secplan.sec.scene import NAME_RE, floating
 
 from .pointcloud_io import box_mask, validate_points, voxel_downsample
 from .reasoning import (
@@ -51,7 +51,6 @@ from .reasoning import (
 DEFAULT_VOXEL = 0.003
 _COS45 = np.cos(np.radians(45.0))
 _LEVEL_COS = np.cos(np.radians(15.0))
-_NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")  # the scene loader's rule for names
 
 
 @dataclass
@@ -204,7 +203,7 @@ def perceive(
     warnings: list[str] = []
     arrays: dict[str, np.ndarray] = {}
     for name, pts in clouds.items():
-        if not isinstance(name, str) or not _NAME_RE.match(name):
+        if not isinstance(name, str) or not NAME_RE.match(name):
             raise InputError(
                 f"object name {name!r}: names start with a letter and hold only letters, digits, _ and -"
             )
@@ -298,9 +297,9 @@ def perceive(
         "sizes": {n: _rounded(extent[n][1] - extent[n][0]) for n in order},
         "esec": esec,
     }
-    floating = _unsupported(order, support_names, relations)
-    if floating:
-        warnings.append(f"not connected to a support by touching relations: {', '.join(floating)}")
+    loose = floating(order, support_names, [tuple(r.split(" ")[::2]) for r in relations])
+    if loose:
+        warnings.append(f"not connected to a support by touching relations: {', '.join(loose)}")
     return Perception(scene, pairs, warnings)
 
 
@@ -452,23 +451,6 @@ def _encloses(b: Cloud, a: Cloud) -> bool:
 
 def _rounded(v) -> list[float]:
     return [round(float(x), 4) for x in v]
-
-
-def _unsupported(objects, supports, relations) -> list[str]:
-    """Objects that no chain of touching relations links to a support."""
-    adj: dict[str, set[str]] = {o: set() for o in objects}
-    for r in relations:
-        a, _, b = r.split(" ")
-        adj[a].add(b)
-        adj[b].add(a)
-    seen = set(supports)
-    stack = list(supports)
-    while stack:
-        for n in adj[stack.pop()]:
-            if n not in seen:
-                seen.add(n)
-                stack.append(n)
-    return [o for o in objects if o not in seen]
 
 
 class _Quoted(str):

@@ -18,7 +18,7 @@ YAML parser knows it).
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -78,17 +78,43 @@ class Scene:
         return describe(self.world, self.state)
 
 
-def describe(world: World, state: State) -> dict[str, list]:
-    """Derived on/beside relations and absent objects of a state, by name, sorted."""
+def derived_relations(world: World, state: State) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
+    """The one derivation of ``on`` and ``beside`` from touching relations and levels.
+
+    ``on`` holds ``(i, j)`` where ``i`` touches ``j`` one level lower (``i`` rests on ``j``);
+    ``beside`` holds ``(i, j)``, ``i < j``, where the two touch on the same level. The scene
+    file writer, :func:`describe` and the SEM graph (:func:`secplan.sec.sem.to_graph`) all read
+    their relations from here.
+    """
     an = Analysis(state, world.supports)
-    names = world.all_names(state)
     on, beside = [], []
     for i in range(len(state.adj)):
-        for j in bits(an.rests_on(i)):
-            on.append([names[i], names[j]])
-        for j in bits(an.beside(i)):
-            if i < j and not (world.is_support(i) or world.is_support(j)):
-                beside.append([names[i], names[j]])
+        on.extend((i, j) for j in bits(an.rests_on(i)))
+        beside.extend((i, j) for j in bits(an.beside(i)) if i < j)
+    return on, beside
+
+
+def floating(names: Sequence[str], supports: Iterable[str], pairs: Iterable[tuple[str, str]]
+             ) -> list[str]:
+    """Objects that no chain of touching pairs links to a support ("nothing floats").
+
+    The scene loader refuses such scenes; perception (:func:`secplan.geometry.perceive`) only
+    warns, since a cloud may have missed a contact.
+    """
+    index = {n: i for i, n in enumerate(names)}
+    state = make_state(len(names), [(index[a], index[b]) for a, b in pairs])
+    an = Analysis(state, sum(1 << index[s] for s in supports))
+    return [names[i] for i in range(len(names)) if an.level[i] < 0]
+
+
+def describe(world: World, state: State) -> dict[str, list]:
+    """Derived on/beside relations and absent objects of a state, by name, sorted
+    (``beside`` between two supports is left out: it says nothing about an object)."""
+    names = world.all_names(state)
+    on_pairs, beside_pairs = derived_relations(world, state)
+    on = [[names[i], names[j]] for i, j in on_pairs]
+    beside = [[names[i], names[j]] for i, j in beside_pairs
+              if not (world.is_support(i) or world.is_support(j))]
     absent = [names[i] for i in bits(state.absent)]
     return {"on": sorted(on), "beside": sorted(beside), "absent": sorted(absent)}
 
@@ -257,10 +283,10 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     state = make_state(n, sorted(set(tuple(sorted(p)) for p in pairs)), absent, inside)
     world = World(tuple(names), tuple(kinds), supports)
     an = Analysis(state, supports)
-    floating = [names[i] for i in bits(an.present) if an.level[i] < 0]
-    if floating:
+    loose = [names[i] for i in bits(an.present) if an.level[i] < 0]
+    if loose:
         raise InputError(
-            f"{', '.join(floating)} touch(es) no support, directly or through other objects; "
+            f"{', '.join(loose)} touch(es) no support, directly or through other objects; "
             "every present object must rest on something (add e.g. 'X on table')", where=source)
     for word, a, b, text in explicit:
         la, lb = an.level[a], an.level[b]
@@ -368,15 +394,9 @@ def scene_to_dict(scene: Scene, state: State | None = None) -> dict[str, Any]:
     st = state or scene.state
     world = scene.world
     names = world.all_names(st)
-    an = Analysis(st, world.supports)
-    rel = []
-    for i in range(len(st.adj)):
-        for j in bits(an.rests_on(i)):
-            rel.append(f"{names[i]} on {names[j]}")
-    for i in range(len(st.adj)):
-        for j in bits(an.beside(i)):
-            if i < j:
-                rel.append(f"{names[i]} beside {names[j]}")
+    on, beside = derived_relations(world, st)
+    rel = [f"{names[i]} on {names[j]}" for i, j in on]
+    rel += [f"{names[i]} beside {names[j]}" for i, j in beside]
     hidden = dict(st.inside)
     out: dict[str, Any] = {"objects": names, "supports": [names[i] for i in bits(world.supports)],
                            "relations": rel}

@@ -27,6 +27,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import networkx as nx
+from secplan.sec.scene import derived_relations
 from secplan.sec.state import Analysis, State, World, bits, make_state
 
 from secplan.errors import InputError
@@ -49,17 +50,15 @@ def to_graph(scene, state: State | None = None) -> nx.Graph:
         if name in getattr(scene, "sizes", {}):
             attrs["size"] = scene.sizes[name]
         G.add_node(name, **attrs)
-    for i in range(len(st.adj)):
-        for j in bits(st.adj[i] >> (i + 1)):
-            j += i + 1
-            attrs = {"relation": "T"}
-            if an.level[i] == an.level[j] + 1:
-                attrs["on"] = (names[i], names[j])
-            elif an.level[j] == an.level[i] + 1:
-                attrs["on"] = (names[j], names[i])
-            else:
-                attrs["beside"] = True
-            G.add_edge(names[i], names[j], **attrs)
+    on, beside = derived_relations(world, st)
+    for i, j in on:
+        G.add_edge(names[i], names[j], relation="T", on=(names[i], names[j]))
+    for i, j in beside:
+        G.add_edge(names[i], names[j], relation="T", beside=True)
+    for i in range(len(st.adj)):  # objects no support holds up touch with neither on nor beside
+        for j in bits(st.adj[i]):
+            if i < j and not G.has_edge(names[i], names[j]):
+                G.add_edge(names[i], names[j], relation="T")
     esec = {}
     for e in getattr(scene, "esec", []) or []:
         a, b = str(e["a"]), str(e["b"])
