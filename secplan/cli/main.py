@@ -20,7 +20,7 @@ import sys
 from collections.abc import Callable, Sequence
 from importlib import metadata
 
-from secplan.errors import InputError
+from secplan.errors import InputError, MissingExtraError
 
 CORE_COMMANDS = (
     "secplan.cli.plan_cmd",
@@ -107,11 +107,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _plugin_entry_points() -> list[metadata.EntryPoint]:
-    try:
-        eps = metadata.entry_points(group="secplan.cli")
-    except TypeError:  # Python < 3.10 API
-        eps = metadata.entry_points().get("secplan.cli", [])  # type: ignore[attr-defined]
-    return sorted(eps, key=lambda e: e.name)
+    return sorted(metadata.entry_points(group="secplan.cli"), key=lambda e: e.name)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -134,12 +130,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         extra = _EXTRA_OF_MODULE.get(top)
         if extra is None:
             raise
-        print(
-            f"secplan: error: this command needs the '{extra}' extra (missing module {top!r}); "
-            f"install it with: pip install 'secplan[{extra}]'",
-            file=sys.stderr,
-        )
-        return 2
+        missing = MissingExtraError(extra, top)
+        print(f"secplan: error: {missing}", file=sys.stderr)
+        return missing.exit_code
     except KeyboardInterrupt:
         print("secplan: interrupted", file=sys.stderr)
         return 130
