@@ -147,14 +147,11 @@ def _cap(radius: float, m: int) -> np.ndarray:
 
 
 def _rotate_z_to(target: np.ndarray) -> np.ndarray:
-    """A rotation matrix taking +z onto ``target`` (unit)."""
-    z = np.array([0.0, 0.0, 1.0])
-    v = np.cross(z, target)
-    c = float(z @ target)
-    if np.linalg.norm(v) < 1e-12:
-        return np.eye(3) if c > 0 else np.diag([1.0, -1.0, -1.0])
-    vx = np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
-    return np.eye(3) + vx + vx @ vx * (1.0 / (1.0 + c))
+    """A rotation matrix taking +z onto ``target`` (unit): the shortest-arc rotation."""
+    from scipy.spatial.transform import Rotation
+
+    rot, _ = Rotation.align_vectors(np.atleast_2d(target), [[0.0, 0.0, 1.0]])
+    return rot.as_matrix()
 
 
 def angle_deg(a: np.ndarray, b: np.ndarray) -> float:
