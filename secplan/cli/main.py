@@ -46,7 +46,19 @@ _EXTRA_OF_MODULE = {
     "movement_primitives": "robot",
     "matplotlib": "render",
     "scipy": "geometry",
+    "numpy": "geometry",
 }
+#: modules that several extras bring; the command's own package names the extra to install
+_SHARED_MODULES = {"numpy", "scipy"}
+_EXTRAS = {"pddl", "geometry", "perception", "robot"}
+
+
+def _missing_extra(module: str, func: Callable) -> str | None:
+    """Which extra to install for a missing module, or None where no extra brings it."""
+    package = getattr(func, "__module__", "").split(".")
+    if module in _SHARED_MODULES and len(package) > 1 and package[1] in _EXTRAS:
+        return package[1]
+    return _EXTRA_OF_MODULE.get(module)
 
 EPILOG = """\
 examples:
@@ -127,7 +139,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return exc.exit_code
     except ModuleNotFoundError as exc:
         top = (exc.name or "").split(".")[0]
-        extra = _EXTRA_OF_MODULE.get(top)
+        extra = _missing_extra(top, func)
         if extra is None:
             raise
         missing = MissingExtraError(extra, top)
