@@ -17,31 +17,23 @@ ray-cast depth camera), :mod:`.ground_truth` (exact answers for synthetic scenes
 
 from __future__ import annotations
 
-import importlib
 from types import SimpleNamespace
 
-_LAZY = {
-    "blocked_directions": ("reasoning", "blocked_directions"),
-    "prepare_cloud": ("reasoning", "prepare_cloud"),
-    "PairDirections": ("reasoning", "PairDirections"),
-    "perceive": ("relations", "perceive"),
-    "dump_scene": ("relations", "dump_scene"),
-    "read_cloud": ("pointcloud_io", "read_cloud"),
-    "read_labelled": ("pointcloud_io", "read_labelled"),
-    "BlockedCone": ("cones", "BlockedCone"),
-}
+import lazy_loader
+
+# Submodules load on first attribute access (lazy_loader, as scikit-image does), so the CLI
+# and the planner can import this package without open3d.
+__getattr__, __dir__, _ = lazy_loader.attach(__name__, submod_attrs={
+    "reasoning": ["blocked_directions", "prepare_cloud", "PairDirections"],
+    "relations": ["perceive", "dump_scene"],
+    "pointcloud_io": ["read_cloud", "read_labelled"],
+    "cones": ["BlockedCone"],
+})
 
 __all__ = [
     "BlockedCone", "PairDirections", "blocked_directions", "dump_scene", "perceive",
     "plugin", "prepare_cloud", "read_cloud", "read_labelled",
 ]
-
-
-def __getattr__(name: str):
-    if name in _LAZY:
-        module, attr = _LAZY[name]
-        return getattr(importlib.import_module(f"{__name__}.{module}"), attr)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def _blocked_directions(*args, **kwargs):
