@@ -29,7 +29,8 @@ docs/pddl.md explains each part. In short:
   and sequence goals".
 
 UP 1.3 has no derived predicates, so this module writes the PDDL itself (the trees of
-:mod:`secplan.pddl.formula`), and :mod:`secplan.pddl.evaluate` interprets the same trees.
+:mod:`secplan.pddl.formula`); native plans are checked on it through Fast Downward's trace
+problem (:func:`secplan.pddl.validate.trace_problem`).
 """
 
 from __future__ import annotations

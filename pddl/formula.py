@@ -1,8 +1,9 @@
-"""A small formula and effect language: build once, print as PDDL, evaluate in Python.
+"""A small formula and effect language: build PDDL as trees, print it once.
 
-The generated domain is built as these trees (not as text) so that the same object is both
-written to ``domain.pddl`` for Fast Downward and SymK and evaluated by
-:mod:`secplan.pddl.evaluate` to validate plans on the PDDL semantics.
+The generated domain is built as these trees (not as text) so that the compiler can
+substitute, flatten and simplify them before ``domain.pddl`` is written for Fast Downward
+and SymK. Plans are checked on the PDDL semantics by those planners themselves (the trace
+problem of :func:`secplan.pddl.validate.trace_problem`), not by an evaluator of ours.
 
 Formulas: ``("atom", pred, args)``, ``("=", a, b)``, ``("not", f)``, ``("and", [fs])``,
 ``("or", [fs])``, ``("exists", vars, f)``, ``("forall", vars, f)``, ``TRUE``, ``FALSE``;
