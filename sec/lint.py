@@ -1,10 +1,8 @@
 """``secplan ontology lint``: schema validation plus semantic checks of SEC templates.
 
 Besides :func:`secplan.sec.ontology.check_action` (roles, keyframes, hand rows, flags), each
-template is *run*: in a canonical scene built from its roles (a table, every argument object
-on it, touching where the first keyframe says so, a neighbour beside main when main must be in
-structure 2, a hidden object where a role takes contents) the action is applied by the same
-engine the planner uses, and main's structure afterwards must be one that the action's
+template is *run*: in its canonical scene (:func:`secplan.sec.canonical.canonical_scene`)
+the action is applied by the same engine the planner uses, and main's structure afterwards must be one that the action's
 ``structure_post`` (Table 3.4) allows.
 """
 
@@ -13,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any
 
+from secplan.sec.canonical import canonical_scene
 from secplan.sec.engine import try_action
 from secplan.sec import yamlio
 from secplan.sec.ontology import (
@@ -27,41 +26,21 @@ from secplan.sec.ontology import (
     new_action_message,
     schema_problems_at,
 )
-from secplan.sec.state import Analysis, World, make_state, structures_of_bits
+from secplan.sec.state import Analysis, structures_of_bits
 
 from secplan.errors import InputError
 
 
 def canonical_check(action: Action) -> str | None:
     """Apply ``action`` in its canonical scene; a message when the post structure is wrong."""
-    names = ["table"]
-    index = {}
-    for role in action.args:
-        index[role] = len(names)
-        names.append(f"{role}_object")
-    pairs = [(0, i) for i in index.values()]
-    for row in action.rows:
-        if row.first == "T" and row.a in index and row.b in index:
-            pairs.append((index[row.a], index[row.b]))
-    main_pre = action.structure_pre.get("main", frozenset({1, 2, 3}))
-    main_partner = any(index["main"] in p and 0 not in p for p in pairs)
-    if 1 not in main_pre and 2 in main_pre and not main_partner:
-        index["_beside"] = len(names)
-        names.append("neighbour")
-        pairs += [(0, index["_beside"]), (index["main"], index["_beside"])]
-    inside = []
-    absent = 0
-    for role, b in action.roles.items():
-        if b.kind == "contents" and b.of in index:
-            k = len(names)
-            names.append(f"{role}_inside")
-            inside.append((k, index[b.of]))
-            absent |= 1 << k
-    state = make_state(len(names), pairs, absent, inside)
-    world = World(tuple(names), tuple(names), 1)
+    try:
+        scene = canonical_scene(action)
+    except InputError as exc:  # the roles and first keyframe contradict each other
+        return f"{action.id}: no canonical scene can be built from its roles ({exc})"
+    world, state = scene.world, scene.state
     an = Analysis(state, world.supports)
-    args = {r: index[r] for r in action.args}
-    out = try_action(action, world, state, an, args)
+    index = {r: scene.index(f"{r}_object") for r in action.args}
+    out = try_action(action, world, state, an, dict(index))
     if out.denial is not None and out.denial.layer != "effect":
         return (f"{action.id}: not applicable in its canonical scene ({out.denial}); "
                 "check the first keyframe and structure_pre")
