@@ -69,3 +69,19 @@ def write_section(name: str, markdown: str) -> Path:
         text = text.rstrip() + "\n\n" + block + "\n"
     write_text(REPORT, text)
     return REPORT
+
+
+def write_results(name: str, data: dict) -> Path:
+    """Write the raw figures of one run to ``docs/results/<name>.json`` (atomically), with the
+    exact command, machine and commit (dirty flag included), so that every figure quoted in
+    the README or a note names the file and the command that regenerate it."""
+    import json
+
+    sys.path.insert(0, str(ROOT))
+    from secplan.atomic import write_text
+
+    out = ROOT / "docs" / "results" / f"{name}.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    record = {"command": command_line(), "machine": machine_line(), **data}
+    write_text(out, json.dumps(record, indent=1, default=str) + "\n")
+    return out

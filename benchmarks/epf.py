@@ -205,7 +205,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.quick:
         return 0
 
-    from _report import machine_line, write_section
+    from _report import machine_line, write_results, write_section
 
     md = [
         "## EPF speed (`benchmarks/epf.py`)",
@@ -269,6 +269,14 @@ def main(argv: list[str] | None = None) -> int:
         ),
     ]
     path = write_section("epf", "\n".join(md))
+    write_results("epf", {
+        "threads": threads, "load_average": [load_before, load_after],
+        "frames": [{"width": w, "height": h, "median_s": ours, "best_s": best, "opencv_s": theirs}
+                   for w, h, ours, best, theirs in rows],
+        "windows": [{"side": k, "best_s": t} for k, t in window_rows],
+        "one_thread_640x480_s": one_core, "tau30_640x480_s": many_pass,
+        "peak_bytes": peak, "jit_cold_s": jit_cold, "jit_warm_s": jit_warm,
+    })
     console.print(f"wrote the 'epf' section of {path}")
     return 0
 

@@ -26,7 +26,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from _report import machine_line, write_section
+from _report import machine_line, write_results, write_section
 from rich.console import Console
 from rich.progress import Progress
 from secplan.geometry.ground_truth import relation_strings, scene_truth
@@ -266,6 +266,16 @@ def main(argv=None) -> int:
     print(text)
     if not args.quick:
         write_section("geometry", text)
+        write_results("geometry", {
+            "scenes_per_setting": n_scenes, "load_average": load,
+            "settings": [{"noise": noise, "density": density, "views": views,
+                          "pairs": h["all:n"], "strict": h["all:strict"], "relaxed": h["all:relaxed"],
+                          "relation_precision": rel.precision, "relation_recall": rel.recall,
+                          "relation_f1": rel.f1} for noise, density, views, h, rel in rows],
+            "pair_ms": {"raw_wall": raw_w, "raw_cpu": raw_c, "prepared_wall": prep_w,
+                        "prepared_cpu": prep_c},
+            "scene_s": {"objects": n_obj, "wall": scene_w, "cpu": scene_c},
+        })
         console.print("wrote the geometry section of docs/benchmarks.md")
     return 0
 

@@ -23,7 +23,6 @@ Usage: ``python benchmarks/planner.py [--quick] [--seeds N] [--fd-timeout S] [--
 from __future__ import annotations
 
 import argparse
-import json
 import statistics
 import sys
 import time
@@ -33,7 +32,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from _report import command_line, machine_line, write_section  # noqa: E402
+from _report import command_line, machine_line, write_results, write_section  # noqa: E402
 from secplan.sec.generate import SCALE_FAMILIES, board_tower, generate_problem, tray_towers  # noqa: E402
 from secplan.sec.knowledge import load_knowledge  # noqa: E402
 from secplan.sec.ontology import load_ontology  # noqa: E402
@@ -255,12 +254,7 @@ def main() -> int:
     print(text)
     if not args.no_write:
         write_section("planner", text)
-        from secplan.atomic import write_text
-
-        out = ROOT / "docs" / "results" / "planner.json"
-        out.parent.mkdir(parents=True, exist_ok=True)
-        write_text(out, json.dumps({"command": command_line(), "machine": machine_line(),
-                                    **raw}, indent=1, default=str) + "\n")
+        write_results("planner", raw)
     return 0
 
 
