@@ -188,7 +188,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     if unknown:
         bad = sorted(unknown)[0]
         raise InputError(f"unknown field {bad!r}" + suggest(bad, sorted(KNOWN_FIELDS)),
-                         where=yamlio.line_of(source, f"{bad}:"))
+                         where=source)
     raw_objects = _need_list(data, "objects", source)
     if not raw_objects:
         raise InputError("'objects' must list at least one object", where=source)
@@ -214,22 +214,22 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
         name = _check_name(name, source, fld)
         if name not in index:
             raise InputError(f"{fld}: unknown object {name!r}" + suggest(name, names),
-                             where=yamlio.line_of(source, name))
+                             where=source)
         return index[name]
 
     supports_list = _need_list(data, "supports", source)
     if not supports_list:
         raise InputError("'supports' must name at least one support (e.g. [table])", where=source)
     supports = 0
-    for s in supports_list:
-        supports |= 1 << idx(s, "supports")
+    for k, s in enumerate(supports_list):
+        supports |= 1 << idx(s, f"supports[{k}]")
 
     kinds_map = data.get("kinds") or {}
     if not isinstance(kinds_map, dict):
         raise InputError("'kinds' must map object names to kinds", where=source)
     kinds = list(names)
     for name, kind in kinds_map.items():
-        i = idx(name, "kinds")
+        i = idx(name, f"kinds.{name}")
         if not isinstance(kind, str) or not kind:
             raise InputError(f"kinds: kind of {name!r} must be a non-empty string", where=source)
         kinds[i] = kind
@@ -238,18 +238,18 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     absent = 0
     inside: list[tuple[int, int]] = []
     for holder, content in contains.items():
-        h = idx(holder, "contains")
+        h = idx(holder, f"contains.{holder}")
         for c in content if isinstance(content, list) else [content]:
-            ci = idx(c, "contains")
+            ci = idx(c, f"contains.{holder}")
             if ci == h:
                 raise InputError(f"contains: {holder!r} cannot contain itself", where=source)
             absent |= 1 << ci
             inside.append((ci, h))
-    for a in _need_list(data, "absent", source):
-        absent |= 1 << idx(a, "absent")
+    for k, a in enumerate(_need_list(data, "absent", source)):
+        absent |= 1 << idx(a, f"absent[{k}]")
 
     pairs: list[tuple[int, int]] = []
-    explicit: list[tuple[str, int, int, str]] = []  # (word, a, b, text)
+    explicit: list[tuple[str, int, int, str]] = []  # (word, a, b, field path)
     if "sem" in data and "relations" in data:
         raise InputError("give either 'sem' or 'relations', not both", where=source)
     if "sem" in data:
@@ -260,26 +260,26 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
             if not isinstance(text, str):
                 raise InputError(f"{fld}: expected a string like 'cup on table', got {text!r}"
                                  " (quote relations: YAML reads a bare 'on' as true)",
-                                 where=yamlio.line_of(source, "relations"))
+                                 where=source)
             m = RELATION_RE.match(text)
             if not m:
                 raise InputError(f"{fld}: cannot read {text!r}; write 'A on B', 'A beside B' or "
-                                 "'A touches B'", where=yamlio.line_of(source, text))
+                                 "'A touches B'", where=source)
             a, word, b = m.group(1), m.group(2), m.group(3)
             ia, ib = idx(a, fld), idx(b, fld)
             if ia == ib:
                 raise InputError(f"{fld}: {a!r} cannot {'rest on' if word == 'on' else 'touch'} itself",
-                                 where=yamlio.line_of(source, text))
+                                 where=source)
             for i in (ia, ib):
                 if absent >> i & 1:
                     raise InputError(f"{fld}: {names[i]!r} is absent and cannot touch anything",
-                                     where=yamlio.line_of(source, text))
+                                     where=source)
             if word == "on" and supports >> ia & 1:
                 raise InputError(f"{fld}: support {a!r} cannot rest on another object",
-                                 where=yamlio.line_of(source, text))
+                                 where=source)
             pairs.append((ia, ib))
             if word in ("on", "beside", "next_to"):
-                explicit.append(("on" if word == "on" else "beside", ia, ib, text))
+                explicit.append(("on" if word == "on" else "beside", ia, ib, fld))
     state = make_state(n, sorted(set(tuple(sorted(p)) for p in pairs)), absent, inside)
     world = World(tuple(names), tuple(kinds), supports)
     an = Analysis(state, supports)
@@ -288,19 +288,18 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
         raise InputError(
             f"{', '.join(loose)} touch(es) no support, directly or through other objects; "
             "every present object must rest on something (add e.g. 'X on table')", where=source)
-    for word, a, b, text in explicit:
+    for word, a, b, fld in explicit:
         la, lb = an.level[a], an.level[b]
+        text = f"{names[a]} {word} {names[b]}"
         if word == "on" and la != lb + 1:
             raise InputError(
-                f"relation {text!r} contradicts the scene: {names[a]} is at level {la} and "
+                f"{fld}: {text!r} contradicts the scene: {names[a]} is at level {la} and "
                 f"{names[b]} at level {lb} (levels count touching steps from the supports; "
-                "an object rests on a neighbour one level lower)",
-                where=yamlio.line_of(source, text))
+                "an object rests on a neighbour one level lower)", where=source)
         if word == "beside" and la != lb:
             raise InputError(
-                f"relation {text!r} contradicts the scene: {names[a]} is at level {la} and "
-                f"{names[b]} at level {lb}; objects side by side share a level",
-                where=yamlio.line_of(source, text))
+                f"{fld}: {text!r} contradicts the scene: {names[a]} is at level {la} and "
+                f"{names[b]} at level {lb}; objects side by side share a level", where=source)
     goal = data.get("goal")
     if goal is not None and not isinstance(goal, (str, list)):
         raise InputError("'goal' must be a string like 'put_on_top(a, b)' or 'on(a, b)', or a "

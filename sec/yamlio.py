@@ -236,14 +236,3 @@ def load_file(path: str | os.PathLike[str]) -> Any:
 def load_file_with_marks(path: str | os.PathLike[str]) -> tuple[Any, Marks]:
     """:func:`load_file`, plus the :class:`Marks` of every value."""
     return loads_with_marks(read_text(path), source=str(path))
-
-
-def line_of(path: str, text_key: str) -> str:
-    """Best effort ``path:line`` of the first line mentioning ``text_key`` (for messages)."""
-    try:
-        for i, line in enumerate(Path(path).read_text(encoding="utf-8").splitlines(), 1):
-            if text_key in line:
-                return f"{path}:{i}"
-    except OSError:
-        pass
-    return path

@@ -189,9 +189,13 @@ def cli_message(message: str, args: argparse.Namespace) -> str:
     if getattr(args, dest, None) is None:
         scene = getattr(args, "scene", None)
         if dest == "goal" and isinstance(scene, str):  # the scene file's own goal: field
-            from secplan.sec.yamlio import line_of
+            from secplan.sec.yamlio import load_file_with_marks
 
-            return f"{line_of(scene, 'goal:')}: {message}"
+            try:
+                where = load_file_with_marks(scene)[1].value(("goal",))
+            except InputError:
+                where = scene
+            return f"{where}: {message}"
         return message
     return flag + message[m.end():]
 
