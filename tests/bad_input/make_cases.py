@@ -151,7 +151,7 @@ SCENE_FIELDS = {
     "objects_bad_name": ("objects: [table, 'a b']\nsupports: [table]\n", r"objects: invalid object name"),
     "objects_mapping": ("objects: {a: 1}\nsupports: [table]\n", r"objects"),
     "objects_bool_name": ("objects: [table, yes]\nsupports: [table]\n", r"objects"),
-    "supports_unknown": ("objects: [table, a]\nsupports: [floor]\nrelations: ['a on table']\n", r"supports: unknown object 'floor'"),
+    "supports_unknown": ("objects: [table, a]\nsupports: [floor]\nrelations: ['a on table']\n", r"supports\[0\]: unknown object 'floor'"),
     "supports_string": ("objects: [table, a]\nsupports: table\nrelations: ['a on table']\n", r"supports"),
     "supports_empty": ("objects: [table, a]\nsupports: []\nrelations: ['a on table']\n", r"supports"),
     "unknown_field": ("objects: [table, a]\nsupports: [table]\nrelation: ['a on table']\n", r"unknown field 'relation'.*did you mean 'relations'"),

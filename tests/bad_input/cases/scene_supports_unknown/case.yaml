@@ -5,4 +5,4 @@ argv:
 - on(a, table)
 - -q
 exit: 2
-message: 'scene\.yaml.*supports: unknown object ''floor'''
+message: 'scene\.yaml.*supports\[0\]: unknown object ''floor'''
