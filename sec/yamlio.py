@@ -29,6 +29,7 @@ from secplan.errors import InputError
 
 MAX_BYTES = 5 * 1024 * 1024
 MAX_NODES = 1_000_000
+MAX_DEPTH = 200  # nesting levels; the shipped files use fewer than 10
 
 
 def expanded_size(root: yaml.Node, limit: int = MAX_NODES) -> int:
@@ -82,7 +83,31 @@ def _children(node: yaml.Node) -> list[yaml.Node]:
 
 
 class _Loader(yaml.SafeLoader):
-    """SafeLoader that bounds the expanded size and keeps YAML-1.1 bool keys as strings."""
+    """SafeLoader that bounds nesting and expanded size and keeps YAML-1.1 bool keys as
+    strings."""
+
+    _depth = 0
+
+    def fetch_flow_collection_start(self, TokenClass):  # type: ignore[override]
+        # the scanner reads ahead through '[[[[...' and its simple-key bookkeeping is
+        # quadratic in the flow depth: refuse at the bound, before the composer sees a node
+        if self.flow_level >= MAX_DEPTH:
+            raise yaml.scanner.ScannerError(None, None, f"nested more than {MAX_DEPTH} levels deep",
+                                            self.get_mark())
+        super().fetch_flow_collection_start(TokenClass)
+
+    def compose_node(self, parent, index):  # type: ignore[override]
+        # PyYAML composes recursively: a bound here refuses a deep document at the first
+        # level too many, long before Python's recursion limit (which costs seconds to reach)
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise yaml.composer.ComposerError(
+                    None, None, f"nested more than {MAX_DEPTH} levels deep",
+                    self.peek_event().start_mark)
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
 
     def get_single_node(self):  # type: ignore[override]
         node = super().get_single_node()

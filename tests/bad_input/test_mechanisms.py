@@ -109,3 +109,25 @@ def test_lint_reports_every_problem_with_its_line_and_column(tmp_path):
     assert "did you mean 'structure_pre'" in got[0][1]
     assert "did you mean 'main'" in got[2][1]
     assert "duplicate id 'push'" in got[3][1]
+
+
+@pytest.mark.parametrize("shape", ["flow", "block", "mapping"])
+def test_nesting_is_bounded_at_the_first_level_too_many(shape):
+    import time
+
+    from secplan.sec import yamlio
+
+    def doc(depth: int) -> str:
+        if shape == "flow":
+            return "a: " + "[" * depth + "1" + "]" * depth + "\n"
+        if shape == "mapping":
+            return "a: " + "{b: " * depth + "1" + "}" * depth + "\n"
+        return "a:\n" + "".join("  " * i + "-\n" for i in range(1, depth + 1))
+
+    inner = yamlio.MAX_DEPTH - 2  # the root mapping and 'a' take two levels
+    assert yamlio.loads(doc(inner), "ok.yaml") is not None
+    t0 = time.process_time()
+    with pytest.raises(InputError, match=r"deep\.yaml:\d+:\d+: invalid YAML: nested more than"):
+        yamlio.loads(doc((5 if shape == "block" else 50) * yamlio.MAX_DEPTH), "deep.yaml")
+    # the scanner's read-ahead is quadratic in flow depth: the bound must stop it early
+    assert time.process_time() - t0 < 2.0
