@@ -20,7 +20,12 @@
 #   intermediate       the planner may insert the action as an intermediate step. Only
 #                      rearrangements are: actions that hide, load or destroy objects are
 #                      goals only (docs/ontology.md, "intermediate steps").
-#   needs_knowledge    the SEC level cannot decide it without object knowledge (Table 3.8 "n").
+#   same_support  pairs of roles [A, B] whose objects must rest on a common object at the
+#               start: a push moves an object along its support (docs/semantics.md, "Pushes").
+#   role_aliases  deprecated role names of this action -> their current names (accepted in
+#               overlays and goals with a DeprecationWarning; docs/semantics.md, "Roles").
+#   needs_knowledge    the SEC level cannot decide it without object knowledge (thesis
+#                      Sec. 3.3.2: stirring and levering; docs/semantics.md, "Knead").
 #   primitives  layer 3: movement primitives for the robot plugin.
 version: 1
 actions:
@@ -291,7 +296,7 @@ actions:
     structure_post: [yes, yes, no]
     changes_structure: false
     intermediate: false
-    needs_knowledge: true
+    needs_knowledge: false
     primitives: ["move(main, approach)", "move(main, knead)", "home()"]
 
   - id: rub
@@ -480,6 +485,7 @@ actions:
       main-ground:   "* * T"
       hidden-main:   A A N
       hidden-ground: A A T
+    same_support: [[main, primary]]
     structure_pre: {main: [yes, no, no]}
     structure_post: [yes, no, no]
     changes_structure: true
@@ -523,6 +529,7 @@ actions:
       hand-main:      N T T N
       main-primary:   T T N N
       main-secondary: N N T T
+    same_support: [[main, secondary]]
     structure_pre: {main: [yes, yes, no], secondary: [yes, yes, no]}
     structure_post: [yes, yes, no]
     changes_structure: true
@@ -567,6 +574,7 @@ actions:
       main-primary:           T T N N
       main-secondary_support: "* * T T"
       secondary-main:         N N A A
+    same_support: [[main, secondary]]
     structure_pre: {main: [yes, yes, no], secondary: [yes, no, no]}
     structure_post: [yes, yes, no]
     changes_structure: true
@@ -583,19 +591,21 @@ actions:
     goal: rearrange
     category: with_main_support
     example: push two touching objects apart along their support
-    args: [main, secondary]
-    roles: {main: arg, secondary: arg, main_support: {rests_on: main}}
+    args: [main, primary]
+    roles: {main: arg, primary: arg, main_support: {rests_on: main}}
+    role_aliases: {secondary: primary}
     sec:
-      hand-main:              N T N
-      main-secondary:         T T N
-      main-main_support:      T T T
-      secondary-main_support: T T T
-    structure_pre: {main: [no, yes, no], secondary: [yes, yes, yes]}
+      hand-main:            N T N
+      main-primary:         T T N
+      main-main_support:    T T T
+      primary-main_support: T T T
+    same_support: [[main, primary]]
+    structure_pre: {main: [no, yes, no], primary: [yes, yes, yes]}
     structure_post: [yes, no, no]
     changes_structure: true
     intermediate: true
     needs_knowledge: false
-    primitives: ["move(main, approach)", "move(secondary, push_away)", "home()"]
+    primitives: ["move(main, approach)", "move(primary, push_away)", "home()"]
 
   - id: push_together
     number: 28
@@ -612,6 +622,7 @@ actions:
       main-secondary:         N T T
       main-main_support:      T T T
       secondary-main_support: T T T
+    same_support: [[main, secondary]]
     structure_pre: {main: [yes, no, no], secondary: [yes, yes, yes]}
     structure_post: [no, yes, no]
     changes_structure: true

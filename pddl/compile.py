@@ -14,7 +14,7 @@ docs/pddl.md explains each part. In short:
   ``goal-<id>`` schema per action for the final target step, enabled by a problem fact
   ``(target-<id> ...)`` naming the goal's objects. Derived roles (``rests_on``, ``ground``,
   ``contents``, ``touching``) become membership formulas; layer 1, layer 2 and the knowledge
-  rules are preconditions; the SEC template's last keyframe becomes conditional effects in
+  rules (and ``same_support`` pairs: a common ``rests-on`` object) are preconditions; the SEC template's last keyframe becomes conditional effects in
   which a later template row overrides an earlier one, as the engine writes rows in order.
 * **Effect check** - the engine refuses an action whose outcome leaves an object unsupported
   or gives main a structure Table 3.4 forbids. That is a property of the *next* state, so each
@@ -370,6 +370,19 @@ def _layer2(action: Action, R: _Roles) -> tuple:
     return F.conj(*parts)
 
 
+def _same_support(action: Action, R: _Roles) -> tuple:
+    """``same_support`` pairs: every object of one role and every other object of the other
+    rest on a common object (the engine's layer-2 check of the same name)."""
+    parts = []
+    for a, b in action.same_support:
+        x, xv, xc = R.quantify(a)
+        y, yv, yc = R.quantify(b)
+        z = R.fresh("z")
+        common = F.exists([(z, OBJ)], F.conj(F.atom("rests-on", x, z), F.atom("rests-on", y, z)))
+        parts.append(F.forall(xv + yv, F.implies(F.conj(xc, yc, F.neg(R.eq(x, y))), common)))
+    return F.conj(*parts)
+
+
 def _rule_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
     is_kind = lambda o: F.disj(*[F.atom(kinds[k], o) for k in rule.kinds])
     if rule.condition == "kind":
@@ -491,7 +504,7 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds, staged: bool = Fals
         for r2 in action.args[:i]:
             pre.append(F.neg(("=", p, params[r2])))
     pre += [_binding_pre(action, R), _layer1(action, R), _layer2(action, R),
-            _knowledge_pre(action, R, knowledge, kinds)]
+            _same_support(action, R), _knowledge_pre(action, R, knowledge, kinds)]
     effects = _effects(action, R)
     if is_goal and staged:
         effects += [("del", "cur-stage", ("?stg",)), ("add", "cur-stage", ("?stg-next",))]

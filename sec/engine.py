@@ -10,7 +10,10 @@ affordance, the planner, the PDDL cross-check and lint all call it.
 * **Layer 1** - every template row's first keyframe holds: ``T`` touching, ``N`` both present
   and not touching, ``A`` the row's first role is absent, ``*`` anything.
 * **Layer 2** - every role listed in ``structure_pre`` has only allowed structures (Fig. 3.9,
-  Table 3.3). Supports are surfaces and have no structure; they pass.
+  Table 3.3). Supports are surfaces and have no structure; they pass. Then every
+  ``same_support`` pair ``[A, B]``: each object of A and each object of B rest on a common
+  object (a push moves an object along its support; a support rests on nothing, so it never
+  qualifies; an empty role holds vacuously).
 * **Knowledge** - optional rules (:mod:`secplan.sec.knowledge`).
 * **Effect** - every row's last keyframe is written into the state (``A`` hides the row's
   first role inside its second; leaving ``A`` makes it appear). The outcome must keep every
@@ -63,6 +66,7 @@ class Compiled:
         "roles",
         "rows",
         "rows_fast",
+        "same",
         "support_ok",
     )
 
@@ -84,6 +88,7 @@ class Compiled:
         self.pre = tuple((ix[r], structure_bits(v)) for r, v in action.structure_pre.items())
         self.post = structure_bits(action.structure_post)
         self.new = tuple((ix[r], ix[s.of]) for r, s in action.roles.items() if s.kind == "new")
+        self.same = tuple((ix[a], ix[b]) for a, b in action.same_support)
         # rows between two argument roles with a T/N start: checked before any binding work,
         # as (position of a in args, position of b in args, must touch)
         pos = {r: k for k, r in enumerate(action.args)}
@@ -226,6 +231,26 @@ def _layer2(c: Compiled, world: World, state: State, an: Analysis, b: list,
     return None
 
 
+def _same_support(c: Compiled, world: World, state: State, an: Analysis, b: list,
+                  explain: bool) -> Denial | None:
+    """The ``same_support`` pairs: every object of one role and every object of the other
+    rest on a common object at the start."""
+    for ia, ib in c.same:
+        for x in b[ia]:
+            rx = an.rests_on(x) if x < len(state.adj) else 0
+            for y in b[ib]:
+                if x == y:
+                    continue
+                if not rx & (an.rests_on(y) if y < len(state.adj) else 0):
+                    if not explain:
+                        return _FAIL
+                    return Denial("layer2", f"{c.roles[ia]} {world.name(state, x)} and "
+                                            f"{c.roles[ib]} {world.name(state, y)} do not rest "
+                                            f"on the same support, and {c.action.id} pushes "
+                                            "along a support")
+    return None
+
+
 def _structure_words(structs: Sequence[int]) -> str:
     words = {1: "alone on its support", 2: "something beside it", 3: "something on top of it"}
     return "; ".join(words[s] for s in structs)
@@ -337,6 +362,8 @@ def try_args(c: Compiled, world: World, state: State, an: Analysis, args: Sequen
     if isinstance(b, Denial):
         return Outcome(None, b)
     d = _layer1(c, world, state, b, explain) or _layer2(c, world, state, an, b, explain)
+    if d is None and c.same:
+        d = _same_support(c, world, state, an, b, explain)
     if d is None and knowledge is not None:
         d = knowledge.check(c.action, world, state, an, dict(zip(c.roles, b)))
     if d is not None:
@@ -362,7 +389,8 @@ def successor(c: Compiled, world: World, state: State, an: Analysis, args: Seque
             return None
     b = bind_list(c, world, state, an, args)
     if b is _FAIL or _layer1(c, world, state, b, False, c.rows_fast) is not None \
-            or _layer2(c, world, state, an, b, False, c.pre_derived) is not None:
+            or _layer2(c, world, state, an, b, False, c.pre_derived) is not None \
+            or (c.same and _same_support(c, world, state, an, b, False) is not None):
         return None
     if knowledge is not None and knowledge.check(c.action, world, state, an,
                                                  dict(zip(c.roles, b))) is not None:

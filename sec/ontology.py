@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import re
+import warnings
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
@@ -35,7 +36,8 @@ REQUIRED_FIELDS = (
 
 #: every field an action entry may have (the schema's ``properties`` of an action)
 ACTION_FIELDS = REQUIRED_FIELDS + ("aliases", "goal", "category", "example", "intermediate",
-                                   "needs_knowledge", "primitives")
+                                   "needs_knowledge", "primitives", "same_support",
+                                   "role_aliases")
 
 
 @dataclass(frozen=True)
@@ -107,6 +109,10 @@ class Action:
     needs_knowledge: bool
     primitives: tuple[Primitive, ...]
     source: str = ""
+    #: role pairs whose objects must rest on a common object at the start (``same_support``)
+    same_support: tuple[tuple[str, str], ...] = ()
+    #: deprecated role name -> current role name (``role_aliases``)
+    role_aliases: Mapping[str, str] = field(default_factory=dict)
     raw: Mapping[str, Any] = field(default_factory=dict, compare=False, repr=False)
 
     @property
@@ -116,6 +122,68 @@ class Action:
     def signature(self) -> str:
         """``put_on_top(main, secondary)``."""
         return f"{self.id}({', '.join(self.args)})"
+
+    def role_name(self, name: str, where: str = "") -> str:
+        """The current name of role ``name``: itself, or - for a deprecated name listed in
+        ``role_aliases`` - the name it became, with a :class:`DeprecationWarning`."""
+        if name in self.roles or name not in self.role_aliases:
+            return name
+        new = self.role_aliases[name]
+        warnings.warn(deprecated_role_message(self.id, name, new, where), DeprecationWarning,
+                      stacklevel=2)
+        return new
+
+
+def deprecated_role_message(aid: str, old: str, new: str, where: str = "") -> str:
+    """The one-line warning for a deprecated role name (docs/semantics.md, "Roles")."""
+    return (f"{where + ': ' if where else ''}{aid}: role {old!r} is now {new!r} (thesis Table "
+            f"3.2 / Sec. 3.2.1: the object main separates from is primary, the one it joins "
+            f"is secondary); the old name works for this release only")
+
+
+def _rename_roles(entry: Mapping[str, Any], aliases: Mapping[str, str], where: str) -> dict:
+    """``entry`` with every deprecated role name of ``aliases`` replaced by its current name
+    (args, roles and their ``of``, SEC row keys, structure_pre, same_support, primitives).
+    Warns once per entry that used one. Where the roles declare both the old and the new
+    name, nothing is renamed (:func:`check_action` then reports the clash)."""
+    declared = set(entry["roles"]) if isinstance(entry.get("roles"), Mapping) else set()
+    live = {old: new for old, new in aliases.items()
+            if not (old in declared and new in declared)}
+    used: set[str] = set()
+
+    def r(name: Any) -> Any:
+        if isinstance(name, str) and name in live:
+            used.add(name)
+            return live[name]
+        return name
+
+    out = dict(entry)
+    if "args" in out:
+        out["args"] = [r(a) for a in out["args"]]
+    if isinstance(out.get("roles"), Mapping):
+        out["roles"] = {r(k): (v if isinstance(v, str) or not isinstance(v, Mapping)
+                               else {kk: r(vv) for kk, vv in v.items()})
+                        for k, v in out["roles"].items()}
+    if isinstance(out.get("sec"), Mapping):
+        out["sec"] = {"-".join(r(x) for x in k.split("-", 1)): v for k, v in out["sec"].items()}
+    if isinstance(out.get("structure_pre"), Mapping):
+        out["structure_pre"] = {r(k): v for k, v in out["structure_pre"].items()}
+    if "same_support" in out:
+        out["same_support"] = [[r(x) for x in pair] for pair in out["same_support"]]
+    if "primitives" in out:
+        prims = []
+        for text in out["primitives"]:
+            m = re.match(r"^([a-z_][a-z0-9_]*)\((.*)\)$", str(text).replace(" ", ""))
+            if m is None:
+                prims.append(text)
+                continue
+            args = [r(a) for a in m.group(2).split(",") if a]
+            prims.append(f"{m.group(1)}({', '.join(args)})")
+        out["primitives"] = prims
+    for old in sorted(used):
+        warnings.warn(deprecated_role_message(str(entry.get("id")), old, live[old], where),
+                      DeprecationWarning, stacklevel=3)
+    return out
 
 
 def _marks(value: Sequence[Any]) -> frozenset[int]:
@@ -219,6 +287,9 @@ def _human(err: Any, marks: yamlio.Marks | None, source: str) -> list[tuple[str,
         return [(at(path), f"{field}: {inst} is above the maximum {err.validator_value}{why}")]
     if v in ("minItems", "maxItems") and isinstance(inst, list):
         n = err.validator_value
+        if "same_support" in path:
+            return [(at(path), f"{field}: expected a pair of roles [A, B], got {len(inst)} "
+                     "entries")]
         if err.schema.get("minItems") == err.schema.get("maxItems"):
             return [(at(path), f"{field}: expected {n} marks (structures 1, 2, 3), got {len(inst)}")]
         return [(at(path), f"{field}: expected {'at least' if v == 'minItems' else 'at most'} {n} "
@@ -278,6 +349,8 @@ def _parse_action(entry: Mapping[str, Any], where: str) -> Action:
     if missing:
         raise InputError(f"action {entry.get('id')!r} lacks field(s) {', '.join(missing)}", where=where)
     aid = entry["id"]
+    if entry.get("role_aliases"):
+        entry = _rename_roles(entry, entry["role_aliases"], where)
     roles: dict[str, Binding] = {}
     for role, spec in entry["roles"].items():
         if role == HAND:
@@ -318,6 +391,8 @@ def _parse_action(entry: Mapping[str, Any], where: str) -> Action:
         primitives=tuple(primitives),
         source=where,
         raw=dict(entry),
+        same_support=tuple((str(a), str(b)) for a, b in entry.get("same_support", [])),
+        role_aliases=dict(entry.get("role_aliases", {})),
     )
 
 
@@ -350,6 +425,21 @@ def check_action_at(action: Action) -> list[tuple[tuple, str]]:
         if b.of is not None and b.of not in action.roles:
             problems.append((("roles", role), f"{aid}: role {role!r} refers to undeclared role {b.of!r}"
                              + suggest(b.of, sorted(action.roles))))
+    for k, (a, b) in enumerate(action.same_support):
+        for r in (a, b):
+            if r not in action.roles:
+                problems.append((("same_support", k), f"{aid}: same_support names undeclared "
+                                 f"role {r!r}" + suggest(r, sorted(action.roles))))
+        if a == b:
+            problems.append((("same_support", k), f"{aid}: same_support relates role {a!r} to "
+                             "itself"))
+    for old, new in action.role_aliases.items():
+        if new not in action.roles:
+            problems.append((("role_aliases", old), f"{aid}: role_aliases maps {old!r} to "
+                             f"undeclared role {new!r}" + suggest(new, sorted(action.roles))))
+        if old in action.roles:
+            problems.append((("role_aliases", old), f"{aid}: role_aliases: {old!r} is a current "
+                             "role and cannot also be a deprecated name"))
     lengths = {len(r.symbols) for r in action.rows}
     if len(lengths) > 1:
         problems.append((("sec",), f"{aid}: SEC rows have different numbers of keyframes {sorted(lengths)}"))

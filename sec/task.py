@@ -377,6 +377,7 @@ class PlanningTask:
         infos = self._infos[number]
         roles = p.c.roles
         derived_rest, checks, pre, guards = p.derived_rest, p.checks, p.pre, p.guards
+        same = p.c.same
         main_rows = p.main_rows
         touch_main = p.touch_main
         single = len(others) == 1
@@ -445,6 +446,8 @@ class PlanningTask:
                             break
                     if not ok:
                         continue
+                if same and not _same_support(same, masks, adj, level, layers):
+                    continue
                 if guards and any((masks[ia] | masks[ib]) & mbit for ia, ib in guards):
                     yield from self._general(action, p.c, state, an, main, [[x] for x in combo])
                     continue
@@ -522,6 +525,21 @@ def _combos(main: int, pools: list[list[int]], adj: tuple[int, ...],
         argv = (main, *combo)
         if all(bool(adj[argv[ka]] >> argv[kb] & 1) == touch for ka, kb, touch in arg_rows):
             yield combo
+
+
+def _same_support(same: tuple, masks: list[int], adj: tuple[int, ...], level: list[int],
+                  layers: list[int]) -> bool:
+    """The ``same_support`` pairs on bitmasks, as :func:`secplan.sec.engine._same_support`:
+    every object of one role and every other object of the other rest on a common object."""
+    for ia, ib in same:
+        for x in bits(masks[ia]):
+            lx = level[x]
+            rx = adj[x] & layers[lx - 1] if lx > 0 else 0
+            for y in bits(masks[ib] & ~(1 << x)):
+                ly = level[y]
+                if not rx & (adj[y] & layers[ly - 1] if ly > 0 else 0):
+                    return False
+    return True
 
 
 def _derive(derived: tuple, masks: list[int], adj: tuple[int, ...], level: list[int],
