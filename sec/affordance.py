@@ -6,16 +6,30 @@ layer 3, the movement primitives the robot would run - and the verdict is ``allo
 ``denied`` (with the failing layer and reason) or ``needs_knowledge`` (actions the SEC level
 cannot decide without object knowledge, Table 3.8 "n", unless a loaded knowledge rule covers
 them).
+
+The objects are chosen the thesis's way (Table 3.2, Sec. 3.2.1; Table 3.8 picks "main,
+primary, and secondary objects"): ``primary`` is the object main separates from,
+``secondary`` the one it joins. Each fills the action's role of that name - an argument
+(``push_apart(main, primary)``, ``push_together(main, secondary)``) or a derived role, which
+must then hold it (put_on_top's primary is what main is lifted from). An action whose other
+argument has another role (cut's ``tool``, pour's ``container``, fill's ``load``) takes the
+secondary for it: Table 3.3's right-hand column, "the secondary object of an action". A role
+name an action deprecated (``role_aliases``: push_apart's old ``secondary``) still fills the
+role it became when that role's own flag is not given and the object fits only the old
+reading (a secondary that already touches main cannot be one - Sec. 3.2.1 - so for push_apart
+it is the old ``secondary``, now ``primary``), with a
+:class:`~secplan.sec.ontology.DeprecatedRoleWarning` (a DeprecationWarning).
 """
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 from itertools import product
 from typing import Any
 
 from secplan.sec.engine import Outcome, try_action
-from secplan.sec.ontology import Action, Ontology
+from secplan.sec.ontology import Action, DeprecatedRoleWarning, Ontology, deprecated_role_message
 from secplan.sec.scene import Scene
 from secplan.sec.state import Analysis, bits
 
@@ -58,7 +72,8 @@ def instantiate_primitives(action: Action, roles: dict[str, list[str]]) -> list[
 
 def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | None = None,
                secondary: str | None = None, knowledge=None) -> list[Verdict]:
-    """Evaluate every action of ``ontology`` with ``main`` (and optional primary/secondary)."""
+    """Evaluate every action of ``ontology`` with ``main`` (and optional primary/secondary,
+    by the thesis's roles: see the module docstring)."""
     world, state = scene.world, scene.state
     m = scene.index(main, what="main object")
     if world.is_support(m):
@@ -77,10 +92,11 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
                 "(thesis Table 3.8 'n'); enable --knowledge with a rule for it"], "knowledge"))
             continue
         others = list(action.args[1:])
+        given = _given_roles(action, p, s, state.adj[m])
         pools = []
-        for i, role in enumerate(others):
-            if s is not None and i == 0:
-                pools.append([s])
+        for role in others:
+            if role in given:
+                pools.append([given[role]])
             else:
                 support_ok = action.roles[role].kind == "arg_or_support"
                 pools.append([j for j in bits(an.present) if j != m
@@ -92,9 +108,10 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
                 continue
             args = {"main": m, **dict(zip(others, combo))}
             o = try_action(action, world, state, an, args, knowledge)
-            if o.ok and p is not None and "primary" in action.roles:
-                if p not in (o.binding or {}).get("primary", ()):
-                    o = Outcome(o.binding, _primary_denial(names[p], main))
+            for role, x in given.items():
+                if o.ok and role not in action.args and x not in (o.binding or {}).get(role, ()):
+                    bound = [names[i] for i in (o.binding or {}).get(role, ())]
+                    o = Outcome(o.binding, _role_denial(action, role, names[x], main, bound))
             if o.ok:
                 good.append((args, o))
             elif first_bad is None or _RANK[o.denial.layer] > _RANK[first_bad.denial.layer]:
@@ -113,13 +130,44 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
             else:
                 d = first_bad.denial
                 prefix = ""
-                if others and s is None:
+                if others and not set(others) <= set(given):
                     prefix = f"for every {others[0]}, e.g. "
                 out.append(Verdict(action, "denied", [prefix + d.reason], d.layer))
     return out
 
 
-def _primary_denial(primary: str, main: str):
+def _given_roles(action: Action, primary: int | None, secondary: int | None,
+                 touching_main: int) -> dict[str, int]:
+    """The roles of ``action`` the chosen primary and secondary objects fill (module
+    docstring): roles of those names; else a deprecated name's current role, when the object
+    fits only the old reading; else, for the secondary, the second argument when its role is
+    neither primary nor secondary. ``touching_main``: bitmask of what main touches."""
+    given: dict[str, int] = {}
+    chosen = {"primary": primary, "secondary": secondary}
+    for name, x in chosen.items():
+        if x is not None and name in action.roles:
+            given[name] = x
+    for name, x in chosen.items():
+        new = action.role_aliases.get(name)
+        if x is None or name in action.roles or new is None or new in given \
+                or chosen.get(new) is not None:
+            continue
+        if name == "secondary" and not touching_main >> x & 1:
+            continue  # a secondary the thesis's way (main joins it): this action has none
+        warnings.warn(deprecated_role_message(action.id, name, new, f"--{name}"),
+                      DeprecatedRoleWarning, stacklevel=3)
+        given[new] = x
+    if secondary is not None and len(action.args) > 1 and \
+            action.args[1] not in ("primary", "secondary") and action.args[1] not in given:
+        given[action.args[1]] = secondary
+    return given
+
+
+def _role_denial(action: Action, role: str, obj: str, main: str, bound: list[str]):
+    """Denial for a chosen object that a derived role does not hold (layer 1: the role is
+    read off main's relations at the start)."""
     from secplan.sec.engine import Denial
 
-    return Denial("layer1", f"primary {primary} does not touch main {main}")
+    what = "what main " + main + (" separates from" if role == "primary" else " joins")
+    return Denial("layer1", f"{role} {obj} is not {what} in {action.id} (its {role}: "
+                            f"{', '.join(bound) or 'nothing'})")

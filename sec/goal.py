@@ -85,6 +85,7 @@ def parse_goal(text: str, ontology: Ontology, names: list[str] | None = None,
         args[role] = obj
     for kw in keyword:
         role, obj = (s.strip() for s in kw.split("=", 1))
+        role = action.role_name(role, field)  # a deprecated name warns and maps
         if role not in action.args:
             raise InputError(f"{field}: {action.id} has no argument role {role!r}"
                              + suggest(role, list(action.args)) + f"; it takes {action.signature()}")

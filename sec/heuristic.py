@@ -29,7 +29,9 @@ the argument; in short:
 * every other unmet requirement of the target (a layer-1 relation between two arguments, a
   neighbour beside an argument that may not be in structure 2, a ``rests_on_kind`` knowledge
   rule) needs an action moving one of a few objects; disjoint ones need different actions;
-* the target flips at least the relations its template always flips.
+* the target flips at least the relations its template always flips;
+* a target whose ``same_support`` pair names a support as argument never applies (a support
+  rests on nothing).
 
 With fewer facts (an overlay that breaks one) the bounds fall back to weaker, still admissible
 ones; with none of the pivot fact, to ``(2, 0)`` for a state where the target does not apply.
@@ -321,6 +323,11 @@ class OntologyBound:
             (rule.condition == "kind" and world.kind_of(self.args[rule.role]) not in rule.kinds)
             or (rule.condition == "rests_on_kind" and not scene_kinds & set(rule.kinds))
             for rule in rules if rule.role in self.args)
+        # a same_support pair with a support as argument never holds: supports rest on nothing
+        # and never move (push_on_top onto the table)
+        self.never = self.never or any(
+            r in self.args and world.is_support(self.args[r])
+            for pair in target.same_support for r in pair)
         # argument roles whose contents the target binds: empty contents stay empty when no
         # intermediate action hides anything
         self.needs_contents = tuple(

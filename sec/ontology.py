@@ -125,13 +125,17 @@ class Action:
 
     def role_name(self, name: str, where: str = "") -> str:
         """The current name of role ``name``: itself, or - for a deprecated name listed in
-        ``role_aliases`` - the name it became, with a :class:`DeprecationWarning`."""
+        ``role_aliases`` - the name it became, with a :class:`DeprecatedRoleWarning`."""
         if name in self.roles or name not in self.role_aliases:
             return name
         new = self.role_aliases[name]
-        warnings.warn(deprecated_role_message(self.id, name, new, where), DeprecationWarning,
+        warnings.warn(deprecated_role_message(self.id, name, new, where), DeprecatedRoleWarning,
                       stacklevel=2)
         return new
+
+
+class DeprecatedRoleWarning(DeprecationWarning):
+    """A deprecated role name was used (docs/semantics.md, "Roles"); the CLI prints it."""
 
 
 def deprecated_role_message(aid: str, old: str, new: str, where: str = "") -> str:
@@ -182,7 +186,7 @@ def _rename_roles(entry: Mapping[str, Any], aliases: Mapping[str, str], where: s
         out["primitives"] = prims
     for old in sorted(used):
         warnings.warn(deprecated_role_message(str(entry.get("id")), old, live[old], where),
-                      DeprecationWarning, stacklevel=3)
+                      DeprecatedRoleWarning, stacklevel=3)
     return out
 
 

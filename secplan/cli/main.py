@@ -17,6 +17,7 @@ import argparse
 import importlib
 import re
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from importlib import metadata
 
@@ -125,7 +126,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(func(args) or 0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("default", DeprecationWarning)
+            warnings.showwarning = _show_warning
+            return int(func(args) or 0)
     except InputError as exc:
         print(f"secplan: error: {cli_message(str(exc), args)}", file=sys.stderr)
         return exc.exit_code
@@ -153,6 +157,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         reason = (exc.strerror or type(exc).__name__).lower()
         print(f"secplan: error: {exc.filename}: cannot read or write: {reason}", file=sys.stderr)
         return 2
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as one line on stderr (``secplan: warning: ...``), without the source line:
+    a deprecated role name (docs/semantics.md, "Roles") is a message for the user; other
+    libraries' deprecations are not."""
+    from secplan.sec.ontology import DeprecatedRoleWarning
+
+    if issubclass(category, DeprecationWarning) and not issubclass(category, DeprecatedRoleWarning):
+        return
+    print(f"secplan: warning: {message}", file=sys.stderr)
 
 
 #: library argument names (as the Python API raises them: ``goal: ...``) -> CLI flag

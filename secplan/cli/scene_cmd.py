@@ -24,6 +24,7 @@ examples:
   secplan affordance examples/board_onto_plate.yaml --main red_apple
   secplan affordance examples/cut_cucumber.yaml --main cucumber --secondary knife --json
   secplan affordance examples/cut_cucumber.yaml --main cucumber --knowledge
+  secplan affordance examples/push_apple_to_pedestal.yaml --main green_apple --primary pedestal --secondary red_apple
 """
 
 
@@ -44,13 +45,20 @@ def register(sub, common) -> None:
     a = sub.add_parser("affordance", parents=[common], help="what can be done with an object",
                        description="Scene affordance (thesis Sec. 3.2.5): for every action, "
                        "allowed, denied (with the failing layer and reason) or needs_knowledge; "
-                       "layer 3 lists the movement primitives of allowed actions. Without "
-                       "--secondary, every object is tried as secondary and the working ones "
-                       "are listed.", epilog=AFF_EXAMPLES, formatter_class=formatter())
+                       "layer 3 lists the movement primitives of allowed actions. Objects "
+                       "are chosen in the thesis's columns (Table 3.8): main, primary (what "
+                       "main separates from), secondary (what main joins). A role not given is "
+                       "tried with every object and the working ones are listed.",
+                       epilog=AFF_EXAMPLES, formatter_class=formatter())
     a.add_argument("scene", metavar="SCENE")
-    a.add_argument("--main", required=True, metavar="M")
-    a.add_argument("--primary", metavar="P")
-    a.add_argument("--secondary", metavar="S")
+    a.add_argument("--main", required=True, metavar="M", help="the object the hand moves")
+    a.add_argument("--primary", metavar="P",
+                   help="the object main separates from (push_apart's argument; for "
+                   "put_on_top and other lifts it must be one main touches)")
+    a.add_argument("--secondary", metavar="S",
+                   help="the object main joins (put_on_top, push_together, ...); for an "
+                   "action whose other argument is a tool, container or load (cut, pour, "
+                   "fill) that argument, as in Table 3.3's right-hand column")
     add_knowledge_option(a)
     a.add_argument("--json", action="store_true")
     a.set_defaults(func=_affordance)

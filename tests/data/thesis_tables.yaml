@@ -91,3 +91,21 @@ atomic_actions:  # Table 3.1
   - {example: two blocks on top of each other or side by side by pushing, goal: c, name: Push on top or push together, nr: 24, type: 3}
   - {example: put one object above another one to cover it completely, goal: h, name: Put over, nr: 25, type: 3}
   - {example: push one object above another one to cover it completely, goal: h, name: Push over, nr: 26, type: 3}
+# Sec. 3.2.1, the object roles by how their relation to main changes during the action
+# (typed from the thesis's definitions): primary "initially touches the main object. Changes
+# its relation to not-touching"; secondary "initially does not touch the main object. Changes
+# its relation to touching"; load "touches/untouches the main and untouches/touches the
+# container".
+object_roles:
+  primary: {start: T, end: N}
+  secondary: {start: N, end: T}
+  load: {start: [T, N], end: [N, T]}
+# Table 3.2, "Summary of ontology of actions": category, sub-category (the objects the hand
+# interacts with) and the example actions the thesis lists for it.
+action_categories:
+  - {category: with_main_support, roles: [main, main_support], examples: [push, punch, flick]}
+  - {category: with_main_support, roles: [main, main_support, primary], examples: [push apart, cut, chop]}
+  - {category: with_main_support, roles: [main, main_support, secondary], examples: [push together]}
+  - {category: with_main_support, roles: [main, main_support, primary, secondary], examples: [push from a to b]}
+  - {category: without_main_support, roles: [main, primary, secondary], examples: [pick and place, break off, put on top, pick apart]}
+  - {category: with_load_and_container, roles: [main, load, container], examples: [pipetting, pour, drop]}

@@ -47,7 +47,7 @@ def test_needs_knowledge_until_a_rule_covers_it(example, ontology, knowledge):
 def test_primary_must_touch_main(example, ontology):
     v = verdicts(example("board_onto_plate"), ontology, main="red_apple", primary="plate")
     assert v["put_on_top"].verdict == "denied"
-    assert "does not touch" in v["put_on_top"].reasons[0]
+    assert "is not what main red_apple separates from" in v["put_on_top"].reasons[0]
 
 
 def test_every_action_gets_a_verdict(example, ontology):

@@ -86,7 +86,9 @@ def test_only_structure_changing_actions_are_intermediate(ontology):
 
 
 def test_needs_knowledge_flags(ontology):
-    assert {a.id for a in ontology if a.needs_knowledge} == {"stir", "knead", "lever"}
+    # thesis Sec. 3.3.2: stirring and levering need object knowledge; kneading (with cutting
+    # and scooping) "on the touching relations level" does not (docs/semantics.md, "Knead")
+    assert {a.id for a in ontology if a.needs_knowledge} == {"stir", "lever"}
 
 
 def test_overlay_merges_fields_by_id(write):
