@@ -10,6 +10,7 @@ from secplan.sec.engine import try_action
 from secplan.sec.generate import board_tower
 from secplan.sec.planner import plan
 from secplan.sec.scene import scene_from_dict
+from secplan.sec.search import Status
 from secplan.sec.state import Analysis
 
 from secplan.errors import InputError
@@ -214,7 +215,11 @@ def test_astar_returns_the_breadth_first_plan(case):
     s = scene_from_dict(data)
     a = plan(s, goal, onto, search="astar", max_depth=5)
     b = plan(s, goal, onto, search="bfs", max_depth=5)
-    assert a.status == b.status
+    if a.status != b.status:
+        # the heuristic knows static dead ends (a same_support pair naming a support: pushing
+        # onto the table) that breadth-first search only meets at its depth limit
+        assert (a.status, b.status) == (Status.UNSOLVABLE, Status.LIMIT), goal
+        assert a.expanded <= 1
     assert labels(a) == labels(b)
     if a.solved:
         assert a.plan[-1].label() == goal.replace(" ", "").replace(",", ", ")
