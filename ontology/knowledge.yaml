@@ -17,6 +17,8 @@ rules:
     role: main
     contains_kind: [liquid, sauce, water, soup, milk]
     reason: only a container holding a liquid can be stirred
+  # optional object knowledge: without --knowledge knead is decided on the SEC level, which
+  # the thesis says suffices for kneading (Sec. 3.3.2; docs/semantics.md, "Knead and friends")
   - id: knead_dough
     actions: [knead]
     role: main

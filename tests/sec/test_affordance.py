@@ -64,3 +64,23 @@ def test_every_action_gets_a_verdict(example, ontology):
 def test_bad_main(example, ontology, kw, match):
     with pytest.raises(InputError, match=match):
         affordance(example("pour_into_bowl"), ontology, **kw)
+
+
+def test_knead_is_decided_on_the_sec_level(ontology, knowledge):
+    """Sec. 3.3.2: kneading's preconditions "can be ensured" on the touching relations level
+    (docs/semantics.md, "Knead and friends"); the knead_dough rule is optional knowledge."""
+    from secplan.sec.scene import scene_from_dict
+
+    s = scene_from_dict({"objects": ["table", "dough", "ball", "box"], "supports": ["table"],
+                         "relations": ["dough on table", "ball on table", "box on ball"]},
+                        source="<knead>")
+    assert verdicts(s, ontology, main="dough")["knead"].verdict == "allowed"
+    # Table 3.3: knead allows structures 1 and 2, not a tower
+    tower = verdicts(s, ontology, main="ball")["knead"]
+    assert tower.verdict == "denied" and tower.layer == "layer2"
+    # with the knowledge rules only dough is kneaded
+    assert verdicts(s, ontology, main="dough", knowledge=knowledge)["knead"].verdict == "allowed"
+    other = verdicts(s, ontology, main="box", knowledge=knowledge)["knead"]
+    assert other.verdict == "denied" and other.layer == "knowledge"
+    # stirring stays undecidable without a rule
+    assert verdicts(s, ontology, main="dough")["stir"].verdict == "needs_knowledge"
