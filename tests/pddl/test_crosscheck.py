@@ -71,15 +71,15 @@ def test_a_wrong_planner_answer_is_a_disagreement_with_a_reproduction(example, t
     assert (out / "scene.yaml").exists() and "(goal-put_on_top" in (out / "fast-downward-opt.plan").read_text()
 
 
-def test_an_optimal_plan_costlier_than_the_native_one_is_a_disagreement(example, monkeypatch):
+def test_an_optimal_plan_costlier_than_the_native_one_is_a_disagreement(monkeypatch):
     """A valid plan of the native length, but with push_on_top (action 24) where the native
     plan has put_on_top (23): no optimal-cost planner may return it, since the native plan is
-    cheaper and valid on the PDDL side."""
+    cheaper and valid on the PDDL side. (The apple and the box lie apart on the table, so the
+    push, which moves along the support, is valid too.)"""
     from secplan.pddl import planners
 
     real = planners.run_planner
-    costly = [("push_on_top", "red_apple", "table"), ("put_on_top", "green_apple", "table"),
-              ("goal-put_on_top", "cutting_board", "plate")]
+    costly = [("push_on_top", "apple", "box")]
 
     def fake(name, d, p, timeout=300.0):
         r = real(name, d, p, timeout)
@@ -88,10 +88,14 @@ def test_an_optimal_plan_costlier_than_the_native_one_is_a_disagreement(example,
         return r
 
     monkeypatch.setattr(planners, "run_planner", fake)
-    r = cc.check_case(_case(example, "board_onto_plate"), ["fast-downward-opt"])
+    scene = {"objects": ["table", "box", "apple"], "supports": ["table"],
+             "relations": ["box on table", "apple on table"]}
+    r = cc.check_case(cc.Case("apple_beside_box", scene, "on(apple, box)", False),
+                      ["fast-downward-opt"])
     info = r.planners["fast-downward-opt"]
+    assert r.native["plan"] == ["put_on_top(apple, box)"]
     assert info["native_check"].startswith("valid")
-    assert info["length"] == r.native["length"] == 3
-    assert info["cost"] == r.native["cost"] + 1 == 3 * 1000 + 23 + 23 + 23 + 1
+    assert info["length"] == r.native["length"] == 1
+    assert info["cost"] == r.native["cost"] + 1 == 1000 + 23 + 1
     assert r.verdict == "disagree"
-    assert any("optimal cost 3070 > native plan's cost 3069" in p for p in r.problems)
+    assert any("optimal cost 1024 > native plan's cost 1023" in p for p in r.problems)
