@@ -8,7 +8,7 @@ thesis scenarios of examples/ (each with and without the knowledge rules), issue
 and writes the ``push_support`` section of docs/benchmarks.md and docs/results/push_support.json.
 
     .venv/bin/python benchmarks/push_support.py            # thesis scenarios + 40 generated
-    .venv/bin/python benchmarks/push_support.py --quick    # seconds: scenarios + 8 generated
+    .venv/bin/python benchmarks/push_support.py --quick    # seconds: scenarios + 8 generated, no report
 """
 
 from __future__ import annotations
@@ -109,7 +109,8 @@ def main() -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--max-objects", type=int, default=8)
     ap.add_argument("--timeout", type=float, default=10.0, help="seconds per plan")
-    ap.add_argument("--quick", action="store_true", help="8 generated problems up to 6 objects")
+    ap.add_argument("--quick", action="store_true",
+                    help="8 generated problems up to 6 objects; print only, no report")
     a = ap.parse_args()
     if a.quick:
         a.n, a.max_objects, a.timeout = 8, 6, 5.0
@@ -119,6 +120,8 @@ def main() -> int:
     data = run(a.n, a.seed, a.max_objects, a.timeout)
     md = report(data, command_line())
     print(md)
+    if a.quick:
+        return 0
     write_section("push_support", md)
     write_text(ROOT / "docs" / "results" / "push_support.json", json.dumps(data, indent=1) + "\n")
     return 0

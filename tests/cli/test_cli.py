@@ -89,13 +89,17 @@ def test_bad_input_is_one_line_and_exit_2(capsys, argv, match):
 
 
 def test_ontology_overlay_changes_the_plan(capsys, tmp_path):
-    # forbid pick and place: the apples must be pushed off the board instead
+    # forbid pick and place: the apples cannot leave the board, since a push moves an
+    # object along its support (docs/semantics.md, "Pushes"), so the board stays loaded
     over = tmp_path / "no_pick.yaml"
     over.write_text("actions:\n  - id: put_on_top\n    intermediate: false\n")
     code, out, _ = run(capsys, "plan", EX / "board_onto_plate.yaml", "--ontology", over, "--json")
     data = json.loads(out)
-    assert code == 0
-    assert [s["action"] for s in data["plan"]] == ["push_on_top", "push_on_top", "put_on_top"]
+    assert code == 1 and data["status"] == "unsolvable" and data["plan"] == []
+    # ... while pushing the red apple to the pedestal along the table needs no pick at all
+    code, out, _ = run(capsys, "plan", EX / "push_apple_to_pedestal.yaml", "--ontology", over,
+                       "--json")
+    assert code == 0 and [s["action"] for s in json.loads(out)["plan"]] == ["push_together"]
 
 
 def test_render_writes_a_picture(capsys, tmp_path):
