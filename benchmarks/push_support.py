@@ -7,7 +7,7 @@ thesis scenarios of examples/ (each with and without the knowledge rules), issue
 (tests/data/cup_on_board.yaml) and a generated suite (``secplan.sec.generate.suite``). Prints
 and writes the ``push_support`` section of docs/benchmarks.md and docs/results/push_support.json.
 
-    .venv/bin/python benchmarks/push_support.py            # thesis scenarios + 40 generated
+    .venv/bin/python benchmarks/push_support.py            # thesis scenarios + 100 generated
     .venv/bin/python benchmarks/push_support.py --quick    # seconds: scenarios + 8 generated, no report
 """
 
@@ -105,9 +105,9 @@ def report(data: dict, command: str) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--n", type=int, default=40, help="generated problems")
+    ap.add_argument("--n", type=int, default=100, help="generated problems")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--max-objects", type=int, default=8)
+    ap.add_argument("--max-objects", type=int, default=9)
     ap.add_argument("--timeout", type=float, default=10.0, help="seconds per plan")
     ap.add_argument("--quick", action="store_true",
                     help="8 generated problems up to 6 objects; print only, no report")
