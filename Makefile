@@ -45,6 +45,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/successor_rate.py --quick > /dev/null
 	$(BIN)/python benchmarks/epf_1d.py --quick > /dev/null
 	$(BIN)/python benchmarks/push_support.py --quick > /dev/null
+	$(BIN)/python benchmarks/epf_2d_edges.py --quick > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py

@@ -327,3 +327,132 @@ def error_by_edge_distance(
                 which, weights=noise_w, minlength=nb
             ) / np.bincount(which, weights=omega, minlength=nb)
     return table
+
+
+# -- the same analysis on images (the 2-D protocol of Sec. 2.3.3) -----------------------------
+def epf_2d(
+    image: np.ndarray,
+    window: Sequence[int],
+    tau: float = 10.0,
+    *,
+    protect_border: bool = True,
+    smoothing_sigma: float = 0.3,
+    smoothing_size: int = 5,
+) -> Epf1d:
+    """EPF of an image (``H x W`` or ``H x W x C``) with the class of every pixel per
+    subwindow: :func:`epf_1d`'s ``"secplan"`` reading in two dimensions.
+
+    Same boundary, pre-smoothing, distance (Euclidean over channels), weight, border rule
+    (a sample is on the border of a subwindow when it is extreme along either axis) and
+    update rule as :func:`~secplan.perception.epf.denoise`, float64 throughout (tested
+    against it). Loops over the ``kr x kc`` window offsets, so memory stays a few copies of
+    the image. ``counts`` has shape ``(H, W, len(CLASSES))``.
+    """
+    from scipy.ndimage import correlate1d
+    from secplan.perception.epf import gaussian_taps
+
+    data = np.asarray(image, dtype=np.float64)
+    if data.ndim == 2:
+        data = data[:, :, None]
+    if data.ndim != 3:
+        raise ValueError(f"epf_2d needs an H x W or H x W x C image, got shape {data.shape}")
+    h, w_, _c = data.shape
+    kr, kc = (int(k) for k in window)
+    smoothed = data
+    if smoothing_sigma > 0 and smoothing_size > 1:
+        taps = gaussian_taps(smoothing_size, smoothing_sigma)
+        for ax, k in ((0, kr), (1, kc)):
+            if k > 1:
+                smoothed = correlate1d(smoothed, taps, axis=ax, mode="reflect")
+    ext = np.pad(smoothed, ((kr - 1, kr - 1), (kc - 1, kc - 1), (0, 0)), mode="symmetric")
+    hs, ws = h + kr - 1, w_ + kc - 1  # subwindows per axis; (i, j) covers ext[i:i+kr, j:j+kc]
+    csum = np.pad(ext.cumsum(0).cumsum(1), ((1, 0), (1, 0), (0, 0)))
+    mean = (csum[kr:, kc:] - csum[:-kr, kc:] - csum[kr:, :-kc] + csum[:-kr, :-kc])[:hs, :ws]
+    mean = mean / (kr * kc)
+
+    def delta_at(a: int, b: int) -> np.ndarray:
+        return np.sqrt(((ext[a : a + hs, b : b + ws] - mean) ** 2).sum(axis=2))
+
+    offsets = [(a, b) for a in range(kr) for b in range(kc)]
+    delta_m = sum(delta_at(a, b) for a, b in offsets) / len(offsets)
+    edge = delta_m > tau
+    omega = np.zeros((h, w_))
+    theta = np.zeros((h, w_, data.shape[2]))
+    noise_weight = np.zeros((h, w_))
+    counts = np.zeros((h, w_, len(CLASSES)), dtype=np.int64)
+    for a, b in offsets:
+        d = delta_at(a, b)
+        noise = (d > tau) & ~edge
+        border = protect_border and ((kr > 1 and a in (0, kr - 1)) or (kc > 1 and b in (0, kc - 1)))
+        protected = noise if border else np.zeros_like(noise)
+        moved = (noise & ~protected) | (~noise & ~edge)
+        wt = np.where(moved, (tau - d) ** 2, 0.0)
+        rows, cols = slice(kr - 1 - a, kr - 1 - a + h), slice(kc - 1 - b, kc - 1 - b + w_)
+        omega += wt[rows, cols]
+        theta += (wt[:, :, None] * mean)[rows, cols]
+        noise_weight += np.where(noise, wt, 0.0)[rows, cols]
+        cls = np.select([edge, noise & ~protected, protected], [0, 1, 2], 3)[rows, cols]
+        for k in range(len(CLASSES)):
+            counts[:, :, k] += cls == k
+    out = (data + theta) / (1.0 + omega[:, :, None])
+    if np.asarray(image).ndim == 2:
+        out = out[:, :, 0]
+    return Epf1d(out=out, omega=omega, counts=counts, noise_weight=noise_weight)
+
+
+def edge_distance_2d(clean: np.ndarray, jump: float = 10.0) -> np.ndarray:
+    """Chessboard distance (pixels) of every pixel to the nearest edge pixel of ``clean``:
+    a pixel whose colour differs from a 4-neighbour's by more than ``jump`` (Euclidean over
+    channels). The chessboard metric is the square subwindow's: a pixel at distance ``d``
+    shares a ``k x k`` subwindow with an edge pixel exactly when ``d < k``."""
+    from scipy.ndimage import distance_transform_cdt
+
+    img = np.asarray(clean, dtype=np.float64)
+    if img.ndim == 2:
+        img = img[:, :, None]
+    dv = np.sqrt(((img[1:] - img[:-1]) ** 2).sum(axis=2)) > jump
+    dh = np.sqrt(((img[:, 1:] - img[:, :-1]) ** 2).sum(axis=2)) > jump
+    at = np.zeros(img.shape[:2], dtype=bool)
+    at[1:] |= dv
+    at[:-1] |= dv
+    at[:, 1:] |= dh
+    at[:, :-1] |= dh
+    if not at.any():
+        return np.full(img.shape[:2], sum(img.shape[:2]), dtype=np.int64)
+    return distance_transform_cdt(~at, metric="chessboard").astype(np.int64)
+
+
+def error_by_edge_distance_2d(
+    clean: np.ndarray,
+    outputs: Sequence[np.ndarray],
+    results: Sequence[Epf1d] | None = None,
+    bins: Sequence[tuple[int, int | None]] = BINS,
+    jump: float = 10.0,
+) -> EdgeErrorTable:
+    """:func:`error_by_edge_distance` for images: the squared error per pixel (mean over
+    channels) split by :func:`edge_distance_2d`; the class counts per pixel likewise."""
+    clean = np.asarray(clean, dtype=np.float64)
+    which = bin_index(edge_distance_2d(clean, jump), bins).ravel()
+    nb = len(bins)
+    samples = np.bincount(which, minlength=nb).astype(np.float64)
+
+    def per_pixel(x: np.ndarray) -> np.ndarray:
+        e = (np.asarray(x, dtype=np.float64) - clean) ** 2
+        return (e.mean(axis=2) if e.ndim == 3 else e).ravel()
+
+    sq = np.mean([per_pixel(o) for o in outputs], axis=0)
+    sums = np.bincount(which, weights=sq, minlength=nb)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rmse_bins = np.sqrt(sums / samples)
+    table = EdgeErrorTable(bins=tuple(bins), samples=samples, mse_share=sums / sq.size,
+                           rmse=rmse_bins, mse=float(sq.mean()))
+    if results:
+        counts = np.mean([r.counts.reshape(-1, len(CLASSES)) for r in results], axis=0)
+        table.counts = np.stack([counts[which == b].mean(axis=0) if samples[b]
+                                 else np.zeros(len(CLASSES)) for b in range(nb)])
+        omega = np.mean([r.omega.ravel() for r in results], axis=0)
+        noise_w = np.mean([r.noise_weight.ravel() for r in results], axis=0)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            table.noise_weight_share = (np.bincount(which, weights=noise_w, minlength=nb)
+                                        / np.bincount(which, weights=omega, minlength=nb))
+    return table

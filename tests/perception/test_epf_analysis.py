@@ -120,3 +120,53 @@ def test_the_bins_sum_to_the_total_error():
     np.testing.assert_allclose(t.counts.sum(axis=1), 11.0)
     # every bin's RMSE and sample count reproduce its share
     np.testing.assert_allclose(t.rmse**2 * t.samples / clean.size, t.mse_share, rtol=1e-12)
+
+
+# -- the 2-D analysis ---------------------------------------------------------------------------
+def _image(rng, channels=3):
+    img = np.zeros((23, 19, channels))
+    img[:, 9:] = 100.0
+    img[12:, :, 0] += 60.0
+    return img + rng.normal(0.0, 5.0, img.shape)
+
+
+@pytest.mark.parametrize("window,tau,border", [((4, 5), 10.0, True), ((3, 3), 30.0, True),
+                                               ((5, 5), 30.0, False), ((10, 10), 10.0, True)])
+def test_epf_2d_is_what_denoise_computes(window, tau, border):
+    img = _image(np.random.default_rng(1))
+    res = A.epf_2d(img, window, tau, protect_border=border)
+    out, weight = denoise(img, window, tau, channel_axis=-1, protect_border=border,
+                          return_weight=True)
+    np.testing.assert_allclose(res.out, out, atol=1e-9)
+    np.testing.assert_allclose(res.omega, weight, rtol=1e-9, atol=1e-7)
+    # every pixel lies in exactly N subwindows, each gives it one class
+    assert (res.counts.sum(axis=2) == window[0] * window[1]).all()
+
+
+def test_epf_2d_on_one_channel():
+    img = _image(np.random.default_rng(2), channels=1)[:, :, 0]
+    np.testing.assert_allclose(A.epf_2d(img, (4, 4), 10.0).out, denoise(img, (4, 4), 10.0),
+                               atol=1e-9)
+
+
+def test_edge_distance_2d_is_the_chessboard_distance_to_a_step():
+    img = np.zeros((6, 8))
+    img[:, 5:] = 100.0
+    d = A.edge_distance_2d(img, jump=30.0)
+    assert (d[:, 4] == 0).all() and (d[:, 5] == 0).all()
+    assert (d[:, 0] == 4).all() and (d[:, 7] == 2).all()
+    assert (A.edge_distance_2d(np.zeros((4, 4)), 30.0) > 4).all()
+
+
+def test_the_2d_bins_sum_to_the_total_error():
+    rng = np.random.default_rng(3)
+    clean = _image(rng) * 0 + np.where(np.arange(19) > 9, 120.0, 20.0)[None, :, None]
+    noisy = clean + rng.normal(0.0, 5.0, clean.shape)
+    res = A.epf_2d(noisy, (5, 5), 30.0)
+    t = A.error_by_edge_distance_2d(clean, [res.out], [res], jump=30.0)
+    assert t.mse_share.sum() == pytest.approx(t.mse)
+    used = t.samples > 0
+    assert t.counts[used].sum(axis=1) == pytest.approx(np.full(used.sum(), 25.0))
+    # on a clean step far above tau the pixels at the step see edge subwindows, far ones not
+    last = np.flatnonzero(used)[-1]
+    assert t.counts[0, 0] > t.counts[last, 0]
