@@ -97,6 +97,10 @@ def _show(args: argparse.Namespace) -> int:
     for role, allowed in a.structure_pre.items():
         print(f"   structure pre  {role:<10} {_marks(allowed)}")
     print(f"   structure post {'main':<10} {_marks(a.structure_post)}")
+    for x, y in a.same_support:
+        print(f"   same support   {x} and {y} rest on a common object (a push moves along it)")
+    if a.role_aliases:
+        print("   deprecated role names: " + ", ".join(f"{o} -> {n}" for o, n in a.role_aliases.items()))
     print(f"   changes_structure={a.changes_structure} intermediate={a.intermediate} "
           f"needs_knowledge={a.needs_knowledge}")
     print("   primitives: " + "; ".join(str(p) for p in a.primitives))
@@ -115,6 +119,8 @@ def action_json(a) -> dict:
         "structure_post": sorted(a.structure_post),
         "changes_structure": a.changes_structure, "intermediate": a.intermediate,
         "needs_knowledge": a.needs_knowledge, "primitives": [str(p) for p in a.primitives],
+        "same_support": [list(p) for p in a.same_support],
+        "role_aliases": dict(a.role_aliases),
     }
 
 
