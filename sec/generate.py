@@ -487,16 +487,21 @@ def expected_length(scene: dict[str, Any], goal: str) -> int | None:
     """The optimal plan length of a scale-family problem, or ``None`` for goals it has no
     argument for (the old families', knowledge rules, scenes in matrix form).
 
-    ``put_on_top(m, s)`` and ``pour(m, s)``: |above(m) ∪ above(s)| + 1, ``uncover_*(m)``:
-    |above(m)| + (1 if something stands beside m) + 1, where above(x) is everything stacked on
-    x through ``"A on B"`` relations. Lower bound (any scene given by such relations): the
+    ``put_on_top(m, s)`` and ``pour(m, s)``: |above(m) ∪ above(s)| + 1,
+    ``uncover_pick_place(m)``: |above(m)| + (1 if something stands beside m) + 1,
+    ``uncover_push(m)``: |above(m)| + (1 if something stands beside m or m rests on an object
+    that is no support) + 1, where above(x) is everything stacked on x through ``"A on B"``
+    relations. Lower bound (any scene given by such relations): the
     target needs its arguments free (not structure 3; uncovering also not structure 2); an
     object with something on it is never the main of an intermediate action, and every
     intermediate action of the built-in ontology changes only its main's relations, so each
     object above must be moved by an action of its own, and a beside relation of m needs one
-    more action moving m or its neighbour. Upper bound (the scale families, where nothing else
+    more action moving m or its neighbour; a push needs everything m touches on m's own
+    support (``same_support``), which the object under m is not, so m itself must move (and
+    that one move also ends a beside relation). Upper bound (the scale families, where nothing else
     touches the arguments and they do not touch each other): move each object above onto the
-    table, top first, push m apart from its neighbour, then the target.
+    table, top first, push m apart from its neighbour (for ``uncover_push`` on an object: put m
+    onto the table instead), then the target.
     """
     m = _GOAL_ARGS.match(goal)
     if not m or "relations" not in scene:
@@ -522,8 +527,16 @@ def expected_length(scene: dict[str, Any], goal: str) -> int | None:
 
     if action in ("put_on_top", "pour") and len(args) == 2:
         return len(above(args[0]) | above(args[1])) + 1
-    if action in ("uncover_pick_place", "uncover_push") and len(args) == 1:
+    if action == "uncover_pick_place" and len(args) == 1:
         return len(above(args[0])) + (args[0] in beside) + 1
+    if action == "uncover_push" and len(args) == 1:
+        # a push keeps main on its support (same_support with everything main touches), so
+        # main resting on a non-support (a tray) must first be moved; one put_on_top onto the
+        # table also ends a beside relation of main
+        supports = set(scene.get("supports", ()))
+        on_object = any(x == args[0] and y not in supports
+                        for y, xs in on.items() for x in xs)
+        return len(above(args[0])) + (on_object or args[0] in beside) + 1
     return None
 
 

@@ -158,11 +158,15 @@ def drop_of(action: Action) -> Drop | None:
 
     A new contact of main with role R lowers main only if R lies lower. When R must touch what
     main rests on at the start (a ``T`` row between R and main's ``rests_on`` role), R is at
-    most two levels below main, so main drops one level at most.
+    most two levels below main, so main drops one level at most; when R must rest on a common
+    object with main (a ``same_support`` pair), R is on main's level and lowers it not at all.
     """
     if lift_rows(action):
         return None
     supports_of_main = {r for r, b in action.roles.items() if b.kind == "rests_on" and b.of == "main"}
+    # a role that must rest on a common object with main (``same_support``: a push) is at
+    # main's own level, so a new contact with it lowers main by nothing
+    level_mates = {r for pair in action.same_support if "main" in pair for r in pair} - {"main"}
     levels = 0
     onto_support = False
     for _row, other, spec in new_contacts(action):
@@ -170,6 +174,8 @@ def drop_of(action: Action) -> Drop | None:
             continue
         if spec.kind == "rests_on" and spec.of == "main":
             continue  # main already touches it
+        if other in level_mates:
+            continue
         bounded = any(
             not q.involves_hand and q.first == "T" and {q.a, q.b} == {other, s}
             for q in action.rows for s in supports_of_main)
@@ -308,6 +314,14 @@ class OntologyBound:
             x for role, allowed in target.structure_pre.items()
             if (x := self.args.get(role)) is not None and not world.is_support(x)
             and not structure_bits(allowed) & S2)
+        # arguments whose every touching neighbour must share a support with them (a
+        # same_support pair with a ``touching`` role of the argument: a push along the
+        # support); the object such an argument rests on never does, unless both rest on a
+        # common object too, so the argument itself has to move off it first
+        self.keep_on_support = tuple(
+            self.args[a] for pair in target.same_support for a, r in (pair, pair[::-1])
+            if a in self.args and r in target.roles and target.roles[r].kind == "touching"
+            and target.roles[r].of == a and not world.is_support(self.args[a]))
         self.arg_rows = tuple(
             (self.args[r.a], self.args[r.b], r.first == "T") for r in target.rows
             if not r.involves_hand and r.first in ("T", "N")
@@ -386,6 +400,11 @@ class OntologyBound:
         for x in self.clear_side:
             for o in bits(an.beside(x) & ~self.world.supports):
                 reqs.append((1 << o) | (1 << x))
+        for x in self.keep_on_support:
+            below = an.rests_on(x)
+            for y in bits(below & ~self.world.supports):
+                if not below & an.rests_on(y):  # x must move (or y, where stacked objects move)
+                    reqs.append((1 << x) | ((1 << y) if facts.stacked_can_move else 0))
         rule_reqs: dict[int, tuple[int, int]] = {}  # mask -> (object, mask of the kind's objects)
         for x, rule in self.rules:
             if not rule.holds(self.world, state, an, x):

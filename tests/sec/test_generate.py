@@ -124,8 +124,14 @@ def _bound_from_loaded_scene(scene, goal) -> int:
     (independently of the generator's own ``expected_length``)."""
     args = list(goal.args.values())
     if goal.action.id.startswith("uncover"):
-        beside = {x for pair in scene.relations()["beside"] for x in pair}
-        return len(_above(scene, args[0])) + (args[0] in beside) + 1
+        rel = scene.relations()
+        beside = {x for pair in rel["beside"] for x in pair}
+        extra = args[0] in beside
+        if goal.action.id == "uncover_push":  # a push keeps main on a support (same_support)
+            supports = {scene.names[i] for i in range(len(scene.names))
+                        if scene.world.is_support(i)}
+            extra = extra or any(x == args[0] and y not in supports for x, y in rel["on"])
+        return len(_above(scene, args[0])) + extra + 1
     return len(set().union(*(_above(scene, a) for a in args))) + 1
 
 

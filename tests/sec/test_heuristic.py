@@ -8,6 +8,8 @@ assumption of the bounds.
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -188,11 +190,16 @@ def test_the_facts_read_from_the_shipped_ontology():
     actions = {a.id: a for a in ONTO.intermediate()}
     assert all(pivot_roles(a) is not None for a in actions.values())
     assert lift_rows(actions["put_on_top"]) and not lift_rows(actions["push_apart"])
-    drop = drop_of(actions["push_together"])
+    # a push keeps main on its support (same_support): the contact it makes is on main's own
+    # level, so no shipped action drops main; without that pair push_together could drop it
+    # one level (its partner touches main's support)
+    assert drop_of(actions["push_together"]) is None
+    loose = dataclasses.replace(actions["push_together"], same_support=())
+    drop = drop_of(loose)
     assert drop is not None and drop.levels == 1 and not drop.onto_support
     facts = OntologyFacts.of(list(actions.values()))
-    assert facts.local and facts.c_lift == 2 and facts.c_any == 1
-    assert all(d.levels != UNBOUNDED for d in facts.drops)
+    assert facts.local and facts.c_lift == 2 and facts.c_any == 1 and facts.drops == ()
+    assert all(d.levels != UNBOUNDED for d in OntologyFacts.of([loose]).drops)
 
 
 @pytest.mark.parametrize("towers,height,cups", [(2, 2, 4), (2, 3, 4), (3, 2, 6), (3, 3, 8)])
