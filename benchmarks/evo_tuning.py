@@ -1,7 +1,7 @@
 """The EVO tuning protocol of docs/evo.md: urban worlds the benchmark never renders.
 
 Settings of the odometry are chosen on these worlds, six IMU noise draws each, and the
-benchmark (`benchmarks/evo.py`, world seed 1, IMU seed 2001) is run only after a choice.
+benchmark (`benchmarks/evo_odometry.py`, world seed 1, IMU seed 2001) is run only after a choice.
 For every world the frames are rendered once (in memory, about 40 s), then EVO+IMU runs
 once per IMU draw, two runs at a time. Prints the APE (no alignment), its share of the path,
 the end heading error and the scale per run, and the mean and worst per world and overall.
@@ -10,13 +10,13 @@ Results are printed only; docs/evo.md quotes them with the command that produced
     .venv/bin/python benchmarks/evo_tuning.py                     # the defaults, worlds 2 3 4 (~8 min on 2 cores)
     .venv/bin/python benchmarks/evo_tuning.py --set refine=false --set pixel_sigma=0.5 --map-heading fused
     .venv/bin/python benchmarks/evo_tuning.py --worlds 2 --set vo_floor_rot=0.005
+    .venv/bin/python benchmarks/evo_tuning.py --quick   # smoke run: 2 s of world 2, two IMU draws
 """
 
 from __future__ import annotations
 
 import argparse
 import dataclasses
-import importlib.util
 import multiprocessing
 import sys
 import time
@@ -25,22 +25,20 @@ from pathlib import Path
 import numpy as np
 
 HERE = Path(__file__).resolve().parent
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != HERE]  # as in evo.py
+sys.path.insert(0, str(HERE))  # the benchmark's renderer (already there when run as a script)
 
-from secplan.perception.evo_ekf import EkfNoise
-from secplan.perception.evo_eval import error_budget
-from secplan.perception.evo_odometry import EvoConfig
-from secplan.perception.evo_pipeline import MAP_HEADINGS, run_frames
-from secplan.perception.evo_scenarios import ImuNoise, synthesize_imu
+from secplan.perception.evo.ekf import EkfNoise
+from secplan.perception.evo.evaluation import error_budget
+from secplan.perception.evo.odometry import EvoConfig
+from secplan.perception.evo.pipeline import MAP_HEADINGS, run_frames
+from secplan.perception.evo.scenarios import ImuNoise, synthesize_imu
 
 from secplan.errors import InputError
 
 # the IMU noise seeds of each tuning world (docs/evo.md, sessions 2-4)
 IMU_SEEDS = {2: range(7002, 7008), 3: range(8001, 8007), 4: range(9001, 9007)}
 
-_spec = importlib.util.spec_from_file_location("_evo_benchmark", HERE / "evo.py")
-_bench = importlib.util.module_from_spec(_spec)
-_spec.loader.exec_module(_bench)
+import evo_odometry as _bench
 
 _world: dict = {}  # filled in the parent before the pool forks: frames and ground truth
 
@@ -94,7 +92,12 @@ def main(argv=None) -> int:
     ap.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE", help="an EvoConfig or EkfNoise field (repeatable)")
     ap.add_argument("--map-heading", choices=MAP_HEADINGS, default="visual")
     ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    ap.add_argument("--quick", action="store_true",
+                    help="smoke run: the first 2 s of world 2, two IMU draws (figures not comparable)")
     args = ap.parse_args(argv)
+    duration, draws = (2.0, 2) if args.quick else (None, None)
+    if args.quick:
+        args.worlds = [2]
     try:
         cfg, noise = parse_settings(args.set)
         EvoConfig(**cfg)  # refuse a bad setting before anything is rendered
@@ -103,9 +106,9 @@ def main(argv=None) -> int:
     print(f"settings: EvoConfig {cfg or 'defaults'}, EkfNoise {noise or 'defaults'}, map heading {args.map_heading}", flush=True)
     everything = []
     for w in args.worlds:
-        sc, ds, frames, gt, render_s = _bench.render_in_memory("urban", seed=w)
+        sc, ds, frames, gt, render_s = _bench.render_in_memory("urban", seed=w, duration=duration)
         _world.update(sc=sc, ds=ds, frames=frames, gt=gt)
-        jobs = [(s, cfg, noise, args.map_heading) for s in IMU_SEEDS[w]]
+        jobs = [(s, cfg, noise, args.map_heading) for s in list(IMU_SEEDS[w])[:draws]]
         with multiprocessing.get_context("fork").Pool(args.jobs) as pool:
             rows = pool.map(one_run, jobs)
         print(f"world {w} (rendered in {render_s:.0f} s):", flush=True)

@@ -37,6 +37,12 @@ cell implement them; a real KUKA LBR attaches by implementing them over its cont
     An RGB image of the cell for ``--record`` (H x W x 3, uint8).
 
 No class here pretends to talk to hardware: a real-arm backend belongs with its driver.
+
+Fault injection (``secplan run --inject``) is a second, optional protocol,
+:class:`FaultInjection`: four calls through which :mod:`secplan.robot.faults` makes things
+go wrong, so that the faults never touch a backend's internals. The kinematic and the
+pybullet cell offer it; a real-arm backend need not (``--inject`` then stops with a
+one-line error before anything moves).
 """
 
 from __future__ import annotations
@@ -70,3 +76,28 @@ class Backend(Protocol):
     def recover(self) -> None: ...
 
     def snapshot(self) -> np.ndarray: ...
+
+
+@runtime_checkable
+class FaultInjection(Protocol):
+    """What a backend offers so that :mod:`secplan.robot.faults` can make things go wrong.
+
+    Each call changes the cell's world (or what its camera reports) the way a real fault
+    would; none moves the arm. Object names are the scene's.
+    """
+
+    def slip_on_next_transport(self, obj: str) -> None:
+        """``obj`` slips from the gripper half way through its next transport."""
+        ...
+
+    def hide_in(self, obj: str, parent: str) -> None:
+        """From now on the camera reports ``obj`` as part of ``parent`` (a missed cut piece)."""
+        ...
+
+    def move_out_of_reach(self, obj: str) -> None:
+        """Put ``obj``, with what stands on it, beyond the arm's reach (before the run)."""
+        ...
+
+    def external_push(self, obj: str) -> str:
+        """Someone pushes ``obj`` along its support; returns a log line saying what happened."""
+        ...

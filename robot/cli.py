@@ -18,26 +18,37 @@ examples:
   secplan run examples/board_onto_plate.yaml --backend sim        # pybullet cell, KUKA iiwa
   secplan run examples/board_onto_plate.yaml --backend sim --inject drop:cutting_board --record run1
 
+backends are found through the entry-point group secplan.robot (see docs/robot.md,
+"Backends are plugins"); installed now: {backends}.
+
 exit status: 0 goal reached, 1 stopped (no plan, unreachable target, repeated failure;
 the message says why), 2 bad input.
 """
 
-BACKENDS = ("kinematic", "sim")
+DEFAULT_BACKEND = "kinematic"
+#: what secplan's own backends are, for the help text (third-party ones are listed by name)
+KNOWN = {"kinematic": "fast, no physics", "sim": "pybullet cell: KUKA iiwa, IK, ruckig, DMPs, "
+         "RGB-D cameras -> geometry perception"}
 
 
 def register(subparsers, common) -> None:
+    from secplan.plugins import ROBOT, names
+
+    backends = names(ROBOT)  # entry-point metadata only: nothing is imported
+    listed = ", ".join(backends) or "none"
     p = subparsers.add_parser(
-        "run", parents=[common], help="perceive, plan and execute a goal in a simulated cell",
+        "run", parents=[common],
+        help=f"perceive, plan and execute a goal in a simulated cell (backends: {listed})",
         description="The action-perception loop (thesis Fig. 3.11): perceive the scene, plan, "
         "execute action by action, observe the SEM after every movement primitive and compare "
         "the observed SEC with the action's template; on a mismatch replan from the perceived "
         "scene, with no plan stop and say why.",
-        epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+        epilog=EXAMPLES.format(backends=listed), formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
     p.add_argument("--goal", "-g", metavar="G", help="target action (default: the scene's goal)")
-    p.add_argument("--backend", choices=BACKENDS, default="kinematic",
-                   help="kinematic (fast, no physics; default) or sim (pybullet cell: KUKA iiwa, IK, "
-                   "ruckig, DMPs, RGB-D cameras -> geometry perception)")
+    p.add_argument("--backend", metavar="NAME", default=DEFAULT_BACKEND,
+                   help="a registered backend (group secplan.robot), default kinematic: "
+                   + "; ".join(f"{n} ({KNOWN[n]})" if n in KNOWN else n for n in backends))
     add_knowledge_option(p)
     p.add_argument("--inject", metavar="FAULT", default=None,
                    help="miss-cut-piece, drop:OBJECT, push:OBJECT or unreachable:OBJECT")
@@ -49,16 +60,12 @@ def register(subparsers, common) -> None:
 
 
 def make_cell(scene, backend: str):
-    """The backend object for ``--backend``."""
-    if backend == "kinematic":
-        from secplan.robot.kinematic import KinematicCell
+    """The backend object for ``--backend``: the factory registered under that name in the
+    entry-point group ``secplan.robot``, called with the scene (``sim`` needs the robot
+    extra: pybullet, ruckig, movement_primitives, open3d)."""
+    from secplan.plugins import robot_backend
 
-        return KinematicCell(scene)
-    if backend == "sim":
-        from secplan.robot.sim import SimCell  # needs pybullet, ruckig, movement_primitives, open3d
-
-        return SimCell(scene)
-    raise InputError(f"--backend: unknown backend {backend!r}; choose {', '.join(BACKENDS)}")
+    return robot_backend(backend)(scene)
 
 
 def run_command(args: argparse.Namespace) -> int:
@@ -68,8 +75,11 @@ def run_command(args: argparse.Namespace) -> int:
     from secplan.sec.ontology import load_ontology
     from secplan.sec.scene import load_scene
 
+    from secplan.plugins import ROBOT, check_name
+
     if args.max_replans < 0:
         raise InputError("--max-replans: must be >= 0")
+    check_name(ROBOT, args.backend, what="backend", flag="--backend")  # before any file is read
     onto = load_ontology(getattr(args, "ontology", None) or [])
     kn = None
     if args.knowledge is not None:

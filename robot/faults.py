@@ -11,13 +11,17 @@
   touches its nearest neighbour there, or away from what it touches.
 * ``unreachable:OBJECT`` - OBJECT (with what stands on it) stands out of the arm's reach from
   the start; the loop escalates with the reach in the message.
+
+The faults act through the backend's :class:`~secplan.robot.backend.FaultInjection` calls
+only (what a fault does to the boxes is the cell's business: :class:`KinematicCell
+<secplan.robot.kinematic.KinematicCell>` implements them, the pybullet cell inherits them).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
+from secplan.robot.backend import FaultInjection
 
 from secplan.errors import InputError
 
@@ -52,64 +56,29 @@ def parse_fault(text: str, objects: list[str]) -> Fault:
 
 
 def arm(fault: Fault, cell) -> None:
-    """Prepare the cell before the run (drop, unreachable)."""
+    """Prepare the cell before the run (drop, unreachable); refuse a cell without faults."""
+    if not isinstance(cell, FaultInjection):
+        raise InputError(f"fault: backend {getattr(cell, 'name', type(cell).__name__)!r} offers no "
+                         "fault injection (secplan.robot.backend.FaultInjection)")
     if fault.kind == "drop":
-        cell.drop.add(fault.obj)
+        cell.slip_on_next_transport(fault.obj)
     elif fault.kind == "unreachable":
-        _move_far(cell, fault.obj)
+        cell.move_out_of_reach(fault.obj)
         fault.done = True
 
 
-def before_action(fault: Fault, cell, index: int, plan_length: int) -> str | None:
+def before_action(fault: Fault, cell: FaultInjection, index: int, plan_length: int) -> str | None:
     """Called before each action; returns a log line when the fault struck."""
     if fault.done or fault.kind != "push":
         return None
     if index == 1 or (plan_length == 1 and index == 0):
         fault.done = True
-        return _external_push(cell, fault.obj)
+        return cell.external_push(fault.obj)
     return None
 
 
-def after_primitive(fault: Fault, cell, primitive) -> None:
+def after_primitive(fault: Fault, cell: FaultInjection, primitive) -> None:
     """Camera faults: hide the first cut piece inside its parent."""
     if fault.kind == "miss-cut-piece" and not fault.done and primitive.mode == "cut_through":
-        piece = primitive.roles["piece"][0]
-        cell.merged[piece] = primitive.roles["main"][0]
+        cell.hide_in(primitive.roles["piece"][0], primitive.roles["main"][0])
         fault.done = True
-
-
-def _move_far(cell, obj: str) -> None:
-    from secplan.robot.layout import gaps
-
-    b = cell.boxes[obj]
-    riders = [n for n, o in cell.boxes.items() if n != obj and gaps(b, o)[0] < 0
-              and gaps(b, o)[1] < 0 and o.low[2] >= b.top - 1e-6]
-    shift = np.array([1.45 - b.centre[0], 0.0, 0.0])
-    for n in [obj] + riders:
-        cell.boxes[n].centre = cell.boxes[n].centre + shift
-
-
-def _external_push(cell, obj: str) -> str:
-    from secplan.robot.layout import gaps, touching_pairs
-
-    b = cell.boxes[obj]
-    under = cell._under(obj)
-    before = touching_pairs({n: [x] for n, x in cell.boxes.items()})
-    touching = [n for pair in before if obj in pair for n in pair if n not in (obj, under)]
-    others = [n for n, o in cell.boxes.items() if n not in (obj, under) and n not in cell.supports
-              and cell._under(n) == under]
-    if touching:  # push it away from what it touches
-        o = cell.boxes[touching[0]]
-        d = np.sign(b.centre[1] - o.centre[1]) or 1.0
-        b.centre[1] += d * 0.06
-        return f"external push: {obj} pushed 6 cm away from {touching[0]}"
-    if not others:
-        b.centre[1] += 0.06
-        return f"external push: {obj} moved 6 cm"
-    near = min(others, key=lambda n: abs(cell.boxes[n].centre[1] - b.centre[1]))
-    o = cell.boxes[near]
-    d = np.sign(o.centre[1] - b.centre[1]) or 1.0
-    b.centre[1] = o.centre[1] - d * (o.size[1] + b.size[1]) / 2
-    b.centre[0] = o.centre[0]
-    _ = gaps
-    return f"external push: {obj} slid until it touches {near}"

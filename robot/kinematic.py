@@ -8,7 +8,8 @@ destination at the free spot nearest to where it came from, a cut splits main's 
 Targets farther than the arm's reach from its shoulder are reported as
 :class:`~secplan.robot.backend.Unreachable` (the LBR iiwa 7 R800: 0.80 m).
 
-Fault injection (:mod:`secplan.robot.faults`) changes what the cell does (an object slips
+Fault injection (:mod:`secplan.robot.faults`, through the
+:class:`~secplan.robot.backend.FaultInjection` methods below) changes what the cell does (an object slips
 from the gripper, an external push) or what its camera reports (a cut piece merged into its
 parent).
 """
@@ -389,6 +390,51 @@ class KinematicCell:
                 break
             mb.centre[1] -= dy
         self._move_tcp(mb.centre, f"push of {main}")
+
+    # ------------------------------------------------------------------ fault injection
+    # the FaultInjection protocol of secplan.robot.backend, used by secplan.robot.faults
+    def slip_on_next_transport(self, obj: str) -> None:
+        """``obj`` slips from the gripper half way through its next transport."""
+        self.drop.add(obj)
+
+    def hide_in(self, obj: str, parent: str) -> None:
+        """The camera reports ``obj`` as part of ``parent`` from now on."""
+        self.merged[obj] = parent
+
+    def move_out_of_reach(self, obj: str) -> None:
+        """Shift ``obj`` and what stands on it to x = 1.45 m, beyond the arm's reach."""
+        from secplan.robot.layout import gaps
+
+        b = self.boxes[obj]
+        riders = [n for n, o in self.boxes.items() if n != obj and gaps(b, o)[0] < 0
+                  and gaps(b, o)[1] < 0 and o.low[2] >= b.top - 1e-6]
+        shift = np.array([1.45 - b.centre[0], 0.0, 0.0])
+        for n in [obj] + riders:
+            self.boxes[n].centre = self.boxes[n].centre + shift
+
+    def external_push(self, obj: str) -> str:
+        """Push ``obj`` 6 cm away from what it touches, or slide it along its support until
+        it touches its nearest neighbour there (6 cm when it has none); a log line."""
+        b = self.boxes[obj]
+        under = self._under(obj)
+        before = touching_pairs({n: [x] for n, x in self.boxes.items()})
+        touching = [n for pair in before if obj in pair for n in pair if n not in (obj, under)]
+        others = [n for n, o in self.boxes.items() if n not in (obj, under)
+                  and n not in self.supports and self._under(n) == under]
+        if touching:  # push it away from what it touches
+            o = self.boxes[touching[0]]
+            d = np.sign(b.centre[1] - o.centre[1]) or 1.0
+            b.centre[1] += d * 0.06
+            return f"external push: {obj} pushed 6 cm away from {touching[0]}"
+        if not others:
+            b.centre[1] += 0.06
+            return f"external push: {obj} moved 6 cm"
+        near = min(others, key=lambda n: abs(self.boxes[n].centre[1] - b.centre[1]))
+        o = self.boxes[near]
+        d = np.sign(o.centre[1] - b.centre[1]) or 1.0
+        b.centre[1] = o.centre[1] - d * (o.size[1] + b.size[1]) / 2
+        b.centre[0] = o.centre[0]
+        return f"external push: {obj} slid until it touches {near}"
 
     def recover(self) -> None:
         """After a failed action: put a held object back where it was taken from, go home."""

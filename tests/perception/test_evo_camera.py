@@ -6,7 +6,7 @@ import pytest
 hyp = pytest.importorskip("hypothesis")
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from secplan.perception.evo_camera import (
+from secplan.perception.evo.camera import (
     HyperbolicCamera,
     cylindrical_maps,
     default_camera,

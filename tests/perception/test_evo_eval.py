@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from secplan.perception.evo_eval import error_budget
-from secplan.perception.evo_so3 import exp_so3
+from secplan.perception.evo.evaluation import error_budget
+from secplan.perception.evo.so3 import exp_so3
 
 from secplan.errors import InputError
 

@@ -11,11 +11,11 @@ pytest.importorskip("numba")
 pytest.importorskip("evo")
 
 from secplan.perception import evo
-from secplan.perception.evo_dataset import iter_frames, load_dataset, read_tum
-from secplan.perception.evo_eval import evaluate_arrays
-from secplan.perception.evo_odometry import EmbeddedVisualOdometry, EvoConfig
-from secplan.perception.evo_pipeline import run_evo
-from secplan.perception.evo_so3 import exp_so3, log_so3
+from secplan.perception.evo.dataset import iter_frames, load_dataset, read_tum
+from secplan.perception.evo.evaluation import evaluate_arrays
+from secplan.perception.evo.odometry import EmbeddedVisualOdometry, EvoConfig
+from secplan.perception.evo.pipeline import run_evo
+from secplan.perception.evo.so3 import exp_so3, log_so3
 
 from secplan.cli.main import main
 from secplan.errors import InputError
@@ -224,8 +224,8 @@ def test_prior_pose_predicts_where_features_are_tracked(line_set):
 
 def test_visual_rotation_does_not_override_the_gyro_but_position_is_fused():
     """EKF decision (docs/evo.md): a visual rotation counts only to the rotation floor."""
-    from secplan.perception.evo_ekf import ImuEkf
-    from secplan.perception.evo_so3 import exp_so3, log_so3
+    from secplan.perception.evo.ekf import ImuEkf
+    from secplan.perception.evo.so3 import exp_so3, log_so3
 
     ekf = ImuEkf(np.eye(3), np.zeros(3), np.zeros(3))
     ekf.propagate(np.array([0.0, 0.0, 9.81]), np.zeros(3), 1 / 30)
@@ -265,7 +265,7 @@ def test_anchor_rotation_cancels_a_drift_common_to_the_map(line_set):
 
 def test_relative_heading_teaches_the_gyro_bias_but_not_roll_and_pitch():
     """EKF decision (docs/evo.md): the windowed visual rotation is fused for the heading only."""
-    from secplan.perception.evo_ekf import EkfNoise, ImuEkf
+    from secplan.perception.evo.ekf import EkfNoise, ImuEkf
 
     bias = np.array([0.0, 0.0, 3e-3])
     ekf = ImuEkf(np.eye(3), np.zeros(3), np.zeros(3), EkfNoise(vo_floor_rot=1.0, vo_floor_pos=1.0))
@@ -280,7 +280,7 @@ def test_relative_heading_teaches_the_gyro_bias_but_not_roll_and_pitch():
 
 
 def test_pipeline_with_windowed_relative_heading_follows_the_ground_truth(line_set, tmp_path):
-    from secplan.perception.evo_ekf import EkfNoise
+    from secplan.perception.evo.ekf import EkfNoise
 
     res = run_evo(load_dataset(line_set), noise=EkfNoise(rel_window=10))
     _t, p, R = read_tum(line_set / "groundtruth.txt")

@@ -7,9 +7,9 @@ cv2 = pytest.importorskip("cv2")
 pytest.importorskip("numba")
 
 from evo_truth import cast_rays as _cast
-from secplan.perception.evo_camera import HyperbolicCamera
-from secplan.perception.evo_render import Renderer, add_image_noise
-from secplan.perception.evo_scenarios import make_scenario
+from secplan.perception.evo.camera import HyperbolicCamera
+from secplan.perception.evo.synthetic import Renderer, add_image_noise
+from secplan.perception.evo.scenarios import make_scenario
 
 SMALL = HyperbolicCamera(focal=125.0, cx=119.5, cy=119.5, width=240, height=240, r_min=14.0, r_max=118.0)
 

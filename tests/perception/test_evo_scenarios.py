@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from secplan.perception.evo_ekf import ImuEkf, dead_reckoning
-from secplan.perception.evo_scenarios import ImuNoise, make_scenario, synthesize_imu, true_motion
-from secplan.perception.evo_so3 import (
+from secplan.perception.evo.ekf import ImuEkf, dead_reckoning
+from secplan.perception.evo.scenarios import ImuNoise, make_scenario, synthesize_imu, true_motion
+from secplan.perception.evo.so3 import (
     exp_so3,
     log_so3,
     matrix_to_quat,

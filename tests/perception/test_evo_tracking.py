@@ -10,10 +10,10 @@ cv2 = pytest.importorskip("cv2")
 pytest.importorskip("numba")
 
 from evo_truth import cast_rays
-from secplan.perception.evo_odometry import EmbeddedVisualOdometry, EvoConfig
-from secplan.perception.evo_render import Renderer
-from secplan.perception.evo_scenarios import make_scenario
-from secplan.perception.evo_so3 import exp_so3
+from secplan.perception.evo.odometry import EmbeddedVisualOdometry, EvoConfig
+from secplan.perception.evo.synthetic import Renderer
+from secplan.perception.evo.scenarios import make_scenario
+from secplan.perception.evo.so3 import exp_so3
 
 
 @settings(max_examples=30, deadline=None)

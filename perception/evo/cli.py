@@ -71,8 +71,8 @@ def register(subparsers, common) -> None:
 
 
 def _render(args) -> int:
-    from .evo_render import render_sequence
-    from .evo_scenarios import ImuNoise
+    from .synthetic import render_sequence
+    from .scenarios import ImuNoise
 
     out = render_sequence(
         args.scenario,
@@ -94,8 +94,8 @@ def _render(args) -> int:
 def _run(args) -> int:
     from secplan.errors import InputError
 
-    from .evo import run
-    from .evo_odometry import EvoConfig
+    from . import run
+    from .odometry import EvoConfig
 
     if args.pixel_sigma is not None and not (0.0 < args.pixel_sigma <= 10.0):
         raise InputError(f"--pixel-sigma: must be in (0, 10] px, got {args.pixel_sigma}")
@@ -133,7 +133,7 @@ def _epf_preprocess():
     from secplan.errors import InputError
 
     try:
-        from .epf import denoise  # type: ignore[attr-defined]
+        from secplan.perception.epf import denoise  # type: ignore[attr-defined]
     except ImportError:
         raise InputError("--epf: the EPF plugin (secplan.perception.epf) is not available") from None
     import numpy as np
@@ -147,7 +147,7 @@ def _epf_preprocess():
 
 
 def _eval(args) -> int:
-    from .evo import evaluate
+    from . import evaluate
 
     m = evaluate(args.trajectory, args.groundtruth, rpe_delta=args.rpe_delta, align=args.align)
     if args.json:

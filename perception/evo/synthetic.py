@@ -1,9 +1,9 @@
 """Ray-cast renderer of omnidirectional images for the synthetic EVO benchmark.
 
-Every pixel of the usable ring of a :class:`~secplan.perception.evo_camera.HyperbolicCamera`
+Every pixel of the usable ring of a :class:`~secplan.perception.evo.camera.HyperbolicCamera`
 has a fixed viewing ray in the robot frame (from the mirror point along e_H, as in T_H).
 For a robot pose the rays are rotated into the world and intersected with the ground plane,
-the boxes of a :class:`~secplan.perception.evo_scenarios.World` and optionally the inside of
+the boxes of a :class:`~secplan.perception.evo.scenarios.World` and optionally the inside of
 a room. The hit point is shaded by a procedural texture: hashed random cells at three scales
 (and lit windows on facades), each scale faded out once the pixel footprint on the surface
 outgrows it, so far surfaces do not alias into flicker. No files are downloaded.
@@ -25,8 +25,8 @@ import numpy as np
 
 from secplan.errors import InputError
 
-from .evo_camera import HyperbolicCamera, default_camera
-from .evo_scenarios import ImuNoise, Scenario, World, make_scenario, synthesize_imu, true_motion
+from .camera import HyperbolicCamera, default_camera
+from .scenarios import ImuNoise, Scenario, World, make_scenario, synthesize_imu, true_motion
 
 __all__ = ["Renderer", "add_image_noise", "render_sequence"]
 
@@ -249,7 +249,7 @@ def add_image_noise(image: np.ndarray, sigma: float, salt_pepper: float, rng: np
 
 
 def _tum_lines(t: np.ndarray, p: np.ndarray, R: np.ndarray) -> str:
-    from .evo_so3 import matrix_to_quat
+    from .so3 import matrix_to_quat
 
     q = matrix_to_quat(R)
     rows = np.column_stack([t, p, q])
@@ -327,7 +327,7 @@ def render_sequence(
 
 
 def _quat(R: np.ndarray) -> np.ndarray:
-    from .evo_so3 import matrix_to_quat
+    from .so3 import matrix_to_quat
 
     return matrix_to_quat(R)
 

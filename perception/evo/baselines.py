@@ -14,9 +14,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .evo_camera import camera_to_robot, dewarp, perspective_maps
-from .evo_dataset import Dataset, iter_frames
-from .evo_ekf import dead_reckoning
+from .camera import camera_to_robot, dewarp, perspective_maps
+from .dataset import Dataset, iter_frames
+from .ekf import dead_reckoning
 
 __all__ = ["imu_dead_reckoning", "monocular_essential"]
 

@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .evo_so3 import exp_so3, log_so3, skew
+from .so3 import exp_so3, log_so3, skew
 
 __all__ = ["EkfNoise", "ImuClock", "ImuEkf", "dead_reckoning"]
 
@@ -37,7 +37,7 @@ G = np.array([0.0, 0.0, -9.81])
 class EkfNoise:
     """Process noise densities the filter assumes (continuous time)."""
 
-    # the IMU's own noise figures (evo_scenarios.ImuNoise, what a data sheet gives)
+    # the IMU's own noise figures (scenarios.ImuNoise, what a data sheet gives)
     accel: float = 0.01  # m/s^2/sqrt(Hz)
     gyro: float = 5e-4  # rad/s/sqrt(Hz)
     accel_walk: float = 2e-4  # m/s^3/sqrt(Hz)

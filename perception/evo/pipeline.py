@@ -1,6 +1,6 @@
 """The full EVO pipeline of Fig. 2.7 over a data set folder: odometry, EKF, point cloud.
 
-:func:`run_evo` reads the frames of a :class:`~secplan.perception.evo_dataset.Dataset`,
+:func:`run_evo` reads the frames of a :class:`~secplan.perception.evo.dataset.Dataset`,
 predicts every pose with the IMU (EKF propagation), lets the visual odometry refine it,
 fuses both and feeds the fused pose back to the depth filter - with the heading the vision
 measured (``map_heading="visual"``, the default; docs/evo.md, session 4): a map built with the
@@ -22,10 +22,10 @@ import numpy as np
 
 from secplan.errors import InputError
 
-from .evo_dataset import Dataset, iter_frames
-from .evo_ekf import EkfNoise, ImuClock, ImuEkf
-from .evo_odometry import STAGES, EmbeddedVisualOdometry, EvoConfig
-from .evo_so3 import exp_so3, log_so3, matrix_to_quat, with_heading_of
+from .dataset import Dataset, iter_frames
+from .ekf import EkfNoise, ImuClock, ImuEkf
+from .odometry import STAGES, EmbeddedVisualOdometry, EvoConfig
+from .so3 import exp_so3, log_so3, matrix_to_quat, with_heading_of
 
 __all__ = ["MAP_HEADINGS", "RunResult", "run_evo", "run_frames", "tum_text"]
 
@@ -67,7 +67,7 @@ def run_evo(ds: Dataset, *, use_imu: bool = True, config: EvoConfig | None = Non
 
 def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None, map_heading: str = "visual") -> RunResult:
     """Like :func:`run_evo` over any iterable of ``(k, t, image or None, problem)``."""
-    from .evo_render import _progress
+    from .synthetic import _progress
 
     if map_heading not in MAP_HEADINGS:
         raise InputError(f"map_heading: expected one of {', '.join(MAP_HEADINGS)}, got {map_heading!r}")

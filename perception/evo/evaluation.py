@@ -24,8 +24,8 @@ import numpy as np
 
 from secplan.errors import InputError
 
-from .evo_dataset import read_tum
-from .evo_so3 import exp_so3, log_so3, matrix_to_quat
+from .dataset import read_tum
+from .so3 import exp_so3, log_so3, matrix_to_quat
 
 __all__ = ["error_budget", "evaluate", "evaluate_arrays"]
 

@@ -1,4 +1,4 @@
-"""Reading and checking an EVO data set folder (the layout :mod:`evo_render` writes).
+"""Reading and checking an EVO data set folder (the layout :mod:`.synthetic` writes).
 
 Every problem a user can cause is an :class:`~secplan.errors.InputError` naming the file,
 line or field: a missing folder or file, a malformed line, IMU time stamps that do not
@@ -18,8 +18,8 @@ import numpy as np
 
 from secplan.errors import InputError
 
-from .evo_camera import HyperbolicCamera
-from .evo_so3 import quat_to_matrix
+from .camera import HyperbolicCamera
+from .so3 import quat_to_matrix
 
 __all__ = ["Dataset", "iter_frames", "load_dataset", "read_table", "read_tum"]
 

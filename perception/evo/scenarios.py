@@ -10,7 +10,7 @@ module builds look-alikes procedurally, with exact ground truth:
   constant speed, an altitude profile, a heading mode and a small roll/pitch wobble - so the
   motion is 6-DoF and the IMU sees real accelerations and turn rates;
 * a :class:`World` is a set of axis-aligned textured boxes (buildings, or the inside of a
-  room) over a ground plane, which :mod:`evo_render` ray casts;
+  room) over a ground plane, which :mod:`.synthetic` ray casts;
 * :func:`synthesize_imu` differentiates the trajectory and adds white noise plus a bias
   (constant part and random walk) to accelerometer and gyroscope.
 """
@@ -24,7 +24,7 @@ import numpy as np
 
 from secplan.errors import InputError
 
-from .evo_so3 import log_so3, rpy_to_matrix
+from .so3 import log_so3, rpy_to_matrix
 
 GRAVITY = 9.81
 

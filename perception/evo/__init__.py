@@ -8,10 +8,10 @@ the usual work, and :data:`plugin` bundles them for the ``secplan.perception`` e
     result = evo.run("/tmp/line", "/tmp/line/traj.txt")  # EVO + EKF, TUM trajectory out
     evo.evaluate("/tmp/line/traj.txt", "/tmp/line/groundtruth.txt")["ape_rmse"]
 
-Modules behind it, one idea each: :mod:`.evo_camera` (hyperbolic mirror T_H and
-Scaramuzza models, dewarping), :mod:`.evo_scenarios` (flights, worlds, IMU),
-:mod:`.evo_render` (ray casting), :mod:`.evo_odometry` (features, motion, depth),
-:mod:`.evo_ekf` (fusion), :mod:`.evo_pipeline`, :mod:`.evo_baselines`, :mod:`.evo_eval`.
+Modules behind it, one idea each: :mod:`.camera` (hyperbolic mirror T_H and
+Scaramuzza models, dewarping), :mod:`.scenarios` (flights, worlds, IMU),
+:mod:`.synthetic` (ray casting), :mod:`.odometry` (features, motion, depth),
+:mod:`.ekf` (fusion), :mod:`.pipeline`, :mod:`.baselines`, :mod:`.evaluation`.
 """
 
 from __future__ import annotations
@@ -21,12 +21,12 @@ from types import SimpleNamespace
 
 __all__ = ["SCENARIOS", "evaluate", "plugin", "render", "run"]
 
-from .evo_scenarios import SCENARIOS
+from .scenarios import SCENARIOS
 
 
 def render(scenario: str, out_dir: str | Path, **kwargs) -> Path:
-    """Render scenario ``scenario`` into ``out_dir``; see :func:`.evo_render.render_sequence`."""
-    from .evo_render import render_sequence
+    """Render scenario ``scenario`` into ``out_dir``; see :func:`.synthetic.render_sequence`."""
+    from .synthetic import render_sequence
 
     return render_sequence(scenario, out_dir, **kwargs)
 
@@ -34,14 +34,14 @@ def render(scenario: str, out_dir: str | Path, **kwargs) -> Path:
 def run(dataset: str | Path, out: str | Path | None = None, *, use_imu: bool = True, cloud: str | Path | None = None, progress: bool = False, preprocess=None, config=None, map_heading: str = "visual"):
     """Run EVO (+ EKF) on a data set folder; write the TUM trajectory to ``out``.
 
-    ``config`` is an :class:`~secplan.perception.evo_odometry.EvoConfig` (default: the
+    ``config`` is an :class:`~secplan.perception.evo.odometry.EvoConfig` (default: the
     benchmark's settings); ``map_heading`` says whose heading the map is built with
-    (:data:`~secplan.perception.evo_pipeline.MAP_HEADINGS`).
+    (:data:`~secplan.perception.evo.pipeline.MAP_HEADINGS`).
     """
     from secplan.atomic import write_text
 
-    from .evo_dataset import load_dataset
-    from .evo_pipeline import run_evo, tum_text, write_ply
+    from .dataset import load_dataset
+    from .pipeline import run_evo, tum_text, write_ply
 
     ds = load_dataset(dataset, need_imu=use_imu)
     result = run_evo(ds, use_imu=use_imu, progress=progress, preprocess=preprocess, config=config, map_heading=map_heading)
@@ -53,8 +53,8 @@ def run(dataset: str | Path, out: str | Path | None = None, *, use_imu: bool = T
 
 
 def evaluate(estimate: str | Path, groundtruth: str | Path, **kwargs) -> dict:
-    """APE/RPE RMSE, final displacement and path length (metres); see :mod:`.evo_eval`."""
-    from .evo_eval import evaluate as _evaluate
+    """APE/RPE RMSE, final displacement and path length (metres); see :mod:`.evaluation`."""
+    from .evaluation import evaluate as _evaluate
 
     return _evaluate(estimate, groundtruth, **kwargs)
 

@@ -41,8 +41,8 @@ import numpy as np
 
 from secplan.errors import InputError
 
-from .evo_camera import HyperbolicCamera, default_camera
-from .evo_so3 import exp_so3, skew
+from .camera import HyperbolicCamera, default_camera
+from .so3 import exp_so3, skew
 
 __all__ = ["STAGES", "EmbeddedVisualOdometry", "EvoConfig", "FrameResult"]
 

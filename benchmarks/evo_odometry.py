@@ -13,8 +13,9 @@ Metrics come from the ``evo`` package (APE/RPE translation RMSE, no alignment) p
 final displacement. The urban run also gives the per-stage timing table (Table 2.6).
 Trajectory plots go to docs/img/evo/, tables to the ``evo`` section of docs/benchmarks.md.
 
-    .venv/bin/python benchmarks/evo.py                 # all scenarios (~10 min on 2 cores)
-    .venv/bin/python benchmarks/evo.py --scenarios line circle --no-write
+    .venv/bin/python benchmarks/evo_odometry.py                 # all scenarios (~10 min on 2 cores)
+    .venv/bin/python benchmarks/evo_odometry.py --scenarios line circle --no-write
+    .venv/bin/python benchmarks/evo_odometry.py --quick   # smoke run: 1 s of 'line', nothing written
 """
 
 from __future__ import annotations
@@ -28,17 +29,16 @@ import numpy as np
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
-# this script is called evo.py: keep its folder off sys.path so that ``import evo`` finds the
-# metrics package, and load the report helper by file name instead
-sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != HERE]
+sys.path.insert(0, str(HERE))  # _report (already there when run as a script)
 
-from secplan.perception.evo_baselines import imu_dead_reckoning, monocular_essential
-from secplan.perception.evo_camera import cylindrical_maps, default_camera, dewarp
-from secplan.perception.evo_dataset import Dataset
-from secplan.perception.evo_eval import evaluate_arrays
-from secplan.perception.evo_pipeline import run_frames
-from secplan.perception.evo_render import Renderer, _progress
-from secplan.perception.evo_scenarios import (
+from _report import machine_line, write_section
+from secplan.perception.evo.baselines import imu_dead_reckoning, monocular_essential
+from secplan.perception.evo.camera import cylindrical_maps, default_camera, dewarp
+from secplan.perception.evo.dataset import Dataset
+from secplan.perception.evo.evaluation import evaluate_arrays
+from secplan.perception.evo.pipeline import run_frames
+from secplan.perception.evo.synthetic import Renderer, _progress
+from secplan.perception.evo.scenarios import (
     SCENARIOS,
     ImuNoise,
     make_scenario,
@@ -50,8 +50,8 @@ IMG_DIR = ROOT / "docs" / "img" / "evo"
 METHODS = ("EVO+IMU", "EVO", "mono", "IMU")
 
 
-def render_in_memory(name: str, seed: int = 1):
-    sc = make_scenario(name, seed=seed)
+def render_in_memory(name: str, seed: int = 1, duration: float | None = None):
+    sc = make_scenario(name, seed=seed, duration=duration)
     cam = default_camera()
     times = sc.frame_times()
     pos, rot = sc.trajectory.pose(times)
@@ -73,8 +73,8 @@ def stream(ds, frames):
     return ((k, float(t), frames[k], "") for k, t in enumerate(ds.frame_times))
 
 
-def run_all(name: str):
-    sc, ds, frames, gt, render_s = render_in_memory(name)
+def run_all(name: str, duration: float | None = None):
+    sc, ds, frames, gt, render_s = render_in_memory(name, duration=duration)
     est, extra = {}, {}
     r = run_frames(ds, stream(ds, frames), len(frames), use_imu=True, progress=sys.stderr.isatty())
     est["EVO+IMU"] = (r.times, r.positions, r.rotations)
@@ -143,11 +143,16 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenarios", nargs="+", default=list(SCENARIOS), choices=list(SCENARIOS))
     ap.add_argument("--no-write", action="store_true", help="print only; leave docs/ alone")
+    ap.add_argument("--quick", action="store_true",
+                    help="smoke run: the first second of 'line' only; implies --no-write")
     args = ap.parse_args(argv)
+    duration = None
+    if args.quick:
+        args.scenarios, args.no_write, duration = ["line"], True, 1.0
     rows, timing, notes = [], None, []
     for name in args.scenarios:
         t0 = time.perf_counter()
-        _sc, gt, est, metrics, extra, render_s, frames = run_all(name)
+        _sc, gt, est, metrics, extra, render_s, frames = run_all(name, duration)
         wall = time.perf_counter() - t0
         L = metrics["EVO+IMU"]["path_length"]
         for m in METHODS:
@@ -167,17 +172,10 @@ def main(argv=None) -> int:
         print(f"{name}: " + ", ".join(f"{m} APE {metrics[m]['ape_rmse']:.3f} m" for m in METHODS) + f", EVO+IMU {extra['EVO+IMU']['fps']:.1f} frames/s, {wall:.0f} s", flush=True)
         del frames
 
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("_report", HERE / "_report.py")
-    report = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(report)
-    machine_line, write_section = report.machine_line, report.write_section
-
     md = [
         "## EVO: embedded visual odometry on synthetic omnidirectional flights",
         "",
-        f"`benchmarks/evo.py` on {machine_line()}. 480x480 px frames at 30 Hz ray cast through the",
+        f"`benchmarks/evo_odometry.py` on {machine_line()}. 480x480 px frames at 30 Hz ray cast through the",
         "hyperbolic-mirror model, IMU at 200 Hz with white noise and bias (accelerometer 0.05 m/s^2,",
         "gyroscope 0.003 rad/s). APE/RPE: translation RMSE from the `evo` package, no alignment;",
         "RPE over 1 m of path. mono = OpenCV essential matrix on a dewarped 90 deg forward view, **scaled",
