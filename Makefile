@@ -39,11 +39,20 @@ test: setup
 	$(BIN)/python -m pytest -n 2
 	$(MAKE) bench-smoke
 
-# every planner benchmark must still run (small sizes, nothing written): a script that rots fails CI
+# every script in benchmarks/ must still run (small sizes, seconds each, nothing written):
+# a script that rots fails CI
 bench-smoke: setup
 	$(BIN)/python benchmarks/planner.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/successor_rate.py --quick > /dev/null
 	$(BIN)/python benchmarks/epf_1d.py --quick > /dev/null
+	$(BIN)/python benchmarks/epf.py --quick > /dev/null
+	$(BIN)/python benchmarks/epf_quality.py --quick > /dev/null
+	$(BIN)/python benchmarks/geometry.py --quick > /dev/null
+	$(BIN)/python benchmarks/crosscheck.py --quick > /dev/null
+	$(BIN)/python benchmarks/robot.py --quick > /dev/null
+	$(BIN)/python benchmarks/recognition.py --quick > /dev/null
+	$(BIN)/python benchmarks/evo_odometry.py --quick > /dev/null
+	$(BIN)/python benchmarks/evo_tuning.py --quick --jobs 1 > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py

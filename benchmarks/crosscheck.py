@@ -71,7 +71,11 @@ def main() -> int:
     ap.add_argument("--symk-max-objects", type=int, default=5)
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--quick", action="store_true",
+                    help="smoke run: 3 problems of at most 4 objects, 30 s timeout; nothing written")
     a = ap.parse_args()
+    if a.quick:
+        a.n, a.max_objects, a.symk_max_objects, a.timeout = 3, 4, 3, 30.0
     from rich.progress import track
     from secplan.sec.generate import suite
 
@@ -81,6 +85,8 @@ def main() -> int:
         rows = list(track(pool.map(measure, work), total=len(work), description="benchmark"))
     md = report(rows, a)
     print(md)
+    if a.quick:
+        return 0
     from _report import machine_line, write_section
 
     write_section("crosscheck", f"## crosscheck\n\n{machine_line()}\n\n{md}")

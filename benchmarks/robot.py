@@ -15,7 +15,8 @@ Prints tables and writes the ``robot`` section of docs/benchmarks.md:
   playback), and the command ``secplan run ... --backend sim`` as a whole (a fresh process);
   every thesis scenario in the sim likewise.
 
-Usage: ``python benchmarks/robot.py [--repeats N]``.
+Usage: ``python benchmarks/robot.py [--repeats N]``; ``--quick`` is the smoke run (board onto
+plate once in each cell, recognition on the kinematic cell only; nothing written).
 """
 
 from __future__ import annotations
@@ -131,14 +132,19 @@ def recognition(onto, sim: bool = False):
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--quick", action="store_true",
+                    help="smoke run: board onto plate once per cell, kinematic recognition; no report")
     args = ap.parse_args()
+    scenarios = SCENARIOS[:1] if args.quick else SCENARIOS
+    if args.quick:
+        args.repeats = 1
     onto = load_ontology()
     kn = load_knowledge(ontology=onto)
     md = [machine_line(), "", "Command: `.venv/bin/python benchmarks/robot.py`", "",
           "### The loop end to end (kinematic cell)", "",
           "| scenario | status | wall (median) | target | " + " | ".join(STAGES) + " |",
           "|---|---|---|---|" + "---|" * len(STAGES)]
-    for name in SCENARIOS:
+    for name in scenarios:
         for knowledge in ((None, kn) if name == "cut_cucumber" else (None,)):
             wall, med, status = time_scenario(name, onto, args.repeats, knowledge)
             label = name + (" --knowledge" if knowledge else "")
@@ -148,13 +154,13 @@ def main() -> int:
     md += ["", "### The loop end to end (pybullet cell, `--backend sim`)", "",
            "| scenario | status | wall (median) | target | perception | planning | motion generation "
            "| simulation | matching | simulated arm time |", "|---|---|---|---|---|---|---|---|---|---|"]
-    for name in SCENARIOS:
+    for name in scenarios:
         wall, st, status = time_sim(name, onto, max(1, args.repeats // 2))
         target = "< 60 s" if name == "board_onto_plate" else ""
         md.append(f"| {name} | {status} | {wall:.2f} s | {target} | {st['perception']:.2f} s | "
                   f"{st['planning'] * 1000:.1f} ms | {st['motion generation']:.2f} s | "
                   f"{st['simulation']:.2f} s | {st['matching'] * 1000:.1f} ms | {st['motion_s']:.1f} s |")
-    cli = time_cli("board_onto_plate")
+    cli = float("nan") if args.quick else time_cli("board_onto_plate")
     md += ["", f"`secplan run examples/board_onto_plate.yaml --backend sim` as a fresh process "
            f"(imports, cell, loop): {cli:.2f} s wall (target < 60 s).", "",
            "Motion generation = DMP rollouts + IK + ruckig; simulation = physics settling and "
@@ -169,6 +175,9 @@ def main() -> int:
            "| executed | ranked first | exact | up to equal template |", "|---|---|---|---|"]
     for aid, first, ok1, okc in rows:
         md.append(f"| {aid} | {first} | {'yes' if ok1 else 'no'} | {'yes' if okc else 'no'} |")
+    if args.quick:
+        print("\n".join(md))
+        return 0
     rows, exact, cls = recognition(onto, sim=True)
     n = len(rows)
     md += ["", "### Action recognition on executions in the pybullet cell", "",
