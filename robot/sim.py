@@ -296,15 +296,25 @@ class SimCell(KinematicCell):
         rgb = np.reshape(rgb, (HEIGHT, WIDTH, 4))[:, :, :3].astype(np.uint8)
         return rgb, np.reshape(depth, (HEIGHT, WIDTH)), np.reshape(seg, (HEIGHT, WIDTH)), view, proj
 
-    def clouds(self) -> dict[str, np.ndarray]:
+    def clouds(self, *, noise: float = 0.0, dropout: float = 0.0,
+               rng: np.random.Generator | None = None) -> dict[str, np.ndarray]:
         """Per-object point clouds (world frame) from the cameras' depth and segmentation,
-        named as the camera's tracker sees them (a merged piece counts as its parent)."""
+        named as the camera's tracker sees them (a merged piece counts as its parent).
+
+        ``noise`` scales a Kinect/Xtion-like depth error (Gaussian along each camera ray,
+        :func:`secplan.geometry.synthetic.xtion_sigma` of the range; 0 = exact depth, the
+        default); ``dropout`` is the share of points lost at random; ``rng`` draws both.
+        """
         t = time.perf_counter()
+        if noise or dropout:
+            rng = rng if rng is not None else np.random.default_rng(0)
         by_body = {b: n for n, b in self.bodies.items()}
         parts: dict[str, list[np.ndarray]] = {}
         for eye, target in self.cameras:
             _rgb, depth, seg, view, proj = self._render(eye, target)
             pts, ids = _backproject(depth, seg, view, proj)
+            if noise or dropout:
+                pts, ids = _depth_noise(pts, ids, np.asarray(eye, float), noise, dropout, rng)
             for body in np.unique(ids):
                 name = by_body.get(int(body))
                 if name is None:
@@ -363,6 +373,20 @@ def _category(prim) -> str:
     if mode in ("pour_above", "pour", "dip"):
         return "pour"
     return "pick_and_place"
+
+
+def _depth_noise(pts: np.ndarray, ids: np.ndarray, eye: np.ndarray, noise: float, dropout: float,
+                 rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+    """Move every point along its camera ray by N(0, noise * xtion_sigma(range)); drop a
+    ``dropout`` share at random."""
+    from secplan.geometry.synthetic import xtion_sigma
+
+    keep = rng.random(len(pts)) >= dropout
+    pts, ids = pts[keep], ids[keep]
+    ray = pts - eye
+    rng_m = np.linalg.norm(ray, axis=1, keepdims=True)
+    shift = rng.normal(size=(len(pts), 1)) * noise * xtion_sigma(rng_m)
+    return pts + ray / np.maximum(rng_m, 1e-9) * shift, ids
 
 
 def _backproject(depth: np.ndarray, seg: np.ndarray, view, proj) -> tuple[np.ndarray, np.ndarray]:

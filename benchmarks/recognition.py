@@ -1,0 +1,155 @@
+"""Recognition benchmark: actions executed by the simulated arm, recognised from *perceived* SECs.
+
+For every ontology action (or ``--actions``) and every noise seed: the pybullet cell's KUKA
+arm executes the action's movement primitives in its canonical scene
+(:func:`secplan.robot.recognition.canonical_scene`); before and after every primitive the
+three RGB-D cameras are rendered, their depth gets Kinect/Xtion-like noise (``--noise``
+scales it, 3 % dropouts) and is back-projected into per-object clouds, and
+:func:`secplan.geometry.perceive` turns the clouds into touching relations - one perceived
+keyframe (:func:`secplan.robot.recognition.perceived_keyframe`). The perceived SEC is then
+ranked by :func:`secplan.sec.matching.recognize` against the whole ontology; the first
+reading is the prediction ("none" when no action matches, "failed" when the arm or the
+perception gave up).
+
+Unlike the self-consistency figure of ``benchmarks/robot.py`` (keyframes from the cell's
+bookkeeping), nothing here hands the matcher the relations: they are measured.
+
+Prints a summary and a confusion matrix; writes the ``recognition`` section of
+docs/benchmarks.md and docs/results/recognition.json (not with ``--quick``/``--no-write``).
+
+    .venv/bin/python benchmarks/recognition.py                  # all actions, seed 0 (~5 min on 2 cores)
+    .venv/bin/python benchmarks/recognition.py --seeds 0 1 --noise 2
+    .venv/bin/python benchmarks/recognition.py --quick          # smoke run: one action, nothing written
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+
+from _report import command_line, machine_line, write_section
+from secplan.sec.ontology import load_ontology
+
+RESULTS = ROOT / "docs" / "results" / "recognition.json"
+QUICK_ACTIONS = ["push_apart"]
+
+
+def one(job: tuple) -> dict:
+    """Execute, perceive and recognise one action with one noise seed."""
+    from secplan.robot.backend import ExecutionError
+    from secplan.robot.recognition import record_perceived
+    from secplan.sec.matching import recognize
+
+    from secplan.errors import InputError
+
+    aid, seed, noise = job
+    onto = load_ontology()
+    t = time.perf_counter()
+    row = {"action": aid, "seed": seed}
+    try:
+        frames = record_perceived(onto.get(aid), noise=noise, seed=seed)
+    except (ExecutionError, InputError) as exc:
+        row.update(predicted="failed", label=None, ties=[], reason=str(exc))
+    else:
+        ranked = recognize(frames, onto)
+        first = ranked[0] if ranked else None
+        row.update(predicted=first.action.id if first else "none",
+                   label=first.label if first else None, ties=list(first.ties) if first else [],
+                   keyframes=len(frames))
+    row["seconds"] = round(time.perf_counter() - t, 2)
+    return row
+
+
+def confusion(rows: list[dict], order: list[str]) -> tuple[list[str], dict]:
+    """Predicted columns (those that occur, in ontology order, then none/failed) and counts."""
+    seen = {r["predicted"] for r in rows}
+    cols = [a for a in order if a in seen] + [c for c in ("none", "failed") if c in seen]
+    counts: dict = {}
+    for r in rows:
+        counts[(r["action"], r["predicted"])] = counts.get((r["action"], r["predicted"]), 0) + 1
+    return cols, counts
+
+
+def report(rows: list[dict], order: list[str], number: dict, args) -> str:
+    n = len(rows)
+    exact = sum(r["predicted"] == r["action"] for r in rows)
+    tied = sum(r["predicted"] == r["action"] or r["action"] in r["ties"] for r in rows)
+    failed = sum(r["predicted"] == "failed" for r in rows)
+    md = [f"{machine_line()}", "", f"Command: `{command_line()}`", "",
+          f"Actions executed by the pybullet cell's arm in their canonical scenes, every keyframe "
+          f"perceived through the three RGB-D cameras (depth noise {args.noise:g} x Xtion, 3 % "
+          f"dropouts) and `secplan.geometry.perceive`; seeds {', '.join(map(str, args.seeds))}.", "",
+          f"- exact action ranked first: {exact}/{n} = {100 * exact / n:.1f} %",
+          f"- ranked first up to actions with an identical SEC template: {tied}/{n} = "
+          f"{100 * tied / n:.1f} %",
+          f"- not executed or not perceived (failed): {failed}/{n}", ""]
+    cols, counts = confusion(rows, order)
+    md += ["Confusion matrix (rows: executed action; columns: the action ranked first, by "
+           "ontology number; `none`: no action matched):", "",
+           "| executed \\ ranked first | " + " | ".join(
+               str(number[c]) if c in number else c for c in cols) + " |",
+           "|---|" + "---:|" * len(cols)]
+    for a in order:
+        if not any(r["action"] == a for r in rows):
+            continue
+        cells = [str(counts.get((a, c), "")) for c in cols]
+        md.append(f"| {number[a]} {a} | " + " | ".join(cells) + " |")
+    misses = [r for r in rows if r["predicted"] != r["action"]]
+    if misses:
+        md += ["", "| executed | seed | ranked first | tied with the executed action | reason |",
+               "|---|---|---|---|---|"]
+        for r in misses:
+            md.append(f"| {r['action']} | {r['seed']} | {r['label'] or r['predicted']} | "
+                      f"{'yes' if r['action'] in r['ties'] else 'no'} | {r.get('reason', '')} |")
+    return "\n".join(md)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--actions", nargs="+", metavar="ID", help="ontology action ids (default: all)")
+    ap.add_argument("--seeds", nargs="+", type=int, default=[0], help="noise seeds (default 0)")
+    ap.add_argument("--noise", type=float, default=1.0, help="depth noise scale, 1 = Xtion-like")
+    ap.add_argument("--jobs", type=int, default=2, help="executions at a time (default 2)")
+    ap.add_argument("--no-write", action="store_true", help="print only")
+    ap.add_argument("--quick", action="store_true", help="smoke run: one action; implies --no-write")
+    args = ap.parse_args(argv)
+    onto = load_ontology()
+    order = [a.id for a in onto]
+    number = {a.id: a.number for a in onto}
+    if args.quick:
+        args.actions, args.seeds, args.no_write, args.jobs = QUICK_ACTIONS, [0], True, 1
+    actions = args.actions or order
+    unknown = [a for a in actions if a not in number]
+    if unknown:
+        ap.error(f"--actions: unknown action {unknown[0]!r}")
+    if not (args.noise >= 0):
+        ap.error("--noise: must be >= 0")
+    jobs = [(a, s, args.noise) for a in actions for s in args.seeds]
+    t = time.perf_counter()
+    if args.jobs > 1:
+        with multiprocessing.get_context("fork").Pool(args.jobs) as pool:
+            rows = pool.map(one, jobs, chunksize=1)
+    else:
+        rows = [one(j) for j in jobs]
+    wall = time.perf_counter() - t
+    md = report(rows, order, number, args) + f"\n\nWall time {wall:.0f} s ({args.jobs} job(s))."
+    print(md)
+    if not args.no_write:
+        from secplan.atomic import write_text
+
+        write_section("recognition", "## recognition\n\n" + md)
+        write_text(RESULTS, json.dumps({"command": command_line(), "machine": machine_line(),
+                                        "noise": args.noise, "rows": rows}, indent=1) + "\n")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
