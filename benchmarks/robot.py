@@ -166,7 +166,8 @@ def main() -> int:
            "Motion generation = DMP rollouts + IK + ruckig; simulation = physics settling and "
            "playback of the trajectories; the simulated arm time is the summed duration of the "
            "ruckig trajectories (what the motions would take on the arm).", "",
-           "### Action recognition on simulated executions (kinematic cell)", ""]
+           "### Action recognition on simulated executions (kinematic cell; self-consistency: keyframes "
+           "from the cell's bookkeeping, see benchmarks/recognition.py for perceived SECs)", ""]
     rows, exact, cls = recognition(onto)
     n = len(rows)
     md += [f"- exact action ranked first: {exact}/{n} = {100 * exact / n:.1f} %",
@@ -180,7 +181,8 @@ def main() -> int:
         return 0
     rows, exact, cls = recognition(onto, sim=True)
     n = len(rows)
-    md += ["", "### Action recognition on executions in the pybullet cell", "",
+    md += ["", "### Action recognition on executions in the pybullet cell (self-consistency: keyframes from "
+           "the physics tracker)", "",
            "Every action executed by the arm in its canonical scene (IK, ruckig, DMP paths, "
            "physics settling), keyframes from the cell's tracker:", "",
            f"- exact action ranked first: {exact}/{n} = {100 * exact / n:.1f} %",

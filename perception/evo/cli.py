@@ -129,13 +129,20 @@ def _run(args) -> int:
 
 
 def _epf_preprocess():
-    """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed."""
+    """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed: the perception
+    plugin ``epf`` of the entry-point group ``secplan.perception`` (a ``denoise(image,
+    window, tau)`` function), looked up by name so that EVO does not import it directly."""
+    from secplan.plugins import PERCEPTION, load, names
+
     from secplan.errors import InputError
 
+    if "epf" not in names(PERCEPTION):
+        raise InputError("--epf: the EPF perception plugin (entry point 'epf' in group "
+                         "secplan.perception) is not installed")
     try:
-        from secplan.perception.epf import denoise  # type: ignore[attr-defined]
-    except ImportError:
-        raise InputError("--epf: the EPF plugin (secplan.perception.epf) is not available") from None
+        denoise = load(PERCEPTION, "epf")
+    except ImportError as exc:
+        raise InputError(f"--epf: the EPF perception plugin cannot be loaded: {exc}") from None
     import numpy as np
 
     # thesis Sec. 2.3.3 settings: subwindow image size / 150 but at least 10 x 10 px, tau = 10

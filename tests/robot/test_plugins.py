@@ -120,3 +120,21 @@ def test_a_backend_without_fault_injection_is_refused():
     assert isinstance(Bare(), Backend) and not isinstance(Bare(), FaultInjection)
     with pytest.raises(InputError, match=r"^fault: backend 'bare' offers no fault injection"):
         arm(Fault("drop", "red_apple"), Bare())
+
+
+def test_evo_finds_the_epf_filter_through_the_perception_group(monkeypatch):
+    """``secplan evo run --epf`` takes the denoiser from the entry point, not by import."""
+    import numpy as np
+    import secplan.plugins as plugins
+    from secplan.perception.evo.cli import _epf_preprocess
+
+    rng = np.random.default_rng(0)
+    clean = np.zeros((60, 60))
+    clean[:, 30:] = 200.0  # one vertical edge
+    noisy = np.clip(clean + rng.normal(0, 6, clean.shape), 0, 255).astype(np.uint8)
+    out = _epf_preprocess()(noisy)
+    assert out.dtype == np.uint8 and out.shape == noisy.shape
+    assert np.abs(out - clean).mean() < 0.7 * np.abs(noisy - clean).mean()
+    monkeypatch.setattr(plugins, "names", lambda group: [])
+    with pytest.raises(InputError, match=r"^--epf: the EPF perception plugin .* not installed"):
+        _epf_preprocess()
