@@ -295,7 +295,7 @@ FLAGS = {
     "export_no_out": (["pddl", "export", BOARD], r"required: -o/--out"),
     "run_inject_unknown_object": (["run", BOARD, "--inject", "drop:unicorn"], r"--inject: unknown object 'unicorn'"),
     "run_inject_unknown_fault": (["run", BOARD, "--inject", "explode"], r"--inject: unknown fault 'explode'"),
-    "run_backend_unknown": (["run", BOARD, "--backend", "real"], r"--backend: invalid choice"),
+    "run_backend_unknown": (["run", BOARD, "--backend", "real"], r"--backend: unknown backend 'real'; registered: "),
     "run_max_replans_text": (["run", BOARD, "--max-replans", "many"], r"--max-replans: invalid int value"),
     "directions_missing": (["geometry", "directions", "a.ply", "b.ply"], r"a\.ply: no such file"),
     "directions_radius_negative": (["geometry", "directions", "a.ply", "b.ply", "--radius", "-1"], r"--radius"),

@@ -4,4 +4,4 @@ argv:
 - --backend
 - real
 exit: 2
-message: '--backend: invalid choice'
+message: '--backend: unknown backend ''real''; registered: '
