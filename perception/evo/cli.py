@@ -71,8 +71,8 @@ def register(subparsers, common) -> None:
 
 
 def _render(args) -> int:
-    from .evo_render import render_sequence
-    from .evo_scenarios import ImuNoise
+    from .synthetic import render_sequence
+    from .scenarios import ImuNoise
 
     out = render_sequence(
         args.scenario,
@@ -94,8 +94,8 @@ def _render(args) -> int:
 def _run(args) -> int:
     from secplan.errors import InputError
 
-    from .evo import run
-    from .evo_odometry import EvoConfig
+    from . import run
+    from .odometry import EvoConfig
 
     if args.pixel_sigma is not None and not (0.0 < args.pixel_sigma <= 10.0):
         raise InputError(f"--pixel-sigma: must be in (0, 10] px, got {args.pixel_sigma}")
@@ -129,13 +129,20 @@ def _run(args) -> int:
 
 
 def _epf_preprocess():
-    """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed."""
+    """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed: the perception
+    plugin ``epf`` of the entry-point group ``secplan.perception`` (a ``denoise(image,
+    window, tau)`` function), looked up by name so that EVO does not import it directly."""
+    from secplan.plugins import PERCEPTION, load, names
+
     from secplan.errors import InputError
 
+    if "epf" not in names(PERCEPTION):
+        raise InputError("--epf: the EPF perception plugin (entry point 'epf' in group "
+                         "secplan.perception) is not installed")
     try:
-        from .epf import denoise  # type: ignore[attr-defined]
-    except ImportError:
-        raise InputError("--epf: the EPF plugin (secplan.perception.epf) is not available") from None
+        denoise = load(PERCEPTION, "epf")
+    except ImportError as exc:
+        raise InputError(f"--epf: the EPF perception plugin cannot be loaded: {exc}") from None
     import numpy as np
 
     # thesis Sec. 2.3.3 settings: subwindow image size / 150 but at least 10 x 10 px, tau = 10
@@ -147,7 +154,7 @@ def _epf_preprocess():
 
 
 def _eval(args) -> int:
-    from .evo import evaluate
+    from . import evaluate
 
     m = evaluate(args.trajectory, args.groundtruth, rpe_delta=args.rpe_delta, align=args.align)
     if args.json:
