@@ -24,6 +24,7 @@ from secplan.sec.ontology import (
     check_action,
     check_action_at,
     load_ontology,
+    merge_entry,
     new_action_message,
     schema_problems_at,
 )
@@ -155,9 +156,10 @@ def lint_file(path: str, base: Ontology) -> dict[str, Any]:
         count += 1
         # the fields with schema problems are reported above; the rest is still checked
         # (a bad field falls back to the built-in action's value, if any)
-        merged = dict(base.actions[aid].raw) if aid in base.actions else {}
-        merged.update({k: v for k, v in e.items()
-                       if k not in bad.get(i, ()) and k in ACTION_FIELDS})
+        # merged by the loader's own rule (field-deep, null deletes: merge_entry)
+        merged = merge_entry(base.actions[aid].raw if aid in base.actions else None,
+                             {k: v for k, v in e.items()
+                              if k not in bad.get(i, ()) and k in ACTION_FIELDS})
         missing = [f for f in REQUIRED_FIELDS if f not in merged]
         if any(f in bad.get(i, ()) for f in missing):
             continue  # a required field with a schema problem: reported above

@@ -5,9 +5,11 @@ roles and how they are bound, the SEC template (thesis Figs. 3.5-3.6), the struc
 postconditions (Tables 3.3/3.4), planning flags and layer-3 movement primitives. This module
 parses and validates those files; :mod:`secplan.sec.engine` gives them meaning.
 
-Overlays (``--ontology FILE``) are merged by action id: fields of an entry whose id exists
-replace that action's fields one by one; a new id adds an action (then every required field
-must be given).
+Overlays (``--ontology FILE``) are merged by action id, field-deep (:func:`merge_entry`,
+docs/ontology.md "Overlays"): an entry whose id exists changes only what it writes - a
+scalar or list field replaces the action's, a mapping field (``roles``, ``sec``,
+``structure_pre``) merges key by key, and ``null`` deletes a key; a new id adds an action
+(then every required field must be given).
 """
 
 from __future__ import annotations
@@ -158,13 +160,15 @@ def _kind_of(value: Any) -> str:
 
 
 _TYPE_WORDS = {"object": "a mapping", "array": "a list", "string": "a string",
-               "integer": "a whole number", "boolean": "true or false", "number": "a number"}
+               "integer": "a whole number", "boolean": "true or false", "number": "a number",
+               "null": "null (which deletes it in an overlay)"}
 _PATTERN_WORDS = {
     "^[a-z][a-z0-9_]*$": "a name of lower-case letters, digits and '_' starting with a letter",
     "^[a-z][a-z0-9_]*-[a-z][a-z0-9_]*$": "a role pair ROLE-ROLE, e.g. hand-main",
 }
 BINDING_WORDS = ("'arg', 'arg_or_support' or a one-key mapping {KIND: ROLE} with KIND one of "
-                 "rests_on, touching, ground, contents, new")
+                 "rests_on, touching, ground, contents, new (null deletes the role in an "
+                 "overlay)")
 #: the largest action number: a PDDL step costs 1000 + number (secplan.pddl.compile), so a
 #: plan's cost divided by 1000 is its length only while numbers stay below 1000
 MAX_NUMBER = 999
@@ -200,7 +204,8 @@ def _human(err: Any, marks: yamlio.Marks | None, source: str) -> list[tuple[str,
         want = " or ".join(_TYPE_WORDS.get(t, t) for t in (want if isinstance(want, list) else [want]))
         return [(at(path), f"{field}: expected {want}, got {_kind_of(inst)}")]
     if v == "enum":
-        choices = ", ".join(str(c).lower() if isinstance(c, bool) else str(c) for c in err.validator_value)
+        choices = ", ".join(str(c).lower() if isinstance(c, bool) else str(c)
+                            for c in err.validator_value if c is not None)
         hint = suggest(inst, [str(c) for c in err.validator_value]) if isinstance(inst, str) else ""
         return [(at(path), f"{field}: {inst!r} is not one of {choices}{hint}")]
     if v == "pattern":
@@ -455,8 +460,57 @@ def read_with_marks(path: str | Path | None, text: str | None = None
     return data, source, marks
 
 
+#: mapping fields of an action that an overlay merges key by key (their values - a role's
+#: binding, a SEC row, a structure's marks - are single values and replace)
+MERGED_FIELDS = ("roles", "sec", "structure_pre")
+
+
+def merge_entry(base: Mapping[str, Any] | None, overlay: Mapping[str, Any]) -> dict[str, Any]:
+    """One action entry after an overlay entry with the same id (``base`` None: a new one).
+
+    The merge rule, field-deep (docs/ontology.md, "Overlays"): a field the overlay does not
+    write is kept; a scalar or list field (``number``, ``args``, ``structure_post``,
+    ``primitives``, ...) replaces the base's; a mapping field of :data:`MERGED_FIELDS`
+    merges key by key, so ``structure_pre: {main: [yes, yes, yes]}`` changes main's marks and
+    keeps ``secondary``; ``null`` deletes - ``secondary: null`` under ``structure_pre``
+    removes that key, ``aliases: null`` removes the field (back to its default).
+
+    Why not replace whole fields: an overlay that writes one precondition must not silently
+    drop the others (it did: ``structure_pre: {main: ...}`` lost ``secondary``, which made
+    ``put_on_top`` accept any secondary). Why not recurse into the values: a binding
+    ``{rests_on: main}`` is one choice of kind, and merging ``{touching: main}`` into it
+    would give two kinds.
+
+    >>> merge_entry({"id": "x", "structure_pre": {"main": [1], "secondary": [2]}},
+    ...             {"id": "x", "structure_pre": {"main": [3]}})["structure_pre"]
+    {'main': [3], 'secondary': [2]}
+    >>> merge_entry({"id": "x", "roles": {"main": "arg", "tool": "arg"}},
+    ...             {"id": "x", "roles": {"tool": None}})["roles"]
+    {'main': 'arg'}
+    """
+    out: dict[str, Any] = {k: (dict(v) if isinstance(v, dict) else v)
+                           for k, v in (base or {}).items()}
+    for key, value in overlay.items():
+        if value is None:
+            out.pop(key, None)
+        elif key in MERGED_FIELDS and isinstance(value, dict) and isinstance(out.get(key), dict):
+            merged = dict(out[key])
+            for k, v in value.items():
+                if v is None:
+                    merged.pop(k, None)
+                else:
+                    merged[k] = v
+            out[key] = merged
+        elif key in MERGED_FIELDS and isinstance(value, dict):
+            out[key] = {k: v for k, v in value.items() if v is not None}
+        else:
+            out[key] = value
+    return out
+
+
 def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool = True) -> Ontology:
-    """Load the built-in ontology, then merge each overlay file by action id.
+    """Load the built-in ontology, then merge each overlay file by action id
+    (:func:`merge_entry`: field-deep, ``null`` deletes).
 
     >>> onto = load_ontology()
     >>> onto.get("pick and place").id
@@ -482,11 +536,10 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
                 raise InputError(f"duplicate id {aid!r} (first at {mine[aid]}); give each "
                                  "action once per file", where=here)
             mine[aid] = here
-            merged = dict(entries.get(aid, {}))
-            missing = [f for f in REQUIRED_FIELDS if f not in merged and f not in e]
-            if missing:
+            merged = merge_entry(entries.get(aid), e)
+            missing = [f for f in REQUIRED_FIELDS if f not in merged]
+            if missing:  # (the schema refuses null for required fields: a new id)
                 raise InputError(new_action_message(aid, missing, list(entries)), where=here)
-            merged.update(e)
             entries[aid] = merged
             where[aid] = here
     actions = [_parse_action(e, where[aid]) for aid, e in entries.items()]
