@@ -1,4 +1,4 @@
-"""``secplan ontology lint|show|table|list|schema``."""
+"""``secplan ontology lint|show|table|list|diff|schema``."""
 
 from __future__ import annotations
 
@@ -14,7 +14,19 @@ examples:
   secplan ontology table --markdown
   secplan ontology lint                      # the built-in ontology
   secplan ontology lint my_actions.yaml      # an overlay, merged onto the built-in
-  secplan ontology schema                    # path of the JSON Schema for editors
+  secplan ontology diff my_actions.yaml      # what the overlay changes, field by field
+  secplan ontology diff base.yaml mine.yaml --json
+  secplan ontology schema                    # path of the actions JSON Schema for editors
+  secplan ontology schema --print scene      # the scene-file schema itself
+"""
+DIFF_EXAMPLES = """\
+examples:
+  secplan ontology diff mine.yaml                 # built-in -> built-in + mine.yaml
+  secplan ontology diff base.yaml mine.yaml       # built-in + base -> built-in + base + mine
+  secplan ontology diff mine.yaml --json
+output: '+ ID (N)' an added action, '- ID (N)' a removed one, '~ ID (N)' a changed one with
+  one line per field that differs, 'FIELD: OLD -> NEW' ((none): absent on that side);
+  roles, sec and structure_pre are compared key by key, as overlays merge them.
 """
 
 
@@ -54,8 +66,33 @@ def register(sub, common) -> None:
     lst.add_argument("--json", action="store_true")
     lst.set_defaults(func=_list)
 
-    schema = osub.add_parser("schema", help="print the JSON Schema's path (or --print it)")
-    schema.add_argument("--print", action="store_true", dest="print_schema")
+    diff = osub.add_parser("diff", parents=[common], help="what an overlay changes, action by action",
+                           description="Compare the ontology without and with OVERLAY, action "
+                           "by action and field by field: added, removed and changed actions, "
+                           "each changed field with its old and new value. With BASE the "
+                           "comparison is built-in + BASE against built-in + BASE + OVERLAY; "
+                           "--ontology files are part of both sides. Values are compared as "
+                           "loaded (yes/true alike, defaults filled in). Exit 0, 2 unreadable "
+                           "input; check the result with 'secplan ontology lint'.",
+                           epilog=DIFF_EXAMPLES, formatter_class=formatter())
+    diff.add_argument("files", nargs="+", metavar="[BASE] OVERLAY",
+                      help="the overlay (YAML ontology file), optionally after a base overlay")
+    diff.add_argument("--json", action="store_true", help="machine-readable result")
+    diff.set_defaults(func=_diff)
+
+    schema = osub.add_parser("schema", help="the JSON Schemas for editors: path or --print",
+                             description="Print the path of a JSON Schema shipped with "
+                             "secplan (default: the action ontology's), or with --print the "
+                             "schema itself. Editors with yaml-language-server (VS Code's YAML "
+                             "extension and others) show each field's description as hover "
+                             "help and check the file while it is typed: put "
+                             "'# yaml-language-server: $schema=PATH' on the first line.",
+                             epilog=EXAMPLES, formatter_class=formatter())
+    schema.add_argument("kind", nargs="?", choices=SCHEMA_KINDS, default="actions",
+                        help="actions (ontology files, the default), scene (scene files) or "
+                        "knowledge (knowledge rule files)")
+    schema.add_argument("--print", action="store_true", dest="print_schema",
+                        help="print the schema instead of its path")
     schema.set_defaults(func=_schema)
 
 
@@ -166,10 +203,42 @@ def _list(args: argparse.Namespace) -> int:
     return 0
 
 
-def _schema(args: argparse.Namespace) -> int:
-    from secplan.sec.ontology import schema_path
+def _diff(args: argparse.Namespace) -> int:
+    from secplan.errors import InputError
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.ontology_diff import diff_ontologies, show
 
-    path = schema_path()
+    if len(args.files) > 2:
+        raise InputError(f"ontology diff: give [BASE] OVERLAY, got {len(args.files)} files")
+    common = list(args.ontology or [])
+    *base, overlay = args.files
+    old = load_ontology(common + base, strict=False)
+    new = load_ontology(common + base + [overlay], strict=False)
+    changes = diff_ontologies(old, new)
+    if args.json:
+        emit_json({"old": list(old.sources), "new": list(new.sources), "actions": changes,
+                   "summary": {k: sum(c["change"] == k for c in changes)
+                               for k in ("added", "changed", "removed")}})
+        return 0
+    sign = {"added": "+", "removed": "-", "changed": "~"}
+    for c in changes:
+        print(f"{sign[c['change']]} {c['id']} ({c['number']}) {c['change']}"
+              + (f" at {c['source']}" if c["change"] != "removed" else ""))
+        for f in c["fields"]:
+            print(f"    {f['field']}: {show(f['old'])} -> {show(f['new'])}")
+    counts = {k: sum(c["change"] == k for c in changes) for k in ("added", "changed", "removed")}
+    print(f"{overlay}: {counts['added']} added, {counts['changed']} changed, "
+          f"{counts['removed']} removed action(s)")
+    return 0
+
+
+SCHEMA_KINDS = ("actions", "scene", "knowledge")
+
+
+def _schema(args: argparse.Namespace) -> int:
+    from secplan.sec.schemas import schema_path
+
+    path = schema_path(args.kind)
     if args.print_schema:
         print(path.read_text(encoding="utf-8"), end="")
     else:
