@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ontology/scene.schema.json
 # Thesis Sec. 3.3.3, scenario 2: pick and place the cutting board on top of the plate.
 # Two apples lie on the board (a tower, structure 3): both must go first, lower id first.
 name: board-onto-plate

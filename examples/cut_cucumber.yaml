@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ontology/scene.schema.json
 # Thesis Sec. 3.3.3, scenario 4: cut the cucumber with the knife (the knife stands in its
 # holder). On the SEC level this is immediate; with --knowledge ("cutting happens on a
 # cutting board") the apple must leave the board and the cucumber go onto it first.

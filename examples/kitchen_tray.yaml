@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ontology/scene.schema.json
 # A kitchen-sized scene (20 objects): three towers of three blocks on a tray, a free plate
 # and eight cups, every second one touching the one before. Moving the tray onto the plate
 # means clearing all nine blocks first: 10 actions (secplan.sec.generate.tray_towers(3, 3, 8)).

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ontology/scene.schema.json
 # Thesis Sec. 3.3.3, scenario 3: pour the bottle into the bowl. The sauce is inside the
 # bottle (absent, A, until poured); an apple lies in the bowl and must be taken out first.
 name: pour-into-bowl

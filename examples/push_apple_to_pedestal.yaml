@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=../ontology/scene.schema.json
 # Thesis Sec. 3.3.3, scenario 1: push the red apple to the pedestal, which the green
 # apple touches. The preconditions already hold: the plan is the target action alone.
 name: push-apple-to-pedestal

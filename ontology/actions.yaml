@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=actions.schema.json
 # secplan action ontology (built-in).
 #
 # Sources: thesis Tables 3.1 (number, name, type, goal), 3.2 (category), 3.3 (structure

@@ -1,3 +1,4 @@
+# yaml-language-server: $schema=knowledge.schema.json
 # Default knowledge rules (thesis Sec. 3.3.3 and Fig. 3.22): object knowledge the SEC level
 # lacks. Enabled with `--knowledge`; a rule adds a precondition to the listed actions.
 #

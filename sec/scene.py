@@ -167,7 +167,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     if not raw_objects:
         raise InputError("'objects' must list at least one object", where=source)
     names = [_check_name(o, source, "objects") for o in raw_objects]
-    contains = data.get("contains") or {}
+    contains = {} if data.get("contains") is None else data["contains"]  # [] is no mapping
     if not isinstance(contains, dict):
         raise InputError("'contains' must map a holder to its content, e.g. {bottle: sauce}",
                          where=source)
@@ -198,7 +198,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     for s in supports_list:
         supports |= 1 << idx(s, "supports")
 
-    kinds_map = data.get("kinds") or {}
+    kinds_map = {} if data.get("kinds") is None else data["kinds"]
     if not isinstance(kinds_map, dict):
         raise InputError("'kinds' must map object names to kinds", where=source)
     kinds = list(names)
@@ -281,7 +281,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
                          f"list of stages, got {type(goal).__name__}", where=source)
     positions = _vectors(data.get("positions"), "positions", index, source)
     sizes = _vectors(data.get("sizes"), "sizes", index, source)
-    esec = data.get("esec") or []
+    esec = [] if data.get("esec") is None else data["esec"]
     if not isinstance(esec, list):
         raise InputError("'esec' must be a list of {a:, b:, relation:, blocked:, free:}", where=source)
     for k, e in enumerate(esec):
