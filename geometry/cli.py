@@ -67,7 +67,7 @@ def _positive_int(text: str) -> int:
 def register(subparsers, common) -> None:
     """Add ``geometry directions``, ``geometry synth`` and ``perceive``."""
     g = subparsers.add_parser(
-        "geometry", parents=[common], help="3D geometric reasoning on point clouds (blocked/free directions)",
+        "geometry", help="3D geometric reasoning on point clouds (blocked/free directions)",
         description="Geometric reasoning of the thesis (Sec. 3.2.3) on point clouds.",
         epilog=DIRECTIONS_EXAMPLES + "\n" + SYNTH_EXAMPLES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -76,7 +76,7 @@ def register(subparsers, common) -> None:
     gsub = g.add_subparsers(dest="geometry_command", metavar="SUBCOMMAND")
 
     d = gsub.add_parser(
-        "directions", parents=[common], help="blocked cones and free approach direction of A w.r.t. B",
+        "directions", help="blocked cones and free approach direction of A w.r.t. B",
         description="Directions in which object A cannot move without touching object B, and a "
         "recommended free approach direction for the hand. Clouds are in metres, z up.",
         epilog=DIRECTIONS_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -96,13 +96,13 @@ def register(subparsers, common) -> None:
     d.set_defaults(func=_cmd_directions)
 
     s = gsub.add_parser(
-        "synth", parents=[common], help="write a synthetic scene seen by a depth camera, with ground truth",
+        "synth", help="write a synthetic scene seen by a depth camera, with ground truth",
         description="Generate a table-top scene of primitives, ray cast it from depth cameras with "
         "Xtion-like noise, and write one cloud per object plus truth.yaml (exact relations).",
         epilog=SYNTH_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     s.add_argument("out", metavar="DIR", help="folder to write (created if missing)")
-    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     s.add_argument("--groups", default=None,
                    help="comma-separated templates (single, plate, knife_on_board, holder, tower, "
                    "beside, near); default: 4 random ones")
@@ -112,7 +112,7 @@ def register(subparsers, common) -> None:
     s.set_defaults(func=_cmd_synth)
 
     p = subparsers.add_parser(
-        "perceive", parents=[common], help="point clouds of objects -> scene file with ESEC poses",
+        "perceive", help="point clouds of objects -> scene file with ESEC poses",
         description="Decide touching, on/beside and the support from per-object point clouds, "
         "and write a scene file the planner reads (YAML, with Enriched-SEC pose vectors).",
         epilog=PERCEIVE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
@@ -123,7 +123,9 @@ def register(subparsers, common) -> None:
                    help="neighbourhood radius for pose vectors (default 0.10 m)")
     p.add_argument("--voxel", type=_non_negative, default=0.003, metavar="M",
                    help="voxel size for downsampling (default 0.003 m; 0 keeps all points)")
-    p.add_argument("--method", choices=("hybrid", "displacement", "normals"), default="hybrid")
+    p.add_argument("--method", choices=("hybrid", "displacement", "normals"), default="hybrid",
+                   help="direction source for the pose vectors, as in 'geometry directions' "
+                   "(default hybrid)")
     p.set_defaults(func=_cmd_perceive)
 
 

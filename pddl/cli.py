@@ -18,15 +18,34 @@ examples:
   secplan pddl export examples/board_onto_plate.yaml -o out/     # goal from the scene file
   secplan pddl export examples/cut_cucumber.yaml --knowledge -o out/
   secplan pddl export examples/board_onto_plate.yaml --goal "on(cutting_board, plate)" -o out/
-  secplan pddl export examples/cut_cucumber.yaml -o out/ \
+  secplan pddl export examples/cut_cucumber.yaml -o out/ \\
       --goal "cut(cucumber, knife); put_on_top(cucumber_piece1, cutting_board)"
   secplan pddl export --domain-only -o out/
-  fast-downward.py out/domain.pddl out/problem.pddl --search "astar(blind())"
+  python DRIVER out/domain.pddl out/problem.pddl --search "astar(blind())"
+
+Fast Downward is not on PATH: the 'pddl' extra (pip install 'secplan[pddl]') installs it
+inside the up-fast-downward package, and DRIVER is its fast-downward.py:
+  {driver}
+(SymK's, for symk-opt, is up_symk/symk/fast-downward.py). Its plan file (sas_plan) is what
+'secplan validate SCENE sas_plan' checks.
 """
 VALIDATE_EXAMPLES = """\
 examples:
-  secplan validate examples/cut_cucumber.yaml sas_plan --knowledge
-  secplan validate scene.yaml --goal "put_on_top(a, b)" plan.txt --json
+  secplan validate examples/board_onto_plate.yaml examples/board_onto_plate.plan
+  secplan validate examples/cut_cucumber.yaml examples/cut_cucumber_knowledge.plan --knowledge
+  secplan validate examples/cut_cucumber.yaml sas_plan --knowledge     # Fast Downward's plan
+  secplan validate scene.yaml plan.txt --goal "put_on_top(a, b)" --json
+
+plan file format (IPC, as Fast Downward writes it and 'pddl export' 's problem takes; the
+shipped examples/*.plan are such files):
+  ; a comment: ';' to the end of the line, blank lines ignored
+  (put_on_top red_apple table)            intermediate steps: (ACTION OBJECT ...), objects
+  (put_on_top green_apple table)          in the action's argument order (main first)
+  (goal-put_on_top cutting_board plate)   the target, last and only last: (goal-ACTION ...)
+  A cut's target names the new piece too: (goal-cut cucumber knife cucumber_piece1). For a
+  goal in stages, (pass-stage STAGE NEXT) marks where a relation stage holds (optional here).
+  Objects are PDDL names, lower case (the problem file lists them: ; name PDDL SCENE).
+
 exit codes: 0 valid, 1 invalid (the failing step and precondition are printed), 2 bad input
 """
 CROSSCHECK_EXAMPLES = """\
@@ -50,12 +69,13 @@ families: tower, clutter, container, board, unsolvable (3-16 objects);
 
 def register(subparsers, common) -> None:
     """Add the plugin's sub-commands."""
-    p = subparsers.add_parser("pddl", parents=[common], help="export PDDL domain and problem files",
+    p = subparsers.add_parser("pddl", help="export PDDL domain and problem files",
                               description="Translate the ontology and a scene to PDDL.")
     sub = p.add_subparsers(dest="pddl_command", metavar="COMMAND")
     e = sub.add_parser("export", parents=[common], help="write domain.pddl and problem.pddl",
                        description="Write domain.pddl (and problem.pddl) that Fast Downward reads.",
-                       epilog=EXPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+                       epilog=EXPORT_EXAMPLES.format(driver=_driver_text()),
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
     e.add_argument("scene", nargs="?", metavar="SCENE", help="scene YAML file")
     e.add_argument("--goal", "-g", help="target action, e.g. 'put_on_top(cutting_board, plate)', "
                    "relations, e.g. 'on(a, b), not touching(c, d)', or stages separated by ';' "
@@ -69,7 +89,7 @@ def register(subparsers, common) -> None:
     v = subparsers.add_parser("validate", parents=[common], help="check an IPC plan in the native simulator",
                               description="Run a plan file (IPC format) through the SEC simulator.",
                               epilog=VALIDATE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    v.add_argument("scene", metavar="SCENE")
+    v.add_argument("scene", metavar="SCENE", help="scene file (YAML) the plan starts in")
     v.add_argument("plan", metavar="PLAN", help="plan file: one '(action arg ...)' per line")
     v.add_argument("--goal", "-g", help="the plan's goal, any form 'pddl export' takes "
                    "(default: the scene's goal)")
@@ -81,7 +101,8 @@ def register(subparsers, common) -> None:
                               description="Plan each problem natively and with PDDL planners; "
                               "validate every plan both ways and compare optimal lengths.",
                               epilog=CROSSCHECK_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    c.add_argument("scenes", nargs="*", metavar="SCENE")
+    c.add_argument("scenes", nargs="*", metavar="SCENE",
+                   help="scene files, each planned for its goal: (or --goal)")
     c.add_argument("--goal", "-g", help="goal for every SCENE (default: each scene's goal)")
     c.add_argument("--suite", metavar="DIR", help="a folder written by 'secplan suite generate'")
     c.add_argument("--planners", default="fast-downward-opt",
@@ -94,16 +115,17 @@ def register(subparsers, common) -> None:
     c.add_argument("--json", action="store_true", help="print the results as JSON")
     c.set_defaults(func=_crosscheck)
 
-    s = subparsers.add_parser("suite", parents=[common], help="generate problem suites",
+    s = subparsers.add_parser("suite", help="generate problem suites",
                               description="Random but meaningful scenes and goals.")
     ssub = s.add_subparsers(dest="suite_command", metavar="COMMAND")
-    g = ssub.add_parser("generate", parents=[common], help="write N random problems",
+    g = ssub.add_parser("generate", help="write N random problems",
                         description="Write N scenes with goals (towers, clutter, containers, "
                         "cutting boards, unsolvable cases; 3-16 objects; or the scale families, "
                         "10-40 objects) and suite.yaml. See docs/generators.md.",
                         epilog=SUITE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     g.add_argument("--n", type=int, required=True, help="number of problems")
-    g.add_argument("--seed", type=int, default=0)
+    g.add_argument("--seed", type=int, default=0, help="random seed (default 0): the same seed "
+                   "writes the same suite")
     g.add_argument("--max-objects", type=int, default=None,
                    help="largest scenes (3-16; default 16); the smallest are 3")
     g.add_argument("--family", metavar="NAME[,NAME...]",
@@ -112,9 +134,24 @@ def register(subparsers, common) -> None:
     g.add_argument("--objects", metavar="LOW-HIGH",
                    help="object counts, e.g. 10-40 or 12 (default: 3-16, or 3-MAX with "
                    "--max-objects); clipped to each family's limits")
-    g.add_argument("-o", "--out", required=True, metavar="DIR")
+    g.add_argument("-o", "--out", required=True, metavar="DIR",
+                   help="folder to write the scenes and suite.yaml to (created if missing)")
     g.set_defaults(func=_suite_generate)
     s.set_defaults(func=lambda a: (s.print_help(), 2)[1])
+
+
+def _driver_text() -> str:
+    """Where Fast Downward's driver is, found without importing it (``--help`` stays fast)."""
+    import importlib.util
+
+    try:
+        spec = importlib.util.find_spec("up_fast_downward")
+    except (ImportError, ValueError):
+        spec = None
+    if spec is None or not spec.submodule_search_locations:
+        return ("SITE-PACKAGES/up_fast_downward/downward/fast-downward.py (not installed here: "
+                "pip install 'secplan[pddl]')")
+    return str(Path(list(spec.submodule_search_locations)[0]) / "downward" / "fast-downward.py")
 
 
 def _knowledge_arg(p) -> None:

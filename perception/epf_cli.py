@@ -31,7 +31,6 @@ def register(subparsers, common) -> None:
     """Add the ``epf`` sub-command."""
     p = subparsers.add_parser(
         "epf",
-        parents=[common],
         help="denoise images, volumes and signals with the Edge-Preserving Filter",
         description=(
             "Remove Gaussian and salt-and-pepper noise while keeping edges, with the "

@@ -27,7 +27,6 @@ def register(subparsers, common) -> None:
     """Add ``secplan evo`` and its sub-commands."""
     p = subparsers.add_parser(
         "evo",
-        parents=[common],
         help="Embedded Visual Odometry: render synthetic omnidirectional data, run, evaluate",
         description="Embedded Visual Odometry (thesis Sec. 2.2.3) for a catadioptric camera fused with an IMU.",
         epilog=EXAMPLES,
@@ -36,19 +35,19 @@ def register(subparsers, common) -> None:
     sub = p.add_subparsers(dest="evo_command", metavar="ACTION")
     p.set_defaults(func=lambda args: (p.print_help(), 2)[1])
 
-    r = sub.add_parser("render", parents=[common], help="render a synthetic data set with ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    r = sub.add_parser("render", help="render a synthetic data set with ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("--scenario", required=True, help="urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed")
     r.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write (images/, groundtruth.txt, imu.txt, times.txt, camera.yaml)")
     r.add_argument("--frames", type=int, default=None, help="render only the first N frames")
     r.add_argument("--noise", type=float, default=0.0, metavar="SIGMA", help="Gaussian image noise (grey levels)")
     r.add_argument("--salt-pepper", type=float, default=0.0, metavar="FRAC", help="fraction of pixels set to 0 or 255")
     r.add_argument("--no-imu-noise", action="store_true", help="write exact IMU readings")
-    r.add_argument("--seed", type=int, default=1)
+    r.add_argument("--seed", type=int, default=1, help="random seed of the noise (default 1)")
     r.add_argument("--quiet", action="store_true", help="no progress bar")
     r.set_defaults(func=_render)
 
-    u = sub.add_parser("run", parents=[common], help="run EVO (+ IMU EKF) on a data set, write a TUM trajectory", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    u.add_argument("dataset", metavar="DIR")
+    u = sub.add_parser("run", help="run EVO (+ IMU EKF) on a data set, write a TUM trajectory", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    u.add_argument("dataset", metavar="DIR", help="a data set folder written by 'evo render'")
     u.add_argument("-o", "--output", required=True, metavar="TRAJ", help="TUM trajectory file to write")
     u.add_argument("--no-imu", action="store_true", help="vision only (constant-velocity prediction)")
     u.add_argument("--cloud", metavar="PLY", help="also write the triangulated point cloud")
@@ -61,9 +60,9 @@ def register(subparsers, common) -> None:
     u.add_argument("--quiet", action="store_true", help="no progress bar")
     u.set_defaults(func=_run)
 
-    e = sub.add_parser("eval", parents=[common], help="APE/RPE/final displacement of a trajectory against ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    e.add_argument("trajectory", metavar="TRAJ")
-    e.add_argument("groundtruth", metavar="GT")
+    e = sub.add_parser("eval", help="APE/RPE/final displacement of a trajectory against ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    e.add_argument("trajectory", metavar="TRAJ", help="TUM trajectory to evaluate")
+    e.add_argument("groundtruth", metavar="GT", help="ground-truth TUM trajectory")
     e.add_argument("--rpe-delta", type=float, default=1.0, metavar="M", help="RPE pair distance in metres (default 1)")
     e.add_argument("--align", action="store_true", help="SE(3)-align before the APE (default: none, as in the thesis)")
     e.add_argument("--json", action="store_true", help="print JSON with ape_rmse, rpe_rmse, final_displacement, path_length (m)")

@@ -22,7 +22,7 @@ def register(sub, common) -> None:
                        "twice: on the SEC level and with knowledge rules) and print each plan.",
                        epilog="example:\n  secplan demo\n  secplan demo --json",
                        formatter_class=formatter())
-    p.add_argument("--json", action="store_true")
+    p.add_argument("--json", action="store_true", help="the results as JSON, one entry per scenario")
     p.set_defaults(func=run)
 
 

@@ -3,7 +3,9 @@
 Sub-commands come from two places: the core modules listed in :data:`CORE_COMMANDS` and
 entry points in the group ``secplan.cli`` (plugins). Each provides
 ``register(subparsers, common)`` which adds its parsers and sets ``func`` — a callable
-``func(args) -> int`` — as a default. ``register`` must stay cheap: heavy dependencies
+``func(args) -> int`` — as a default. ``common`` is a parent parser holding ``--ontology``:
+a command takes it (``parents=[common]``) only if it loads the ontology, so that the flag
+appears exactly where it acts (tests/cli/test_help.py checks every command). ``register`` must stay cheap: heavy dependencies
 (open3d, OpenCV, pybullet, unified-planning) are imported inside ``func`` so that the core
 installs and runs without the plugins' extras.
 
@@ -75,8 +77,9 @@ def _common_parser() -> argparse.ArgumentParser:
         metavar="FILE",
         action="append",
         default=None,
-        help="overlay a YAML ontology file on the built-in one, by action id (add or override); "
-        "may be given several times",
+        help="overlay a YAML ontology file on the built-in one, by action id: a new id adds an "
+        "action, an existing one changes the fields it writes (mappings key by key, null "
+        "deletes; docs/ontology.md); may be given several times",
     )
     return common
 

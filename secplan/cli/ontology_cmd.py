@@ -44,14 +44,16 @@ def register(sub, common) -> None:
                            "Each FILE is merged onto the built-in ontology. Exit 0 clean, 1 "
                            "problems found, 2 unreadable input.",
                            epilog=EXAMPLES, formatter_class=formatter())
-    lint.add_argument("files", nargs="*", metavar="FILE")
+    lint.add_argument("files", nargs="*", metavar="FILE",
+                      help="ontology files to lint, each merged onto the built-in one "
+                      "(default: the built-in ontology itself)")
     lint.add_argument("--json", action="store_true", help="machine-readable report")
     lint.set_defaults(func=_lint)
 
     show = osub.add_parser("show", parents=[common], help="one action in full",
                            epilog=EXAMPLES, formatter_class=formatter())
     show.add_argument("action", metavar="ID", help="action id, thesis name or alias")
-    show.add_argument("--json", action="store_true")
+    show.add_argument("--json", action="store_true", help="the action as JSON")
     show.set_defaults(func=_show)
 
     table = osub.add_parser("table", parents=[common], help="thesis-style pre/post tables",
@@ -63,7 +65,7 @@ def register(sub, common) -> None:
     table.set_defaults(func=_table)
 
     lst = osub.add_parser("list", parents=[common], help="all actions, one per line")
-    lst.add_argument("--json", action="store_true")
+    lst.add_argument("--json", action="store_true", help="the list as JSON")
     lst.set_defaults(func=_list)
 
     diff = osub.add_parser("diff", parents=[common], help="what an overlay changes, action by action",

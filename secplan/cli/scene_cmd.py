@@ -34,11 +34,11 @@ def register(sub, common) -> None:
                        epilog=SCENE_EXAMPLES, formatter_class=formatter())
     ssub = p.add_subparsers(dest="scene_command", metavar="SUBCOMMAND")
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
-    show = ssub.add_parser("show", parents=[common], help="print a scene",
+    show = ssub.add_parser("show", help="print a scene",
                            epilog=SCENE_EXAMPLES, formatter_class=formatter())
-    show.add_argument("scene", metavar="SCENE")
+    show.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
     show.add_argument("--object", metavar="X", help="also decompose the scene around X")
-    show.add_argument("--json", action="store_true")
+    show.add_argument("--json", action="store_true", help="machine-readable scene")
     show.set_defaults(func=_show)
 
     a = sub.add_parser("affordance", parents=[common], help="what can be done with an object",
@@ -47,12 +47,21 @@ def register(sub, common) -> None:
                        "layer 3 lists the movement primitives of allowed actions. Without "
                        "--secondary, every object is tried as secondary and the working ones "
                        "are listed.", epilog=AFF_EXAMPLES, formatter_class=formatter())
-    a.add_argument("scene", metavar="SCENE")
-    a.add_argument("--main", required=True, metavar="M")
-    a.add_argument("--primary", metavar="P")
-    a.add_argument("--secondary", metavar="S")
+    a.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
+    a.add_argument("--main", required=True, metavar="M",
+                   help="the object acted on: every action's main role (required; not a support)")
+    a.add_argument("--primary", metavar="P",
+                   help="for actions with a primary role (bound from the scene: what main "
+                   "touches, e.g. the object it is lifted from), require P to be one of them; "
+                   "the others are denied with 'primary P does not touch main M'")
+    a.add_argument("--secondary", metavar="S",
+                   help="the object for each action's second argument (args[1]: secondary for "
+                   "put_on_top, tool for cut, ...); default: every present object is tried and "
+                   "the working ones are listed")
     add_knowledge_option(a)
-    a.add_argument("--json", action="store_true")
+    a.add_argument("--json", action="store_true",
+                   help="machine-readable verdicts: per action allowed/denied/needs_knowledge, "
+                   "the failing layer, reasons, bindings and layer-3 primitives")
     a.set_defaults(func=_affordance)
 
 
