@@ -17,6 +17,7 @@ table top or a plate seen from above is a plane, and the reasoning handles it.
 from __future__ import annotations
 
 import os
+import tokenize
 from pathlib import Path
 
 import numpy as np
@@ -63,17 +64,20 @@ def validate_points(
         raise InputError(
             f"need at least {min_points} distinct points, got {len(distinct)}", where=where
         )
-    centred = arr - arr.mean(axis=0)
     # the squared singular values are the eigenvalues of the 3 x 3 scatter matrix, which
     # is cheap; only when it leaves the answer in doubt (second eigenvalue under 1e-6 of
-    # the first, far above its rounding error) is the exact SVD of the whole cloud taken
+    # the first, far above its rounding error) is the exact SVD of the whole cloud taken.
+    # Overflow raises (errstate) instead of printing a RuntimeWarning beside the message.
     try:
-        ev = np.linalg.eigvalsh(centred.T @ centred)
-        if not (ev[2] > 1e-20 and ev[1] > 1e-6 * ev[2]):
-            sv = np.linalg.svd(centred, compute_uv=False)
-            if sv[0] <= 1e-12 or sv[1] <= 1e-9 * max(sv[0], 1e-12):
-                raise InputError("all points lie on one line; a surface is needed", where=where)
-    except np.linalg.LinAlgError:  # coordinates so large that the scatter overflows
+        with np.errstate(over="raise", invalid="raise"):
+            centred = arr - arr.mean(axis=0)
+            ev = np.linalg.eigvalsh(centred.T @ centred)
+            if not (ev[2] > 1e-20 and ev[1] > 1e-6 * ev[2]):
+                sv = np.linalg.svd(centred, compute_uv=False)
+                if sv[0] <= 1e-12 or sv[1] <= 1e-9 * max(sv[0], 1e-12):
+                    raise InputError("all points lie on one line; a surface is needed",
+                                     where=where)
+    except (np.linalg.LinAlgError, FloatingPointError):  # the scatter overflows
         raise InputError("the coordinates are out of range (too large to fit a surface)",
                          where=where) from None
     return np.ascontiguousarray(arr)
@@ -104,9 +108,15 @@ def read_cloud(path: str | os.PathLike[str]) -> np.ndarray:
         raise InputError("no such file", where=where)
     if suffix == ".npy":
         try:
-            data = np.load(p, allow_pickle=False)
-        except (ValueError, OSError) as exc:
-            raise InputError(f"cannot read as .npy ({exc})", where=where) from None
+            with open(p, "rb") as fh:
+                data = _npy_array(fh, p.stat().st_size, "", where)
+        except InputError:
+            raise
+        except _ARCHIVE_ERRORS as exc:
+            text = " ".join(str(exc).split())[:160] or type(exc).__name__
+            raise InputError(f"cannot read as .npy ({text})", where=where) from None
+        if data.dtype.kind not in "biuf":
+            raise InputError(f"expected numbers, got dtype {data.dtype}", where=where)
         return validate_points(data, where=where)
     if p.stat().st_size == 0:
         raise InputError("the file is empty", where=where)
@@ -314,22 +324,10 @@ def read_labelled(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
         raise InputError(f"unknown labelled cloud type {p.suffix!r}; expected .npz", where=where)
     if not p.is_file():
         raise InputError("no such file", where=where)
-    try:
-        with np.load(p, allow_pickle=False) as data:
-            files = set(data.files)
-            missing = {"points", "labels"} - files
-            if missing:
-                raise InputError(
-                    f"missing array(s) {', '.join(sorted(missing))} (has {', '.join(sorted(files)) or 'none'})",
-                    where=where,
-                )
-            points = np.asarray(data["points"])
-            labels = np.asarray(data["labels"])
-            names = np.asarray(data["names"]) if "names" in files else None
-    except InputError:
-        raise
-    except (ValueError, OSError) as exc:
-        raise InputError(f"cannot read as .npz ({exc})", where=where) from None
+    arrays = _read_npz(p, where, required=("points", "labels"), optional=("names",))
+    points, labels, names = arrays["points"], arrays["labels"], arrays.get("names")
+    if points.dtype.kind not in "biuf":
+        raise InputError(f"points: expected numbers, got dtype {points.dtype}", where=where)
     if points.ndim != 2 or points.shape[1] != 3:
         raise InputError(f"points: expected shape (N, 3), got {points.shape}", where=where)
     if labels.ndim != 1 or len(labels) != len(points):
@@ -364,6 +362,86 @@ def read_labelled(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
         label_where = f"{where}: label {name!r}" if name else f"{where}: background"
         out[name] = validate_points(pts, where=label_where)
     return out
+
+
+#: the most bytes the arrays of one .npz may hold once decompressed (a compressed member
+#: can claim a thousand times its size: a zip bomb must be refused, not allocated)
+MAX_NPZ_BYTES = 1 << 30
+#: what a corrupt or mutated archive or array header makes zipfile, zlib and numpy raise
+#: (numpy parses an old-style header with ``tokenize``: ``TokenError``, ``SyntaxError``)
+_ARCHIVE_ERRORS = (ValueError, OSError, EOFError, KeyError, NotImplementedError, RuntimeError,
+                   OverflowError, UnicodeError, SyntaxError, TypeError, MemoryError,
+                   tokenize.TokenError)
+
+
+def _npy_array(fh, size: int, label: str, where: str) -> np.ndarray:
+    """Read one ``.npy`` stream of ``size`` bytes, its header checked before its data.
+
+    The header's promise (rows times item size) must be exactly the bytes after it: a header
+    claiming 10^9 points in a small file is refused, not allocated (``np.load`` allocates
+    first). Object arrays are refused (no pickles).
+    """
+    from numpy.lib import format as npy
+
+    version = npy.read_magic(fh)
+    header = {(1, 0): npy.read_array_header_1_0, (2, 0): npy.read_array_header_2_0}.get(version)
+    if header is None:
+        raise InputError(f"{label}.npy format version {version} is not read (save with numpy's "
+                         "default 1.0)", where=where)
+    shape, fortran, dtype = header(fh)
+    if dtype.hasobject:
+        raise InputError(f"{label}an object array (pickled Python objects) is not loaded; save "
+                         "numbers or strings", where=where)
+    promised = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+    holds = size - fh.tell()
+    if promised != holds:
+        raise InputError(f"{label}the header promises {promised} bytes of data {tuple(shape)}, "
+                         f"the file holds {holds} (a truncated or corrupt file)", where=where)
+    data = fh.read(holds)
+    if len(data) != holds:
+        raise InputError(f"{label}truncated: {len(data)} of {holds} bytes", where=where)
+    return np.frombuffer(data, dtype=dtype).reshape(shape, order="F" if fortran else "C")
+
+
+def _read_npz(path: Path, where: str, *, required: tuple[str, ...],
+              optional: tuple[str, ...] = ()) -> dict[str, np.ndarray]:
+    """The named arrays of an ``.npz`` archive, each checked before it is read.
+
+    ``np.load`` trusts the archive: a damaged zip raises ``BadZipFile``/``zlib.error`` (not
+    ``ValueError``), and an ``.npy`` header claiming 10^9 rows allocates them before the short
+    data is noticed. Here every member's header is read first and its promise - rows times
+    item size - must be exactly what the archive's directory says the member holds (and all
+    of them together at most :data:`MAX_NPZ_BYTES`); object arrays are refused (no pickles).
+    Any other way the archive cannot be read is an :class:`InputError` naming the file.
+    """
+    import zipfile
+    import zlib
+
+    try:
+        with zipfile.ZipFile(path) as zf:
+            members = {i.filename.removesuffix(".npy"): i for i in zf.infolist()}
+            missing = [k for k in required if k not in members]
+            if missing:
+                raise InputError(f"missing array(s) {', '.join(missing)} (has "
+                                 f"{', '.join(sorted(members)) or 'none'})", where=where)
+            wanted = [k for k in (*required, *optional) if k in members]
+            total = sum(members[k].file_size for k in wanted)
+            if total > MAX_NPZ_BYTES:
+                raise InputError(f"the arrays would take {total} bytes decompressed, more than "
+                                 f"{MAX_NPZ_BYTES} (a corrupt file or a zip bomb?)", where=where)
+            out: dict[str, np.ndarray] = {}
+            for k in wanted:
+                info = members[k]
+                with zf.open(info) as fh:
+                    out[k] = _npy_array(fh, info.file_size, f"{k}: ", where)
+            return out
+    except InputError:
+        raise
+    except (zipfile.BadZipFile, zlib.error) as exc:
+        raise InputError(f"cannot read as .npz (a corrupt archive: {exc})", where=where) from None
+    except _ARCHIVE_ERRORS as exc:
+        text = " ".join(str(exc).split())[:160] or type(exc).__name__
+        raise InputError(f"cannot read as .npz ({text})", where=where) from None
 
 
 def write_ply(path: str | os.PathLike[str], points: np.ndarray) -> None:

@@ -112,6 +112,13 @@ def run(args: argparse.Namespace) -> int:
     for src, dst in jobs:
         if _same_file(src, dst) and not args.overwrite_input:
             raise InputError(f"-o: {dst} is the input itself; pass --overwrite-input to replace it")
+    from secplan.atomic import check_writable
+
+    checked: set[Path] = set()
+    for _, dst in jobs:  # a bad -o fails now, before any file is read or filtered
+        if dst.parent not in checked:
+            check_writable(dst)
+            checked.add(dst.parent)
     if len(jobs) == 1 and not source.is_dir():
         src, dst = jobs[0]
         shape, seconds = _filter_file(src, dst, window, args, epf_io)

@@ -229,3 +229,90 @@ def test_a_cut_binary_ply_is_refused_not_read_short() -> None:
     p = _write(data[: len(data) - 200], ".ply")
     with pytest.raises(InputError, match="truncated"):
         read_cloud(p)
+
+
+def _npz(compressed: bool) -> bytes:
+    import io
+
+    rng = np.random.default_rng(3)
+    points = rng.random((30, 3))
+    labels = np.repeat(np.arange(3), 10)
+    buf = io.BytesIO()
+    (np.savez_compressed if compressed else np.savez)(buf, points=points, labels=labels,
+                                                      names=np.array(["cup", "plate", "box"]))
+    return buf.getvalue()
+
+
+#: a mutated array file must be judged within this time and allocate at most this much
+NPY_SECONDS = 5.0
+NPY_PEAK_BYTES = 200 * 1024 * 1024
+
+
+def _bounded(read, p: Path) -> None:
+    """``read(p)`` loads clean clouds or raises one InputError naming ``p`` (exit 2), within
+    :data:`NPY_SECONDS` and :data:`NPY_PEAK_BYTES` (numpy reports its buffers to
+    tracemalloc), writing nothing beside ``p``."""
+    import time
+    import tracemalloc
+
+    before = sorted(p.parent.iterdir())
+    tracemalloc.start()
+    t0 = time.perf_counter()
+    try:
+        for name, pts in read(p).items():
+            assert pts.ndim == 2 and pts.shape[1] == 3 and np.isfinite(pts).all(), name
+    except InputError as exc:
+        _check(exc, p)
+        assert exc.exit_code == 2
+    finally:
+        _, peak = tracemalloc.get_traced_memory()
+        tracemalloc.stop()
+    assert time.perf_counter() - t0 < NPY_SECONDS
+    assert peak < NPY_PEAK_BYTES, f"{peak / 2**20:.0f} MiB"
+    assert sorted(p.parent.iterdir()) == before
+
+
+@SETTINGS
+@given(st.one_of(mutated(_npz(False)), mutated(_npz(True))))
+def test_npz(data: bytes) -> None:
+    """Labelled ``.npz`` clouds (``secplan perceive scene.npz``), stored and compressed."""
+    from secplan.geometry.pointcloud_io import read_labelled
+
+    _bounded(read_labelled, _write(data, ".npz"))
+
+
+def _npy() -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, np.random.default_rng(4).random((25, 3)))
+    return buf.getvalue()
+
+
+@SETTINGS
+@given(mutated(_npy()))
+def test_npy(data: bytes) -> None:
+    """One object's ``.npy`` cloud (``geometry directions A.npy B.npy``, ``perceive DIR``)."""
+    from secplan.geometry.pointcloud_io import read_cloud
+
+    _bounded(lambda p: {"cloud": read_cloud(p)}, _write(data, ".npy"))
+
+
+def test_a_huge_npy_header_is_refused_not_allocated() -> None:
+    """The header of a 25-point file claiming 10^9 points: refused before any allocation."""
+    from secplan.geometry.pointcloud_io import read_cloud
+
+    data = _npy()
+    head_end = data.index(b"\n") + 1
+    head = data[:head_end].replace(b"(25, 3), ", b"(999999999, 3), ")
+    head = head[:-8] + b"\n"  # keep the header's length (its padding shrinks)
+    p = _write(head + data[head_end:], ".npy")
+    import tracemalloc
+
+    tracemalloc.start()
+    try:
+        with pytest.raises(InputError, match=r"promises 23999999976 bytes"):
+            read_cloud(p)
+        assert tracemalloc.get_traced_memory()[1] < 1024 * 1024
+    finally:
+        tracemalloc.stop()

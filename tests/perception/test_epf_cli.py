@@ -200,3 +200,21 @@ def test_help_lists_examples(capsys):
     with pytest.raises(SystemExit):
         main(["epf", "--help"])
     assert "secplan epf noisy.png -o clean.png" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize("folder", [False, True])
+def test_a_bad_output_fails_before_any_work(noisy_png, tmp_path, capsys, monkeypatch, folder):
+    """-o is checked (check_writable) before an input is read or filtered: nothing of the
+    work happens, and nothing is left behind."""
+    path, _ = noisy_png
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    read = []
+    monkeypatch.setattr(epf_io, "read", lambda *a, **k: read.append(a) or pytest.fail("read"))
+    src = path.parent if folder else path
+    target = blocker / ("out" if folder else "clean.png")
+    before = sorted(tmp_path.rglob("*"))
+    assert main(["epf", str(src), "-o", str(target)]) == 2
+    err = capsys.readouterr().err
+    assert "a_file" in err and "is a file" in err and err.count("\n") == 1
+    assert read == [] and sorted(tmp_path.rglob("*")) == before
