@@ -386,8 +386,8 @@ def _npy_array(fh, size: int, label: str, where: str) -> np.ndarray:
     version = npy.read_magic(fh)
     header = {(1, 0): npy.read_array_header_1_0, (2, 0): npy.read_array_header_2_0}.get(version)
     if header is None:
-        raise InputError(f"{label}.npy format version {version} is not read (save with numpy's "
-                         "default 1.0)", where=where)
+        raise InputError(f"{label}cannot read as .npy: unknown format version {version} (a "
+                         "corrupt file? numpy writes 1.0)", where=where)
     shape, fortran, dtype = header(fh)
     if dtype.hasobject:
         raise InputError(f"{label}an object array (pickled Python objects) is not loaded; save "

@@ -419,6 +419,140 @@ case("cloud_npz_missing_labels", ["perceive", "scene.npz"], r"scene\.npz: missin
      files={"scene.npz": None})
 
 
+# ---------------------------------------------------------------- npy / npz headers and archives
+def npy_bytes(arr: np.ndarray) -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    np.save(buf, arr)
+    return buf.getvalue()
+
+
+def npz_bytes(compressed: bool = False, **arrays) -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    (np.savez_compressed if compressed else np.savez)(buf, **arrays)
+    return buf.getvalue()
+
+
+def inflate_npy_header(data: bytes, old: bytes, new: bytes) -> bytes:
+    """``data`` with the first shape ``old`` of an .npy header replaced by ``new``, that header's
+    padding shortened so that its length (and the archive's member sizes) stay the same."""
+    i = data.index(old)
+    end = data.index(b"\n", i)
+    grow = len(new) - len(old)
+    assert data[end - grow:end] == b" " * grow, "not enough header padding"
+    return data[:i] + new + data[i + len(old):end - grow] + data[end:]
+
+
+def npz_members(members: dict[str, bytes]) -> bytes:
+    """An archive of the given members, with correct sizes and CRCs (np.savez's layout)."""
+    import io
+    import zipfile
+
+    buf = io.BytesIO()
+    with zipfile.ZipFile(buf, "w") as zf:
+        for name, data in members.items():
+            zf.writestr(name, data)
+    return buf.getvalue()
+
+
+NPZ_OK = dict(points=np.random.default_rng(0).random((30, 3)), labels=np.repeat(np.arange(3), 10))
+npz_plain = npz_bytes(**NPZ_OK)
+npz_packed = npz_bytes(True, **NPZ_OK)
+NPZ_CASES = {
+    "npz_not_a_zip": (b"this is no archive\n" * 4, r"cannot read as \.npz"),
+    "npz_truncated": (npz_plain[: len(npz_plain) // 2], r"cannot read as \.npz|corrupt"),
+    "npz_bad_member_header": (npz_plain.replace(b"PK\x03\x04", b"PK\x03\x05", 1), r"corrupt archive"),
+    "npz_compressed_garbled": (npz_packed[:60] + bytes(40) + npz_packed[100:], r"cannot read as \.npz"),
+    "npz_huge_shape": (npz_members({"points.npy": inflate_npy_header(npy_bytes(NPZ_OK["points"]),
+                                                                     b"(30, 3)", b"(300000000, 3)"),
+                                    "labels.npy": npy_bytes(NPZ_OK["labels"])}),
+                       r"points: the header promises 7200000000 bytes"),
+    "npz_bad_crc": (inflate_npy_header(npz_plain, b"(30, 3)", b"(300000000, 3)"), r"Bad CRC-32"),
+    "npz_object_array": (None, r"an object array"),
+    "npz_text_points": (npz_bytes(points=np.array([["a", "b", "c"]] * 5), labels=np.zeros(5, int)),
+                        r"points: expected numbers"),
+}
+for kind, (data, rx) in NPZ_CASES.items():
+    files = {"scene.npz": data if data is not None else b""}
+    case(f"cloud_{kind}", ["perceive", "scene.npz"], r"scene\.npz: .*" + rx, files=files)
+NPY_CASES = {
+    "npy_huge_shape": (inflate_npy_header(npy_bytes(np.random.default_rng(1).random((25, 3))),
+                                          b"(25, 3)", b"(999999999, 3)"), r"promises 23999999976 bytes"),
+    "npy_huge_coordinates": (npy_bytes(np.random.default_rng(2).random((20, 3)) * 1e200),
+                             r"out of range"),
+    "npy_text": (npy_bytes(np.array([["1", "2", "3"]] * 4)), r"expected numbers"),
+    "npy_version_9": (npy_bytes(np.zeros((4, 3))).replace(b"NUMPY\x01\x00", b"NUMPY\x09\x00", 1),
+                      r"cannot read as \.npy|version"),
+}
+for kind, (data, rx) in NPY_CASES.items():
+    case(f"cloud_{kind}", ["geometry", "directions", "a.npy", "b.ply"], r"a\.npy: .*" + rx,
+         files={"a.npy": data, "b.ply": other_ply()})
+case("out_epf_folder_under_a_file", ["epf", "frames", "-o", "input.txt/out"],
+     r"input\.txt/out.*is a file",
+     files={"input.txt": "x\n", "frames/a.csv": "1,2,3\n4,5,6\n7,8,9\n"})
+
+# ---------------------------------------------------------------- overlay merging (null deletes)
+MERGE = {
+    "null_required_field": ("actions:\n  - id: push\n    number: null\n",
+                            r"mine\.yaml:3:13: actions\[0\]\.number: expected a whole number, got nothing"),
+    "null_a_needed_role": ("actions:\n  - id: put_on_top\n    roles: {secondary: null}\n",
+                           r"mine\.yaml:2:9: put_on_top: args names undeclared role 'secondary'"),
+    "null_row_type": ("actions:\n  - id: push\n    sec: {hand-main: 3}\n",
+                      r"mine\.yaml:3:\d+: actions\[0\]\.sec\.hand-main: expected a string or null"),
+    "null_in_a_list": ("actions:\n  - id: push\n    args: [main, null]\n",
+                       r"mine\.yaml:3:\d+: actions\[0\]\.args\[1\]: expected a string"),
+}
+for kind, (text, rx) in MERGE.items():
+    case(f"overlay_{kind}", ["plan", BOARD, "--ontology", "mine.yaml", "-q"], rx, files={"mine.yaml": text})
+case("lint_null_required_field", ["ontology", "lint", "mine.yaml"],
+     r"mine\.yaml:3:13: .*expected a whole number, got nothing", exit=1,
+     files={"mine.yaml": MERGE["null_required_field"][0]})
+case("lint_null_a_needed_role", ["ontology", "lint", "mine.yaml"],
+     r"mine\.yaml:\d+:\d+: put_on_top: args names undeclared role 'secondary'", exit=1,
+     files={"mine.yaml": MERGE["null_a_needed_role"][0]})
+
+# ---------------------------------------------------------------- ontology diff and schema
+DIFF_BROKEN = "actions:\n  - id: push\n    structure_pree: {}\n"
+case("diff_missing_overlay", ["ontology", "diff", "nothing.yaml"], r"nothing\.yaml: no such file")
+case("diff_broken_overlay", ["ontology", "diff", "mine.yaml"],
+     r"mine\.yaml:3:5: actions\[0\]\.structure_pree: unknown field.*did you mean 'structure_pre'",
+     files={"mine.yaml": DIFF_BROKEN})
+case("diff_broken_base", ["ontology", "diff", "base.yaml", "ok.yaml"], r"base\.yaml:3:5",
+     files={"base.yaml": DIFF_BROKEN, "ok.yaml": "actions:\n  - id: push\n    name: Shove\n"})
+case("diff_three_files", ["ontology", "diff", "a.yaml", "a.yaml", "a.yaml"], r"give \[BASE\] OVERLAY",
+     files={"a.yaml": "actions:\n  - id: push\n    name: Shove\n"})
+case("diff_no_file", ["ontology", "diff"], r"the following arguments are required")
+case("diff_binary_overlay", ["ontology", "diff", "mine.yaml"], r"mine\.yaml: .*binary",
+     files={"mine.yaml": bytes(range(256))})
+case("schema_unknown_kind", ["ontology", "schema", "scenes", "--print"],
+     r"argument kind: invalid choice: 'scenes'")
+
+# ---------------------------------------------------------------- --ontology only where it acts
+for argv in (["scene", "show", BOARD], ["epf", "img.csv"], ["perceive", "clouds"],
+             ["geometry", "directions", "a.ply", "b.ply"], ["suite", "generate", "--n", "1", "-o", "out"],
+             ["ontology", "schema", "actions"]):
+    name = "_".join(a for a in argv[:2] if not a.startswith(("{", "-"))).replace(".", "_")
+    case(f"flag_ontology_not_on_{name}", [*argv, "--ontology", "mine.yaml"],
+         r"unrecognized arguments: --ontology mine\.yaml", files={"mine.yaml": "actions: []\n"})
+
+# ---------------------------------------------------------------- scene mappings given as lists
+for fld, rx in (("kinds", r"'kinds' must map"), ("contains", r"'contains' must map"),
+                ("esec", r"'esec' must be a list")):
+    bad = "''" if fld == "esec" else "[]"
+    case(f"scene_{fld}_empty_non_mapping", ["plan", "scene.yaml", "--goal", "on(a, table)", "-q"],
+         r"scene\.yaml.*" + rx,
+         files={"scene.yaml": f"objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\n{fld}: {bad}\n"})
+
+# ---------------------------------------------------------------- shipped plans on the wrong scene
+case("plan_file_shipped_on_another_scene", ["validate", CUC, f"{EX}/board_onto_plate.plan"],
+     r"board_onto_plate\.plan: plan step 1: unknown object 'red_apple'")
+case("invalid_plan_shipped_without_knowledge_plan", ["validate", CUC, f"{EX}/cut_cucumber.plan", "--knowledge"],
+     r"invalid at step 1", exit=1)
+
+
 def write_all() -> int:
     """Re-create ``cases/`` from :data:`ALL`; return the number of cases."""
     import io
@@ -431,6 +565,10 @@ def write_all() -> int:
         for rel, data in spec["files"].items():
             p = d / rel
             p.parent.mkdir(parents=True, exist_ok=True)
+            if data == b"" and name == "cloud_npz_object_array":  # an object array, saved
+                buf = io.BytesIO()  # with pickles allowed (secplan must not load it)
+                np.savez(buf, points=np.array([object(), 1], dtype=object), labels=np.zeros(2))
+                data = buf.getvalue()
             if data is None:  # numpy files, made here
                 buf = io.BytesIO()
                 if rel.endswith(".npy"):

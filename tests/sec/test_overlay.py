@@ -137,3 +137,20 @@ def test_merge_rule(base, overlay):
         else:
             assert out[k] == v
     assert merge_entry(base, {}) == base and base == merge_entry(None, base)
+
+
+def test_the_documented_overlay(tmp_path):
+    """docs/ontology.md's example overlay lints clean and does what the page says."""
+    from pathlib import Path
+
+    text = (Path(__file__).resolve().parents[2] / "docs" / "ontology.md").read_text()
+    block = text.split("So this overlay", 1)[1].split("```yaml\n", 1)[1].split("```", 1)[0]
+    path = tmp_path / "doc.yaml"
+    path.write_text(block)
+    assert lint_files([str(path)])["files"][0]["problems"] == []
+    onto, base = load_ontology([path]), load_ontology()
+    cut, put = onto.get("cut"), onto.get("put_on_top")
+    assert cut.args == ("main",) and "tool" not in cut.roles and "tool" not in cut.structure_pre
+    assert put.structure_pre["main"] == {1, 2, 3}
+    assert put.structure_pre["secondary"] == base.get("put_on_top").structure_pre["secondary"]
+    assert cut.structure_post == base.get("cut").structure_post

@@ -1,0 +1,7 @@
+argv:
+- geometry
+- directions
+- a.npy
+- b.ply
+exit: 2
+message: 'a\.npy: .*cannot read as \.npy|version'

@@ -1,0 +1,3 @@
+actions:
+  - id: push
+    structure_pree: {}

@@ -1,0 +1,5 @@
+argv:
+- ontology
+- diff
+exit: 2
+message: the following arguments are required

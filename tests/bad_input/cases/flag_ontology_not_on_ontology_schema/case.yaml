@@ -1,0 +1,8 @@
+argv:
+- ontology
+- schema
+- actions
+- --ontology
+- mine.yaml
+exit: 2
+message: 'unrecognized arguments: --ontology mine\.yaml'

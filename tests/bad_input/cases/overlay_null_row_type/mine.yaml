@@ -1,0 +1,3 @@
+actions:
+  - id: push
+    sec: {hand-main: 3}

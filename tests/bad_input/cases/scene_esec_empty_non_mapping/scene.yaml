@@ -1,0 +1,4 @@
+objects: [table, a]
+supports: [table]
+relations: ['a on table']
+esec: ''

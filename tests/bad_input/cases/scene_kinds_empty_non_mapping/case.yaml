@@ -1,0 +1,8 @@
+argv:
+- plan
+- scene.yaml
+- --goal
+- on(a, table)
+- -q
+exit: 2
+message: scene\.yaml.*'kinds' must map
