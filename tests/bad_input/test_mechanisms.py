@@ -105,7 +105,9 @@ def test_lint_reports_every_problem_with_its_line_and_column(tmp_path):
                  "      hand-mian: N T N\n      main-main_support: T T T\n  - id: push\n")
     probs = lint_files([str(p)])["files"][0]["problems"]
     got = [(d["where"].removeprefix(str(p)), d["message"]) for d in probs]
-    assert [w for w, _ in got] == [":3:5", ":5:5", ":6:7", ":8:9"], got
+    # (sec merges key by key: punch keeps its hand-main row, so the misspelt row is the one
+    # problem of its sec; replacing the whole field used to add "the hand must touch main")
+    assert [w for w, _ in got] == [":3:5", ":6:7", ":8:9"], got
     assert "did you mean 'structure_pre'" in got[0][1]
-    assert "did you mean 'main'" in got[2][1]
-    assert "duplicate id 'push'" in got[3][1]
+    assert "did you mean 'main'" in got[1][1]
+    assert "duplicate id 'push'" in got[2][1]
