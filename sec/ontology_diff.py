@@ -4,7 +4,7 @@
 (both on top of the built-in one, ``BASE`` and any ``--ontology`` files) and lists the
 actions added, removed and changed; for a changed action every field that differs with its
 old and new value. Mapping fields (``roles``, ``sec``, ``structure_pre``) are compared key by
-key, as overlays merge them (:func:`secplan.sec.ontology.merge_entry`), so a diff line names
+key (and ``role_aliases``), as overlays merge them (:func:`secplan.sec.ontology.merge_entry`), so a diff line names
 exactly what one overlay line can set: ``structure_pre.secondary``, ``sec.hand-main``.
 
 Values are compared in their loaded meaning, not as written: ``[yes, yes, no]`` and
@@ -20,7 +20,7 @@ from secplan.sec.ontology import MERGED_FIELDS, Action, Ontology
 #: the order fields are listed in (the order of actions.yaml)
 FIELD_ORDER = ("number", "name", "aliases", "type", "goal", "category", "example", "args",
                "roles", "sec", "structure_pre", "structure_post", "changes_structure",
-               "intermediate", "needs_knowledge", "primitives")
+               "intermediate", "needs_knowledge", "primitives", "same_support", "role_aliases")
 
 
 def _marks(structures: frozenset[int]) -> list[str]:
@@ -38,6 +38,8 @@ def action_fields(a: Action) -> dict[str, Any]:
         "structure_post": _marks(a.structure_post),
         "changes_structure": a.changes_structure, "intermediate": a.intermediate,
         "needs_knowledge": a.needs_knowledge, "primitives": [str(p) for p in a.primitives],
+        "same_support": [list(pair) for pair in a.same_support],
+        "role_aliases": dict(a.role_aliases),
     }
 
 
