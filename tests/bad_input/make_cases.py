@@ -453,8 +453,8 @@ def npz_members(members: dict[str, bytes]) -> bytes:
 
     buf = io.BytesIO()
     with zipfile.ZipFile(buf, "w") as zf:
-        for name, data in members.items():
-            zf.writestr(name, data)
+        for name, data in members.items():  # a fixed date: the file is the same every run
+            zf.writestr(zipfile.ZipInfo(name, date_time=(1980, 1, 1, 0, 0, 0)), data)
     return buf.getvalue()
 
 

@@ -75,8 +75,9 @@ def test_ontology_appears_exactly_where_it_acts(capsys, tmp_path):
 
 def test_affordance_help_describes_its_options(capsys):
     text = _help(capsys, "affordance")
-    for words in ("--main M the object acted on", "--primary P for actions with a primary role",
-                  "--secondary S the object for each action's second argument",
+    for words in ("SCENE scene file (YAML)", "--main M the object the hand moves",
+                  "--primary P the object main separates from",
+                  "--secondary S the object main joins",
                   "--knowledge turn on knowledge rules", "--json machine-readable verdicts"):
         assert words in text, words
 
