@@ -35,11 +35,11 @@ def register(sub, common) -> None:
                        epilog=SCENE_EXAMPLES, formatter_class=formatter())
     ssub = p.add_subparsers(dest="scene_command", metavar="SUBCOMMAND")
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
-    show = ssub.add_parser("show", parents=[common], help="print a scene",
+    show = ssub.add_parser("show", help="print a scene",
                            epilog=SCENE_EXAMPLES, formatter_class=formatter())
-    show.add_argument("scene", metavar="SCENE")
+    show.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
     show.add_argument("--object", metavar="X", help="also decompose the scene around X")
-    show.add_argument("--json", action="store_true")
+    show.add_argument("--json", action="store_true", help="machine-readable scene")
     show.set_defaults(func=_show)
 
     a = sub.add_parser("affordance", parents=[common], help="what can be done with an object",
@@ -50,7 +50,7 @@ def register(sub, common) -> None:
                        "main separates from), secondary (what main joins). A role not given is "
                        "tried with every object and the working ones are listed.",
                        epilog=AFF_EXAMPLES, formatter_class=formatter())
-    a.add_argument("scene", metavar="SCENE")
+    a.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
     a.add_argument("--main", required=True, metavar="M", help="the object the hand moves")
     a.add_argument("--primary", metavar="P",
                    help="the object main separates from (push_apart's argument; for "
@@ -60,7 +60,9 @@ def register(sub, common) -> None:
                    "action whose other argument is a tool, container or load (cut, pour, "
                    "fill) that argument, as in Table 3.3's right-hand column")
     add_knowledge_option(a)
-    a.add_argument("--json", action="store_true")
+    a.add_argument("--json", action="store_true",
+                   help="machine-readable verdicts: per action allowed/denied/needs_knowledge, "
+                   "the failing layer, reasons, bindings and layer-3 primitives")
     a.set_defaults(func=_affordance)
 
 
