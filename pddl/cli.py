@@ -34,8 +34,17 @@ examples:
   secplan crosscheck examples/*.yaml
   secplan crosscheck examples/cut_cucumber.yaml --knowledge --planners fast-downward-opt,symk-opt
   secplan suite generate --n 300 --seed 1 -o suite/ && secplan crosscheck --suite suite/ --jobs 2
+  secplan crosscheck --suite suite/ --results run.jsonl         # one JSON line per problem
+  secplan crosscheck --suite suite/ --resume run.jsonl          # after Ctrl-C or a crash
+  secplan crosscheck --suite big/ --planners none --scheduler tcp://head:8786
+  secplan report run.jsonl --html run.html
 exit codes: 0 all agree (undecided problems are listed), 1 a disagreement or a planner error,
   2 bad input
+"""
+REPORT_EXAMPLES = """\
+examples:
+  secplan crosscheck --suite suite/ --results run.jsonl && secplan report run.jsonl
+  secplan report run.jsonl --html run.html
 """
 SUITE_EXAMPLES = """\
 examples:
@@ -85,14 +94,28 @@ def register(subparsers, common) -> None:
     c.add_argument("--goal", "-g", help="goal for every SCENE (default: each scene's goal)")
     c.add_argument("--suite", metavar="DIR", help="a folder written by 'secplan suite generate'")
     c.add_argument("--planners", default="fast-downward-opt",
-                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan")
+                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan; "
+                   "or 'none': the native planner only, each plan replayed in the native simulator")
     _knowledge_arg(c)
-    c.add_argument("--jobs", "-j", type=int, default=1, help="problems run in parallel processes")
+    from secplan.scaleout import add_options
+
+    add_options(c)
     c.add_argument("--timeout", type=float, default=120.0, help="seconds per planner and problem")
     c.add_argument("--repro", metavar="DIR", default="crosscheck-repro",
                    help="where reproductions of disagreements go (default: %(default)s)")
     c.add_argument("--json", action="store_true", help="print the results as JSON")
     c.set_defaults(func=_crosscheck)
+
+    r = subparsers.add_parser("report", parents=[common], help="summarise a crosscheck results file",
+                              description="The summary table of 'crosscheck' from a --results "
+                              "file (of a run anywhere: a cluster, an interrupted run), and an "
+                              "HTML page with plots.",
+                              epilog=REPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    r.add_argument("results", metavar="RESULTS.jsonl")
+    r.add_argument("--html", metavar="FILE", help="also write an HTML page with plots (time per "
+                   "object count, agreement matrix)")
+    r.add_argument("--json", action="store_true", help="print the problems' records as JSON")
+    r.set_defaults(func=_report)
 
     s = subparsers.add_parser("suite", parents=[common], help="generate problem suites",
                               description="Random but meaningful scenes and goals.")
@@ -202,11 +225,13 @@ def _validate(args) -> int:
 
 
 def _cases(args):
-    import yaml
+    """The problems of the command line: SCENE files (read here) and a --suite's problems
+    (as references: a worker reads each scene file)."""
+    from secplan.pddl.batch import CaseRef
     from secplan.pddl.crosscheck import Case, goal_text
     from secplan.sec import yamlio
 
-    cases = []
+    cases: list = []
     for path in args.scenes:
         if not Path(path).is_file():
             raise InputError(f"SCENE: no such file {path!r}")
@@ -221,84 +246,97 @@ def _cases(args):
         man = Path(args.suite) / "suite.yaml"
         if not man.is_file():
             raise InputError(f"--suite: {args.suite} has no suite.yaml (write one with 'secplan suite generate')")
-        entries = yamlio.load_file(man).get("problems", [])
+        manifest = yamlio.load_file(man)
+        entries = manifest.get("problems", []) if isinstance(manifest, dict) else None
+        if not isinstance(entries, list):
+            raise InputError("expected a mapping with a 'problems:' list", where=str(man))
         for k, e in enumerate(entries):
             if not isinstance(e, dict) or "scene" not in e or "goal" not in e:
                 raise InputError(f"problems[{k}]: needs scene: and goal:", where=str(man))
-            data = yamlio.load_file(Path(args.suite) / e["scene"])
-            cases.append(Case(Path(e["scene"]).stem, data, goal_text(e["goal"], f"problems[{k}].goal"),
-                              bool(e.get("knowledge"))
-                              or args.knowledge is not None))
-    del yaml
+            scene = Path(args.suite) / str(e["scene"])
+            if not scene.is_file():
+                raise InputError(f"problems[{k}].scene: no such file {str(scene)!r}", where=str(man))
+            cases.append(CaseRef(Path(e["scene"]).stem, str(scene),
+                                 goal_text(e["goal"], f"problems[{k}].goal"),
+                                 bool(e.get("knowledge")) or args.knowledge is not None))
     if not cases:
         raise InputError("give SCENE files or --suite DIR")
     return cases
 
 
-def _crosscheck(args) -> int:
-    from rich.console import Console
-    from rich.progress import Progress
-    from rich.table import Table
-    from secplan.pddl.crosscheck import crosscheck, results_json, write_reproduction
+def _planner_list(text: str) -> list[str]:
+    """``--planners a,b`` as a list; ``none`` is the native planner alone."""
     from secplan.pddl.planners import PLANNERS
 
-    planners = [p.strip() for p in args.planners.split(",") if p.strip()]
+    if text.strip().lower() == "none":
+        return []
+    planners = [p.strip() for p in text.split(",") if p.strip()]
     for p in planners:
         if p not in PLANNERS:
-            raise InputError(f"--planners: unknown planner {p!r}; choose from {', '.join(PLANNERS)}")
-    if args.jobs < 1:
-        raise InputError(f"--jobs: expected a positive number, got {args.jobs}")
+            raise InputError(f"--planners: unknown planner {p!r}; choose from "
+                             f"{', '.join(PLANNERS)} or none")
+    if not planners:
+        raise InputError(f"--planners: expected NAME[,NAME...] or none, got {text!r}")
+    return planners
+
+
+def _crosscheck(args) -> int:
+    from secplan.pddl import crosscheck as cc
+    from secplan.pddl.batch import CaseRef
+    from secplan.pddl.report import print_summary
+    from secplan.scaleout import check_scheduler, results_path
+
+    planners = _planner_list(args.planners)
+    check_scheduler(args.scheduler, args.jobs)
+    results_file = results_path(args.results, args.resume)
     _load(args, None, None)  # validates --ontology and --knowledge early
     cases = _cases(args)
     kfile = None if args.knowledge in (None, "default") else args.knowledge
-    err = Console(stderr=True)
-    with Progress(console=err, transient=True) as bar:
-        task = bar.add_task("cross-checking", total=len(cases))
-        results = crosscheck(cases, planners, jobs=args.jobs, overlays=args.ontology or (),
-                             knowledge_file=kfile, timeout=args.timeout,
-                             progress=lambda r: bar.advance(task))
+    results = cc.crosscheck(cases, planners, jobs=args.jobs, scheduler=args.scheduler,
+                            results=results_file if args.resume is None else None,
+                            resume=args.resume, bar=True, overlays=args.ontology or (),
+                            knowledge_file=kfile, timeout=args.timeout)
     bad = [(c, r) for c, r in zip(cases, results) if r.verdict == "disagree"]
     for c, r in bad:
-        write_reproduction(c, r, args.repro)
+        cc.write_reproduction(c.load() if isinstance(c, CaseRef) else c, r, args.repro)
     if args.json:
-        print(results_json(results))
+        print(cc.results_json(results))
     else:
-        t = Table(title="native planner vs PDDL planners")
-        for col in ("problem", "objs", "native", *planners, "native on PDDL", "verdict"):
-            t.add_column(col)
-        for r in results:
-            n = r.native
-            cells = [r.name, str(r.objects), _cell(n["status"], n["length"], n["seconds"])]
-            for p in planners:
-                i = r.planners[p]
-                cells.append(_cell(i["status"], i["length"], i["seconds"]))
-            cells += [r.native_on_pddl, r.verdict]
-            t.add_row(*cells)
-        Console(width=None if sys.stdout.isatty() else 160).print(t)
-        counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
-        print(f"{counts['agree']} agree, {counts['disagree']} disagree, {counts['undecided']} undecided")
-        for p in planners:
-            pairs = [(r.native.get("cost"), r.planners[p]["cost"]) for r in results
-                     if r.native.get("cost") is not None and r.planners[p]["cost"] is not None]
-            if pairs:
-                same = sum(a == b for a, b in pairs)
-                rest = "" if same == len(pairs) else " (the rest: a cheaper choice among equally short plans)"
-                print(f"{p}: plan cost equal to the native plan's on {same} of {len(pairs)} solved problems{rest}")
+        print_summary(results, planners)
         for c, r in bad:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:
             print(f"reproductions in {args.repro}/", file=sys.stderr)
     # a planner that failed (crashed, unreadable output) decides nothing: that is not "all
-    # agree", so it gives exit 1 like a disagreement, with the planner's message on stderr
+    # agree", so it gives exit 1 like a disagreement, with the planner's message on stderr;
+    # so does a problem whose task failed (it raised, or killed every worker that ran it)
     failed = [(r.name, p, i.get("message", "")) for r in results for p, i in r.planners.items()
               if i["status"] == "error"]
     for name, p, msg in failed:
         print(f"{name}: {p} failed: {' '.join(str(msg).split())[:300]}", file=sys.stderr)
-    return 1 if bad or failed else 0
+    errors = [r for r in results if r.verdict == "error"]
+    for r in errors:
+        print(f"{r.name}: error: {' '.join(' '.join(r.problems).split())[:300]}", file=sys.stderr)
+    return 1 if bad or failed or errors else 0
 
 
-def _cell(status: str, length, seconds: float) -> str:
-    return f"{length} ({seconds:.2f}s)" if status == "solved" else f"{status} ({seconds:.2f}s)"
+def _report(args) -> int:
+    from secplan.atomic import check_writable, write_text
+    from secplan.pddl.crosscheck import results_json
+    from secplan.pddl.report import html_report, load, planners_of, print_summary
+
+    if args.html:
+        check_writable(args.html)
+    results = load(args.results)
+    planners = planners_of(results)
+    if args.json:
+        print(results_json(results))
+    else:
+        print_summary(results, planners)
+    if args.html:
+        write_text(args.html, html_report(results, planners, args.results))
+        print(f"wrote {args.html}", file=sys.stderr)
+    return 0
 
 
 PROGRESS_OVER = 200  # suites larger than this show a progress bar

@@ -25,7 +25,6 @@ import json
 import tempfile
 import time
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -212,30 +211,24 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     return out
 
 
-def _run(args) -> CaseResult:
-    case, planners, kw = args
-    return check_case(case, planners, **kw)
-
-
 def crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
-               progress: Callable[[CaseResult], None] | None = None, **kw: Any) -> list[CaseResult]:
-    """Check every case, ``jobs`` processes in parallel; results in the order of ``cases``."""
-    if jobs < 1:
+               progress: Callable[[CaseResult], None] | None = None,
+               scheduler: str | None = None, **kw: Any) -> list[CaseResult]:
+    """Check every case; results in the order of ``cases``.
+
+    Where the problems run is the scale-out layer's business (:mod:`secplan.pddl.batch`,
+    :mod:`secplan.scaleout`): ``scheduler`` ``none`` (in this process), ``local`` (a Dask
+    cluster of ``jobs`` processes) or a Dask scheduler's address; by default ``none`` for
+    ``jobs == 1`` and ``local`` otherwise. The other keywords (``results``, ``resume``,
+    ``bar``, planner options) go through to :func:`secplan.pddl.batch.run_cases`.
+    """
+    from secplan.pddl.batch import run_cases
+
+    if jobs is not None and jobs < 1:
         raise InputError(f"jobs: expected a positive number, got {jobs}")
-    results: dict[int, CaseResult] = {}
-    if jobs == 1:
-        for i, c in enumerate(cases):
-            results[i] = _run((c, planners, kw))
-            if progress:
-                progress(results[i])
-    else:
-        with ProcessPoolExecutor(max_workers=jobs) as pool:
-            futs = {pool.submit(_run, (c, planners, kw)): i for i, c in enumerate(cases)}
-            for fut in as_completed(futs):
-                results[futs[fut]] = fut.result()
-                if progress:
-                    progress(results[futs[fut]])
-    return [results[i] for i in range(len(cases))]
+    if scheduler is None:
+        scheduler = "none" if jobs == 1 else "local"
+    return run_cases(cases, planners, scheduler=scheduler, jobs=jobs, progress=progress, **kw)
 
 
 def write_reproduction(case: Case, result: CaseResult, folder: str | Path) -> Path:

@@ -1,0 +1,170 @@
+"""The cross-check as a batch of tasks on the scale-out layer (:mod:`secplan.scaleout`).
+
+One task is one problem: :func:`check_task` runs :func:`secplan.pddl.crosscheck.check_case`
+(or, with no PDDL planner, :func:`check_native`) where the scheduler puts it and returns the
+:class:`~secplan.pddl.crosscheck.CaseResult` as a dict - one line of the results file.
+
+A suite's problems travel as :class:`CaseRef` (a file name, not the scene): the worker reads
+the scene, so the driver never holds a whole suite's scenes, and a problem that cannot be
+read is that problem's error record, not the end of the run.
+"""
+
+from __future__ import annotations
+
+import functools
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import asdict, dataclass, fields
+from typing import Any
+
+from secplan.errors import InputError
+from secplan.pddl.crosscheck import Case, CaseResult
+from secplan.scaleout import Task, read_results, run_batch
+
+
+@dataclass(frozen=True)
+class CaseRef:
+    """A problem of a suite on disk: the worker loads the scene file."""
+
+    name: str
+    path: str
+    goal: str
+    knowledge: bool = False
+
+    def load(self) -> Case:
+        from secplan.sec import yamlio
+
+        data = yamlio.load_file(self.path)
+        if not isinstance(data, dict):
+            raise InputError("a scene file must be a mapping", where=self.path)
+        return Case(self.name, data, self.goal, self.knowledge)
+
+
+@functools.lru_cache(maxsize=8)
+def _ontology(overlays: tuple[str, ...], knowledge_file: str | None):
+    """The ontology and knowledge rules, loaded once per worker process (loading takes a
+    quarter of a second, longer than planning most suite problems)."""
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.ontology import load_ontology
+
+    onto = load_ontology(list(overlays))
+    return onto, load_knowledge(knowledge_file, ontology=onto)
+
+
+def check_native(case: Case, *, overlays: Sequence[str] = (), knowledge_file: str | None = None,
+                 timeout: float = 120.0, max_depth: int = 30, **_: Any) -> CaseResult:
+    """``--planners none``: the native planner only, its plan replayed step by step in the
+    native simulator (:func:`secplan.pddl.validate.simulate_plan`, the check every PDDL plan
+    gets). A plan the simulator refuses is a disagreement; a search limit is undecided."""
+    from secplan.pddl.compile import compile_problem
+    from secplan.pddl.crosscheck import _plan_to_pddl
+    from secplan.pddl.validate import simulate_plan
+    from secplan.sec.planner import plan
+    from secplan.sec.scene import scene_from_dict
+
+    onto, rules = _ontology(tuple(overlays), knowledge_file)
+    kn = rules if case.knowledge else None
+    scene = scene_from_dict(case.scene, source=case.name)
+    t0 = time.perf_counter()
+    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout)
+    t_native = time.perf_counter() - t0
+    native = {"status": res.status, "length": len(res.plan) if res.solved else None,
+              "seconds": t_native, "expanded": res.expanded,
+              "plan": [s.label() for s in res.plan]}
+    out = CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
+    out.seconds["native"] = t_native
+    if res.solved:
+        t0 = time.perf_counter()
+        steps = _plan_to_pddl(res, compile_problem(scene, case.goal, onto, kn), scene.state)
+        v = simulate_plan(scene, case.goal, onto, steps, kn)
+        out.seconds["replay"] = time.perf_counter() - t0
+        native["native_check"] = v.message()
+        out.native_on_pddl = "replayed" if v.valid else "invalid"
+        if not v.valid:
+            out.problems.append(f"the native plan fails in the native simulator: {v.message()}")
+            out.verdict = "disagree"
+    elif res.status == "limit":
+        out.verdict = "undecided"
+    return out
+
+
+def check_task(case: Case | CaseRef, planners: tuple[str, ...], kw: dict) -> dict:
+    """One problem, on a worker: the cross-check's result as a dict (a results-file line)."""
+    from secplan.pddl.crosscheck import check_case
+
+    if isinstance(case, CaseRef):
+        case = case.load()
+    r = check_case(case, planners, **kw) if planners else check_native(case, **kw)
+    return asdict(r)
+
+
+_FIELDS = tuple(f.name for f in fields(CaseResult))
+
+
+def to_result(rec: dict) -> CaseResult:
+    """A results-file record as a :class:`CaseResult`; an error record (the task raised, or
+    killed every worker that ran it) has verdict ``error`` and the reason as its problem."""
+    if rec.get("status") == "error":
+        return CaseResult(rec.get("name", rec["task"]), rec.get("objects", 0), rec.get("goal", ""),
+                          bool(rec.get("knowledge")),
+                          {"status": "error", "length": None, "seconds": 0.0, "plan": []},
+                          verdict="error", problems=[str(rec.get("error", "unknown error"))])
+    return CaseResult(**{k: rec[k] for k in _FIELDS if k in rec})
+
+
+def outcome(rec: dict) -> str:
+    """Progress-bar class of a record: done (agree), failed (disagree, error), undecided."""
+    if rec.get("status") == "error" or rec.get("verdict") == "disagree":
+        return "failed"
+    return "undecided" if rec.get("verdict") == "undecided" else "done"
+
+
+def task_keys(cases: Sequence[Case | CaseRef]) -> list[str]:
+    """Results-file keys: the problem names, ``#2``, ``#3``... added to repeated names."""
+    seen: dict[str, int] = {}
+    keys = []
+    for c in cases:
+        seen[c.name] = seen.get(c.name, 0) + 1
+        keys.append(c.name if seen[c.name] == 1 else f"{c.name}#{seen[c.name]}")
+    return keys
+
+
+def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
+              scheduler: str = "none", jobs: int | None = None, results: str | None = None,
+              resume: str | None = None, bar: bool = False, processes: bool = True,
+              dashboard: bool = True, progress: Callable[[CaseResult], None] | None = None,
+              **kw: Any) -> list[CaseResult]:
+    """Cross-check ``cases`` on ``scheduler``; the results in the order of ``cases``.
+
+    With ``resume``, problems whose record in that file is ``ok`` are taken from it, not run
+    again (the file must come from the same planners).
+    """
+    planners = tuple(planners)
+    keys = task_keys(cases)
+    old: dict[str, dict] = {}
+    if resume is not None:
+        old = read_results(resume, where="--resume")
+        for key, rec in old.items():
+            if rec["status"] == "ok" and tuple(rec.get("planners", {})) != planners:
+                raise InputError(f"--resume: {resume} was run with planners "
+                                 f"{','.join(rec.get('planners', {})) or 'none'}, not "
+                                 f"{','.join(planners) or 'none'} (problem {key})")
+    todo = [k for k in keys if old.get(k, {}).get("status") != "ok"]
+    if scheduler == "local":
+        if len(todo) <= 1:
+            scheduler = "none"  # a cluster for one problem costs seconds and gains nothing
+        else:
+            from secplan.scaleout import _cores
+
+            jobs = min(jobs or _cores(), len(todo))
+    tasks = (Task(k, check_task, (c, planners, kw),
+                  {"index": i, "name": c.name, "goal": c.goal, "knowledge": c.knowledge})
+             for i, (k, c) in enumerate(zip(keys, cases)))
+    got: dict[str, CaseResult] = {k: to_result(r) for k, r in old.items() if r["status"] == "ok"}
+    for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results, resume=resume,
+                         outcome=outcome, total=len(cases), label="cross-checking",
+                         progress=bar, processes=processes, dashboard=dashboard):
+        got[rec["task"]] = r = to_result(rec)
+        if progress is not None:
+            progress(r)
+    return [got[k] for k in keys]

@@ -1,0 +1,472 @@
+"""Scale-out: run a batch of independent tasks in-process, on a local Dask cluster, or on a
+Dask scheduler elsewhere, with every result streamed to a JSON Lines file as it completes.
+
+A *task* is a whole unit of work - one planning problem, one image, one recording - given as
+a module-level function and its (picklable) arguments that returns a JSON-serialisable dict.
+Planners keep their own process groups and time-outs inside a task; this layer only decides
+*where* a task runs and makes sure its result is never lost:
+
+* ``--scheduler local`` (the default of the batch commands): a :class:`distributed.LocalCluster`
+  of ``--jobs`` worker processes (default: one per core), one thread each; the dashboard
+  link is printed when it starts.
+* ``--scheduler tcp://HOST:8786``: an existing Dask scheduler (see docs/scale-out.md).
+* ``--scheduler none``: in this process, one task after another (debugging, tiny batches).
+
+Results (``--results FILE.jsonl``): one JSON object per task, ``{"task": KEY, "status":
+"ok" | "error", ...}``, appended, flushed and fsync'd line by line as tasks finish, so a
+crash or Ctrl-C loses at most the line being written; :func:`read_results` ignores a
+truncated last line, and :class:`ResultsWriter` cuts it off before appending. ``--resume
+FILE`` skips the tasks whose last record in FILE is ``ok`` and appends to FILE.
+
+Faults: a worker that dies mid-task (killed, out of memory, a segfaulting library) has its
+task retried on another worker by Dask; a task that has been running on
+:data:`ALLOWED_FAILURES` + 1 workers that all died is given up (Dask's ``KilledWorker``) and
+recorded as ``"status": "error"`` with the reason, and the run goes on. A task that raises
+is recorded the same way. Dask is imported only when a Dask scheduler is asked for, so the
+core installs and runs without the ``scale`` extra.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+import uuid
+from collections.abc import Callable, Iterable, Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from secplan.errors import InputError
+
+#: how many times a task may take a worker down with it and still be retried (Dask's
+#: ``distributed.scheduler.allowed-failures``): the third death records it as an error
+ALLOWED_FAILURES = 2
+
+SCHEDULER_HELP = ("where tasks run: 'local' (a Dask cluster of --jobs processes on this "
+                  "machine), 'tcp://HOST:8786' (a running Dask scheduler) or 'none' (in this "
+                  "process, one after another); default: %(default)s")
+
+
+@dataclass(frozen=True)
+class Task:
+    """One unit of work: ``fn(*args)`` returns a JSON-serialisable dict.
+
+    ``key`` names the task in the results file (unique within a batch; what ``--resume``
+    matches). ``meta`` is merged into the record - also into an error record, so a report
+    can still say which problem failed.
+    """
+
+    key: str
+    fn: Callable[..., dict]
+    args: tuple = ()
+    meta: dict = field(default_factory=dict)
+
+
+# --- command-line options -----------------------------------------------------------------
+
+
+def add_options(parser: argparse.ArgumentParser, *, default: str = "local",
+                results: bool = True) -> None:
+    """Add ``--scheduler``, ``--jobs`` and (with ``results``) ``--results`` / ``--resume``."""
+    parser.add_argument("--scheduler", default=default, metavar="local|none|tcp://HOST:PORT",
+                        help=SCHEDULER_HELP)
+    parser.add_argument("--jobs", "-j", type=int, default=None, metavar="N",
+                        help="worker processes of --scheduler local (default: one per core)")
+    if results:
+        parser.add_argument("--results", metavar="FILE.jsonl",
+                            help="append one JSON line per finished task to FILE as it finishes")
+        parser.add_argument("--resume", metavar="FILE.jsonl",
+                            help="skip the tasks already done in FILE (a --results file of an "
+                            "interrupted run) and append the rest to it")
+
+
+def check_scheduler(scheduler: str, jobs: int | None) -> None:
+    """Raise :class:`InputError` for a ``--scheduler`` / ``--jobs`` that cannot work."""
+    if jobs is not None and jobs < 1:
+        raise InputError(f"--jobs: expected a positive number, got {jobs}")
+    if scheduler in ("local", "none"):
+        return
+    if not scheduler.startswith(("tcp://", "tls://", "ws://", "wss://", "inproc://")):
+        raise InputError(f"--scheduler: expected local, none or tcp://HOST:PORT, got {scheduler!r}")
+
+
+def results_path(results: str | None, resume: str | None) -> str | None:
+    """The file results go to: ``--results``, or ``--resume``'s file; checked writable."""
+    from secplan.atomic import check_writable
+
+    if resume is not None:
+        if not Path(resume).is_file():
+            raise InputError(f"--resume: no such file {resume!r}")
+        if results is not None and Path(results).resolve() != Path(resume).resolve():
+            raise InputError("--results: --resume appends to its own file; give one of them, "
+                             "or the same file to both")
+        read_results(resume, where="--resume")  # a damaged file fails now, not half-way
+        results = resume
+    if results is not None:
+        if Path(results).is_dir():
+            raise InputError(f"--results: {results} is a folder, expected a file name")
+        if not Path(results).exists():
+            check_writable(results)
+        elif not os.access(results, os.W_OK):
+            raise InputError(f"--results: cannot write {results}: permission denied")
+    return results
+
+
+# --- the results file ---------------------------------------------------------------------
+
+
+def iter_results(path: str | os.PathLike[str], *, where: str | None = None) -> Iterator[dict]:
+    """The records of a results file, in file order.
+
+    A last line without its newline (the run was killed while writing it) is skipped; any
+    other line that is not a JSON object is an :class:`InputError` naming file and line.
+    """
+    try:
+        fh = open(path, encoding="utf-8")
+    except OSError as exc:
+        raise InputError(f"cannot read {path}: {(exc.strerror or 'error').lower()}",
+                         where=where) from None
+    with fh:
+        for number, line in enumerate(fh, 1):
+            if not line.endswith("\n"):
+                return  # truncated by a crash: the task was not finished as far as we know
+            if not line.strip():
+                continue
+            try:
+                rec = json.loads(line)
+            except json.JSONDecodeError as exc:
+                raise InputError(f"{path}:{number}: not a JSON line ({exc.msg})",
+                                 where=where) from None
+            if not isinstance(rec, dict) or "task" not in rec or "status" not in rec:
+                raise InputError(f"{path}:{number}: expected an object with 'task' and 'status'",
+                                 where=where)
+            yield rec
+
+
+def read_results(path: str | os.PathLike[str], *, where: str | None = None) -> dict[str, dict]:
+    """The last record of every task in a results file (a resumed task may appear twice:
+    an ``error`` and then its retry)."""
+    out: dict[str, dict] = {}
+    for rec in iter_results(path, where=where):
+        out.pop(str(rec["task"]), None)
+        out[str(rec["task"])] = rec
+    return out
+
+
+class ResultsWriter:
+    """Append records to a JSON Lines file: one ``write`` = one line, flushed and fsync'd.
+
+    Opening cuts off a truncated last line (left by a crash) so the next record starts on
+    a line of its own.
+    """
+
+    def __init__(self, path: str | os.PathLike[str]) -> None:
+        self.path = Path(path)
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        self._fh = open(self.path, "a+b")
+        self._fh.seek(0, os.SEEK_END)
+        size = self._fh.tell()
+        if size:
+            self._fh.seek(max(0, size - 65536))
+            tail = self._fh.read()
+            if not tail.endswith(b"\n"):
+                cut = tail.rfind(b"\n")
+                keep = size - len(tail) + cut + 1 if cut >= 0 else (
+                    0 if size <= 65536 else self._last_newline(size))
+                self._fh.truncate(keep)
+        self._fh.seek(0, os.SEEK_END)
+
+    def _last_newline(self, size: int) -> int:
+        pos = size
+        while pos > 0:
+            start = max(0, pos - 65536)
+            self._fh.seek(start)
+            cut = self._fh.read(pos - start).rfind(b"\n")
+            if cut >= 0:
+                return start + cut + 1
+            pos = start
+        return 0
+
+    def write(self, record: dict) -> None:
+        self._fh.write((json.dumps(record, separators=(",", ":")) + "\n").encode("utf-8"))
+        self._fh.flush()
+        os.fsync(self._fh.fileno())
+
+    def close(self) -> None:
+        self._fh.close()
+
+    def __enter__(self) -> ResultsWriter:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+# --- executors ----------------------------------------------------------------------------
+
+
+def _call(fn: Callable[..., dict], args: tuple) -> dict:
+    """What a worker runs: the task, with an exception turned into an error record (a
+    traceback object does not travel well, and one bad problem must not end the batch)."""
+    try:
+        out = fn(*args)
+    except Exception as exc:  # noqa: BLE001 - every failure of a task is that task's result
+        return {"status": "error", "error": f"{type(exc).__name__}: {exc}"}
+    if not isinstance(out, dict):
+        return {"status": "error", "error": f"task returned {type(out).__name__}, not a dict"}
+    return {"status": "ok", **out} if "status" not in out else out
+
+
+def _record(task: Task, out: dict) -> dict:
+    return {"task": task.key, **task.meta, **out}
+
+
+class InProcess:
+    """``--scheduler none``: every task in this process, one after another."""
+
+    name = "none"
+    workers = 1
+
+    def run(self, tasks: Iterable[Task]) -> Iterator[dict]:
+        for task in tasks:
+            yield _record(task, _call(task.fn, task.args))
+
+    def close(self) -> None:
+        pass
+
+
+def _need_dask():
+    try:
+        import distributed
+    except ModuleNotFoundError:
+        raise InputError("--scheduler: Dask is not installed; install it with "
+                         "pip install 'secplan[scale]' or use --scheduler none") from None
+    return distributed
+
+
+class DaskExecutor:
+    """Tasks on a Dask cluster: a local one this object starts, or a scheduler's address.
+
+    At most ``window`` tasks are submitted at a time (a few per worker), the next one as
+    each finishes: the driver's memory does not grow with the batch, and a scheduler
+    elsewhere never holds more than a window of this batch.
+    """
+
+    def __init__(self, scheduler: str = "local", jobs: int | None = None, *,
+                 processes: bool = True, dashboard: bool = True,
+                 log: Callable[[str], None] | None = None) -> None:
+        distributed = _need_dask()
+        import dask
+        import logging
+
+        self.name = scheduler
+        self.cluster = None
+        cfg = {"distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
+               # one task per worker thread: a worker's death can then only hit the task it
+               # was running, never one merely queued on it
+               "distributed.scheduler.worker-saturation": 1.0,
+               # tasks may start processes of their own (multiprocessing pools)
+               "distributed.worker.daemon": False}
+        with dask.config.set(cfg):
+            if scheduler == "local":
+                n = jobs or _cores()
+                quiet = [logging.getLogger(n_) for n_ in ("distributed", "bokeh", "tornado")]
+                levels = [lg.level for lg in quiet]
+                for lg in quiet:
+                    lg.setLevel(logging.ERROR)
+                try:
+                    self.cluster = distributed.LocalCluster(
+                        n_workers=n, threads_per_worker=1, processes=processes,
+                        dashboard_address=":8787" if dashboard else None,
+                        silence_logs=logging.ERROR)
+                    self.client = distributed.Client(self.cluster)
+                finally:
+                    for lg, lv in zip(quiet, levels):
+                        lg.setLevel(lv)
+                if log is not None and dashboard:
+                    log(f"dask: local cluster of {n} workers, dashboard {self.client.dashboard_link}")
+            else:
+                try:
+                    self.client = distributed.Client(scheduler, timeout="15s")
+                except (OSError, TimeoutError) as exc:
+                    raise InputError(f"--scheduler: cannot reach {scheduler}: {exc}") from None
+                if log is not None:
+                    log(f"dask: scheduler {scheduler}, dashboard {self.client.dashboard_link}")
+        self.workers = max(1, len(self.client.scheduler_info().get("workers", {})) or (jobs or 1))
+        self.window = 2 * self.workers + 2
+
+    def run(self, tasks: Iterable[Task]) -> Iterator[dict]:
+        from distributed import as_completed
+
+        batch = uuid.uuid4().hex[:8]
+        it = iter(tasks)
+        pending: dict[Any, Task] = {}
+        done = as_completed()
+
+        def submit_next() -> bool:
+            for task in it:
+                fut = self.client.submit(_call, task.fn, task.args, pure=False,
+                                         key=f"secplan-{batch}-{len(pending)}-{uuid.uuid4().hex[:6]}")
+                pending[fut] = task
+                done.add(fut)
+                return True
+            return False
+
+        for _ in range(self.window):
+            if not submit_next():
+                break
+        for fut in done:
+            task = pending.pop(fut)
+            if fut.status == "finished":
+                out = fut.result()
+            else:
+                exc = fut.exception()
+                out = {"status": "error", "error": _reason(exc)}
+            fut.release()
+            yield _record(task, out)
+            submit_next()
+
+    def close(self) -> None:
+        try:
+            self.client.close()
+        finally:
+            if self.cluster is not None:
+                self.cluster.close()
+
+
+def _reason(exc: BaseException | None) -> str:
+    name = type(exc).__name__
+    if name == "KilledWorker":
+        return (f"KilledWorker: every worker that ran this task died ({ALLOWED_FAILURES + 1} "
+                f"tries); {exc}")
+    return f"{name}: {exc}"
+
+
+def _cores() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not on Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@contextmanager
+def executor(scheduler: str = "local", jobs: int | None = None, *, processes: bool = True,
+             dashboard: bool = True, log: Callable[[str], None] | None = None):
+    """The executor for ``--scheduler``; closed (a local cluster shut down) on exit."""
+    check_scheduler(scheduler, jobs)
+    ex = InProcess() if scheduler == "none" else DaskExecutor(
+        scheduler, jobs, processes=processes, dashboard=dashboard, log=log)
+    try:
+        yield ex
+    finally:
+        ex.close()
+
+
+# --- a batch: skip what is done, run the rest, stream every result ------------------------
+
+
+@dataclass
+class Counts:
+    """Progress counters; ``outcome(record)`` sorts a record into one of them."""
+
+    done: int = 0
+    failed: int = 0
+    undecided: int = 0
+    skipped: int = 0
+
+    def add(self, kind: str) -> None:
+        setattr(self, kind, getattr(self, kind) + 1)
+
+    def text(self) -> str:
+        t = f"{self.done} done, {self.failed} failed, {self.undecided} undecided"
+        return t + (f", {self.skipped} resumed" if self.skipped else "")
+
+
+def _default_outcome(rec: dict) -> str:
+    return "failed" if rec.get("status") == "error" else "done"
+
+
+def run_batch(tasks: Iterable[Task], *, scheduler: str = "local", jobs: int | None = None,
+              results: str | os.PathLike[str] | None = None,
+              resume: str | os.PathLike[str] | None = None,
+              outcome: Callable[[dict], str] = _default_outcome, total: int | None = None,
+              label: str = "tasks", progress: bool = True, processes: bool = True,
+              dashboard: bool = True, on_record: Callable[[dict], None] | None = None,
+              counts: Counts | None = None) -> Iterator[dict]:
+    """Run ``tasks`` where ``scheduler`` says; yield each new record as it completes.
+
+    Each record is written to ``results`` (and fsync'd) before it is yielded. Tasks whose
+    key has an ``ok`` record in ``resume`` are not run (nor yielded). ``outcome(record)``
+    returns ``"done"``, ``"failed"`` or ``"undecided"`` for the progress bar, which is drawn
+    on stderr when ``progress``. ``total`` is the number of tasks when ``tasks`` is a
+    generator (for the bar).
+    """
+    skip: set[str] = set()
+    if resume is not None:
+        skip = {k for k, r in read_results(resume, where="--resume").items() if r["status"] == "ok"}
+        results = resume if results is None else results
+    counts = counts if counts is not None else Counts()
+
+    def todo() -> Iterator[Task]:
+        seen: set[str] = set()
+        for task in tasks:
+            if task.key in seen:
+                raise InputError(f"two tasks named {task.key!r} in one batch")
+            seen.add(task.key)
+            if task.key in skip:
+                counts.skipped += 1
+                continue
+            yield task
+
+    writer = ResultsWriter(results) if results is not None else None
+    bar = _Bar(label, total, counts) if progress else None
+    log = bar.log if bar is not None else (lambda s: print(s, file=sys.stderr))
+    try:
+        with executor(scheduler, jobs, processes=processes, dashboard=dashboard, log=log) as ex:
+            for rec in ex.run(todo()):
+                if writer is not None:
+                    writer.write(rec)
+                counts.add(outcome(rec))
+                if bar is not None:
+                    bar.update()
+                if on_record is not None:
+                    on_record(rec)
+                yield rec
+    finally:
+        if bar is not None:
+            bar.close()
+        if writer is not None:
+            writer.close()
+
+
+class _Bar:
+    """A rich progress bar on stderr: tasks finished of the total, and the outcome counts."""
+
+    def __init__(self, label: str, total: int | None, counts: Counts) -> None:
+        from rich.console import Console
+        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
+                                   TimeElapsedColumn)
+
+        self.counts = counts
+        self.progress = Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(),
+                                 TextColumn("{task.fields[counts]}"), TimeElapsedColumn(),
+                                 console=Console(stderr=True), transient=True)
+        self.progress.start()
+        self.task = self.progress.add_task(label, total=total, counts="")
+        self.t0 = time.perf_counter()
+
+    def log(self, text: str) -> None:
+        self.progress.console.print(text, markup=False, highlight=False, soft_wrap=True)
+
+    def update(self) -> None:
+        c = self.counts
+        self.progress.update(self.task, completed=c.done + c.failed + c.undecided + c.skipped,
+                             counts=c.text())
+
+    def close(self) -> None:
+        self.update()
+        self.progress.stop()
