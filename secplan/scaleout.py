@@ -287,6 +287,10 @@ class DaskExecutor:
                 finally:
                     for lg, lv in zip(quiet, levels):
                         lg.setLevel(lv)
+                if processes:
+                    from secplan._dask_plugins import IgnoreSigint
+
+                    self.client.register_plugin(IgnoreSigint(), name="secplan-ignore-sigint")
                 if log is not None and dashboard:
                     log(f"dask: local cluster of {n} workers, dashboard {self.client.dashboard_link}")
             else:

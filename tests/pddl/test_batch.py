@@ -1,0 +1,152 @@
+"""``crosscheck`` on the scale-out layer: the same verdicts and plan lengths in-process, on
+a local Dask cluster and after resuming a run interrupted half-way (Ctrl-C); ``report``."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from secplan.cli.main import main
+from secplan.scaleout import iter_results, read_results
+
+PLANNERS = "fast-downward-opt"
+
+
+def _suite(tmp_path_factory, n: int, max_objects: int) -> Path:
+    out = tmp_path_factory.mktemp("suite")
+    assert main(["suite", "generate", "--n", str(n), "--seed", "4", "--max-objects",
+                 str(max_objects), "-o", str(out)]) == 0
+    return out
+
+
+@pytest.fixture(scope="module")
+def suite(tmp_path_factory):
+    """A small suite for the full cross-check (Fast Downward takes seconds a problem)."""
+    return _suite(tmp_path_factory, 5, 5)
+
+
+@pytest.fixture(scope="module")
+def native_suite(tmp_path_factory):
+    """A larger suite for --planners none, big enough to interrupt half-way."""
+    return _suite(tmp_path_factory, 24, 9)
+
+
+@pytest.fixture(scope="module")
+def native_in_process(native_suite, tmp_path_factory):
+    out = tmp_path_factory.mktemp("native") / "r.jsonl"
+    assert main(["crosscheck", "--suite", str(native_suite), "--planners", "none",
+                 "--scheduler", "none", "--results", str(out)]) == 0
+    return out
+
+
+def _answers(path) -> dict:
+    """problem -> (verdict, native length, each planner's status and length)."""
+    return {k: (r["verdict"], r["native"]["length"],
+                tuple((p, i["status"], i["length"]) for p, i in r["planners"].items()))
+            for k, r in read_results(path).items()}
+
+
+@pytest.fixture(scope="module")
+def in_process(suite, tmp_path_factory):
+    out = tmp_path_factory.mktemp("none") / "r.jsonl"
+    assert main(["crosscheck", "--suite", str(suite), "--planners", PLANNERS,
+                 "--scheduler", "none", "--results", str(out)]) == 0
+    return out
+
+
+def test_local_cluster_gives_the_in_process_answers(suite, in_process, tmp_path):
+    answers = _answers(in_process)
+    assert len(answers) == 5 and {a[0] for a in answers.values()} <= {"agree", "undecided"}
+    assert any(a[1] for a in answers.values())  # some plans to compare, not only unsolvable
+    out = tmp_path / "r.jsonl"
+    assert main(["crosscheck", "--suite", str(suite), "--planners", PLANNERS,
+                 "--scheduler", "local", "--jobs", "2", "--results", str(out)]) == 0
+    assert _answers(out) == answers
+
+
+def test_a_run_interrupted_half_way_resumes_to_the_same_answers(native_suite, native_in_process,
+                                                                tmp_path):
+    out = tmp_path / "r.jsonl"
+    cmd = [sys.executable, "-m", "secplan", "crosscheck", "--suite", str(native_suite),
+           "--planners", "none", "--scheduler", "local", "--jobs", "2", "--results", str(out)]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                            start_new_session=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None:
+        if out.exists() and out.read_text().count("\n") >= 8:
+            break
+        time.sleep(0.05)
+    assert proc.poll() is None, proc.stderr.read().decode()
+    os.killpg(proc.pid, signal.SIGINT)  # Ctrl-C: the whole process group, workers included
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130, err.decode()
+    done = list(iter_results(out))  # a valid file: every complete line parses
+    assert 8 <= len(done) < 24, len(done)
+    assert "Traceback" not in err.decode()
+    assert main(["crosscheck", "--suite", str(native_suite), "--planners", "none",
+                 "--scheduler", "local", "--jobs", "2", "--resume", str(out)]) == 0
+    lines = [json.loads(x) for x in out.read_text().splitlines()]
+    assert len(lines) == 24  # nothing run twice, nothing lost
+    assert _answers(out) == _answers(native_in_process)
+
+
+def test_resume_with_other_planners_is_refused(suite, in_process, capsys):
+    assert main(["crosscheck", "--suite", str(suite), "--planners", "none",
+                 "--scheduler", "none", "--resume", str(in_process)]) == 2
+    assert "was run with planners fast-downward-opt, not none" in capsys.readouterr().err
+
+
+def test_native_only_replays_every_plan(suite, in_process, native_in_process, tmp_path):
+    out = tmp_path / "r.jsonl"
+    assert main(["crosscheck", "--suite", str(suite), "--planners", "none",
+                 "--scheduler", "none", "--results", str(out)]) == 0
+    full = read_results(in_process)
+    for k, r in read_results(out).items():
+        assert r["planners"] == {} and r["verdict"] == "agree"
+        assert r["native"]["length"] == full[k]["native"]["length"]
+    recs = read_results(native_in_process)
+    assert sum(r["native"]["status"] == "solved" for r in recs.values()) >= 15
+    for r in recs.values():
+        if r["native"]["status"] == "solved":
+            assert r["native_on_pddl"] == "replayed"
+            assert r["native"]["native_check"].startswith("valid plan of")
+
+
+def test_report_prints_the_summary_and_writes_html(in_process, tmp_path, capsys):
+    page = tmp_path / "report.html"
+    assert main(["report", str(in_process), "--html", str(page)]) == 0
+    out = capsys.readouterr().out
+    answers = _answers(in_process)
+    agree = sum(a[0] == "agree" for a in answers.values())
+    assert f"{agree} agree, 0 disagree, {5 - agree} undecided" in out
+    for k in answers:
+        assert k in out
+    text = page.read_text()
+    assert text.count("data:image/png;base64,") == 2 and "</html>" in text
+
+
+def test_report_agreement_counts_what_both_planners_decided(in_process):
+    from secplan.pddl.report import agreement, load
+
+    results = load(str(in_process))
+    names, m = agreement(results, ["fast-downward-opt"])
+    decided = sum(r.native["status"] in ("solved", "unsolvable")
+                  and r.planners["fast-downward-opt"]["status"] in ("solved", "unsolvable")
+                  for r in results)
+    assert names == ["native", "fast-downward-opt"]
+    assert m[0][1] == (decided, decided)  # every problem both decided: the same answer
+
+
+def test_report_of_a_damaged_file_is_exit_2(tmp_path, capsys):
+    bad = tmp_path / "r.jsonl"
+    bad.write_text("garbage\n")
+    assert main(["report", str(bad)]) == 2
+    assert capsys.readouterr().err.startswith("secplan: error:")
+    assert not Path(tmp_path / "x.html").exists()
