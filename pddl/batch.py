@@ -13,8 +13,9 @@ from __future__ import annotations
 
 import functools
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import asdict, dataclass, fields
+from pathlib import Path
 from typing import Any
 
 from secplan.errors import InputError
@@ -168,3 +169,90 @@ def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
         if progress is not None:
             progress(r)
     return [got[k] for k in keys]
+
+
+# --- writing a suite: streaming, the scene files optionally on workers -------------------
+
+#: problems per scene-writing task (a task per file would cost more in scheduling than in work)
+SCENES_PER_TASK = 250
+
+
+def _dump(data) -> str:
+    import yaml
+
+    return yaml.safe_dump(data, sort_keys=False)
+
+
+def write_scenes(folder: str, items: list[tuple[str, dict]]) -> dict:
+    """Task: write one scene file per ``(name, scene with goal)`` into ``folder`` (atomic
+    writes; on a cluster ``folder`` must be on a file system the workers share)."""
+    from secplan.atomic import write_text
+
+    for name, scene in items:
+        write_text(Path(folder) / f"{name}.yaml", _dump(scene))
+    return {"files": len(items)}
+
+
+def write_suite_streaming(n: int, seed: int, folder: str | Path, *, max_objects: int,
+                          families=None, objects=None, scheduler: str = "none",
+                          jobs: int | None = None, advance: Callable[[int], None] | None = None,
+                          processes: bool = True, dashboard: bool = True) -> int:
+    """Write the suite :func:`secplan.sec.generate.write_suite` writes - the same bytes -
+    holding one problem (in-process) or a window of scene chunks (on Dask) in memory.
+
+    The problems are drawn here, in order (one random stream: the suite is its seed); the
+    scene files are written in-process or by tasks of :data:`SCENES_PER_TASK` problems; the
+    manifest ``suite.yaml`` is streamed into a temporary file that replaces the old one
+    only when every scene file is written. ``advance(k)`` is called as ``k`` more problems
+    are written. Returns the number of problems.
+    """
+    import yaml
+
+    from secplan.atomic import atomic_open
+    from secplan.sec.generate import iter_suite
+
+    problems = iter_suite(n, seed, max_objects, families=families, objects=objects)
+    head: dict[str, Any] = {"seed": seed}
+    if families is not None:
+        head["families"] = list(families)
+    if objects is not None:
+        head["objects"] = list(objects)
+    folder = str(folder)
+    count = 0
+    with atomic_open(Path(folder) / "suite.yaml", "w", encoding="utf-8") as manifest:
+        manifest.write(yaml.safe_dump(head, sort_keys=False) + "problems:\n")
+
+        def scenes() -> Iterator[tuple[str, dict]]:
+            nonlocal count
+            for name, g in problems:
+                scene = dict(g.scene)
+                scene["goal"] = g.goal
+                entry = {"scene": f"{name}.yaml", "goal": g.goal, "knowledge": g.knowledge}
+                manifest.write(yaml.safe_dump([entry], sort_keys=False))
+                count += 1
+                yield name, scene
+
+        if scheduler == "none":
+            for name, scene in scenes():
+                write_scenes(folder, [(name, scene)])
+                if advance is not None:
+                    advance(1)
+        else:
+            def chunks() -> Iterator[Task]:
+                batch: list = []
+                for item in scenes():
+                    batch.append(item)
+                    if len(batch) == SCENES_PER_TASK:
+                        yield Task(batch[0][0], write_scenes, (folder, batch))
+                        batch = []
+                if batch:
+                    yield Task(batch[0][0], write_scenes, (folder, batch))
+
+            for rec in run_batch(chunks(), scheduler=scheduler, jobs=jobs, progress=False,
+                                 processes=processes, dashboard=dashboard):
+                if rec["status"] != "ok":
+                    raise InputError(f"-o: writing scenes from {rec['task']} failed: "
+                                     f"{rec.get('error')}")
+                if advance is not None:
+                    advance(rec["files"])
+    return count

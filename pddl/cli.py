@@ -136,6 +136,9 @@ def register(subparsers, common) -> None:
                    help="object counts, e.g. 10-40 or 12 (default: 3-16, or 3-MAX with "
                    "--max-objects); clipped to each family's limits")
     g.add_argument("-o", "--out", required=True, metavar="DIR")
+    from secplan.scaleout import add_options
+
+    add_options(g, default="none", results=False)
     g.set_defaults(func=_suite_generate)
     s.set_defaults(func=lambda a: (s.print_help(), 2)[1])
 
@@ -378,12 +381,10 @@ def _suite_objects(text: str | None) -> tuple[int, int] | None:
 
 
 def _suite_generate(args) -> int:
-    import yaml
     from rich.console import Console
     from rich.progress import Progress
-    from secplan.sec.generate import FAMILIES, object_range, write_suite
+    from secplan.sec.generate import FAMILIES, object_range
 
-    from secplan.atomic import write_text
 
     if args.n < 1:
         raise InputError(f"--n: expected a positive number, got {args.n}")
@@ -402,17 +403,20 @@ def _suite_generate(args) -> int:
                                                       " (choose scale families with --family)"))
     max_objects = 16 if args.max_objects is None else args.max_objects
 
-    def dump(data) -> str:
-        return yaml.safe_dump(data, sort_keys=False)
+    from secplan.atomic import prepare_dir
+    from secplan.pddl.batch import write_suite_streaming
+    from secplan.scaleout import check_scheduler
 
+    check_scheduler(args.scheduler, args.jobs)
+    prepare_dir(args.out)
     kwargs = {"max_objects": max_objects, "families": families, "objects": objects,
-              "write": write_text, "dump": dump}
+              "scheduler": args.scheduler, "jobs": args.jobs}
     if args.n > PROGRESS_OVER:
         with Progress(console=Console(stderr=True), transient=True) as bar:
             task = bar.add_task("writing problems", total=args.n)
-            entries = write_suite(args.n, args.seed, args.out, progress=lambda: bar.advance(task),
-                                  **kwargs)
+            count = write_suite_streaming(args.n, args.seed, args.out,
+                                          advance=lambda k: bar.advance(task, k), **kwargs)
     else:
-        entries = write_suite(args.n, args.seed, args.out, **kwargs)
-    print(f"wrote {len(entries)} problems and suite.yaml to {args.out}")
+        count = write_suite_streaming(args.n, args.seed, args.out, **kwargs)
+    print(f"wrote {count} problems and suite.yaml to {args.out}")
     return 0

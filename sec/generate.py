@@ -45,7 +45,7 @@ from __future__ import annotations
 import itertools
 import random
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any, NamedTuple
 
 FAMILIES = ("tower", "clutter", "container", "board", "unsolvable")
@@ -549,15 +549,29 @@ def suite(n: int, seed: int, max_objects: int = MAX_OBJECTS, *,
         flo, fhi = object_range(family)
         if objects is not None and (hi < flo or lo > fhi):
             raise ValueError(f"objects: {family} takes {flo}..{fhi} objects, not {lo}-{hi}")
+    return list(_draw(n, seed, fams, lo, hi))
+
+
+def iter_suite(n: int, seed: int, max_objects: int = MAX_OBJECTS, *,
+               families: Sequence[str] | None = None,
+               objects: tuple[int, int] | None = None) -> Iterator[tuple[str, Generated]]:
+    """:func:`suite` one problem at a time (the same problems, in the same order): a suite
+    of any size is written with the memory of one problem. Arguments are checked at once,
+    not when the first problem is drawn."""
+    fams = tuple(families) if families is not None else FAMILIES
+    suite(0, seed, max_objects, families=fams, objects=objects)  # the same checks
+    lo, hi = objects if objects is not None else (MIN_OBJECTS, max_objects)
+    return _draw(n, seed, fams, lo, hi)
+
+
+def _draw(n: int, seed: int, fams: tuple[str, ...], lo: int, hi: int) -> Iterator[tuple[str, Generated]]:
     rng = random.Random(seed)
-    out = []
     for k in range(n):
         family = fams[k % len(fams)]
         flo, fhi = object_range(family)
         low = max(lo, flo)  # below a family's floor: the floor (as suite() always did)
         g = generate_problem(rng, rng.randint(low, max(low, min(hi, fhi))), family)
-        out.append((f"{k:04d}-{g.scene['name']}", g))
-    return out
+        yield f"{k:04d}-{g.scene['name']}", g
 
 
 def write_suite(n: int, seed: int, folder, *, max_objects: int = MAX_OBJECTS, write, dump,

@@ -150,3 +150,18 @@ def test_report_of_a_damaged_file_is_exit_2(tmp_path, capsys):
     assert main(["report", str(bad)]) == 2
     assert capsys.readouterr().err.startswith("secplan: error:")
     assert not Path(tmp_path / "x.html").exists()
+
+
+def test_a_suite_written_by_dask_workers_is_the_same_bytes(tmp_path, monkeypatch):
+    from secplan.pddl import batch
+
+    monkeypatch.setattr(batch, "SCENES_PER_TASK", 7)  # several chunks, the last one short
+    a, b = tmp_path / "a", tmp_path / "b"
+    assert main(["suite", "generate", "--n", "30", "--seed", "9", "-o", str(a)]) == 0
+    written = []
+    n = batch.write_suite_streaming(30, 9, b, max_objects=16, scheduler="local", jobs=2,
+                                    processes=False, dashboard=False, advance=written.append)
+    assert n == 30 and sorted(written) == [2, 7, 7, 7, 7]
+    names = sorted(p.name for p in a.iterdir())
+    assert names == sorted(p.name for p in b.iterdir()) and len(names) == 31
+    assert all((a / x).read_bytes() == (b / x).read_bytes() for x in names)
