@@ -16,6 +16,8 @@ EXAMPLES = """\
 examples:
   secplan epf noisy.png -o clean.png --window 10 --tau 10
   secplan epf frames/ -o frames_epf/                 # every image, array and table in a folder
+  secplan epf frames/ -o frames_epf/ --jobs 2 --results epf.jsonl   # on a local Dask cluster
+  secplan epf frames/ -o frames_epf/ --scheduler tcp://head:8786 --resume epf.jsonl
   secplan epf gyro.csv -o gyro_epf.csv --window 11 --tau 30      # one signal per column
   secplan epf imu.csv --window 11 --tau 30 --channel-axis 1      # columns filtered jointly
   secplan epf volume.npy -o volume_epf.npy --window 5,5,5 --tau 20
@@ -84,6 +86,9 @@ def register(subparsers, common) -> None:
         action="store_true",
         help="allow an output path that is the input itself",
     )
+    from secplan.scaleout import add_options
+
+    add_options(p)  # a folder: one task per file (docs/scale-out.md)
     p.set_defaults(func=run)
 
 
@@ -160,36 +165,45 @@ def _same_file(a: Path, b: Path) -> bool:
         return False
 
 
+_TASK_OPTIONS = ("tau", "sigma", "smoothing_size", "channel_axis", "update", "no_border_rule")
+
+
+def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
+    """One file of a folder, on a worker: filter and write it; bad input is this file's
+    error record (the message names the file), not the end of the batch."""
+    from secplan.perception import epf_io
+
+    try:
+        shape, seconds = _filter_file(Path(src), Path(dst), window,
+                                      argparse.Namespace(**options), epf_io)
+    except InputError as exc:
+        return {"status": "error", "error": str(exc)}
+    return {"output": dst, "shape": list(shape), "seconds": seconds}
+
+
 def _filter_folder(jobs, window, args, epf_io) -> int:
     import sys
 
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from secplan.scaleout import Counts, Task, check_scheduler, results_path, run_batch
 
-    console = Console(stderr=True)
-    failures = 0
-    with Progress(
-        TextColumn("epf"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("{task.fields[name]}"),
-        TimeElapsedColumn(),
-        console=console,
-    ) as progress:
-        task = progress.add_task("epf", total=len(jobs), name="")
-        for src, dst in jobs:
-            progress.update(task, name=src.name)
-            try:
-                _filter_file(src, dst, window, args, epf_io)
-            except InputError as exc:  # report and go on with the other files
-                failures += 1
-                progress.console.print(
-                    f"secplan: error: {exc}", markup=False, highlight=False, soft_wrap=True
-                )
-            progress.advance(task)
-    done = len(jobs) - failures
+    check_scheduler(args.scheduler, args.jobs)
+    results = results_path(args.results, args.resume)
+    options = {k: getattr(args, k) for k in _TASK_OPTIONS}
+    tasks = [Task(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
+    scheduler, workers = args.scheduler, args.jobs
+    if scheduler == "local":
+        from secplan.scaleout import _cores
+
+        workers = min(workers or _cores(), len(tasks))
+        scheduler = "none" if workers <= 1 else scheduler
+    counts = Counts()
+    for rec in run_batch(tasks, scheduler=scheduler, jobs=workers, results=results,
+                         resume=args.resume, total=len(tasks), label="epf", counts=counts):
+        if rec["status"] != "ok":
+            print(f"secplan: error: {rec['error']}", file=sys.stderr)
+    done = counts.done + counts.skipped
     print(f"filtered {done} of {len(jobs)} files into {Path(args.output)}", file=sys.stdout)
-    return 2 if failures else 0
+    return 2 if counts.failed else 0
 
 
 def _filter_file(src: Path, dst: Path, window, args, epf_io) -> tuple[tuple[int, ...], float]:

@@ -34,6 +34,7 @@ import os
 import sys
 import time
 import uuid
+import warnings
 from collections.abc import Callable, Iterable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -279,6 +280,7 @@ class DaskExecutor:
                 for lg in quiet:
                     lg.setLevel(logging.ERROR)
                 try:
+                    warnings.filterwarnings("ignore", message="Port .* is already in use")
                     self.cluster = distributed.LocalCluster(
                         n_workers=n, threads_per_worker=1, processes=processes,
                         dashboard_address=":8787" if dashboard else None,

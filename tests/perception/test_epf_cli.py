@@ -101,12 +101,42 @@ def test_folder_with_progress_and_a_bad_file(tmp_path, noisy_png, capsys):
     np.save(folder / "b.npy", np.arange(30.0))
     (folder / "broken.png").write_bytes(b"not an image")
     (folder / "notes.txt").write_text("ignored")
-    rc = main(["epf", str(folder), "-o", str(tmp_path / "out"), "--window", "5"])
+    rc = main(["epf", str(folder), "-o", str(tmp_path / "out"), "--window", "5",
+               "--scheduler", "none"])
     captured = capsys.readouterr()
     assert rc == 2
     assert sorted(p.name for p in (tmp_path / "out").iterdir()) == ["a.png", "b.npy"]
     assert "broken.png: cannot decode this file as an image" in captured.err
     assert "filtered 2 of 3 files" in captured.out
+
+
+def test_folder_on_a_local_cluster_writes_the_same_files_and_resumes(tmp_path, noisy_png, capsys):
+    import json
+
+    path, _ = noisy_png
+    folder = tmp_path / "in"
+    folder.mkdir()
+    for k in range(3):
+        (folder / f"a{k}.png").write_bytes(path.read_bytes())
+    np.save(folder / "b.npy", np.arange(30.0))
+    (folder / "broken.png").write_bytes(b"not an image")
+    ref, out, res = tmp_path / "ref", tmp_path / "out", tmp_path / "r.jsonl"
+    assert main(["epf", str(folder), "-o", str(ref), "--window", "5", "--scheduler", "none"]) == 2
+    assert main(["epf", str(folder), "-o", str(out), "--window", "5", "--jobs", "2",
+                 "--results", str(res)]) == 2
+    assert "broken.png: cannot decode this file as an image" in capsys.readouterr().err
+    names = sorted(p.name for p in ref.iterdir())
+    assert names == sorted(p.name for p in out.iterdir()) and len(names) == 4
+    assert all((ref / n).read_bytes() == (out / n).read_bytes() for n in names)
+    recs = {r["task"]: r for r in map(json.loads, res.read_text().splitlines())}
+    assert recs["broken.png"]["status"] == "error" and recs["a0.png"]["status"] == "ok"
+    (out / "a1.png").unlink()
+    lines = res.read_text().splitlines()
+    res.write_text("\n".join(x for x in lines if '"a1.png"' not in x) + "\n")
+    assert main(["epf", str(folder), "-o", str(out), "--window", "5", "--scheduler", "none",
+                 "--resume", str(res)]) == 2  # broken.png is tried again, a1.png redone
+    assert "filtered 4 of 5 files" in capsys.readouterr().out
+    assert (out / "a1.png").read_bytes() == (ref / "a1.png").read_bytes()
 
 
 def test_output_never_replaces_the_input_unless_asked(noisy_png, capsys):
