@@ -31,6 +31,8 @@ examples:
   secplan geometry synth demo --seed 3 && secplan perceive demo -o demo/scene.yaml
   secplan perceive clouds/                 # NAME.ply / NAME.pcd per object, optional supports.txt
   secplan perceive scene.npz --radius 0.12 # one labelled cloud (points, labels[, names])
+  secplan perceive scenes/ -o perceived/ --jobs 2 --results perceive.jsonl
+                                           # every sub-folder a scene: perceived/NAME.yaml
 """
 
 
@@ -117,13 +119,18 @@ def register(subparsers, common) -> None:
         "and write a scene file the planner reads (YAML, with Enriched-SEC pose vectors).",
         epilog=PERCEIVE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("source", metavar="DIR", help="folder of NAME.ply/.pcd/.npy clouds, or a labelled .npz")
-    p.add_argument("-o", "--output", metavar="FILE", help="write the scene here (default: stdout)")
+    p.add_argument("source", metavar="DIR", help="folder of NAME.ply/.pcd/.npy clouds, or a labelled "
+                   ".npz; or a folder of such scene folders (then -o is an output folder)")
+    p.add_argument("-o", "--output", metavar="FILE", help="write the scene here (default: stdout); "
+                   "for a folder of scenes, the folder for NAME.yaml files")
     p.add_argument("--radius", type=_positive, default=0.10, metavar="M",
                    help="neighbourhood radius for pose vectors (default 0.10 m)")
     p.add_argument("--voxel", type=_non_negative, default=0.003, metavar="M",
                    help="voxel size for downsampling (default 0.003 m; 0 keeps all points)")
     p.add_argument("--method", choices=("hybrid", "displacement", "normals"), default="hybrid")
+    from secplan.scaleout import add_options
+
+    add_options(p)  # a folder of scene folders: one task per scene (docs/scale-out.md)
     p.set_defaults(func=_cmd_perceive)
 
 
@@ -243,9 +250,64 @@ def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float
                     method=method, progress=progress)
 
 
+def _scene_folders(src: Path) -> list[Path]:
+    """The sub-folders of ``src`` when it is a folder of scenes (no clouds of its own)."""
+    from .pointcloud_io import CLOUD_SUFFIXES
+
+    if not src.is_dir():
+        return []
+    entries = [f for f in src.iterdir() if not f.name.startswith(".")]
+    if any(f.is_file() and f.suffix.lower() in (*CLOUD_SUFFIXES, ".npz") for f in entries):
+        return []
+    return sorted(f for f in entries if f.is_dir())
+
+
+def perceive_task(src: str, dst: str, radius: float, voxel: float, method: str) -> dict:
+    """One scene folder of a batch, on a worker: perceive it and write ``dst``."""
+    from secplan.atomic import write_text
+
+    try:
+        result = perceive_directory(src, radius=radius, voxel=voxel, method=method)
+        write_text(dst, result.to_yaml())
+    except InputError as exc:
+        return {"status": "error", "error": str(exc)}
+    s = result.scene
+    return {"output": dst, "objects": len(s["objects"]), "relations": len(s["relations"]),
+            "warnings": [str(w) for w in result.warnings]}
+
+
+def _perceive_folders(args, folders: list[Path]) -> int:
+    from secplan.atomic import prepare_dir
+    from secplan.scaleout import Counts, Task, _cores, check_scheduler, results_path, run_batch
+
+    if not args.output:
+        raise InputError("-o: a folder of scene folders needs an output folder (-o OUT)")
+    check_scheduler(args.scheduler, args.jobs)
+    results = results_path(args.results, args.resume)
+    prepare_dir(args.output)
+    tasks = [Task(f.name, perceive_task, (str(f), str(Path(args.output) / f"{f.name}.yaml"),
+                                          args.radius, args.voxel, args.method)) for f in folders]
+    scheduler, jobs = args.scheduler, args.jobs
+    if scheduler == "local":
+        jobs = min(jobs or _cores(), len(tasks))
+        scheduler = "none" if jobs <= 1 else scheduler
+    counts = Counts()
+    for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
+                         resume=args.resume, total=len(tasks), label="perceive", counts=counts):
+        if rec["status"] != "ok":
+            print(f"secplan: error: {rec['error']}", file=sys.stderr)
+        for w in rec.get("warnings", []):
+            print(f"secplan: warning: {rec['task']}: {w}", file=sys.stderr)
+    print(f"perceived {counts.done + counts.skipped} of {len(tasks)} scenes into {args.output}")
+    return 2 if counts.failed else 0
+
+
 def _cmd_perceive(args) -> int:
     from secplan.atomic import check_writable, write_text
 
+    folders = _scene_folders(Path(args.source))
+    if folders:
+        return _perceive_folders(args, folders)
     if args.output:
         check_writable(args.output)  # a bad -o FILE fails before the clouds are read
     result = _with_progress(lambda cb: perceive_directory(

@@ -83,3 +83,29 @@ def test_nan_points_in_a_ply_are_reported(tmp_path, capsys):
     code = main(["geometry", "directions", str(tmp_path / "a.ply"), str(tmp_path / "b.ply")])
     err = capsys.readouterr().err
     assert code == 2 and ("NaN" in err or "no points" in err)
+
+
+def test_perceive_a_folder_of_scenes_on_a_local_cluster(scene_dir, tmp_path, capsys):
+    """Every sub-folder is a scene (a task): the same files as one perceive per scene, a
+    folder without clouds is that scene's error, the others are written."""
+    import shutil
+
+    scenes = tmp_path / "scenes"
+    shutil.copytree(scene_dir, scenes / "a")
+    assert main(["geometry", "synth", str(scenes / "b"), "--seed", "2", "--groups", "single"]) == 0
+    (scenes / "c").mkdir()
+    (scenes / "c" / "notes.txt").write_text("no clouds here")
+    single = tmp_path / "single"
+    single.mkdir()
+    for name in ("a", "b"):
+        assert main(["perceive", str(scenes / name), "-o", str(single / f"{name}.yaml")]) == 0
+    out, res = tmp_path / "out", tmp_path / "r.jsonl"
+    capsys.readouterr()
+    assert main(["perceive", str(scenes), "-o", str(out), "--jobs", "2", "--results", str(res)]) == 2
+    captured = capsys.readouterr()
+    assert "c: no point clouds" in captured.err and "perceived 2 of 3 scenes" in captured.out
+    assert sorted(p.name for p in out.iterdir()) == ["a.yaml", "b.yaml"]
+    for name in ("a", "b"):
+        assert (out / f"{name}.yaml").read_bytes() == (single / f"{name}.yaml").read_bytes()
+    recs = [json.loads(x) for x in res.read_text().splitlines()]
+    assert {r["task"]: r["status"] for r in recs} == {"a": "ok", "b": "ok", "c": "error"}
