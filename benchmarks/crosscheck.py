@@ -9,6 +9,7 @@ is reported as unable to read the domain. Writes the ``crosscheck`` section of
 docs/benchmarks.md.
 
     .venv/bin/python benchmarks/crosscheck.py --n 60 --seed 3 --max-objects 12 --jobs 2
+    .venv/bin/python benchmarks/crosscheck.py --n 300 --scheduler tcp://head:8786 --results r.jsonl
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ import sys
 import tempfile
 import time
 import tracemalloc
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -71,14 +71,25 @@ def main() -> int:
     ap.add_argument("--symk-max-objects", type=int, default=5)
     ap.add_argument("--timeout", type=float, default=60.0)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--scheduler", default="local",
+                    help="where problems run: local (a Dask cluster of --jobs processes), "
+                    "tcp://HOST:8786, or none (docs/scale-out.md)")
+    ap.add_argument("--results", metavar="FILE.jsonl", help="stream the rows to FILE as they finish")
     a = ap.parse_args()
-    from rich.progress import track
+    from secplan.scaleout import Task, run_batch
     from secplan.sec.generate import suite
 
     problems = suite(a.n, a.seed, a.max_objects)
-    work = [(name, g, a.symk_max_objects, a.timeout) for name, g in problems]
-    with ProcessPoolExecutor(max_workers=a.jobs) as pool:
-        rows = list(track(pool.map(measure, work), total=len(work), description="benchmark"))
+    tasks = [Task(name, measure, ((name, g, a.symk_max_objects, a.timeout),))
+             for name, g in problems]
+    order = {name: k for k, (name, _) in enumerate(problems)}
+    recs = list(run_batch(tasks, scheduler=a.scheduler, jobs=a.jobs, results=a.results,
+                          total=len(tasks), label="benchmark", dashboard=False))
+    bad = [r for r in recs if r["status"] != "ok"]
+    if bad:
+        print(f"{len(bad)} problems failed: {bad[0]['task']}: {bad[0]['error']}", file=sys.stderr)
+        return 1
+    rows = sorted(recs, key=lambda r: order[r["task"]])
     md = report(rows, a)
     print(md)
     from _report import machine_line, write_section

@@ -290,7 +290,7 @@ def _perceive_folders(args, folders: list[Path]) -> int:
     scheduler, jobs = args.scheduler, args.jobs
     if scheduler == "local":
         jobs = min(jobs or _cores(), len(tasks))
-        scheduler = "none" if jobs <= 1 else scheduler
+        scheduler = "none" if len(tasks) <= 1 else scheduler
     counts = Counts()
     for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
                          resume=args.resume, total=len(tasks), label="perceive", counts=counts):

@@ -195,7 +195,7 @@ def _filter_folder(jobs, window, args, epf_io) -> int:
         from secplan.scaleout import _cores
 
         workers = min(workers or _cores(), len(tasks))
-        scheduler = "none" if workers <= 1 else scheduler
+        scheduler = "none" if len(tasks) <= 1 else scheduler
     counts = Counts()
     for rec in run_batch(tasks, scheduler=scheduler, jobs=workers, results=results,
                          resume=args.resume, total=len(tasks), label="epf", counts=counts):

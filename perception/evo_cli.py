@@ -17,6 +17,7 @@ examples:
   secplan evo run /tmp/urban -o /tmp/urban/traj.txt --cloud /tmp/urban/cloud.ply
   secplan evo run /tmp/line -o /tmp/line/traj.txt --pixel-sigma 0.3 --derotate
   secplan evo run /tmp/line -o /tmp/line/lk.txt --no-refine    # frame-to-frame LK only
+  secplan evo run /tmp/urban /tmp/line -o trajs/ --jobs 2 --results evo.jsonl  # trajs/NAME.txt
   secplan evo run /tmp/urban -o /tmp/urban/fused.txt --map-heading fused   # map with the filter heading
   secplan evo eval /tmp/urban/traj.txt /tmp/urban/groundtruth.txt --json
 scenarios: urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed
@@ -48,8 +49,10 @@ def register(subparsers, common) -> None:
     r.set_defaults(func=_render)
 
     u = sub.add_parser("run", parents=[common], help="run EVO (+ IMU EKF) on a data set, write a TUM trajectory", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    u.add_argument("dataset", metavar="DIR")
-    u.add_argument("-o", "--output", required=True, metavar="TRAJ", help="TUM trajectory file to write")
+    u.add_argument("dataset", metavar="DIR", nargs="+", help="a data set folder; several: one "
+                   "task each on the scale-out layer (docs/scale-out.md)")
+    u.add_argument("-o", "--output", required=True, metavar="TRAJ", help="TUM trajectory file to "
+                   "write; with several DIRs a folder for NAME.txt files")
     u.add_argument("--no-imu", action="store_true", help="vision only (constant-velocity prediction)")
     u.add_argument("--cloud", metavar="PLY", help="also write the triangulated point cloud")
     u.add_argument("--epf", action="store_true", help="denoise every frame with the EPF first (needs the epf plugin)")
@@ -59,6 +62,9 @@ def register(subparsers, common) -> None:
     u.add_argument("--refine", action=argparse.BooleanOptionalAction, default=None, help="align each track with its first view, warped by the geometry, after LK (default: on; docs/evo.md)")
     u.add_argument("--json", action="store_true", help="print the run summary as JSON")
     u.add_argument("--quiet", action="store_true", help="no progress bar")
+    from secplan.scaleout import add_options
+
+    add_options(u)
     u.set_defaults(func=_run)
 
     e = sub.add_parser("eval", parents=[common], help="APE/RPE/final displacement of a trajectory against ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -104,19 +110,13 @@ def _run(args) -> int:
         opts["refine"] = args.refine
     if args.pixel_sigma is not None:
         opts["pixel_sigma"] = args.pixel_sigma
+    if len(args.dataset) > 1:
+        return _run_many(args, opts)
     pre = None
     if args.epf:
         pre = _epf_preprocess()
-    res = run(args.dataset, args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre, config=EvoConfig(**opts), map_heading=args.map_heading)
-    summary = {
-        "frames": len(res.times),
-        "degraded_frames": len(res.degraded),
-        "degraded": [{"frame": k, "reason": why} for k, why in res.degraded[:50]],
-        "fps": round(res.fps, 1),
-        "ms_per_stage": {k: round(1000 * float(v.mean()), 2) for k, v in res.timings.items()},
-        "points": len(res.cloud),
-        "trajectory": str(args.output),
-    }
+    res = run(args.dataset[0], args.output, use_imu=not args.no_imu, cloud=args.cloud, progress=not args.quiet and sys.stderr.isatty(), preprocess=pre, config=EvoConfig(**opts), map_heading=args.map_heading)
+    summary = _summary(res, args.output)
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
@@ -126,6 +126,83 @@ def _run(args) -> int:
         if res.degraded:
             print(f"warning: {len(res.degraded)} degraded frames (IMU carried the pose), first: frame {res.degraded[0][0]}: {res.degraded[0][1]}", file=sys.stderr)
     return 0
+
+
+def _summary(res, trajectory) -> dict:
+    return {
+        "frames": len(res.times),
+        "degraded_frames": len(res.degraded),
+        "degraded": [{"frame": k, "reason": why} for k, why in res.degraded[:50]],
+        "fps": round(res.fps, 1),
+        "ms_per_stage": {k: round(1000 * float(v.mean()), 2) for k, v in res.timings.items()},
+        "points": len(res.cloud),
+        "trajectory": str(trajectory),
+    }
+
+
+def evo_task(dataset: str, out: str, cloud: str | None, use_imu: bool, epf: bool, opts: dict,
+             map_heading: str) -> dict:
+    """One recording of a batch, on a worker: run EVO, write its trajectory, return the
+    summary ``evo run --json`` prints; bad input is this recording's error record."""
+    from secplan.errors import InputError
+
+    from .evo import run
+    from .evo_odometry import EvoConfig
+
+    try:
+        res = run(dataset, out, use_imu=use_imu, cloud=cloud, progress=False,
+                  preprocess=_epf_preprocess() if epf else None, config=EvoConfig(**opts),
+                  map_heading=map_heading)
+    except InputError as exc:
+        return {"status": "error", "error": f"{dataset}: {exc}" if dataset not in str(exc) else str(exc)}
+    return _summary(res, out)
+
+
+def _run_many(args, opts: dict) -> int:
+    """Several recordings: one task each; OUT/NAME.txt (and CLOUD/NAME.ply)."""
+    from pathlib import Path
+
+    from secplan.atomic import prepare_dir
+    from secplan.errors import InputError
+    from secplan.scaleout import Counts, Task, _cores, check_scheduler, results_path, run_batch
+
+    from .evo_odometry import EvoConfig
+
+    EvoConfig(**opts)
+    check_scheduler(args.scheduler, args.jobs)
+    results = results_path(args.results, args.resume)
+    names = [Path(d).name for d in args.dataset]
+    if len(set(names)) != len(names):
+        raise InputError("DIR: two data sets with the same folder name; their outputs would collide")
+    if args.epf:
+        _epf_preprocess()  # the plugin is there, or a one-line error now
+    prepare_dir(args.output)
+    if args.cloud:
+        prepare_dir(args.cloud)
+    tasks = [Task(n, evo_task, (d, str(Path(args.output) / f"{n}.txt"),
+                                str(Path(args.cloud) / f"{n}.ply") if args.cloud else None,
+                                not args.no_imu, args.epf, opts, args.map_heading))
+             for d, n in zip(args.dataset, names)]
+    scheduler, jobs = args.scheduler, args.jobs
+    if scheduler == "local":
+        jobs = min(jobs or _cores(), len(tasks))
+        scheduler = "none" if len(tasks) <= 1 else scheduler
+    counts = Counts()
+    summaries = {}
+    for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
+                         resume=args.resume, total=len(tasks), label="evo",
+                         progress=not args.quiet, counts=counts):
+        if rec["status"] != "ok":
+            print(f"secplan: error: {rec['error']}", file=sys.stderr)
+        else:
+            summaries[rec["task"]] = {k: v for k, v in rec.items() if k not in ("task", "status")}
+    if args.json:
+        print(json.dumps(summaries, indent=2))
+    else:
+        for name, sm in summaries.items():
+            print(f"{name}: {sm['frames']} frames, {sm['fps']} frames/s, {sm['points']} points -> {sm['trajectory']}")
+        print(f"ran {counts.done + counts.skipped} of {len(tasks)} data sets into {args.output}")
+    return 2 if counts.failed else 0
 
 
 def _epf_preprocess():

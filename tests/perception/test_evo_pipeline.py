@@ -321,3 +321,23 @@ def test_tracks_that_jump_are_outliers_and_do_not_move_the_pose(line_set):
             break
     else:
         pytest.fail("frame 12 not reached")
+
+
+def test_cli_runs_several_recordings_on_a_local_cluster(line_set, tmp_path, capsys):
+    """Several DIRs: one task each; the trajectories of single runs, a missing data set is
+    its own error and the others finish."""
+    a = copy_set(line_set, tmp_path / "in" / "a")
+    b = copy_set(line_set, tmp_path / "in" / "b")
+    single = tmp_path / "single.txt"
+    assert main(["evo", "run", str(a), "-o", str(single), "--quiet"]) == 0
+    out, res = tmp_path / "out", tmp_path / "r.jsonl"
+    capsys.readouterr()
+    rc = main(["evo", "run", str(a), str(b), str(tmp_path / "in" / "missing"), "-o", str(out),
+               "--quiet", "--json", "--jobs", "2", "--results", str(res)])
+    captured = capsys.readouterr()
+    assert rc == 2 and "missing" in captured.err
+    summary = json.loads(captured.out)
+    assert set(summary) == {"a", "b"} and summary["a"]["frames"] == FRAMES
+    assert (out / "a.txt").read_text() == single.read_text() == (out / "b.txt").read_text()
+    recs = {r["task"]: r["status"] for r in map(json.loads, res.read_text().splitlines())}
+    assert recs == {"a": "ok", "b": "ok", "missing": "error"}
