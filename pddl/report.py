@@ -30,6 +30,10 @@ def load(path: str) -> list[CaseResult]:
     recs = read_results(path)
     if not recs:
         raise InputError("holds no finished problem", where=path)
+    for r in recs.values():
+        if r["status"] == "ok" and not isinstance(r.get("native"), dict):
+            raise InputError(f"task {r['task']!r} is not a crosscheck record (no 'native'); "
+                             "report reads the --results of 'secplan crosscheck'", where=path)
     ordered = sorted(recs.values(), key=lambda r: (r.get("index", 0), str(r["task"])))
     return [to_result(r) for r in ordered]
 

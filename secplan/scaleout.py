@@ -329,9 +329,10 @@ class DaskExecutor:
             task = pending.pop(fut)
             if fut.status == "finished":
                 out = fut.result()
+            elif fut.status == "cancelled":
+                out = {"status": "error", "error": "cancelled by the scheduler"}
             else:
-                exc = fut.exception()
-                out = {"status": "error", "error": _reason(exc)}
+                out = {"status": "error", "error": _reason(fut.exception())}
             fut.release()
             yield _record(task, out)
             submit_next()

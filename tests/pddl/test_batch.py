@@ -147,9 +147,12 @@ def test_report_agreement_counts_what_both_planners_decided(in_process):
 def test_report_of_a_damaged_file_is_exit_2(tmp_path, capsys):
     bad = tmp_path / "r.jsonl"
     bad.write_text("garbage\n")
-    assert main(["report", str(bad)]) == 2
+    assert main(["report", str(bad), "--html", str(tmp_path / "x.html")]) == 2
     assert capsys.readouterr().err.startswith("secplan: error:")
     assert not Path(tmp_path / "x.html").exists()
+    bad.write_text('{"task": "a.png", "status": "ok", "output": "x.png"}\n')  # epf's results
+    assert main(["report", str(bad)]) == 2
+    assert "is not a crosscheck record" in capsys.readouterr().err
 
 
 def test_a_suite_written_by_dask_workers_is_the_same_bytes(tmp_path, monkeypatch):
