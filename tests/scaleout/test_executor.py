@@ -10,6 +10,8 @@ import sys
 
 import psutil
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 import scaleout_tasks as tasks
 
 from secplan.errors import InputError
@@ -129,3 +131,28 @@ def test_bad_scheduler_is_one_line(capsys, value, message):
 
     assert main(["crosscheck", "--suite", "x", "--scheduler", value]) == 2
     assert capsys.readouterr().err.startswith(f"secplan: error: {message}")
+
+_values = st.recursive(st.none() | st.booleans() | st.integers() | st.text(max_size=8),
+                       lambda c: st.lists(c, max_size=3) | st.dictionaries(st.text(max_size=4), c, max_size=3),
+                       max_leaves=6)
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(values=st.lists(_values, min_size=1, max_size=6), cut=st.floats(0, 1))
+def test_a_file_cut_anywhere_reads_as_its_complete_lines_and_appends_cleanly(tmp_path, values, cut):
+    """Whatever byte a crash stops the file at, the reader sees exactly the records whose
+    line was complete, and a resumed writer's next record is read back after them."""
+    out = tmp_path / "r.jsonl"
+    out.unlink(missing_ok=True)
+    with ResultsWriter(out) as w:
+        for k, v in enumerate(values):
+            w.write({"task": f"t{k}", "status": "ok", "v": v})
+    data = out.read_bytes()
+    n = int(cut * len(data))
+    out.write_bytes(data[:n])
+    complete = data[:n].count(b"\n")
+    assert [r["task"] for r in iter_results(out)] == [f"t{k}" for k in range(complete)]
+    assert [r["v"] for r in iter_results(out)] == values[:complete]
+    with ResultsWriter(out) as w:
+        w.write({"task": "next", "status": "ok"})
+    assert [r["task"] for r in iter_results(out)] == [f"t{k}" for k in range(complete)] + ["next"]
