@@ -182,9 +182,13 @@ def report(res: dict, a) -> str:
               f"--max-objects {b['max_objects']}`, then `crosscheck --suite --planners none "
               f"--jobs {b['jobs']} --results`): generated in {b['generate_s']:.0f} s, run in "
               f"{b['run_s']:.0f} s wall ({b['cpu_s']:.0f} s of CPU in the driver and workers), "
-              f"{b['results']:,} results, verdicts {b['verdicts']}, exit {b['exit']}. "
+              f"{b['results']:,} results, verdicts {b['verdicts']}, exit {b['exit']}"
+              + ("" if b["results"] >= b["problems"] else
+                 f" - **stopped after {b['results']:,} of {b['problems']:,} problems** "
+                 f"({b['results'] / max(b['run_s'], 1e-9) * 60:.0f} problems a minute at that load)")
+              + ". "
               f"Target: generate + run < 600 s "
-              f"({'met' if b['generate_s'] + b['run_s'] < 600 else 'missed'}).", "",
+              f"({'met' if b['generate_s'] + b['run_s'] < 600 and b['results'] == b['problems'] else 'missed'}).", "",
               "| problems done | seconds | driver RSS MiB | largest worker RSS MiB |",
               "|---|---|---|---|"]
     for r in b["memory"]:
@@ -223,7 +227,7 @@ def main() -> int:
         print(f"speedup {res['speedup']['speedup']:.2f}x", file=sys.stderr)
         res["overhead"] = overhead(refs, a.overhead_tasks)
         print(f"overhead {res['overhead']['dask_minus_none_median_ms']:.1f} ms", file=sys.stderr)
-        marks = sorted({max(1, a.big * k // 10) for k in (1, 2, 5, 8, 10)})
+        marks = sorted({max(1, a.big * k // 10) for k in range(1, 11)})
         res["big"] = big_suite(a.big, a.seed, a.big_max_objects, 2, tmp, marks)
     res["load_after"] = " ".join(f"{x:.1f}" for x in os.getloadavg())
     md = report(res, a)
