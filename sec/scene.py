@@ -18,7 +18,7 @@ YAML parser knows it).
 from __future__ import annotations
 
 import re
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -78,17 +78,43 @@ class Scene:
         return describe(self.world, self.state)
 
 
-def describe(world: World, state: State) -> dict[str, list]:
-    """Derived on/beside relations and absent objects of a state, by name, sorted."""
+def derived_relations(world: World, state: State) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
+    """The one derivation of ``on`` and ``beside`` from touching relations and levels.
+
+    ``on`` holds ``(i, j)`` where ``i`` touches ``j`` one level lower (``i`` rests on ``j``);
+    ``beside`` holds ``(i, j)``, ``i < j``, where the two touch on the same level. The scene
+    file writer, :func:`describe` and the SEM graph (:func:`secplan.sec.sem.to_graph`) all read
+    their relations from here.
+    """
     an = Analysis(state, world.supports)
-    names = world.all_names(state)
     on, beside = [], []
     for i in range(len(state.adj)):
-        for j in bits(an.rests_on(i)):
-            on.append([names[i], names[j]])
-        for j in bits(an.beside(i)):
-            if i < j and not (world.is_support(i) or world.is_support(j)):
-                beside.append([names[i], names[j]])
+        on.extend((i, j) for j in bits(an.rests_on(i)))
+        beside.extend((i, j) for j in bits(an.beside(i)) if i < j)
+    return on, beside
+
+
+def floating(names: Sequence[str], supports: Iterable[str], pairs: Iterable[tuple[str, str]]
+             ) -> list[str]:
+    """Objects that no chain of touching pairs links to a support ("nothing floats").
+
+    The scene loader refuses such scenes; perception (:func:`secplan.geometry.perceive`) only
+    warns, since a cloud may have missed a contact.
+    """
+    index = {n: i for i, n in enumerate(names)}
+    state = make_state(len(names), [(index[a], index[b]) for a, b in pairs])
+    an = Analysis(state, sum(1 << index[s] for s in supports))
+    return [names[i] for i in range(len(names)) if an.level[i] < 0]
+
+
+def describe(world: World, state: State) -> dict[str, list]:
+    """Derived on/beside relations and absent objects of a state, by name, sorted
+    (``beside`` between two supports is left out: it says nothing about an object)."""
+    names = world.all_names(state)
+    on_pairs, beside_pairs = derived_relations(world, state)
+    on = [[names[i], names[j]] for i, j in on_pairs]
+    beside = [[names[i], names[j]] for i, j in beside_pairs
+              if not (world.is_support(i) or world.is_support(j))]
     absent = [names[i] for i in bits(state.absent)]
     return {"on": sorted(on), "beside": sorted(beside), "absent": sorted(absent)}
 
@@ -162,7 +188,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     if unknown:
         bad = sorted(unknown)[0]
         raise InputError(f"unknown field {bad!r}" + suggest(bad, sorted(KNOWN_FIELDS)),
-                         where=yamlio.line_of(source, f"{bad}:"))
+                         where=source)
     raw_objects = _need_list(data, "objects", source)
     if not raw_objects:
         raise InputError("'objects' must list at least one object", where=source)
@@ -188,22 +214,22 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
         name = _check_name(name, source, fld)
         if name not in index:
             raise InputError(f"{fld}: unknown object {name!r}" + suggest(name, names),
-                             where=yamlio.line_of(source, name))
+                             where=source)
         return index[name]
 
     supports_list = _need_list(data, "supports", source)
     if not supports_list:
         raise InputError("'supports' must name at least one support (e.g. [table])", where=source)
     supports = 0
-    for s in supports_list:
-        supports |= 1 << idx(s, "supports")
+    for k, s in enumerate(supports_list):
+        supports |= 1 << idx(s, f"supports[{k}]")
 
     kinds_map = data.get("kinds") or {}
     if not isinstance(kinds_map, dict):
         raise InputError("'kinds' must map object names to kinds", where=source)
     kinds = list(names)
     for name, kind in kinds_map.items():
-        i = idx(name, "kinds")
+        i = idx(name, f"kinds.{name}")
         if not isinstance(kind, str) or not kind:
             raise InputError(f"kinds: kind of {name!r} must be a non-empty string", where=source)
         kinds[i] = kind
@@ -212,18 +238,18 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     absent = 0
     inside: list[tuple[int, int]] = []
     for holder, content in contains.items():
-        h = idx(holder, "contains")
+        h = idx(holder, f"contains.{holder}")
         for c in content if isinstance(content, list) else [content]:
-            ci = idx(c, "contains")
+            ci = idx(c, f"contains.{holder}")
             if ci == h:
                 raise InputError(f"contains: {holder!r} cannot contain itself", where=source)
             absent |= 1 << ci
             inside.append((ci, h))
-    for a in _need_list(data, "absent", source):
-        absent |= 1 << idx(a, "absent")
+    for k, a in enumerate(_need_list(data, "absent", source)):
+        absent |= 1 << idx(a, f"absent[{k}]")
 
     pairs: list[tuple[int, int]] = []
-    explicit: list[tuple[str, int, int, str]] = []  # (word, a, b, text)
+    explicit: list[tuple[str, int, int, str]] = []  # (word, a, b, field path)
     if "sem" in data and "relations" in data:
         raise InputError("give either 'sem' or 'relations', not both", where=source)
     if "sem" in data:
@@ -234,47 +260,46 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
             if not isinstance(text, str):
                 raise InputError(f"{fld}: expected a string like 'cup on table', got {text!r}"
                                  " (quote relations: YAML reads a bare 'on' as true)",
-                                 where=yamlio.line_of(source, "relations"))
+                                 where=source)
             m = RELATION_RE.match(text)
             if not m:
                 raise InputError(f"{fld}: cannot read {text!r}; write 'A on B', 'A beside B' or "
-                                 "'A touches B'", where=yamlio.line_of(source, text))
+                                 "'A touches B'", where=source)
             a, word, b = m.group(1), m.group(2), m.group(3)
             ia, ib = idx(a, fld), idx(b, fld)
             if ia == ib:
                 raise InputError(f"{fld}: {a!r} cannot {'rest on' if word == 'on' else 'touch'} itself",
-                                 where=yamlio.line_of(source, text))
+                                 where=source)
             for i in (ia, ib):
                 if absent >> i & 1:
                     raise InputError(f"{fld}: {names[i]!r} is absent and cannot touch anything",
-                                     where=yamlio.line_of(source, text))
+                                     where=source)
             if word == "on" and supports >> ia & 1:
                 raise InputError(f"{fld}: support {a!r} cannot rest on another object",
-                                 where=yamlio.line_of(source, text))
+                                 where=source)
             pairs.append((ia, ib))
             if word in ("on", "beside", "next_to"):
-                explicit.append(("on" if word == "on" else "beside", ia, ib, text))
+                explicit.append(("on" if word == "on" else "beside", ia, ib, fld))
     state = make_state(n, sorted(set(tuple(sorted(p)) for p in pairs)), absent, inside)
     world = World(tuple(names), tuple(kinds), supports)
     an = Analysis(state, supports)
-    floating = [names[i] for i in bits(an.present) if an.level[i] < 0]
-    if floating:
+    loose = [names[i] for i in bits(an.present) if an.level[i] < 0]
+    if loose:
         raise InputError(
-            f"{', '.join(floating)} touch(es) no support, directly or through other objects; "
+            f"{', '.join(loose)} touch(es) no support, directly or through other objects; "
             "every present object must rest on something (add e.g. 'X on table')", where=source)
-    for word, a, b, text in explicit:
+    for word, a, b, fld in explicit:
         la, lb = an.level[a], an.level[b]
+        text = f"{names[a]} {word} {names[b]}"
         if word == "on" and la != lb + 1:
             raise InputError(
-                f"relation {text!r} contradicts the scene: {names[a]} is at level {la} and "
+                f"{fld}: {text!r} contradicts the scene: {names[a]} is at level {la} and "
                 f"{names[b]} at level {lb} (levels count touching steps from the supports; "
-                "an object rests on a neighbour one level lower)",
-                where=yamlio.line_of(source, text))
+                "an object rests on a neighbour one level lower)", where=source)
         if word == "beside" and la != lb:
             raise InputError(
-                f"relation {text!r} contradicts the scene: {names[a]} is at level {la} and "
-                f"{names[b]} at level {lb}; objects side by side share a level",
-                where=yamlio.line_of(source, text))
+                f"{fld}: {text!r} contradicts the scene: {names[a]} is at level {la} and "
+                f"{names[b]} at level {lb}; objects side by side share a level", where=source)
     goal = data.get("goal")
     if goal is not None and not isinstance(goal, (str, list)):
         raise InputError("'goal' must be a string like 'put_on_top(a, b)' or 'on(a, b)', or a "
@@ -368,15 +393,9 @@ def scene_to_dict(scene: Scene, state: State | None = None) -> dict[str, Any]:
     st = state or scene.state
     world = scene.world
     names = world.all_names(st)
-    an = Analysis(st, world.supports)
-    rel = []
-    for i in range(len(st.adj)):
-        for j in bits(an.rests_on(i)):
-            rel.append(f"{names[i]} on {names[j]}")
-    for i in range(len(st.adj)):
-        for j in bits(an.beside(i)):
-            if i < j:
-                rel.append(f"{names[i]} beside {names[j]}")
+    on, beside = derived_relations(world, st)
+    rel = [f"{names[i]} on {names[j]}" for i, j in on]
+    rel += [f"{names[i]} beside {names[j]}" for i, j in beside]
     hidden = dict(st.inside)
     out: dict[str, Any] = {"objects": names, "supports": [names[i] for i in bits(world.supports)],
                            "relations": rel}

@@ -17,10 +17,11 @@ import argparse
 import importlib
 import re
 import sys
+import warnings
 from collections.abc import Callable, Sequence
 from importlib import metadata
 
-from secplan.errors import InputError
+from secplan.errors import InputError, MissingExtraError
 
 CORE_COMMANDS = (
     "secplan.cli.plan_cmd",
@@ -45,8 +46,22 @@ _EXTRA_OF_MODULE = {
     "ruckig": "robot",
     "movement_primitives": "robot",
     "matplotlib": "render",
+    "dask": "scale",
+    "distributed": "scale",
     "scipy": "geometry",
+    "numpy": "geometry",
 }
+#: modules that several extras bring; the command's own package names the extra to install
+_SHARED_MODULES = {"numpy", "scipy"}
+_EXTRAS = {"pddl", "geometry", "perception", "robot"}
+
+
+def _missing_extra(module: str, func: Callable) -> str | None:
+    """Which extra to install for a missing module, or None where no extra brings it."""
+    package = getattr(func, "__module__", "").split(".")
+    if module in _SHARED_MODULES and len(package) > 1 and package[1] in _EXTRAS:
+        return package[1]
+    return _EXTRA_OF_MODULE.get(module)
 
 EPILOG = """\
 examples:
@@ -107,11 +122,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _plugin_entry_points() -> list[metadata.EntryPoint]:
-    try:
-        eps = metadata.entry_points(group="secplan.cli")
-    except TypeError:  # Python < 3.10 API
-        eps = metadata.entry_points().get("secplan.cli", [])  # type: ignore[attr-defined]
-    return sorted(eps, key=lambda e: e.name)
+    return sorted(metadata.entry_points(group="secplan.cli"), key=lambda e: e.name)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -125,21 +136,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return int(func(args) or 0)
+        with warnings.catch_warnings():
+            warnings.simplefilter("default", DeprecationWarning)
+            warnings.showwarning = _show_warning
+            return int(func(args) or 0)
     except InputError as exc:
         print(f"secplan: error: {cli_message(str(exc), args)}", file=sys.stderr)
         return exc.exit_code
     except ModuleNotFoundError as exc:
         top = (exc.name or "").split(".")[0]
-        extra = _EXTRA_OF_MODULE.get(top)
+        extra = _missing_extra(top, func)
         if extra is None:
             raise
-        print(
-            f"secplan: error: this command needs the '{extra}' extra (missing module {top!r}); "
-            f"install it with: pip install 'secplan[{extra}]'",
-            file=sys.stderr,
-        )
-        return 2
+        missing = MissingExtraError(extra, top)
+        print(f"secplan: error: {missing}", file=sys.stderr)
+        return missing.exit_code
     except KeyboardInterrupt:
         print("secplan: interrupted", file=sys.stderr)
         return 130
@@ -153,6 +164,17 @@ def main(argv: Sequence[str] | None = None) -> int:
         reason = (exc.strerror or type(exc).__name__).lower()
         print(f"secplan: error: {exc.filename}: cannot read or write: {reason}", file=sys.stderr)
         return 2
+
+
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    """Warnings as one line on stderr (``secplan: warning: ...``), without the source line:
+    a deprecated role name (docs/semantics.md, "Roles") is a message for the user; other
+    libraries' deprecations are not."""
+    from secplan.sec.ontology import DeprecatedRoleWarning
+
+    if issubclass(category, DeprecationWarning) and not issubclass(category, DeprecatedRoleWarning):
+        return
+    print(f"secplan: warning: {message}", file=sys.stderr)
 
 
 #: library argument names (as the Python API raises them: ``goal: ...``) -> CLI flag
@@ -184,9 +206,13 @@ def cli_message(message: str, args: argparse.Namespace) -> str:
     if getattr(args, dest, None) is None:
         scene = getattr(args, "scene", None)
         if dest == "goal" and isinstance(scene, str):  # the scene file's own goal: field
-            from secplan.sec.yamlio import line_of
+            from secplan.sec.yamlio import load_file_with_marks
 
-            return f"{line_of(scene, 'goal:')}: {message}"
+            try:
+                where = load_file_with_marks(scene)[1].value(("goal",))
+            except InputError:
+                where = scene
+            return f"{where}: {message}"
         return message
     return flag + message[m.end():]
 
