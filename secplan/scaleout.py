@@ -312,6 +312,7 @@ class DaskExecutor:
         it = iter(tasks)
         pending: dict[Any, Task] = {}
         done = as_completed()
+        refetched: dict[str, int] = {}
 
         def submit_next() -> bool:
             for task in it:
@@ -328,7 +329,21 @@ class DaskExecutor:
         for fut in done:
             task = pending.pop(fut)
             if fut.status == "finished":
-                out = fut.result()
+                try:
+                    out = fut.result()
+                except Exception:  # noqa: BLE001 - the result was lost with a dead worker
+                    # the task had finished; the worker holding its result died before the
+                    # driver fetched it: run it again as a new task (its own retries)
+                    if refetched.get(task.key, 0) < ALLOWED_FAILURES:
+                        refetched[task.key] = refetched.get(task.key, 0) + 1
+                        fut.release()
+                        again = self.client.submit(_call, task.fn, task.args, pure=False,
+                                                   key=f"secplan-{batch}-{uuid.uuid4().hex[:12]}")
+                        pending[again] = task
+                        done.add(again)
+                        continue
+                    out = {"status": "error", "error": "the result was lost with its worker "
+                           f"{ALLOWED_FAILURES + 1} times"}
             elif fut.status == "cancelled":
                 out = {"status": "error", "error": "cancelled by the scheduler"}
             else:
