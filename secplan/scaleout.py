@@ -353,6 +353,12 @@ class DaskExecutor:
             submit_next()
 
     def close(self) -> None:
+        import logging
+
+        # a shutdown (Ctrl-C above all) makes tornado and distributed log tracebacks of
+        # callbacks cut short; the results are on disk by then, so they say nothing useful
+        for name in ("tornado", "tornado.application", "distributed", "asyncio"):
+            logging.getLogger(name).setLevel(logging.CRITICAL)
         try:
             self.client.close()
         finally:
