@@ -48,6 +48,8 @@ _EXTRA_OF_MODULE = {
     "ruckig": "robot",
     "movement_primitives": "robot",
     "matplotlib": "render",
+    "dask": "scale",
+    "distributed": "scale",
     "scipy": "geometry",
     "numpy": "geometry",
 }
