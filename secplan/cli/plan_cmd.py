@@ -12,6 +12,7 @@ from secplan.cli.common import (
     ontology_from,
 )
 from secplan.errors import InputError
+from secplan.pddl.symbolic import LAYERS, PLANNERS
 from secplan.sec.planner import SEARCH_HELP, SEARCHES
 from secplan.sec.search import DEFAULT_LIMITS
 
@@ -26,6 +27,14 @@ examples:
   secplan plan examples/board_onto_plate.yaml --goal "on(cutting_board, plate), on(red_apple, table)"
   secplan plan examples/cut_cucumber.yaml --goal "cut(cucumber, knife); put_on_top(cucumber_piece1, plate)"
   secplan plan examples/kitchen_tray.yaml --search anytime --timeout 10   # 20 objects
+  secplan plan examples/cut_cucumber.yaml --knowledge --layer symbolic --json
+  secplan plan examples/fruit_salad.yaml --knowledge --recipe prepare_dinner
+  secplan plan examples/fruit_salad.yaml --knowledge --recipe "make_fruit_salad(apple)" \
+      --layer symbolic --symbolic-planner pyperplan
+
+layers (docs/symbolic.md): 'merged' (default) folds the knowledge rules into the SEC search;
+'symbolic' first plans over kinds and relations with a unified-planning engine, whose
+steps become the SEC planner's targets (thesis Fig. 3.22).
 
 goals: a target action ACTION(OBJ, ...) - the plan ends with it; relations the final scene
 must hold - on(x, y), beside(x, y), touching(x, y), inside(x, y), absent(x), each may be
@@ -50,6 +59,17 @@ def register(sub, common) -> None:
                    "'on(cutting_board, plate), not touching(cup, box)', or stages separated by "
                    "';' (default: the scene's goal: line)")
     add_knowledge_option(p)
+    p.add_argument("--recipe", metavar="R",
+                   help="plan a recipe instead of --goal: NAME or NAME(ARG, ...) from --recipes")
+    p.add_argument("--recipes", metavar="FILE",
+                   help="recipe file (default: the shipped ontology/recipes.yaml)")
+    p.add_argument("--layer", choices=LAYERS, default="merged",
+                   help="merged: knowledge rules as extra preconditions of the SEC search "
+                   "(default, measured faster: docs/symbolic.md); symbolic: a symbolic plan "
+                   "first, its steps the SEC planner's targets")
+    p.add_argument("--symbolic-planner", choices=PLANNERS, default="fast-downward",
+                   help="with --layer symbolic: the unified-planning engine (fast-downward, "
+                   "default; pyperplan) or secplan's own breadth-first search (native)")
     p.add_argument("--max-depth", type=int, default=DEFAULT_LIMITS.max_depth, metavar="N",
                    help=f"most actions in a plan, the target included (default "
                    f"{DEFAULT_LIMITS.max_depth})")
@@ -99,7 +119,16 @@ def run(args: argparse.Namespace) -> int:
     scene = load_scene(args.scene)
     if args.goal is not None and not args.goal.strip():
         raise InputError("--goal: empty goal; write e.g. 'put_on_top(cutting_board, plate)'")
-    goal = args.goal or scene.goal
+    if args.recipe is not None and args.goal is not None:
+        raise InputError("--recipe: give either --goal or --recipe, not both")
+    if args.recipes is not None and args.recipe is None:
+        raise InputError("--recipes: names a recipe file for --recipe; give --recipe too")
+    if args.recipe is not None:
+        from secplan.pddl.recipes import load_recipes, recipe_goal
+
+        goal = recipe_goal(load_recipes(args.recipes, ontology=onto), args.recipe, scene)
+    else:
+        goal = args.goal or scene.goal
     if not goal:
         raise InputError(f"{args.scene}: no --goal given and the scene has no goal: line")
     progress, stop = _progress(args)
@@ -108,14 +137,41 @@ def run(args: argparse.Namespace) -> int:
         def on_plan(found) -> None:
             print(f"  found a plan of {len(found.plan)} action(s) after "
                   f"{found.seconds:.2f} s", flush=True)
+    options = dict(max_depth=args.max_depth, max_nodes=args.max_nodes, timeout=args.timeout,
+                   search=args.search, weight=args.weight, all_solutions=args.all_solutions,
+                   max_solutions=args.max_solutions, progress=progress, on_plan=on_plan)
+    symbolic = None
     try:
-        result = plan(scene, goal, onto, knowledge=kn, max_depth=args.max_depth,
-                      max_nodes=args.max_nodes, timeout=args.timeout, search=args.search,
-                      weight=args.weight, all_solutions=args.all_solutions,
-                      max_solutions=args.max_solutions, progress=progress, on_plan=on_plan)
+        if args.layer == "symbolic":
+            from secplan.pddl.symbolic import plan_symbolic
+            from secplan.sec.goal import parse_goal_spec
+            from secplan.sec.state import bits
+
+            supports = {scene.world.names[i] for i in bits(scene.world.supports)}
+            field = "--goal" if args.goal is not None else ("--recipe" if args.recipe else "goal")
+            parsed = parse_goal_spec(goal, onto, scene.names, supports, field=field)
+            symbolic = plan_symbolic(scene, parsed, onto, knowledge=kn,
+                                     planner=args.symbolic_planner, **options)
+            result = symbolic.sec
+        else:
+            result = plan(scene, goal, onto, knowledge=kn, **options)
     finally:
         stop()
     import sys
+
+    if symbolic is not None and result is None:  # no symbolic plan
+        sp = symbolic.symbolic
+        if args.json:
+            emit_json({"status": "unsolvable" if sp.status == "unsolvable" else "limit",
+                       "goal": goal, "layer": "symbolic", "symbolic": symbolic.to_json(),
+                       "plan": []})
+        else:
+            why = ("no symbolic plan reaches it" if sp.status == "unsolvable"
+                   else f"the symbolic planner stopped ({sp.reason})")
+            print(f"no plan for {goal}: {why}" + (f" - {sp.reason}" if sp.reason and
+                                                  sp.status == "unsolvable" else "")
+                  + f" ({sp.planner}, {sp.seconds * 1000:.1f} ms)")
+        return 1
 
     rendered = None
     if args.render and result.solved:
@@ -126,8 +182,15 @@ def run(args: argparse.Namespace) -> int:
     elif args.render:
         rendered = f"no plan to draw: {args.render} not written"
     if args.json:
-        emit_json(result.to_json())
+        data = result.to_json()
+        data["layer"] = args.layer
+        data["symbolic"] = symbolic.to_json() if symbolic is not None else None
+        emit_json(data)
     else:
+        if symbolic is not None:
+            sp = symbolic.symbolic
+            print(f"symbolic plan ({sp.planner}, {sp.seconds * 1000:.1f} ms): "
+                  + " ; ".join(sp.labels()))
         _print(result, scene)
     if rendered:
         print(rendered, file=sys.stderr if args.json else sys.stdout)
