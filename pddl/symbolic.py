@@ -13,8 +13,8 @@ planner, which fills in the rearrangements. Here:
    ``OneshotPlanner`` solves it (``fast-downward`` by default, ``pyperplan`` too).
    :func:`solve_native` is secplan's own breadth-first search on the same schemas (grounded
    here), for speed: it gives optimal symbolic plans in-process.
-3. :func:`to_sec_goal`: each ``place(x, from, to)`` step becomes the relation stage
-   ``on(x, to)``, each stage step the stage itself; the result is the goal sequence the SEC
+3. :func:`to_sec_goal`: each ``place(x, from, to)`` step becomes the target
+   ``put_on_top(x, to)``, each stage step the stage itself; the result is the goal sequence the SEC
    planner plans (:func:`plan_symbolic`).
 
 Schemas (``?`` marks a parameter):
@@ -449,26 +449,42 @@ def check_plan(task: SymbolicTask, steps: Sequence[SymStep]) -> bool:
 # ------------------------------------------------------------------------------ SEC goal
 
 
-def to_sec_goal(task: SymbolicTask, steps: Sequence[SymStep]) -> AnyGoal:
-    """The SEC planner's goal: ``place(x, _, to)`` -> relation stage ``on(x, to)`` (places in
-    a row of different objects share one stage), a stage step -> the goal's stage."""
+PLACE_ACTION = "put_on_top"  # the thesis's "pick and place": what a place step asks for
+
+
+def to_sec_goal(task: SymbolicTask, steps: Sequence[SymStep], ontology=None) -> AnyGoal:
+    """The SEC planner's goal, one stage per symbolic step: ``place(x, _, to)`` -> the target
+    ``put_on_top(x, to)`` (the thesis's "pick and place the cucumber on top of the cutting
+    board"; the relation ``on(x, to)`` where the ontology lacks put_on_top), a stage step ->
+    the goal's own stage (the same object)."""
+    place = None
+    if ontology is not None:
+        try:
+            place = ontology.get(PLACE_ACTION)
+        except InputError:
+            place = None
     out: list[Stage] = []
-    pending: list[Relation] = []
     for st in steps:
         if st.schema.stage is None:
             x, _from, to = st.args
-            if any(r.args[0] == x for r in pending):
-                out.append(RelationGoal(tuple(pending)))
-                pending = []
-            pending.append(Relation("on", (x, to)))
+            if place is not None:
+                out.append(Goal(place, dict(zip(place.args, (x, to)))))
+            else:
+                out.append(RelationGoal((Relation("on", (x, to)),)))
             continue
-        if pending:
-            out.append(RelationGoal(tuple(pending)))
-            pending = []
         out.append(task.stages[st.schema.stage])
-    if pending:
-        out.append(RelationGoal(tuple(pending)))
     return out[0] if len(out) == 1 else GoalSequence(tuple(out))
+
+
+def place_of(target: Stage) -> tuple[str, str] | None:
+    """``(x, to)`` of a target made from a place step, else None."""
+    if isinstance(target, Goal) and target.action.id == PLACE_ACTION:
+        a = [target.args[r] for r in target.action.args]
+        return a[0], a[1]
+    if isinstance(target, RelationGoal) and len(target.relations) == 1 \
+            and target.relations[0].name == "on":
+        return target.relations[0].args  # type: ignore[return-value]
+    return None
 
 
 @dataclass
@@ -507,7 +523,7 @@ def plan_symbolic(scene, goal: AnyGoal, ontology, *, knowledge=None,
     sym = solve(task, planner, timeout)
     if not sym.solved:
         return SymbolicResult(sym, None, None)
-    sec_goal = to_sec_goal(task, sym.steps)
+    sec_goal = to_sec_goal(task, sym.steps, ontology)
     if sec_goal_only:
         return SymbolicResult(sym, sec_goal, None)
     sec = plan(scene, sec_goal, ontology, knowledge=knowledge, **sec_options)
@@ -521,4 +537,4 @@ def placements(steps: Sequence[SymStep]) -> list[tuple[str, str]]:
 
 __all__ = ["LAYERS", "PLANNERS", "SymbolicTask", "compile_task", "to_up", "solve", "solve_up",
            "solve_native", "to_sec_goal", "plan_symbolic", "check_plan", "placements",
-           "SymbolicResult", "SymbolicPlan", "SymStep"]
+           "SymbolicResult", "SymbolicPlan", "SymStep", "place_of"]

@@ -44,6 +44,8 @@ class RunResult:
     reason: str = ""
     timings: dict[str, float] = field(default_factory=dict)
     plans: list[list[str]] = field(default_factory=list)
+    symbolic_plans: list[list[str]] = field(default_factory=list)  # layer symbolic only
+    symbolic_replans: int = 0
 
     def to_json(self) -> dict[str, Any]:
         out = {"status": self.status, "executed": self.executed, "replans": self.replans,
@@ -51,6 +53,9 @@ class RunResult:
         if self.reason:
             out["reason"] = self.reason
         out["plans"] = self.plans
+        if self.symbolic_plans:
+            out["symbolic_plans"] = self.symbolic_plans
+            out["symbolic_replans"] = self.symbolic_replans
         out["timings"] = {k: round(v, 4) for k, v in self.timings.items()}
         return out
 
@@ -114,8 +119,15 @@ def _escalate(res: RunResult, cell, rec: Recorder, status: str, reason: str) -> 
 
 def run_loop(cell, goal: str, ontology, *, knowledge=None, fault=None, max_replans: int = 4,
              recorder: Recorder | None = None, progress: Callable[[str], None] | None = None,
-             max_depth: int = 10, timeout: float = 60.0) -> RunResult:
-    """Drive ``cell`` (a :class:`~secplan.robot.backend.Backend`) to ``goal``."""
+             max_depth: int = 10, timeout: float = 60.0, layer: str = "merged",
+             symbolic_planner: str = "fast-downward") -> RunResult:
+    """Drive ``cell`` (a :class:`~secplan.robot.backend.Backend`) to ``goal``.
+
+    ``layer="symbolic"`` plans through the symbolic layer (:mod:`secplan.pddl.symbolic`) and
+    replans at the level that failed: a failed SEC step replans the SEC level for the current
+    symbolic target; a target the SEC planner cannot reach replans the symbolic level from the
+    perceived scene, without the placement that failed.
+    """
     from secplan.robot import faults as fl
 
     rec = recorder or Recorder(None)
@@ -128,80 +140,171 @@ def run_loop(cell, goal: str, ontology, *, knowledge=None, fault=None, max_repla
     scene = cell.perceive()
     t = _tick(tm, "perception", t)
     rec.image(cell, "start")
-    attempt = 0
-    last_failure = None
-    while True:
-        say(f"planning (attempt {attempt + 1})")
-        t = time.perf_counter()
-        result = plan_goal(scene, goal, ontology, knowledge=knowledge, max_depth=max_depth,
-                           timeout=timeout)
-        t = _tick(tm, "planning", t)
-        if not result.solved:
-            res.status = "no_plan"
-            why = f"the {result.limit} limit" if result.status == "limit" else "no sequence of afforded actions"
-            res.reason = f"no plan for {result.goal} from the perceived scene ({why})"
-            res.final = scene.relations()
-            break
-        labels = [s.label() for s in result.plan]
-        res.plans.append(labels)
-        rec.log(f"plan {attempt + 1}: " + " ; ".join(labels))
-        rec.json(f"plan_{attempt + 1}.json", result.to_json())
-        replan = False
-        for k, step in enumerate(result.plan):
-            struck = None
-            if fault is not None:
-                struck = fl.before_action(fault, cell, k, len(result.plan))
-                if struck:
-                    rec.log(struck)
-            t = time.perf_counter()
-            if k > 0 or struck:
-                scene = cell.perceive()
-            t = _tick(tm, "perception", t)
-            expected = describe(result.world, step.before)
-            if scene.relations() != expected:
-                rec.log(f"before {step.label()}: the perceived scene differs from the plan's "
-                        f"expectation; replanning")
-                replan = True
-                break
-            say(f"executing {step.label()}")
-            ok, reason = _execute_step(cell, step, scene, fault, rec, tm)
-            res.executed.append({"action": step.label(), "ok": ok, **({"reason": reason} if reason else {})})
-            if not ok and reason.startswith("unreachable"):
-                return _escalate(res, cell, rec, "unreachable", f"{step.label()}: {reason}")
-            if not ok and reason == last_failure:
-                return _escalate(res, cell, rec, "failed",
-                                 f"{step.label()} failed again after replanning: {reason}")
-            if not ok:
-                last_failure = reason
-                rec.log(f"{step.label()} failed: {reason}; replanning")
-                t = time.perf_counter()
-                cell.recover()
-                scene = cell.perceive()
-                _tick(tm, "perception", t)
-                replan = True
-                break
-        if not replan:
-            t = time.perf_counter()
-            scene = cell.perceive()
-            _tick(tm, "perception", t)
-            final = scene.relations()
-            res.final = final
-            predicted = describe(result.world, result.final)
-            if final == predicted:
-                res.status = "done"
-                break
-            rec.log("the final scene differs from the plan's prediction; replanning")
-        attempt += 1
-        res.replans += 1
-        if res.replans > max_replans:
-            res.status = "failed"
-            res.reason = f"gave up after {max_replans} replans"
-            res.final = scene.relations()
-            break
+    run = _Pursuit(cell, ontology, knowledge, fault, rec, res, say, max_depth, timeout, max_replans)
+    if layer == "symbolic":
+        status = _run_symbolic(run, scene, goal, symbolic_planner)
+    else:
+        status = run.pursue(scene, goal)
+    if status == "escalated":
+        return res
     rec.image(cell, "end")
     rec.log(f"status: {res.status}" + (f" ({res.reason})" if res.reason else ""))
     rec.close()
     return res
+
+
+class _Pursuit:
+    """The SEC level of the loop: plan one goal from the perceived scene, execute, replan."""
+
+    def __init__(self, cell, ontology, knowledge, fault, rec: Recorder, res: RunResult, say,
+                 max_depth: int, timeout: float, max_replans: int) -> None:
+        self.cell, self.ontology, self.knowledge, self.fault = cell, ontology, knowledge, fault
+        self.rec, self.res, self.say = rec, res, say
+        self.max_depth, self.timeout, self.max_replans = max_depth, timeout, max_replans
+        self.last_failure: str | None = None
+        self.scene = None
+
+    def pursue(self, scene, goal) -> str:
+        """Reach ``goal`` (text or parsed) from ``scene``; sets ``res.status`` and returns it
+        (``escalated`` when :func:`_escalate` already closed the run)."""
+        cell, res, rec, fault, tm = self.cell, self.res, self.rec, self.fault, self.res.timings
+        from secplan.robot import faults as fl
+
+        attempt = 0
+        while True:
+            self.say(f"planning (attempt {len(res.plans) + 1})")
+            t = time.perf_counter()
+            result = plan_goal(scene, goal, self.ontology, knowledge=self.knowledge,
+                               max_depth=self.max_depth, timeout=self.timeout)
+            t = _tick(tm, "planning", t)
+            if not result.solved:
+                res.status = "no_plan"
+                why = f"the {result.limit} limit" if result.status == "limit" else "no sequence of afforded actions"
+                res.reason = f"no plan for {result.goal} from the perceived scene ({why})"
+                res.final = scene.relations()
+                break
+            labels = [s.label() for s in result.plan]
+            res.plans.append(labels)
+            rec.log(f"plan {len(res.plans)}: " + " ; ".join(labels))
+            rec.json(f"plan_{len(res.plans)}.json", result.to_json())
+            replan = False
+            for k, step in enumerate(result.plan):
+                struck = None
+                if fault is not None:
+                    struck = fl.before_action(fault, cell, k, len(result.plan))
+                    if struck:
+                        rec.log(struck)
+                t = time.perf_counter()
+                if k > 0 or struck:
+                    scene = cell.perceive()
+                t = _tick(tm, "perception", t)
+                expected = describe(result.world, step.before)
+                if scene.relations() != expected:
+                    rec.log(f"before {step.label()}: the perceived scene differs from the plan's "
+                            f"expectation; replanning")
+                    replan = True
+                    break
+                self.say(f"executing {step.label()}")
+                ok, reason = _execute_step(cell, step, scene, fault, rec, tm)
+                res.executed.append({"action": step.label(), "ok": ok, **({"reason": reason} if reason else {})})
+                if not ok and reason.startswith("unreachable"):
+                    _escalate(res, cell, rec, "unreachable", f"{step.label()}: {reason}")
+                    return "escalated"
+                if not ok and reason == self.last_failure:
+                    _escalate(res, cell, rec, "failed",
+                              f"{step.label()} failed again after replanning: {reason}")
+                    return "escalated"
+                if not ok:
+                    self.last_failure = reason
+                    rec.log(f"{step.label()} failed: {reason}; replanning")
+                    t = time.perf_counter()
+                    cell.recover()
+                    scene = cell.perceive()
+                    _tick(tm, "perception", t)
+                    replan = True
+                    break
+            if not replan:
+                t = time.perf_counter()
+                scene = cell.perceive()
+                _tick(tm, "perception", t)
+                final = scene.relations()
+                res.final = final
+                predicted = describe(result.world, result.final)
+                if final == predicted:
+                    res.status = "done"
+                    break
+                rec.log("the final scene differs from the plan's prediction; replanning")
+            attempt += 1
+            res.replans += 1
+            if res.replans > self.max_replans:
+                res.status = "failed"
+                res.reason = f"gave up after {self.max_replans} replans"
+                res.final = scene.relations()
+                break
+        self.scene = scene
+        return res.status
+
+
+def _run_symbolic(run: _Pursuit, scene, goal: str, planner: str) -> str:
+    """The symbolic level of the loop: plan the remaining stages symbolically, pursue each
+    target on the SEC level; an unreachable target replans the symbolic level."""
+    from secplan.pddl.symbolic import compile_task, place_of, solve, to_sec_goal
+    from secplan.sec.goal import GoalSequence, parse_goal_spec, stages_of
+    from secplan.sec.state import bits
+
+    res, rec, tm = run.res, run.rec, run.res.timings
+    supports = {scene.world.names[i] for i in bits(scene.world.supports)}
+    remaining = list(stages_of(parse_goal_spec(goal, run.ontology, scene.names, supports)))
+    banned: set[tuple[str, str]] = set()
+    while remaining:
+        todo = remaining[0] if len(remaining) == 1 else GoalSequence(tuple(remaining))
+        run.say("symbolic planning")
+        t = time.perf_counter()
+        task = compile_task(scene, todo, run.knowledge, banned=banned)
+        sym = solve(task, planner, run.timeout)
+        _tick(tm, "symbolic planning", t)
+        if not sym.solved:
+            res.status = "no_plan"
+            res.reason = (f"no symbolic plan for {todo} from the perceived scene"
+                          + (f" ({sym.reason})" if sym.reason else ""))
+            res.final = scene.relations()
+            return res.status
+        res.symbolic_plans.append(sym.labels())
+        rec.log(f"symbolic plan {len(res.symbolic_plans)}: " + " ; ".join(sym.labels()))
+        targets = stages_of(to_sec_goal(task, sym.steps, run.ontology))
+        replanned = False
+        for target in targets:
+            status = run.pursue(scene, target)
+            if status == "escalated":
+                return status
+            scene = run.scene
+            if status == "done":
+                if remaining and target is remaining[0]:  # a stage of the goal, not a place
+                    remaining.pop(0)
+                continue
+            if status == "no_plan":
+                # the SEC level cannot reach this target: replan the symbolic level
+                failed = place_of(target) if not any(target is r for r in remaining) else None
+                if failed is None:
+                    return status  # a stage of the goal itself: nothing to choose differently
+                banned.add(failed)
+                res.symbolic_replans += 1
+                rec.log(f"{target} is out of the SEC planner's reach ({res.reason}); "
+                        f"replanning the symbolic level without placing {failed[0]} on {failed[1]}")
+                if res.symbolic_replans > run.max_replans:
+                    res.status = "failed"
+                    res.reason = f"gave up after {run.max_replans} symbolic replans"
+                    return res.status
+                res.status, res.reason = "failed", ""
+                replanned = True
+                break
+            return status
+        if not replanned and remaining:  # cannot happen: the plan's last step is the last stage
+            res.status = "failed"
+            res.reason = f"the symbolic plan ended with stages left: {'; '.join(map(str, remaining))}"
+            return res.status
+    res.status = "done"
+    return res.status
 
 
 def _execute_step(cell, step, scene, fault, rec: Recorder, tm: dict) -> tuple[bool, str]:
