@@ -33,10 +33,13 @@ Schemas (``?`` marks a parameter):
 
 from __future__ import annotations
 
+import os
 import re
+import tempfile
 import time
 from collections import deque
 from collections.abc import Iterable, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -298,6 +301,20 @@ def _up_names(objects: Sequence[str]) -> dict[str, str]:
     return out
 
 
+@contextmanager
+def _private_cwd():
+    """Run in a fresh temporary folder: Fast Downward's driver writes ``output.sas`` into the
+    working directory, so two runs side by side (pytest -n 2, two shells) read each other's
+    translation."""
+    old = os.getcwd()
+    with tempfile.TemporaryDirectory(prefix="secplan-sym-") as tmp:
+        os.chdir(tmp)
+        try:
+            yield
+        finally:
+            os.chdir(old)
+
+
 def solve_up(task: SymbolicTask, planner: str = "fast-downward",
              timeout: float | None = 60.0) -> SymbolicPlan:
     """Solve with the UP ``OneshotPlanner`` named ``planner``."""
@@ -309,7 +326,7 @@ def solve_up(task: SymbolicTask, planner: str = "fast-downward",
     problem = to_up(task)
     back = {v: k for k, v in _up_names(task.objects).items()}
     by_name = {s.name: s for s in task.schemas}
-    with OneshotPlanner(name=planner) as engine:
+    with _private_cwd(), OneshotPlanner(name=planner) as engine:
         # pyperplan takes no timeout (UP warns and ignores it); the symbolic tasks are small
         res = engine.solve(problem, timeout=None if planner == "pyperplan" else timeout)
     secs = time.perf_counter() - t0
