@@ -151,11 +151,11 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="suite of 25, no Fast Downward column")
-    ap.add_argument("--n", type=int, default=None, help="suite size (default 300; quick 25)")
+    ap.add_argument("--n", type=int, default=None, help="suite size (default 150; quick 25)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--no-write", action="store_true", help="print only")
     a = ap.parse_args(argv)
-    n = a.n or (25 if a.quick else 300)
+    n = a.n or (25 if a.quick else 150)
     with_fd = not a.quick
     from unified_planning.shortcuts import get_environment
 

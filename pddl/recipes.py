@@ -148,8 +148,11 @@ def load_recipes(path: str | Path | None = None, ontology=None) -> Recipes:
             where = marks.value(base + ("steps", i))
             parsed = _parse_call(text) if isinstance(text, str) else None
             if parsed is None:
+                hint = ("; in a [...] list YAML splits at commas: quote the step or use a "
+                        "'- ' list" if isinstance(text, str) and text.count("(") != text.count(")")
+                        else "")
                 raise InputError(f"recipe {name}: cannot read step {text!r}; write ACTION(ARG, ...) "
-                                 "or RECIPE(ARG, ...)", where=where)
+                                 f"or RECIPE(ARG, ...){hint}", where=where)
             head, args = parsed
             if head in raw:
                 want = raw[head].get("params", []) if isinstance(raw[head], dict) else []

@@ -15,6 +15,7 @@ examples:
   secplan run examples/cut_cucumber.yaml --knowledge --inject miss-cut-piece --json
   secplan run examples/board_onto_plate.yaml --inject drop:red_apple --record run1
   secplan run examples/push_apple_to_pedestal.yaml --inject push:red_apple
+  secplan run examples/fruit_salad.yaml --knowledge --recipe prepare_dinner --layer symbolic
   secplan run examples/board_onto_plate.yaml --backend sim        # pybullet cell, KUKA iiwa
   secplan run examples/board_onto_plate.yaml --backend sim --inject drop:cutting_board --record run1
 
@@ -39,6 +40,12 @@ def register(subparsers, common) -> None:
                    help="kinematic (fast, no physics; default) or sim (pybullet cell: KUKA iiwa, IK, "
                    "ruckig, DMPs, RGB-D cameras -> geometry perception)")
     add_knowledge_option(p)
+    p.add_argument("--recipe", metavar="R", help="run a recipe (ontology/recipes.yaml) instead of --goal")
+    p.add_argument("--layer", choices=("merged", "symbolic"), default="merged",
+                   help="merged (default): rules inside the SEC search; symbolic: a symbolic "
+                   "plan's targets, replanned at the level that failed (docs/symbolic.md)")
+    p.add_argument("--symbolic-planner", choices=("fast-downward", "pyperplan", "native"),
+                   default="fast-downward", help="with --layer symbolic (default fast-downward)")
     p.add_argument("--inject", metavar="FAULT", default=None,
                    help="miss-cut-piece, drop:OBJECT, push:OBJECT or unreachable:OBJECT")
     p.add_argument("--record", metavar="DIR", help="write per-step images, observed SECs, plans and a log")
@@ -75,19 +82,32 @@ def run_command(args: argparse.Namespace) -> int:
     if args.knowledge is not None:
         kn = load_knowledge(None if args.knowledge == "default" else args.knowledge, ontology=onto)
     scene = load_scene(args.scene)
-    goal = args.goal or scene.goal
+    if args.recipe is not None and args.goal is not None:
+        raise InputError("--recipe: give either --goal or --recipe, not both")
+    if args.recipe is not None:
+        from secplan.pddl.recipes import load_recipes, recipe_goal
+
+        goal = recipe_goal(load_recipes(ontology=onto), args.recipe, scene)
+    else:
+        goal = args.goal or scene.goal
     if not goal:
         raise InputError(f"{args.scene}: no --goal given and the scene has no goal: line")
-    from secplan.sec.goal import parse_goal
+    from secplan.sec.goal import parse_goal, parse_goal_spec
     from secplan.sec.state import bits
 
-    parse_goal(goal, onto, scene.names, {scene.world.names[i] for i in bits(scene.world.supports)})
+    supports = {scene.world.names[i] for i in bits(scene.world.supports)}
+    if args.layer == "symbolic" or args.recipe is not None:
+        parse_goal_spec(goal, onto, scene.names, supports,
+                        field="--recipe" if args.recipe else "--goal")
+    else:
+        parse_goal(goal, onto, scene.names, supports)
     fault = parse_fault(args.inject, scene.names) if args.inject else None
     cell = make_cell(scene, args.backend)
     progress, stop = _progress(args)
     try:
         res = run_loop(cell, goal, onto, knowledge=kn, fault=fault, max_replans=args.max_replans,
-                       recorder=Recorder(args.record), progress=progress)
+                       recorder=Recorder(args.record), progress=progress, layer=args.layer,
+                       symbolic_planner=args.symbolic_planner)
     finally:
         stop()
     if args.json:
