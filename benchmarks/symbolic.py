@@ -7,7 +7,7 @@
     Fast Downward through unified-planning; plan lengths compared. Issue target: symbolic +
     SEC < 2x merged.
 (b) The symbolic tasks of the same problems solved by the native breadth-first search and by
-    pyperplan through unified-planning, in the same run (both start from the same
+    pyperplan through unified-planning, in the same run, best of 3 (quick: 1) (both start from the same
     :class:`~secplan.pddl.symbolic.SymbolicTask`; pyperplan's time includes building the UP
     problem). Issue target: native >= 10x faster.
 
@@ -46,7 +46,13 @@ def timed(fn):
     return value, time.perf_counter() - t0
 
 
-def run(n: int, seed: int, with_fd: bool) -> list[dict]:
+def best_of(k: int, fn):
+    """The value and the least seconds of ``k`` runs (the one least disturbed by other load)."""
+    runs = [timed(fn) for _ in range(k)]
+    return runs[0][0], min(t for _v, t in runs)
+
+
+def run(n: int, seed: int, with_fd: bool, repeats: int) -> list[dict]:
     from secplan.pddl.symbolic import compile_task, plan_symbolic, solve_native, solve_up
     from secplan.sec.goal import parse_goal_spec
     from secplan.sec.knowledge import load_knowledge
@@ -78,8 +84,8 @@ def run(n: int, seed: int, with_fd: bool) -> list[dict]:
                                   "length": len(fd.sec.plan) if fd.solved else 0,
                                   "seconds": t_fd}
         task = compile_task(scene, goal, kn)
-        nat, t_nat = timed(lambda: solve_native(task))
-        pyp, t_pyp = timed(lambda: solve_up(task, "pyperplan"))
+        nat, t_nat = best_of(repeats, lambda: solve_native(task))
+        pyp, t_pyp = best_of(repeats, lambda: solve_up(task, "pyperplan"))
         row["native_vs_pyperplan"] = {
             "native": {"status": nat.status, "length": len(nat.steps), "seconds": t_nat},
             "pyperplan": {"status": pyp.status, "length": len(pyp.steps), "seconds": t_pyp}}
@@ -151,16 +157,17 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--quick", action="store_true", help="suite of 25, no Fast Downward column")
-    ap.add_argument("--n", type=int, default=None, help="suite size (default 150; quick 25)")
+    ap.add_argument("--n", type=int, default=None, help="suite size (default 300; quick 25)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--no-write", action="store_true", help="print only")
     a = ap.parse_args(argv)
-    n = a.n or (25 if a.quick else 150)
+    n = a.n or (25 if a.quick else 300)
     with_fd = not a.quick
     from unified_planning.shortcuts import get_environment
 
     get_environment().credits_stream = None
-    rows = run(n, a.seed, with_fd)
+    repeats = 1 if a.quick else 3
+    rows = run(n, a.seed, with_fd, repeats)
     md = tables(rows, with_fd)
     print(md)
     if a.no_write:
@@ -172,7 +179,9 @@ def main(argv: list[str] | None = None) -> int:
     intro = (f"`{command_line()}` on {machine_line()}. The knowledge problems of "
              f"`suite({n}, seed={a.seed})` (the cross-check suite, docs/generators.md), each "
              "planned once per layer; times are wall-clock of the whole call (symbolic layer: "
-             "compile + symbolic plan + SEC plan). Raw: docs/results/symbolic.json.\n\n")
+             "compile + symbolic plan + SEC plan). In the second table each symbolic task is "
+             f"solved {repeats} time(s) by each planner and the least time kept. "
+             "Raw: docs/results/symbolic.json.\n\n")
     write_section("symbolic", "## The symbolic layer (benchmarks/symbolic.py)\n\n" + intro + md + "\n")
     write_text(ROOT / "docs" / "results" / "symbolic.json",
                json.dumps({"n": n, "seed": a.seed, "rows": rows}, indent=1) + "\n")

@@ -317,9 +317,14 @@ def _private_cwd():
 
 def solve_up(task: SymbolicTask, planner: str = "fast-downward",
              timeout: float | None = 60.0) -> SymbolicPlan:
-    """Solve with the UP ``OneshotPlanner`` named ``planner``."""
-    from unified_planning.engines import PlanGenerationResultStatus as St
-    from unified_planning.shortcuts import OneshotPlanner, get_environment
+    """Solve with the UP ``OneshotPlanner`` named ``planner`` (the ``pddl`` extra)."""
+    try:
+        from unified_planning.engines import PlanGenerationResultStatus as St
+        from unified_planning.shortcuts import OneshotPlanner, get_environment
+    except ImportError:
+        from secplan.errors import MissingExtraError
+
+        raise MissingExtraError("pddl", "unified_planning") from None
 
     get_environment().credits_stream = None
     t0 = time.perf_counter()

@@ -160,3 +160,41 @@ def test_symbolic_plans_obey_the_rules(seed, n, ontology, knowledge):
         binding = {r: tuple(names.index(o) for o in objs) for r, objs in step.roles.items()}
         an = Analysis(step.before, world.supports)
         assert knowledge.check(step.action, world, step.before, an, binding) is None
+
+
+def _two_boards():
+    return scene_from_dict({
+        "objects": ["table", "cucumber", "board_a", "board_b", "block1", "block2", "block3",
+                    "knife_holder", "knife"],
+        "supports": ["table"], "kinds": {"board_a": "cutting_board", "board_b": "cutting_board"},
+        "relations": ["cucumber on table", "board_a on table", "board_b on table",
+                      "block1 on board_a", "block2 on block1", "block3 on block2",
+                      "knife_holder on table", "knife on knife_holder"]})
+
+
+def test_layers_differ_where_the_symbolic_level_cannot_see_sec_costs(ontology, knowledge):
+    """docs/semantics.md, 'Two layers': the symbolic level sees two equal boards; the native
+    search takes the first (board_a, under a tower), the merged search the free one."""
+    scene = _two_boards()
+    goal = _goal(scene, "cut(cucumber, knife)", ontology)
+    merged = plan(scene, goal, ontology, knowledge=knowledge)
+    sym = plan_symbolic(scene, goal, ontology, knowledge=knowledge, planner="native")
+    assert [s.label() for s in merged.plan] == ["put_on_top(cucumber, board_b)",
+                                                "cut(cucumber, knife)"]
+    assert sym.symbolic.labels()[0] == "place(cucumber, table, board_a)"
+    assert len(sym.sec.plan) == 5  # three blocks off board_a first
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 10_000), n=st.integers(5, 9))
+def test_the_merged_plan_is_never_longer(seed, n, ontology, knowledge):
+    """A symbolic-layer plan obeys the rules (the SEC level keeps them as a guard), so it is a
+    plan of the merged task too, and the merged search is optimal over those."""
+    g = generate_problem(seed, n, "board")
+    scene = scene_from_dict(dict(g.scene))
+    goal = _goal(scene, g.goal, ontology)
+    merged = plan(scene, goal, ontology, knowledge=knowledge)
+    sym = plan_symbolic(scene, goal, ontology, knowledge=knowledge, planner="native")
+    assert merged.solved and sym.solved
+    assert (len(merged.plan), merged.changed_relations()) <= \
+        (len(sym.sec.plan), sym.sec.changed_relations())
