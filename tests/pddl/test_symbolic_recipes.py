@@ -158,3 +158,14 @@ def test_cli_symbolic_unsolvable_exits_1(capsys, tmp_path):
 def test_recipe_goal_of_the_fruit_salad_scene(ontology):
     scene = load_scene(EXAMPLES / "fruit_salad.yaml")
     assert recipe_goal(load_recipes(ontology=ontology), "prepare_dinner", scene) == scene.goal
+
+
+@pytest.mark.parametrize("layer", ["merged", "symbolic"])
+def test_cucumber_recipe_is_the_thesis_plan(capsys, layer):
+    code, out, _err = _cli(capsys, "plan", EXAMPLES / "cut_cucumber.yaml", "--knowledge",
+                           "--recipe", "cut_cucumber", "--layer", layer, "--json")
+    data = json.loads(out)
+    assert code == 0
+    assert [f"{s['action']}({', '.join(s['args'].values())})" for s in data["plan"]] == [
+        "put_on_top(green_apple, table)", "put_on_top(cucumber, cutting_board)",
+        "cut(cucumber, knife)"]
