@@ -160,7 +160,7 @@ def compile_task(scene, goal: AnyGoal, knowledge=None, *,
         rule_ok[r.id] = fl
         fluents[fl] = 1
         for n in objects:
-            if kind.get(n, n) in r.kinds or n in r.kinds:
+            if kind.get(n, n) in r.kinds:  # as Rule.holds: by kind only
                 init.add((fl, n))
     # pieces, named as the SEC planner will name them
     count: dict[str, int] = {}
@@ -354,7 +354,10 @@ def ground(task: SymbolicTask) -> list[tuple[Schema, tuple[str, ...], frozenset,
     initial atoms, a dynamic one (only ``on`` binds here) from every object.
     """
     statics = task.statics
-    init = task.init
+    order = {o: i for i, o in enumerate(task.objects)}
+    # static facts in the scene's object order (a set's order depends on the hash seed):
+    # ground actions, and so the native search's ties, follow the object order
+    init = sorted(task.init, key=lambda a: (a[0], tuple(order.get(t, -1) for t in a[1:])))
     out = []
     for s in task.schemas:
         def rec(i: int, env: dict[str, str], s=s) -> Iterable[dict[str, str]]:

@@ -170,7 +170,6 @@ class _Pursuit:
         cell, res, rec, fault, tm = self.cell, self.res, self.rec, self.fault, self.res.timings
         from secplan.robot import faults as fl
 
-        attempt = 0
         while True:
             self.say(f"planning (attempt {len(res.plans) + 1})")
             t = time.perf_counter()
@@ -234,7 +233,6 @@ class _Pursuit:
                     res.status = "done"
                     break
                 rec.log("the final scene differs from the plan's prediction; replanning")
-            attempt += 1
             res.replans += 1
             if res.replans > self.max_replans:
                 res.status = "failed"
