@@ -56,6 +56,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/recognition.py --quick > /dev/null
 	$(BIN)/python benchmarks/evo_odometry.py --quick > /dev/null
 	$(BIN)/python benchmarks/evo_tuning.py --quick --jobs 1 > /dev/null
+	$(BIN)/python benchmarks/symbolic.py --quick --no-write > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py
