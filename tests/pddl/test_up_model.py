@@ -1,0 +1,111 @@
+"""The UP model of the SEC domain (pddl/up_model.py): the locality check and its fallback,
+UP's plan validator on native plans, and the PDDLWriter/PDDLReader round trip."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from secplan.pddl import to_up
+from secplan.pddl.compile import compile_problem
+from secplan.pddl.crosscheck import _plan_to_pddl
+from secplan.pddl.up_model import Fallback, UPTask, action_locality, locality, plan_to_up
+from secplan.sec.ontology import load_ontology
+from secplan.sec.planner import plan
+from secplan.sec.scene import load_scene
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+
+
+@pytest.fixture(scope="module")
+def plate():
+    onto = load_ontology()
+    scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
+    task = to_up(scene, scene.goal, onto)
+    res = plan(scene, scene.goal, onto)
+    steps = _plan_to_pddl(res, compile_problem(scene, scene.goal, onto), scene.state)
+    return onto, scene, task, steps
+
+
+def _validate(problem, up_plan):
+    from unified_planning.engines import SequentialPlanValidator, ValidationResultStatus
+
+    return SequentialPlanValidator().validate(problem, up_plan).status == ValidationResultStatus.VALID
+
+
+def test_the_shipped_ontology_is_local():
+    onto = load_ontology()
+    assert locality(list(onto)) is not None  # put_over hides, take_down allows... not all are
+    assert locality(list(onto.intermediate())) is None
+    for a in onto.intermediate():
+        assert action_locality(a) is None, a.id
+
+
+def test_to_up_builds_a_problem(plate):
+    _, _, task, _ = plate
+    assert isinstance(task, UPTask)
+    names = {a.name for a in task.problem.actions}
+    assert {"put_on_top", "push_on_top", "push_apart", "push_together", "goal_put_on_top"} <= names
+    assert task.omitted == ["uncover_pick_place", "uncover_push", "pour"]  # nothing is hidden
+    assert task.target_args == ("cutting_board", "plate")
+
+
+def test_an_overlay_that_breaks_locality_falls_back(tmp_path):
+    over = tmp_path / "o.yaml"
+    over.write_text("version: 1\nactions:\n  - id: put_on_top\n    structure_pre:\n"
+                    "      main: [yes, yes, yes]\n      secondary: [yes, yes, no]\n")
+    onto = load_ontology([over])
+    scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
+    out = to_up(scene, scene.goal, onto)
+    assert isinstance(out, Fallback)
+    assert "put_on_top allows structure 3 for main" in out.reason
+    assert "\n" not in out.reason
+    assert out.pddl is not None and out.pddl.target.name == "goal-put_on_top"
+
+
+def test_an_intermediate_action_that_hides_falls_back(tmp_path):
+    over = tmp_path / "o.yaml"
+    over.write_text("version: 1\nactions:\n  - id: put_over\n    intermediate: true\n")
+    onto = load_ontology([over])
+    scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
+    out = to_up(scene, scene.goal, onto)
+    assert isinstance(out, Fallback) and "put_over hides secondary" in out.reason
+
+
+def test_relational_goals_fall_back():
+    onto = load_ontology()
+    scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
+    out = to_up(scene, "on(cutting_board, plate)", onto)
+    assert isinstance(out, Fallback) and "single target goals" in out.reason
+
+
+def test_the_validator_accepts_the_native_plan_and_rejects_a_broken_one(plate):
+    _, _, task, steps = plate
+    assert _validate(task.problem, plan_to_up(task, steps))
+    assert not _validate(task.problem, plan_to_up(task, steps[1:]))  # the red apple is still on top
+    assert not _validate(task.problem, plan_to_up(task, steps[:-1]))  # the target step is missing
+
+
+def test_writer_and_reader_round_trip(plate, tmp_path):
+    from unified_planning.io import PDDLReader, PDDLWriter
+    from unified_planning.plans import ActionInstance, SequentialPlan
+
+    _, _, task, steps = plate
+    w = PDDLWriter(task.problem)
+    d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
+    w.write_domain(str(d))
+    w.write_problem(str(p))
+    back = PDDLReader().parse_problem(str(d), str(p))
+    assert {a.name for a in back.actions} == {w.get_pddl_name(a) for a in task.problem.actions}
+    assert {o.name for o in back.all_objects} == {w.get_pddl_name(o) for o in task.problem.all_objects}
+    good = plan_to_up(task, steps)
+
+    def there(up_plan):
+        return SequentialPlan([ActionInstance(back.action(w.get_pddl_name(ai.action)),
+                                              tuple(back.object(w.get_pddl_name(x.object()))
+                                                    for x in ai.actual_parameters))
+                               for ai in up_plan.actions])
+
+    assert _validate(back, there(good))
+    bad = plan_to_up(task, steps[1:])
+    assert not _validate(back, there(bad))
