@@ -7,7 +7,10 @@ For every problem (scene + goal, knowledge rules on or off):
    files (wall time includes its translation);
 3. every PDDL plan is run through the native simulator (:func:`simulate_plan`);
 4. the native plan is checked on the PDDL semantics: Fast Downward must find a plan for the
-   problem restricted to exactly the native steps (:func:`trace_problem`);
+   problem restricted to exactly the native steps (:func:`trace_problem`); and, where the
+   locality check passes, by UP's ``SequentialPlanValidator`` on the UP model
+   (:mod:`secplan.pddl.up_model`, an independent second encoding: ``native_on_up``);
+   ``up:`` planners run on that model through ``OneshotPlanner``;
 5. optimal planners must report the native length (real actions: ``pass-stage`` steps of
    sequence goals are bookkeeping and not counted); unsolvable must be unsolvable for all;
 6. an optimal planner's plan cost (``1000 + action number`` per step, the domain's metric) may
@@ -22,6 +25,7 @@ problem *undecided* (reported, not a disagreement).
 from __future__ import annotations
 
 import json
+import sys
 import tempfile
 import time
 from collections.abc import Callable, Sequence
@@ -55,6 +59,8 @@ class CaseResult:
     native: dict
     planners: dict[str, dict] = field(default_factory=dict)
     native_on_pddl: str = "skipped"  # valid | invalid | skipped | undecided
+    native_on_up: str = "skipped"  # valid | invalid | fallback | skipped (UP's plan validator)
+    up_model: str = ""  # "local" when the UP model was built, else the fallback's reason
     verdict: str = "agree"  # agree | disagree | undecided
     problems: list[str] = field(default_factory=list)
     seconds: dict[str, float] = field(default_factory=dict)  # compile, native
@@ -124,14 +130,35 @@ def plan_cost(problem, steps: Sequence[Sequence[str]]) -> int:
     return sum(schema_cost(problem.domain.schema(step[0])) for step in steps)
 
 
+def is_optimal(name: str) -> bool:
+    """Does planner ``name`` (direct or ``up:``) return shortest plans?"""
+    from secplan.pddl.planners import OPTIMAL
+    from secplan.pddl.up_planners import UP_PLANNERS
+
+    return UP_PLANNERS[name][2] if name.startswith("up:") else OPTIMAL[name]
+
+
+def _run_up(name: str, task, timeout: float):
+    """A ``up:`` planner on the UP model, as a :class:`PlannerResult` (``fallback`` without it)."""
+    from secplan.pddl.planners import PlannerResult
+    from secplan.pddl.up_planners import run_up_planner
+
+    if task is None:
+        return PlannerResult(name, "fallback")
+    r = run_up_planner(name, task, timeout=timeout)
+    return PlannerResult(name, r.status, r.plan, r.seconds, message=r.message)
+
+
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
-               max_depth: int = 30, trace_timeout: float | None = None) -> CaseResult:
+               max_depth: int = 30, trace_timeout: float | None = None,
+               check_up: bool = False) -> CaseResult:
     """Run the whole cross-check on one problem (see module docstring); ``trace_timeout``
     bounds the native plan's trace check (default: ``timeout``; on big scenes translating the
-    domain takes longer than searching the one-plan problem)."""
+    domain takes longer than searching the one-plan problem); ``check_up`` validates the
+    native plan with UP's validator on the UP model (``native_on_up``)."""
     from secplan.pddl.compile import compile_problem, domain_pddl, problem_pddl, real_length
-    from secplan.pddl.planners import OPTIMAL, run_planner
+    from secplan.pddl.planners import run_planner
     from secplan.pddl.validate import simulate_plan, trace_problem
     from secplan.sec.knowledge import load_knowledge
     from secplan.sec.ontology import load_ontology
@@ -154,16 +181,44 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     out.seconds["compile"] = time.perf_counter() - t0
     out.seconds["native"] = t_native
     undecided = res.status == "limit"
+    up_task = None
+    if check_up or any(p.startswith("up:") for p in planners):
+        from secplan.pddl.up_model import Fallback, to_up
+
+        t0 = time.perf_counter()
+        up_task = to_up(scene, case.goal, onto, kn)
+        out.seconds["up_model"] = time.perf_counter() - t0
+        if isinstance(up_task, Fallback):
+            out.up_model, out.native_on_up, up_task = up_task.reason, "fallback", None
+        else:
+            out.up_model = "local"
+    if up_task is not None and check_up and res.solved:
+        from secplan.pddl.up_model import validate_plan
+
+        t0 = time.perf_counter()
+        steps = _plan_to_pddl(res, prob, scene.state)
+        ok = validate_plan(up_task, steps)
+        out.seconds["up_validate"] = time.perf_counter() - t0
+        out.native_on_up = "valid" if ok else "invalid"
+        if not ok:
+            out.problems.append("UP's plan validator rejects the native plan on the UP model")
     with tempfile.TemporaryDirectory(prefix="secplan-x-") as tmp:
         d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
         d.write_text(dom_text)
         p.write_text(prob_text)
         for name in planners:
-            r = run_planner(name, d, p, timeout=timeout)
+            if name.startswith("up:"):
+                r = _run_up(name, up_task, timeout)
+            else:
+                r = run_planner(name, d, p, timeout=timeout)
+            if r.status == "fallback":
+                out.planners[name] = {"status": "fallback", "length": None, "cost": None,
+                                      "seconds": 0.0, "plan": [], "message": out.up_model}
+                continue
             length = real_length(r.plan) if r.status == "solved" else None
             info = {"status": r.status, "length": length,
                     "cost": plan_cost(prob, r.plan) if r.status == "solved" else None,
-                    "seconds": r.seconds + out.seconds["compile"],
+                    "seconds": r.seconds + out.seconds["up_model" if name.startswith("up:") else "compile"],
                     "expanded": r.expanded, "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in r.plan],
                     "message": r.message}
             if r.status == "solved":
@@ -173,7 +228,7 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
                     out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
                 if res.status == "unsolvable":
                     out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
-                elif res.solved and OPTIMAL[name] and length != len(res.plan):
+                elif res.solved and is_optimal(name) and length != len(res.plan):
                     out.problems.append(f"{name} optimal length {length} != native {len(res.plan)}")
             elif r.status == "unsolvable":
                 if res.solved:
@@ -194,7 +249,7 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
             if tr.status == "solved":
                 out.native_on_pddl = "valid"
                 for name, info in out.planners.items():
-                    if OPTIMAL[name] and info["cost"] is not None and info["cost"] > out.native["cost"]:
+                    if is_optimal(name) and info["cost"] is not None and info["cost"] > out.native["cost"]:
                         out.problems.append(f"{name} optimal cost {info['cost']} > native plan's cost "
                                             f"{out.native['cost']}")
             elif tr.status == "unsolvable":
@@ -257,3 +312,137 @@ def write_reproduction(case: Case, result: CaseResult, folder: str | Path) -> Pa
 
 def results_json(results: Sequence[CaseResult]) -> str:
     return json.dumps([asdict(r) for r in results], indent=2)
+
+
+# -- top-k --------------------------------------------------------------------------------------
+@dataclass
+class TopKResult:
+    """The k best native plans (``secplan plan --all``) against SymK's top-k on the same files.
+
+    ``native_lengths`` / ``symk_lengths`` are the lengths of the k shortest plans, and the
+    costs those of the k cheapest under the domain's metric, best first. ``symk_raw`` counts
+    the plans SymK returned before the filter (see :func:`topk_case`).
+    """
+
+    name: str
+    k: int
+    native_lengths: list[int] = field(default_factory=list)
+    native_costs: list[int] = field(default_factory=list)
+    symk_lengths: list[int] = field(default_factory=list)
+    symk_costs: list[int] = field(default_factory=list)
+    symk_raw: int = 0
+    verdict: str = "agree"  # agree | disagree | undecided
+    message: str = ""
+    seconds: dict[str, float] = field(default_factory=dict)
+
+
+def _native_space(scene, goal, onto, kn, steps) -> bool:
+    """Is the PDDL plan ``steps`` a plan the native enumeration can return? It must not pass
+    through a state where the target already applies (natively the plan ends there) and must
+    not visit an SEC state twice (``all_plans`` detects loops on the scene state; the PDDL
+    state also holds the last action's main, so SymK's loopless plans may repeat one)."""
+    from secplan.sec.engine import try_action
+    from secplan.sec.goal import parse_goal_spec
+    from secplan.sec.state import bits
+    from secplan.sec.task import PlanningTask
+
+    from secplan.pddl.compile import problem_names
+
+    world = scene.world
+    supports = {world.names[i] for i in bits(world.supports)}
+    g = parse_goal_spec(goal, onto, scene.names, supports)
+    task = PlanningTask(onto, world, scene.state, g, kn)
+    names = problem_names(scene, g).names
+    state = scene.state
+    seen = {state}
+    for step in steps[:-1]:
+        an = task.analysis(state)
+        if task.stages[0].step(state, an) is not None:
+            return False
+        action = onto.get(step[0])
+        args = {r: world.index(names.scene(x)) for r, x in zip(action.args, step[1:])}
+        out = try_action(action, world, state, an, args, kn)
+        if not out.ok:
+            return False
+        state = out.state
+        if state in seen:
+            return False
+        seen.add(state)
+    return True
+
+
+def topk_case(case: Case, k: int, *, overlays: Sequence[str] = (), knowledge_file: str | None = None,
+              timeout: float = 120.0, max_depth: int = 8, symk_plans: int | None = None) -> TopKResult:
+    """Compare the k best native plans with SymK's top-k on the derived-predicate files.
+
+    The two plan spaces differ in two ways the native planner decides by itself: a native plan
+    ends where the target first applies, and a native plan never repeats a scene state. SymK's
+    loopless top-k (``symk_bd(simple=true, plan_selection=top_k(...))``) may return plans
+    outside that space, so SymK is asked for ``symk_plans`` plans (default ``20 k``) and its
+    plans that leave the native space (:func:`_native_space`) are dropped; the first k left
+    are compared. Since SymK returns plans cheapest first, they are the k cheapest plans of
+    the native space. Native costs are those of the k cheapest native plans (every native plan
+    up to the k-th best length is enumerated). The native enumeration stops at ``max_depth``
+    actions: where it finds fewer than k plans, SymK's longer plans are not compared. Undecided when SymK times out, or when fewer than
+    k plans survive the filter although SymK returned as many as it was asked for.
+    """
+    from secplan.pddl.compile import action_cost, compile_problem, domain_pddl, problem_pddl, real_length
+    from secplan.pddl.planners import TRANSLATE, _driver, _run_group, parse_plan_text
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.planner import plan
+    from secplan.sec.scene import scene_from_dict
+
+    onto = load_ontology(list(overlays))
+    kn = load_knowledge(knowledge_file, ontology=onto) if case.knowledge else None
+    scene = scene_from_dict(case.scene, source=case.name)
+    out = TopKResult(case.name, k)
+    t0 = time.perf_counter()
+    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout,
+               all_solutions=True, max_solutions=k)
+    plans = ([res.plan] + res.alternatives) if res.solved else []
+    out.native_lengths = sorted(len(p) for p in plans)[:k]
+    if plans:
+        bound = max(out.native_lengths)
+        every = plan(scene, case.goal, onto, knowledge=kn, max_depth=bound, timeout=timeout,
+                     all_solutions=True, max_solutions=100_000)
+        allp = [every.plan] + every.alternatives if every.solved else []
+        out.native_costs = sorted(sum(action_cost(s.action) for s in p) for p in allp)[:k]
+        if every.limit not in (None, "max-depth"):
+            out.verdict, out.message = "undecided", f"native enumeration hit {every.limit}"
+    elif res.status == "limit":
+        out.verdict, out.message = "undecided", f"native search hit {res.limit}"
+    out.seconds["native"] = time.perf_counter() - t0
+    prob = compile_problem(scene, case.goal, onto, kn)
+    ask = symk_plans or 20 * k
+    search = f"symk_bd(simple=true,plan_selection=top_k(num_plans={ask},dump_plans=false))"
+    with tempfile.TemporaryDirectory(prefix="secplan-topk-") as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(domain_pddl(prob.domain))
+        p.write_text(problem_pddl(prob))
+        cmd = [sys.executable, str(_driver("symk-opt")), "--plan-file", str(Path(tmp) / "plan"),
+               str(d), str(p), *TRANSLATE, "--search-options", "--search", search]
+        t0 = time.perf_counter()
+        code, _ = _run_group(cmd, tmp, timeout)
+        out.seconds["symk"] = time.perf_counter() - t0
+        if code is None:
+            out.verdict, out.message = "undecided", f"SymK did not finish within {timeout:g} s"
+            return out
+        files = sorted(Path(tmp).glob("plan.*"), key=lambda f: int(f.suffix[1:]))
+        raw = [parse_plan_text(f.read_text(), str(f)) for f in files]
+    out.symk_raw = len(raw)
+    kept = [st for st in raw if _native_space(scene, case.goal, onto, kn, st)]
+    if len(out.native_lengths) < k:
+        kept = [st for st in kept if real_length(st) <= max_depth]
+    kept = kept[:k]
+    out.symk_lengths = sorted(real_length(st) for st in kept)
+    out.symk_costs = sorted(plan_cost(prob, st) for st in kept)
+    if out.verdict == "undecided":
+        return out
+    if len(kept) < min(k, len(out.native_lengths) or k) and len(raw) >= ask:
+        out.verdict, out.message = "undecided", f"only {len(kept)} of SymK's {len(raw)} plans are native-space plans"
+    elif out.symk_lengths != out.native_lengths or out.symk_costs != out.native_costs:
+        out.verdict = "disagree"
+        out.message = (f"lengths {out.native_lengths} vs SymK {out.symk_lengths}; costs "
+                       f"{out.native_costs} vs SymK {out.symk_costs}")
+    return out

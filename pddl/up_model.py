@@ -192,7 +192,7 @@ class UPTask:
 
     problem: object  # unified_planning.model.Problem
     names: object  # secplan.pddl.names.NameMap (scene name -> UP object name)
-    target: str  # the target step's action name, 'goal-<id>'
+    target: str  # the target step's action name, 'goal_<id>'
     target_args: tuple[str, ...]  # its arguments: the goal's objects and the pieces it makes
     actions: dict[str, Action] = field(default_factory=dict)  # UP action name -> ontology action
     omitted: list[str] = field(default_factory=list)  # intermediate actions that never apply here
@@ -235,7 +235,10 @@ def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None) 
     why = locality(actions + ([g.action] if g.action not in actions else []))
     if why:
         return fallback(why)
-    return _Builder(scene, g, onto, knowledge).build()
+    task = _Builder(scene, g, onto, knowledge).build()
+    # what the native planner needs and the model cannot give back (secplan.pddl.up_engine)
+    task.problem.secplan_origin = (scene, g, onto, knowledge, task)
+    return task
 
 
 class _Builder:
@@ -687,6 +690,18 @@ def plan_to_up(task: UPTask, steps: Sequence[Sequence[str]]):
         a = prob.action(st[0].replace("-", "_"))
         out.append(ActionInstance(a, tuple(prob.object(x) for x in st[1:])))
     return SequentialPlan(out)
+
+
+def validate_plan(task: UPTask, steps: Sequence[Sequence[str]]) -> bool:
+    """Is ``steps`` a plan of the UP model? UP's ``SequentialPlanValidator`` decides."""
+    from unified_planning.engines import SequentialPlanValidator, ValidationResultStatus
+
+    try:
+        up_plan = plan_to_up(task, steps)
+    except Exception:  # noqa: BLE001 - a step naming an action or object the model lacks
+        return False
+    res = SequentialPlanValidator().validate(task.problem, up_plan)
+    return res.status == ValidationResultStatus.VALID
 
 
 def plan_from_up(plan) -> list[tuple[str, ...]]:

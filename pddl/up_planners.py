@@ -65,8 +65,10 @@ def run_up_planner(name: str, task, timeout: float = 120.0) -> UPResult:
         register(env)
     t0 = time.perf_counter()
     try:
-        with up.OneshotPlanner(name=engine, params=params or None,
-                               problem_kind=task.problem.kind) as planner:
+        with up.OneshotPlanner(name=engine, params=params or None) as planner:
+            if not planner.supports(task.problem.kind):
+                return UPResult(name, "unsupported", seconds=time.perf_counter() - t0,
+                                message=f"{engine} does not support the model's problem kind")
             res = planner.solve(task.problem, timeout=timeout)
     except Exception as exc:  # noqa: BLE001 - an engine that refuses the problem decides nothing
         msg = " ".join(str(exc).split())[:300]
