@@ -34,6 +34,8 @@ examples:
   secplan crosscheck examples/*.yaml
   secplan crosscheck examples/cut_cucumber.yaml --knowledge --planners fast-downward-opt,symk-opt
   secplan suite generate --n 300 --seed 1 -o suite/ && secplan crosscheck --suite suite/ --jobs 2
+  secplan crosscheck examples/board_onto_plate.yaml --up-check --planners fast-downward-opt,up:secplan
+  secplan crosscheck examples/board_onto_plate.yaml --top-k 5
 exit codes: 0 all agree (undecided problems are listed), 1 a disagreement or a planner error,
   2 bad input
 """
@@ -85,7 +87,14 @@ def register(subparsers, common) -> None:
     c.add_argument("--goal", "-g", help="goal for every SCENE (default: each scene's goal)")
     c.add_argument("--suite", metavar="DIR", help="a folder written by 'secplan suite generate'")
     c.add_argument("--planners", default="fast-downward-opt",
-                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan")
+                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan "
+                   "(derived-predicate files), and up:fast-downward-opt, up:fast-downward, "
+                   "up:symk-opt, up:symk, up:pyperplan, up:secplan (UP engines on the UP model)")
+    c.add_argument("--up-check", action="store_true",
+                   help="also validate every native plan with UP's SequentialPlanValidator on the "
+                   "UP model (where the locality check passes)")
+    c.add_argument("--top-k", type=int, metavar="K",
+                   help="instead: compare the K best native plans (lengths, costs) with SymK's top-K")
     _knowledge_arg(c)
     c.add_argument("--jobs", "-j", type=int, default=1, help="problems run in parallel processes")
     c.add_argument("--timeout", type=float, default=120.0, help="seconds per planner and problem")
@@ -242,20 +251,27 @@ def _crosscheck(args) -> int:
     from secplan.pddl.crosscheck import crosscheck, results_json, write_reproduction
     from secplan.pddl.planners import PLANNERS
 
+    from secplan.pddl.up_planners import UP_PLANNERS
+
     planners = [p.strip() for p in args.planners.split(",") if p.strip()]
+    known = list(PLANNERS) + list(UP_PLANNERS)
     for p in planners:
-        if p not in PLANNERS:
-            raise InputError(f"--planners: unknown planner {p!r}; choose from {', '.join(PLANNERS)}")
+        if p not in known:
+            raise InputError(f"--planners: unknown planner {p!r}; choose from {', '.join(known)}")
+    if args.top_k is not None and args.top_k < 1:
+        raise InputError(f"--top-k: expected a positive number, got {args.top_k}")
     if args.jobs < 1:
         raise InputError(f"--jobs: expected a positive number, got {args.jobs}")
     _load(args, None, None)  # validates --ontology and --knowledge early
     cases = _cases(args)
     kfile = None if args.knowledge in (None, "default") else args.knowledge
+    if args.top_k is not None:
+        return _topk(args, cases, kfile)
     err = Console(stderr=True)
     with Progress(console=err, transient=True) as bar:
         task = bar.add_task("cross-checking", total=len(cases))
         results = crosscheck(cases, planners, jobs=args.jobs, overlays=args.ontology or (),
-                             knowledge_file=kfile, timeout=args.timeout,
+                             knowledge_file=kfile, timeout=args.timeout, check_up=args.up_check,
                              progress=lambda r: bar.advance(task))
     bad = [(c, r) for c, r in zip(cases, results) if r.verdict == "disagree"]
     for c, r in bad:
@@ -264,7 +280,7 @@ def _crosscheck(args) -> int:
         print(results_json(results))
     else:
         t = Table(title="native planner vs PDDL planners")
-        for col in ("problem", "objs", "native", *planners, "native on PDDL", "verdict"):
+        for col in ("problem", "objs", "native", *planners, "native on PDDL", "native on UP", "verdict"):
             t.add_column(col)
         for r in results:
             n = r.native
@@ -272,7 +288,7 @@ def _crosscheck(args) -> int:
             for p in planners:
                 i = r.planners[p]
                 cells.append(_cell(i["status"], i["length"], i["seconds"]))
-            cells += [r.native_on_pddl, r.verdict]
+            cells += [r.native_on_pddl, r.native_on_up, r.verdict]
             t.add_row(*cells)
         Console(width=None if sys.stdout.isatty() else 160).print(t)
         counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
@@ -295,6 +311,25 @@ def _crosscheck(args) -> int:
     for name, p, msg in failed:
         print(f"{name}: {p} failed: {' '.join(str(msg).split())[:300]}", file=sys.stderr)
     return 1 if bad or failed else 0
+
+
+def _topk(args, cases, kfile) -> int:
+    """``crosscheck --top-k K``: the K best native plans against SymK's top-K."""
+    from dataclasses import asdict
+
+    from secplan.pddl.crosscheck import topk_case
+
+    results = [topk_case(c, args.top_k, overlays=args.ontology or (), knowledge_file=kfile,
+                         timeout=args.timeout) for c in cases]
+    if args.json:
+        print(json.dumps([asdict(r) for r in results], indent=2))
+    else:
+        for r in results:
+            print(f"{r.name}: {r.verdict}  native {r.native_lengths} {r.native_costs}  "
+                  f"SymK {r.symk_lengths} {r.symk_costs}  {r.message}".rstrip())
+        counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
+        print(f"{counts['agree']} agree, {counts['disagree']} disagree, {counts['undecided']} undecided")
+    return 1 if any(r.verdict == "disagree" for r in results) else 0
 
 
 def _cell(status: str, length, seconds: float) -> str:

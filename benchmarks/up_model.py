@@ -1,0 +1,125 @@
+"""The UP model against the native planner and the derived-predicate PDDL, and top-k vs SymK.
+
+On a generated suite (``sec/generate.py``, the families of ``secplan suite generate``):
+
+* part ``check``: per problem the cross-check (native, Fast Downward ``astar(blind())`` on the
+  derived-predicate files, trace check) plus UP's ``SequentialPlanValidator`` on the UP model
+  (``native_on_up``: valid | invalid | fallback) and how often the locality check passes;
+* part ``topk``: on the problems with at most ``--topk-max-objects`` objects, the k best native
+  plans (``secplan plan --all``) against SymK's top-k on the same files (``topk_case``).
+
+Both parts stop at ``--budget`` seconds and report how many problems they ran. Results go to
+``docs/results/up_model_<part>.json`` (written after every problem, so a killed run keeps what it
+did) and the section ``up_model_<part>`` of docs/benchmarks.md.
+
+    python benchmarks/up_model.py --part check --n 300 --budget 540
+    python benchmarks/up_model.py --part topk --n 300 --budget 540
+    python benchmarks/up_model.py --quick --no-write
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import asdict
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--part", choices=("check", "topk", "both"), default="both")
+    ap.add_argument("--n", type=int, default=300, help="problems generated (seed --seed)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--max-objects", type=int, default=16)
+    ap.add_argument("--timeout", type=float, default=60.0, help="seconds per planner and problem")
+    ap.add_argument("--k", type=int, default=5)
+    ap.add_argument("--topk-max-objects", type=int, default=5)
+    ap.add_argument("--budget", type=float, default=540.0, help="seconds per part")
+    ap.add_argument("--quick", action="store_true", help="3 small problems per part, seconds")
+    ap.add_argument("--no-write", action="store_true")
+    a = ap.parse_args(argv)
+    if a.quick:
+        a.n, a.max_objects, a.topk_max_objects, a.budget, a.k = 5, 4, 4, 120.0, 3
+    from secplan.pddl.crosscheck import Case, check_case, topk_case
+    from secplan.sec.generate import suite
+
+    problems = suite(a.n, a.seed, a.max_objects)
+    cases = [Case(name, g.scene, g.goal, g.knowledge) for name, g in problems]
+    parts = ("check", "topk") if a.part == "both" else (a.part,)
+    for part in parts:
+        rows: list[dict] = []
+        t0 = time.perf_counter()
+        todo = cases if part == "check" else [c for c in cases if len(c.scene["objects"]) <= a.topk_max_objects]
+        if a.quick:
+            todo = todo[:3]
+        for c in todo:
+            if time.perf_counter() - t0 > a.budget:
+                break
+            if part == "check":
+                r = check_case(c, ["fast-downward-opt"], timeout=a.timeout, check_up=True)
+                rows.append({"name": r.name, "objects": r.objects, "native": r.native["status"],
+                             "length": r.native["length"],
+                             "fd": r.planners["fast-downward-opt"]["status"],
+                             "fd_length": r.planners["fast-downward-opt"]["length"],
+                             "native_on_pddl": r.native_on_pddl, "native_on_up": r.native_on_up,
+                             "up_model": r.up_model, "verdict": r.verdict, "problems": r.problems,
+                             "seconds": {k: round(v, 3) for k, v in r.seconds.items()}})
+            else:
+                r = topk_case(c, a.k, timeout=a.timeout)
+                rows.append(asdict(r))
+            print(json.dumps(rows[-1]), flush=True)
+            if not a.no_write:
+                from secplan.atomic import write_text
+
+                write_text(ROOT / "docs" / "results" / f"up_model_{part}.json", json.dumps(rows, indent=1))
+        wall = time.perf_counter() - t0
+        md = report(part, rows, len(todo), wall, a)
+        print(md)
+        if not a.no_write:
+            from _report import command_line, commit_line, machine_line, write_section
+
+            write_section(f"up_model_{part}", md + f"\n\n`{command_line()}` - {commit_line()}, {machine_line()}")
+    return 0
+
+
+def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
+    """The markdown section of one part."""
+    count = lambda pred: sum(1 for r in rows if pred(r))  # noqa: E731
+    if part == "check":
+        lines = [f"### UP model: native vs derived-PDDL Fast Downward vs UP validator ({len(rows)} of "
+                 f"{planned} problems in {wall:.0f} s)", "",
+                 f"Suite `suite({a.n}, seed={a.seed}, max_objects={a.max_objects})`, in order; the run "
+                 f"stopped at the {a.budget:.0f} s budget after {len(rows)} problems.", "",
+                 "| measure | problems |", "|---|---|",
+                 f"| agree / disagree / undecided | {count(lambda r: r['verdict'] == 'agree')} / "
+                 f"{count(lambda r: r['verdict'] == 'disagree')} / {count(lambda r: r['verdict'] == 'undecided')} |",
+                 f"| locality check passes (UP model built) | {count(lambda r: r['up_model'] == 'local')} |",
+                 f"| native plan valid under UP's validator | {count(lambda r: r['native_on_up'] == 'valid')} |",
+                 f"| native plan invalid under UP's validator | {count(lambda r: r['native_on_up'] == 'invalid')} |",
+                 f"| native plan valid under FD's trace check | {count(lambda r: r['native_on_pddl'] == 'valid')} |",
+                 f"| native solved / unsolvable | {count(lambda r: r['native'] == 'solved')} / "
+                 f"{count(lambda r: r['native'] == 'unsolvable')} |"]
+        reasons = sorted({r["up_model"] for r in rows if r["up_model"] not in ("local", "")})
+        if reasons:
+            lines += ["", "Fallback reasons: " + "; ".join(reasons)]
+        return "\n".join(lines)
+    decided = [r for r in rows if r["verdict"] != "undecided"]
+    return "\n".join([
+        f"### Top-k: native `plan --all` vs SymK top-{a.k} ({len(rows)} of {planned} problems with "
+        f"<= {a.topk_max_objects} objects in {wall:.0f} s)", "",
+        "| measure | problems |", "|---|---|",
+        f"| agree (lengths and costs of the k best equal) | {count(lambda r: r['verdict'] == 'agree')} |",
+        f"| disagree | {count(lambda r: r['verdict'] == 'disagree')} |",
+        f"| undecided | {count(lambda r: r['verdict'] == 'undecided')} |",
+        f"| with k plans on both sides | {count(lambda r: len(r['native_lengths']) == a.k)} |",
+        f"| SymK plans dropped as outside the native plan space (total) | "
+        f"{sum(r['symk_raw'] - len(r['symk_lengths']) for r in decided)} |"])
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
