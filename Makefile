@@ -44,6 +44,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/planner.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/successor_rate.py --quick > /dev/null
 	$(BIN)/python benchmarks/epf_1d.py --quick > /dev/null
+	$(BIN)/python benchmarks/up_model.py --quick --no-write > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py
