@@ -106,3 +106,19 @@ def test_top_k_agrees_with_symk_and_drops_plans_outside_the_native_space():
     assert r.native_costs == r.symk_costs == [1028]
     assert r.symk_raw == 10
     assert r.verdict == "agree"
+
+
+def test_cli_up_options(capsys):
+    import json
+
+    from secplan.cli.main import main
+
+    scene = str(EXAMPLES / "push_apple_to_pedestal.yaml")
+    assert main(["crosscheck", scene, "--top-k", "0"]) == 2
+    assert main(["crosscheck", scene, "--planners", "up:nope"]) == 2
+    assert "up:symk-opt" in capsys.readouterr().err
+    assert main(["crosscheck", scene, "--up-check", "--planners", "up:secplan", "--json"]) == 0
+    (r,) = json.loads(capsys.readouterr().out)
+    assert r["native_on_up"] == "valid" and r["planners"]["up:secplan"]["length"] == 1
+    assert main(["crosscheck", scene, "--up-check", "--planners", "up:secplan"]) == 0
+    assert "native on UP" in capsys.readouterr().out
