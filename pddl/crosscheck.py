@@ -398,8 +398,11 @@ def topk_case(case: Case, k: int, *, overlays: Sequence[str] = (), knowledge_fil
     scene = scene_from_dict(case.scene, source=case.name)
     out = TopKResult(case.name, k)
     t0 = time.perf_counter()
-    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout,
-               all_solutions=True, max_solutions=k)
+    # A* first: an unsolvable problem has no plans, and enumerating them would not end
+    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=30, timeout=timeout)
+    if res.solved:
+        res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout,
+                   all_solutions=True, max_solutions=k)
     plans = ([res.plan] + res.alternatives) if res.solved else []
     out.native_lengths = sorted(len(p) for p in plans)[:k]
     if plans:
