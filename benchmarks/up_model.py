@@ -42,6 +42,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--budget", type=float, default=540.0, help="seconds per part")
     ap.add_argument("--quick", action="store_true", help="3 small problems per part, seconds")
     ap.add_argument("--no-write", action="store_true")
+    ap.add_argument("--resume", action="store_true",
+                    help="keep the rows of docs/results/up_model_<part>.json and go on after them")
     a = ap.parse_args(argv)
     if a.quick:
         a.n, a.max_objects, a.topk_max_objects, a.budget, a.k = 5, 4, 4, 120.0, 3
@@ -53,11 +55,17 @@ def main(argv: list[str] | None = None) -> int:
     parts = ("check", "topk") if a.part == "both" else (a.part,)
     for part in parts:
         rows: list[dict] = []
+        res_file = ROOT / "docs" / "results" / f"up_model_{part}.json"
+        if a.resume and res_file.exists():
+            rows = json.loads(res_file.read_text())
+        done = {r["name"] for r in rows}
         t0 = time.perf_counter()
         todo = cases if part == "check" else [c for c in cases if len(c.scene["objects"]) <= a.topk_max_objects]
         if a.quick:
             todo = todo[:3]
         for c in todo:
+            if c.name in done:
+                continue
             if time.perf_counter() - t0 > a.budget:
                 break
             if part == "check":
@@ -76,8 +84,8 @@ def main(argv: list[str] | None = None) -> int:
             if not a.no_write:
                 from secplan.atomic import write_text
 
-                write_text(ROOT / "docs" / "results" / f"up_model_{part}.json", json.dumps(rows, indent=1))
-        wall = time.perf_counter() - t0
+                write_text(res_file, json.dumps(rows, indent=1))
+        wall = time.perf_counter() - t0 + sum(sum(r["seconds"].values()) for r in rows if r["name"] in done)
         md = report(part, rows, len(todo), wall, a)
         print(md)
         if not a.no_write:
