@@ -68,6 +68,7 @@ def main(argv: list[str] | None = None) -> int:
                 continue
             if time.perf_counter() - t0 > a.budget:
                 break
+            tc = time.perf_counter()
             if part == "check":
                 r = check_case(c, ["fast-downward-opt"], timeout=a.timeout, check_up=True)
                 rows.append({"name": r.name, "objects": r.objects, "native": r.native["status"],
@@ -80,12 +81,13 @@ def main(argv: list[str] | None = None) -> int:
             else:
                 r = topk_case(c, a.k, timeout=a.timeout)
                 rows.append(asdict(r))
+            rows[-1]["wall"] = round(time.perf_counter() - tc, 2)
             print(json.dumps(rows[-1]), flush=True)
             if not a.no_write:
                 from secplan.atomic import write_text
 
                 write_text(res_file, json.dumps(rows, indent=1))
-        wall = time.perf_counter() - t0 + sum(sum(r["seconds"].values()) for r in rows if r["name"] in done)
+        wall = sum(r.get("wall", 0.0) for r in rows)
         md = report(part, rows, len(todo), wall, a)
         print(md)
         if not a.no_write:
@@ -100,7 +102,7 @@ def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
     count = lambda pred: sum(1 for r in rows if pred(r))  # noqa: E731
     if part == "check":
         lines = [f"### UP model: native vs derived-PDDL Fast Downward vs UP validator ({len(rows)} of "
-                 f"{planned} problems in {wall:.0f} s)", "",
+                 f"{planned} problems, {wall:.0f} s of problem time)", "",
                  f"Suite `suite({a.n}, seed={a.seed}, max_objects={a.max_objects})`, in order; the run "
                  f"stopped at the {a.budget:.0f} s budget after {len(rows)} problems.", "",
                  "| measure | problems |", "|---|---|",
@@ -119,7 +121,7 @@ def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
     decided = [r for r in rows if r["verdict"] != "undecided"]
     return "\n".join([
         f"### Top-k: native `plan --all` vs SymK top-{a.k} ({len(rows)} of {planned} problems with "
-        f"<= {a.topk_max_objects} objects in {wall:.0f} s)", "",
+        f"<= {a.topk_max_objects} objects, {wall:.0f} s of problem time)", "",
         "| measure | problems |", "|---|---|",
         f"| agree (lengths and costs of the k best equal) | {count(lambda r: r['verdict'] == 'agree')} |",
         f"| disagree | {count(lambda r: r['verdict'] == 'disagree')} |",
