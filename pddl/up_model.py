@@ -97,8 +97,13 @@ def _final_rows(action: Action, x: str) -> dict[str, str]:
 
 def action_locality(action: Action) -> str | None:
     """Why ``action`` is not local (None when it is): see :func:`locality`."""
+    if "main" not in action.roles:
+        return f"{action.id} has no main role"
+    if not _appearing(action) and all(r.involves_hand or (r.first == r.last and r.first in "TN")
+                                      for r in action.rows):
+        return None  # changes no relation (punch, stir, ...): no level moves
     pre = action.structure_pre.get("main")
-    if "main" not in action.roles or pre is None or 3 in pre:
+    if pre is None or 3 in pre:
         return f"{action.id} allows structure 3 for main (something may rest on the moved object)"
     appear = _appearing(action)
     if len(appear) > 1:
@@ -172,7 +177,8 @@ def locality(actions: Sequence[Action]) -> str | None:
     """None when every action in ``actions`` is *local* - it changes the level of its main object
     and of the objects it makes appear, and nothing else - else the first reason it is not.
 
-    Sufficient conditions, checked on the data: main forbids structure 3 (nothing rests on it,
+    Sufficient conditions, checked on the data (an action that changes no relation passes at
+    once): main forbids structure 3 (nothing rests on it,
     so no other level depends on it); no row hides an object; every row that changes a relation
     involves main or the (single) appearing role; and main's neighbours after the action, and the
     appearing objects', lie within two levels of each other (level intervals of the roles, from

@@ -35,10 +35,10 @@ def _validate(problem, up_plan):
 
 def test_the_shipped_ontology_is_local():
     onto = load_ontology()
-    assert locality(list(onto)) is not None  # put_over hides, take_down allows... not all are
     assert locality(list(onto.intermediate())) is None
-    for a in onto.intermediate():
-        assert action_locality(a) is None, a.id
+    fails = {a.id for a in onto if action_locality(a) is not None}
+    assert fails == {"put_over", "push_over", "fill"}  # they hide, or change a row without main
+    assert "hides secondary" in action_locality(onto.get("put_over"))
 
 
 def test_to_up_builds_a_problem(plate):
