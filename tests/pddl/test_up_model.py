@@ -109,3 +109,52 @@ def test_writer_and_reader_round_trip(plate, tmp_path):
     assert _validate(back, there(good))
     bad = plan_to_up(task, steps[1:])
     assert not _validate(back, there(bad))
+
+
+HIDDEN = {"name": "hidden", "objects": ["table", "plate", "cup", "ball", "bottle", "sauce", "bowl"],
+          "supports": ["table"],
+          "relations": ["plate on table", "cup on plate", "bottle on table", "bowl on table"],
+          "contains": {"cup": "ball", "bottle": "sauce"}}
+
+
+@pytest.mark.parametrize("goal,first", [("put_on_top(ball, plate)", "uncover_pick_place"),
+                                        ("put_on_top(sauce, plate)", "uncover_pick_place")])
+def test_intermediate_steps_that_make_objects_appear(goal, first):
+    """uncover as an intermediate step (the cup, or the bottle, moves to the table and what it
+    hid appears there: levels and grounds of both change): the native plan is valid on the UP
+    model; without its first step, or with the wrong target, it is not."""
+    from secplan.pddl.up_model import validate_plan
+    from secplan.sec.scene import scene_from_dict
+
+    onto = load_ontology()
+    scene = scene_from_dict(HIDDEN)
+    task = to_up(scene, goal, onto)
+    assert isinstance(task, UPTask) and task.omitted == []
+    res = plan(scene, goal, onto)
+    assert res.solved and first in [s.action.id for s in res.plan[:-1]]
+    steps = _plan_to_pddl(res, compile_problem(scene, goal, onto), scene.state)
+    assert validate_plan(task, steps)
+    assert not validate_plan(task, steps[1:])
+    assert not validate_plan(task, [steps[0], ("goal-put_on_top",) + steps[-1][1:-1] + ("table",)])
+
+
+@pytest.mark.parametrize("seed,n,family", [(5, 5, "board")])
+def test_generated_problems_with_appearing_objects(seed, n, family):
+    """Cut with the knowledge rules (a piece appears next to main): the native plan is valid
+    on the UP model, and the plan without its first step is not."""
+    from secplan.pddl.up_model import validate_plan
+    from secplan.sec.generate import generate_problem
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.scene import scene_from_dict
+
+    g = generate_problem(seed, n, family)
+    onto = load_ontology()
+    kn = load_knowledge(None, ontology=onto) if g.knowledge else None
+    scene = scene_from_dict(g.scene)
+    task = to_up(scene, g.goal, onto, kn)
+    assert isinstance(task, UPTask)
+    res = plan(scene, g.goal, onto, knowledge=kn)
+    assert res.solved and len(res.plan) >= 2
+    steps = _plan_to_pddl(res, compile_problem(scene, g.goal, onto, kn), scene.state)
+    assert validate_plan(task, steps)
+    assert not validate_plan(task, steps[1:])
