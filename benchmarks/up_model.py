@@ -126,7 +126,8 @@ def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
         f"| agree (lengths and costs of the k best equal) | {count(lambda r: r['verdict'] == 'agree')} |",
         f"| disagree | {count(lambda r: r['verdict'] == 'disagree')} |",
         f"| undecided | {count(lambda r: r['verdict'] == 'undecided')} |",
-        f"| with k plans on both sides | {count(lambda r: len(r['native_lengths']) == a.k)} |",
+        f"| agree with k plans on both sides | {count(lambda r: r['verdict'] == 'agree' and len(r['symk_lengths']) == a.k)} |",
+        f"| agree with no plan on either side (unsolvable) | {count(lambda r: r['verdict'] == 'agree' and not r['native_lengths'])} |",
         f"| SymK plans dropped as outside the native plan space (total) | "
         f"{sum(r['symk_raw'] - len(r['symk_lengths']) for r in decided)} |"])
 
