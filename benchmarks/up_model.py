@@ -40,13 +40,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--k", type=int, default=5)
     ap.add_argument("--topk-max-objects", type=int, default=5)
     ap.add_argument("--budget", type=float, default=540.0, help="seconds per part")
-    ap.add_argument("--quick", action="store_true", help="3 small problems per part, seconds")
+    ap.add_argument("--quick", action="store_true",
+                    help="2 small problems per part (a minute or two: Fast Downward and SymK start slowly)")
     ap.add_argument("--no-write", action="store_true")
     ap.add_argument("--resume", action="store_true",
                     help="keep the rows of docs/results/up_model_<part>.json and go on after them")
     a = ap.parse_args(argv)
     if a.quick:
-        a.n, a.max_objects, a.topk_max_objects, a.budget, a.k = 5, 4, 4, 120.0, 3
+        a.n, a.max_objects, a.topk_max_objects, a.budget, a.k, a.timeout = 5, 4, 4, 60.0, 3, 30.0
     from secplan.pddl.crosscheck import Case, check_case, topk_case
     from secplan.sec.generate import suite
 
@@ -62,7 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         t0 = time.perf_counter()
         todo = cases if part == "check" else [c for c in cases if len(c.scene["objects"]) <= a.topk_max_objects]
         if a.quick:
-            todo = todo[:3]
+            todo = todo[:2]
         for c in todo:
             if c.name in done:
                 continue
