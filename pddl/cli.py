@@ -57,6 +57,8 @@ examples:
   secplan crosscheck --suite suite/ --resume run.jsonl          # after Ctrl-C or a crash
   secplan crosscheck --suite big/ --planners none --scheduler tcp://head:8786
   secplan report run.jsonl --html run.html
+  secplan crosscheck examples/board_onto_plate.yaml --up-check --planners fast-downward-opt,up:secplan
+  secplan crosscheck examples/board_onto_plate.yaml --top-k 5
 exit codes: 0 all agree (undecided problems are listed), 1 a disagreement or a planner error,
   2 bad input
 """
@@ -115,8 +117,15 @@ def register(subparsers, common) -> None:
     c.add_argument("--goal", "-g", help="goal for every SCENE (default: each scene's goal)")
     c.add_argument("--suite", metavar="DIR", help="a folder written by 'secplan suite generate'")
     c.add_argument("--planners", default="fast-downward-opt",
-                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan; "
+                   help="comma-separated: fast-downward-opt, fast-downward, symk-opt, pyperplan "
+                   "(derived-predicate files), and up:fast-downward-opt, up:fast-downward, "
+                   "up:symk-opt, up:symk, up:pyperplan, up:secplan (UP engines on the UP model); "
                    "or 'none': the native planner only, each plan replayed in the native simulator")
+    c.add_argument("--up-check", action="store_true",
+                   help="also validate every native plan with UP's SequentialPlanValidator on the "
+                   "UP model (where the locality check passes)")
+    c.add_argument("--top-k", type=int, metavar="K",
+                   help="instead: compare the K best native plans (lengths, costs) with SymK's top-K")
     _knowledge_arg(c)
     from secplan.scaleout import add_options
 
@@ -311,10 +320,13 @@ def _planner_list(text: str) -> list[str]:
     if text.strip().lower() == "none":
         return []
     planners = [p.strip() for p in text.split(",") if p.strip()]
+    from secplan.pddl.up_planners import UP_PLANNERS
+
+    known = list(PLANNERS) + list(UP_PLANNERS)
     for p in planners:
-        if p not in PLANNERS:
+        if p not in known:
             raise InputError(f"--planners: unknown planner {p!r}; choose from "
-                             f"{', '.join(PLANNERS)} or none")
+                             f"{', '.join(known)} or none")
     if not planners:
         raise InputError(f"--planners: expected NAME[,NAME...] or none, got {text!r}")
     return planners
@@ -327,15 +339,20 @@ def _crosscheck(args) -> int:
     from secplan.scaleout import check_scheduler, results_path
 
     planners = _planner_list(args.planners)
+    if args.top_k is not None and args.top_k < 1:
+        raise InputError(f"--top-k: expected a positive number, got {args.top_k}")
     check_scheduler(args.scheduler, args.jobs)
     results_file = results_path(args.results, args.resume)
     _load(args, None, None)  # validates --ontology and --knowledge early
     cases = _cases(args)
     kfile = None if args.knowledge in (None, "default") else args.knowledge
+    if args.top_k is not None:
+        return _topk(args, cases, kfile)
     results = cc.crosscheck(cases, planners, jobs=args.jobs, scheduler=args.scheduler,
                             results=results_file if args.resume is None else None,
                             resume=args.resume, bar=True, overlays=args.ontology or (),
-                            knowledge_file=kfile, timeout=args.timeout)
+                            knowledge_file=kfile, timeout=args.timeout,
+                            **({"check_up": True} if args.up_check else {}))
     bad = [(c, r) for c, r in zip(cases, results) if r.verdict == "disagree"]
     for c, r in bad:
         cc.write_reproduction(c.load() if isinstance(c, CaseRef) else c, r, args.repro)
@@ -343,6 +360,11 @@ def _crosscheck(args) -> int:
         print(cc.results_json(results))
     else:
         print_summary(results, planners)
+        if args.up_check:
+            seen = {v: sum(r.native_on_up == v for r in results)
+                    for v in ("valid", "invalid", "fallback", "skipped")}
+            print("native plans under UP's validator: "
+                  + ", ".join(f"{n} {v}" for v, n in seen.items() if n))
         for c, r in bad:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:
@@ -377,6 +399,25 @@ def _report(args) -> int:
         write_text(args.html, html_report(results, planners, args.results))
         print(f"wrote {args.html}", file=sys.stderr)
     return 0
+
+
+def _topk(args, cases, kfile) -> int:
+    """``crosscheck --top-k K``: the K best native plans against SymK's top-K."""
+    from dataclasses import asdict
+
+    from secplan.pddl.crosscheck import topk_case
+
+    results = [topk_case(c, args.top_k, overlays=args.ontology or (), knowledge_file=kfile,
+                         timeout=args.timeout) for c in cases]
+    if args.json:
+        print(json.dumps([asdict(r) for r in results], indent=2))
+    else:
+        for r in results:
+            print(f"{r.name}: {r.verdict}  native {r.native_lengths} {r.native_costs}  "
+                  f"SymK {r.symk_lengths} {r.symk_costs}  {r.message}".rstrip())
+        counts = {v: sum(r.verdict == v for r in results) for v in ("agree", "disagree", "undecided")}
+        print(f"{counts['agree']} agree, {counts['disagree']} disagree, {counts['undecided']} undecided")
+    return 1 if any(r.verdict == "disagree" for r in results) else 0
 
 
 PROGRESS_OVER = 200  # suites larger than this show a progress bar
