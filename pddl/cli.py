@@ -141,7 +141,8 @@ def register(subparsers, common) -> None:
                               "file (of a run anywhere: a cluster, an interrupted run), and an "
                               "HTML page with plots.",
                               epilog=REPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    r.add_argument("results", metavar="RESULTS.jsonl")
+    r.add_argument("results", metavar="RESULTS.jsonl",
+                   help="a results file written by 'crosscheck --results' (or --resume)")
     r.add_argument("--html", metavar="FILE", help="also write an HTML page with plots (time per "
                    "object count, agreement matrix)")
     r.add_argument("--json", action="store_true", help="print the problems' records as JSON")
@@ -363,7 +364,7 @@ def _crosscheck(args) -> int:
         if args.up_check:
             seen = {v: sum(r.native_on_up == v for r in results)
                     for v in ("valid", "invalid", "fallback", "skipped")}
-            print("native plans under UP's validator: "
+            print("native on UP (UP's SequentialPlanValidator): "
                   + ", ".join(f"{n} {v}" for v, n in seen.items() if n))
         for c, r in bad:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)

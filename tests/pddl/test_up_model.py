@@ -86,11 +86,26 @@ def test_the_validator_accepts_the_native_plan_and_rejects_a_broken_one(plate):
     assert not _validate(task.problem, plan_to_up(task, steps[:-1]))  # the target step is missing
 
 
-def test_writer_and_reader_round_trip(plate, tmp_path):
+SMALL = {"name": "small", "objects": ["table", "cup", "lid", "plate"], "supports": ["table"],
+         "relations": ["cup on table", "lid on cup", "plate on table"]}
+
+
+@pytest.mark.slow  # UP's pyparsing PDDLReader: minutes on the smallest expanded domain
+def test_writer_and_reader_round_trip(tmp_path):
+    """PDDLWriter's text read back by PDDLReader is the same task (same names; a plan valid
+    for one is valid for the other). On a 4-object scene: UP's pyparsing reader takes minutes
+    on the 5-object example's expanded domain."""
+    from secplan.sec.scene import scene_from_dict
     from unified_planning.io import PDDLReader, PDDLWriter
     from unified_planning.plans import ActionInstance, SequentialPlan
 
-    _, _, task, steps = plate
+    onto = load_ontology()
+    scene = scene_from_dict(SMALL)
+    goal = "put_on_top(cup, plate)"
+    task = to_up(scene, goal, onto)
+    res = plan(scene, goal, onto)
+    assert res.solved and len(res.plan) == 2  # the lid comes off first
+    steps = _plan_to_pddl(res, compile_problem(scene, goal, onto), scene.state)
     w = PDDLWriter(task.problem)
     d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
     w.write_domain(str(d))
