@@ -58,28 +58,19 @@ def check_native(case: Case, *, overlays: Sequence[str] = (), knowledge_file: st
     native simulator (:func:`secplan.pddl.validate.simulate_plan`, the check every PDDL plan
     gets). A plan the simulator refuses is a disagreement; a search limit is undecided."""
     from secplan.pddl.compile import compile_problem
-    from secplan.pddl.crosscheck import _plan_to_pddl
+    from secplan.pddl.crosscheck import _plan_to_pddl, native_result
     from secplan.pddl.validate import simulate_plan
-    from secplan.sec.planner import plan
-    from secplan.sec.scene import scene_from_dict
 
     onto, rules = _ontology(tuple(overlays), knowledge_file)
     kn = rules if case.knowledge else None
-    scene = scene_from_dict(case.scene, source=case.name)
-    t0 = time.perf_counter()
-    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout)
-    t_native = time.perf_counter() - t0
-    native = {"status": res.status, "length": len(res.plan) if res.solved else None,
-              "seconds": t_native, "expanded": res.expanded,
-              "plan": [s.label() for s in res.plan]}
-    out = CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
-    out.seconds["native"] = t_native
+    scene, res, out = native_result(case, onto, kn, max_depth=max_depth, timeout=timeout)
+    out.seconds["native"] = out.native["seconds"]
     if res.solved:
         t0 = time.perf_counter()
         steps = _plan_to_pddl(res, compile_problem(scene, case.goal, onto, kn), scene.state)
         v = simulate_plan(scene, case.goal, onto, steps, kn)
         out.seconds["replay"] = time.perf_counter() - t0
-        native["native_check"] = v.message()
+        out.native["native_check"] = v.message()
         out.native_on_pddl = "replayed" if v.valid else "invalid"
         if not v.valid:
             out.problems.append(f"the native plan fails in the native simulator: {v.message()}")

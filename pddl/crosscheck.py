@@ -148,6 +148,22 @@ def _run_up(name: str, task, timeout: float):
     return PlannerResult(name, r.status, r.plan, r.seconds, message=r.message)
 
 
+def native_result(case: Case, onto, kn, *, max_depth: int, timeout: float):
+    """The native planner on ``case``: ``(scene, plan result, CaseResult)`` with the native
+    record (status, length, seconds, expanded, plan) filled in; every check starts here."""
+    from secplan.sec.planner import plan
+    from secplan.sec.scene import scene_from_dict
+
+    scene = scene_from_dict(case.scene, source=case.name)
+    t0 = time.perf_counter()
+    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout)
+    t_native = time.perf_counter() - t0
+    native = {"status": res.status, "length": len(res.plan) if res.solved else None,
+              "seconds": t_native, "expanded": res.expanded,
+              "plan": [s.label() for s in res.plan]}
+    return scene, res, CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
+
+
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
                max_depth: int = 30, trace_timeout: float | None = None,
@@ -161,19 +177,11 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     from secplan.pddl.validate import simulate_plan, trace_problem
     from secplan.sec.knowledge import load_knowledge
     from secplan.sec.ontology import load_ontology
-    from secplan.sec.planner import plan
-    from secplan.sec.scene import scene_from_dict
 
     onto = load_ontology(list(overlays))
     kn = load_knowledge(knowledge_file, ontology=onto) if case.knowledge else None
-    scene = scene_from_dict(case.scene, source=case.name)
-    t0 = time.perf_counter()
-    res = plan(scene, case.goal, onto, knowledge=kn, max_depth=max_depth, timeout=timeout)
-    t_native = time.perf_counter() - t0
-    native = {"status": res.status, "length": len(res.plan) if res.solved else None,
-              "seconds": t_native, "expanded": res.expanded,
-              "plan": [s.label() for s in res.plan]}
-    out = CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
+    scene, res, out = native_result(case, onto, kn, max_depth=max_depth, timeout=timeout)
+    t_native = out.native["seconds"]
     t0 = time.perf_counter()
     prob = compile_problem(scene, case.goal, onto, kn)
     dom_text, prob_text = domain_pddl(prob.domain), problem_pddl(prob)
