@@ -98,6 +98,14 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def _med_max(xs: list) -> str:
+    """``median / max`` of the numbers in ``xs`` (``None`` skipped), or ``-`` when there are none."""
+    import statistics
+
+    xs = sorted(x for x in xs if x is not None)
+    return f"{statistics.median(xs):.2f} / {xs[-1]:.2f}" if xs else "-"
+
+
 def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
     """The markdown section of one part."""
     count = lambda pred: sum(1 for r in rows if pred(r))  # noqa: E731
@@ -114,7 +122,8 @@ def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
                  f"| native plan invalid under UP's validator | {count(lambda r: r['native_on_up'] == 'invalid')} |",
                  f"| native plan valid under FD's trace check | {count(lambda r: r['native_on_pddl'] == 'valid')} |",
                  f"| native solved / unsolvable | {count(lambda r: r['native'] == 'solved')} / "
-                 f"{count(lambda r: r['native'] == 'unsolvable')} |"]
+                 f"{count(lambda r: r['native'] == 'unsolvable')} |",
+                 f"| UP validator seconds, median / max | {_med_max([r['seconds'].get('up_validate') for r in rows])} |"]
         reasons = sorted({r["up_model"] for r in rows if r["up_model"] not in ("local", "")})
         if reasons:
             lines += ["", "Fallback reasons: " + "; ".join(reasons)]

@@ -193,7 +193,9 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
         from secplan.pddl.up_model import Fallback, to_up
 
         t0 = time.perf_counter()
-        up_task = to_up(scene, case.goal, onto, kn)
+        # UP engines need every action; the validator only the plan's own (see to_up)
+        used = None if any(p.startswith("up:") for p in planners) else {s.action.id for s in res.plan}
+        up_task = to_up(scene, case.goal, onto, kn, actions=used)
         out.seconds["up_model"] = time.perf_counter() - t0
         if isinstance(up_task, Fallback):
             out.up_model, out.native_on_up, up_task = up_task.reason, "fallback", None

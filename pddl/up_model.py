@@ -22,7 +22,7 @@ knowledge rules.
 from __future__ import annotations
 
 import itertools
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
 
 from secplan.pddl.compile import Problem as PddlProblem
@@ -219,9 +219,17 @@ def _goal(scene: Scene, goal, ontology: Ontology) -> AnyGoal:
     return goal
 
 
-def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None) -> UPTask | Fallback:
+def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None,
+          actions: Collection[str] | None = None) -> UPTask | Fallback:
     """The UP model of ``scene`` and ``goal`` when :func:`locality` proves it exact, else a
-    :class:`Fallback` with the derived-predicate PDDL problem and a one-line reason."""
+    :class:`Fallback` with the derived-predicate PDDL problem and a one-line reason.
+
+    ``actions`` restricts the model's intermediate actions to those ids (default: all). A plan
+    that uses only them is a plan of the restricted model exactly when it is one of the whole
+    model (each step is checked against its own schema; the others play no part), and UP's
+    validator spends most of its time walking every schema of the problem (its ``kind``, its
+    static fluents), so :func:`validate_plan` builds the model of the plan's own actions. The
+    locality check still runs over the whole ontology in use."""
     from secplan.sec.ontology import load_ontology
 
     onto = ontology if ontology is not None else load_ontology()
@@ -235,13 +243,14 @@ def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None) 
                         "derived-predicate PDDL")
     if scene.state.origin:
         return fallback("scenes with pieces made during planning cannot be exported")
-    actions = list(onto.intermediate())
-    if any(b.kind == "new" for a in actions for b in a.roles.values()):
+    inter = list(onto.intermediate())
+    if any(b.kind == "new" for a in inter for b in a.roles.values()):
         return fallback("an intermediate action creates pieces")
-    why = locality(actions + ([g.action] if g.action not in actions else []))
+    why = locality(inter + ([g.action] if g.action not in inter else []))
     if why:
         return fallback(why)
-    task = _Builder(scene, g, onto, knowledge).build()
+    keep = None if actions is None else set(actions)
+    task = _Builder(scene, g, onto, knowledge, keep).build()
     # what the native planner needs and the model cannot give back (secplan.pddl.up_engine)
     task.problem.secplan_origin = (scene, g, onto, knowledge, task)
     return task
@@ -258,10 +267,12 @@ class _Builder:
     once per state.
     """
 
-    def __init__(self, scene: Scene, goal: Goal, ontology: Ontology, knowledge) -> None:
+    def __init__(self, scene: Scene, goal: Goal, ontology: Ontology, knowledge,
+                 keep: set[str] | None = None) -> None:
         import unified_planning.shortcuts as up
 
         self.up = up
+        self.keep = keep
         self.scene, self.goal, self.ontology, self.knowledge = scene, goal, ontology, knowledge
 
     # -- simplifying connectives ---------------------------------------------------------------
@@ -366,9 +377,11 @@ class _Builder:
         acts: dict[str, Action] = {}
         omitted = []
         costs = {}
-        self.ground_roles = any(b.kind == "ground" for a in self.ontology.intermediate()
+        modelled = [a for a in self.ontology.intermediate() if self.keep is None or a.id in self.keep]
+        # gnd is kept up to date where any modelled action (the target included) reads it
+        self.ground_roles = any(b.kind == "ground" for a in modelled + [goal.action]
                                 for b in a.roles.values())
-        for a in self.ontology.intermediate():
+        for a in modelled:
             if not state.inside and any(b.kind == "contents" for b in a.roles.values()):
                 omitted.append(a.id)  # nothing is hidden, and no local action hides anything
                 continue

@@ -9,7 +9,7 @@ import pytest
 from secplan.pddl import to_up
 from secplan.pddl.compile import compile_problem
 from secplan.pddl.crosscheck import _plan_to_pddl
-from secplan.pddl.up_model import Fallback, UPTask, action_locality, locality, plan_to_up
+from secplan.pddl.up_model import Fallback, UPTask, action_locality, locality, plan_to_up, validate_plan
 from secplan.sec.ontology import load_ontology
 from secplan.sec.planner import plan
 from secplan.sec.scene import load_scene
@@ -90,11 +90,32 @@ SMALL = {"name": "small", "objects": ["table", "cup", "lid", "plate"], "supports
          "relations": ["cup on table", "lid on cup", "plate on table"]}
 
 
-@pytest.mark.slow  # UP's pyparsing PDDLReader: minutes on the smallest expanded domain
+def test_the_model_of_the_plan_s_own_actions_validates_as_the_whole(plate):
+    """``to_up(..., actions=...)`` drops the other schemas, and a plan over the kept actions is
+    valid on the restricted model exactly when it is valid on the whole one (the fast path
+    that crosscheck's ``--up-check`` takes)."""
+    onto, scene, task, steps = plate
+    used = {st[0] for st in steps if not st[0].startswith("goal-")}
+    small = to_up(scene, scene.goal, onto, actions=used)
+    assert {a.name for a in small.problem.actions} == used | {"goal_put_on_top"}
+    assert len(small.problem.actions) < len(task.problem.actions)
+    for cut in (steps, steps[1:], steps[:-1], steps[:1] + steps, list(reversed(steps))):
+        whole = _validate(task.problem, plan_to_up(task, cut))
+        assert _validate(small.problem, plan_to_up(small, cut)) == whole
+    assert validate_plan(small, steps) and not validate_plan(small, steps[1:])
+
+
+def test_a_step_outside_the_restricted_model_is_rejected_not_raised(plate):
+    onto, scene, _, steps = plate
+    small = to_up(scene, scene.goal, onto, actions=set())
+    assert not validate_plan(small, steps)  # push/put steps name schemas the model lacks
+
+
 def test_writer_and_reader_round_trip(tmp_path):
     """PDDLWriter's text read back by PDDLReader is the same task (same names; a plan valid
-    for one is valid for the other). On a 4-object scene: UP's pyparsing reader takes minutes
-    on the 5-object example's expanded domain."""
+    for one is valid for the other). On a 4-object scene and the model of the plan's own
+    actions: UP's pyparsing reader takes seconds there and minutes on the whole expanded
+    domain."""
     from secplan.sec.scene import scene_from_dict
     from unified_planning.io import PDDLReader, PDDLWriter
     from unified_planning.plans import ActionInstance, SequentialPlan
@@ -102,9 +123,9 @@ def test_writer_and_reader_round_trip(tmp_path):
     onto = load_ontology()
     scene = scene_from_dict(SMALL)
     goal = "put_on_top(cup, plate)"
-    task = to_up(scene, goal, onto)
     res = plan(scene, goal, onto)
     assert res.solved and len(res.plan) == 2  # the lid comes off first
+    task = to_up(scene, goal, onto, actions={s.action.id for s in res.plan})
     steps = _plan_to_pddl(res, compile_problem(scene, goal, onto), scene.state)
     w = PDDLWriter(task.problem)
     d, p = tmp_path / "domain.pddl", tmp_path / "problem.pddl"
