@@ -5,15 +5,20 @@ On a generated suite (``sec/generate.py``, the families of ``secplan suite gener
 * part ``check``: per problem the cross-check (native, Fast Downward ``astar(blind())`` on the
   derived-predicate files, trace check) plus UP's ``SequentialPlanValidator`` on the UP model
   (``native_on_up``: valid | invalid | fallback) and how often the locality check passes;
-* part ``topk``: on the problems with at most ``--topk-max-objects`` objects, the k best native
-  plans (``secplan plan --all``) against SymK's top-k on the same files (``topk_case``).
+* part ``topk``: the k best native plans (``secplan plan --all``) against SymK's top-k on the
+  same files (``topk_case``), on ``--topk-n`` problems that have at least k plans: tower and
+  clutter problems of 4..``--topk-max-objects`` objects drawn in order from
+  ``iter_suite(seed=--seed)``, keeping those where the native planner finds k plans within 8
+  actions (the k-plan problems of the general suite are few: small scenes have 1-3 plans, and
+  a third of its small problems are unsolvable). The filter reads the native side only; SymK
+  then has to return the same k lengths and costs.
 
 Both parts stop at ``--budget`` seconds and report how many problems they ran. Results go to
 ``docs/results/up_model_<part>.json`` (written after every problem, so a killed run keeps what it
 did) and the section ``up_model_<part>`` of docs/benchmarks.md.
 
     python benchmarks/up_model.py --part check --n 300 --budget 540
-    python benchmarks/up_model.py --part topk --n 300 --budget 540
+    python benchmarks/up_model.py --part topk --topk-n 60 --budget 2400
     python benchmarks/up_model.py --quick --no-write
 """
 
@@ -38,7 +43,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-objects", type=int, default=16)
     ap.add_argument("--timeout", type=float, default=60.0, help="seconds per planner and problem")
     ap.add_argument("--k", type=int, default=5)
-    ap.add_argument("--topk-max-objects", type=int, default=5)
+    ap.add_argument("--topk-max-objects", type=int, default=4)
+    ap.add_argument("--topk-n", type=int, default=60, help="top-k problems (with at least k native plans)")
     ap.add_argument("--budget", type=float, default=540.0, help="seconds per part")
     ap.add_argument("--quick", action="store_true",
                     help="2 small problems per part (a minute or two: Fast Downward and SymK start slowly)")
@@ -47,7 +53,7 @@ def main(argv: list[str] | None = None) -> int:
                     help="keep the rows of docs/results/up_model_<part>.json and go on after them")
     a = ap.parse_args(argv)
     if a.quick:
-        a.n, a.max_objects, a.topk_max_objects, a.budget, a.k, a.timeout = 5, 4, 4, 60.0, 3, 30.0
+        a.n, a.max_objects, a.topk_max_objects, a.budget, a.k, a.timeout, a.topk_n = 5, 4, 4, 60.0, 3, 30.0, 2
     from secplan.pddl.crosscheck import Case, check_case, topk_case
     from secplan.sec.generate import suite
 
@@ -61,7 +67,7 @@ def main(argv: list[str] | None = None) -> int:
             rows = json.loads(res_file.read_text())
         done = {r["name"] for r in rows}
         t0 = time.perf_counter()
-        todo = cases if part == "check" else [c for c in cases if len(c.scene["objects"]) <= a.topk_max_objects]
+        todo = cases if part == "check" else topk_problems(a)
         if a.quick:
             todo = todo[:2]
         for c in todo:
@@ -98,6 +104,27 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def topk_problems(a) -> list:
+    """The first ``a.topk_n`` tower/clutter problems of 4..``a.topk_max_objects`` objects
+    (``iter_suite(seed=a.seed)``) where the native planner finds ``a.k`` plans within 8 actions."""
+    from secplan.pddl.crosscheck import Case
+    from secplan.sec.generate import iter_suite
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.planner import plan
+    from secplan.sec.scene import scene_from_dict
+
+    onto, out = load_ontology(), []
+    for name, g in iter_suite(200 * a.topk_n, a.seed, families=("tower", "clutter"),
+                              objects=(4, max(4, a.topk_max_objects))):
+        scene = scene_from_dict(g.scene, source=name)
+        r = plan(scene, g.goal, onto, max_depth=8, timeout=a.timeout, all_solutions=True, max_solutions=a.k)
+        if r.solved and 1 + len(r.alternatives) >= a.k:
+            out.append(Case(name, g.scene, g.goal, g.knowledge))
+            if len(out) == a.topk_n:
+                break
+    return out
+
+
 def _med_max(xs: list) -> str:
     """``median / max`` of the numbers in ``xs`` (``None`` skipped), or ``-`` when there are none."""
     import statistics
@@ -131,7 +158,9 @@ def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
     decided = [r for r in rows if r["verdict"] != "undecided"]
     return "\n".join([
         f"### Top-k: native `plan --all` vs SymK top-{a.k} ({len(rows)} of {planned} problems with "
-        f"<= {a.topk_max_objects} objects, {wall:.0f} s of problem time)", "",
+        f"4-{max(4, a.topk_max_objects)} objects and >= {a.k} native plans, {wall:.0f} s of problem time)", "",
+        f"Tower and clutter problems of `iter_suite(seed={a.seed})` in order, kept where the native "
+        f"planner finds {a.k} plans within 8 actions (`topk_problems`).", "",
         "| measure | problems |", "|---|---|",
         f"| agree (lengths and costs of the k best equal) | {count(lambda r: r['verdict'] == 'agree')} |",
         f"| disagree | {count(lambda r: r['verdict'] == 'disagree')} |",
