@@ -20,20 +20,30 @@ answered ``UNSUPPORTED_PROBLEM``. The plan comes back as a
   each improving plan is reported ``INTERMEDIATE``, the last (proven optimal when the search
   finished) ``SOLVED_SATISFICING``.
 
-Not provided: ``ReplannerMixin``; the execution loop (``secplan run``) replans by calling the
-native planner on the perceived scene, which a UP replanner interface (initial-value updates
-on a fixed problem) does not shorten.
+* ``ReplannerMixin`` - ``Replanner(problem, name="secplan")`` holds the problem and its scene;
+  ``update_initial_value`` on the scene's own fluents (``touching``, ``absent``, ``inside``)
+  changes the scene (what perception saw after a failed step), and ``resolve`` plans natively
+  on it. The level and ground fluents are derived from the touching relations, so they are not
+  set by hand (a ``UPUsageError`` says so); after each update the held problem's levels are
+  rewritten from the new relations (``up_model.initial_facts``), so a plan ``resolve`` returns
+  validates on ``replanner.problem``. Goals and actions are fixed by the SEC goal the problem
+  was built for: ``add_goal``/``remove_goal``/``add_action``/``remove_action`` raise
+  ``UPUsageError`` (build a new problem with ``to_up`` for another goal). ``secplan run``
+  itself replans by calling the native planner on the perceived scene; this is the same
+  replanning for UP users.
 """
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterator
 from typing import IO, Callable, Optional
 
 import unified_planning as up
 from unified_planning.engines import Credits, Engine, PlanGenerationResult
 from unified_planning.engines import PlanGenerationResultStatus as S
-from unified_planning.engines.mixins import AnytimePlannerMixin, OneshotPlannerMixin
+from unified_planning.engines.mixins import AnytimePlannerMixin, OneshotPlannerMixin, ReplannerMixin
+from unified_planning.exceptions import UPUsageError
 from unified_planning.model import ProblemKind
 
 NAME = "secplan"
@@ -59,14 +69,23 @@ def _steps(task, res) -> list[tuple[str, ...]]:
     return out
 
 
-class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin):
+class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerMixin):
     """The native planner behind UP's planner interfaces (see the module docstring)."""
 
-    def __init__(self, **options) -> None:
+    def __init__(self, problem=None, error_on_failed_checks: bool = True, **options) -> None:
         Engine.__init__(self)
         OneshotPlannerMixin.__init__(self)
         AnytimePlannerMixin.__init__(self)
         self.max_depth = int(options.get("max_depth", 30))
+        if problem is not None:  # Replanner(problem, name="secplan")
+            origin = self._origin(problem)
+            if origin is None:
+                raise UPUsageError("secplan replans only problems built by secplan.pddl.to_up")
+            ReplannerMixin.__init__(self, problem, error_on_failed_checks)
+            self._scene, *_ = origin
+            self._replan_origin = origin
+            st = self._scene.state
+            self._adj, self._absent, self._inside = list(st.adj), st.absent, set(st.inside)
 
     @property
     def name(self) -> str:
@@ -146,3 +165,94 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin):
         for r in found[:-1] if res.solved else found:
             yield self._result(problem, r, S.INTERMEDIATE)
         yield self._result(problem, res)
+
+    # -- ReplannerMixin ----------------------------------------------------------------------------
+    @property
+    def problem(self):
+        """The held problem, with the initial state of the scene as updated so far."""
+        return self._problem
+
+    def _index(self, fnode) -> int:
+        task = self._replan_origin[4]
+        name = task.names.scene(fnode.object().name) if fnode.object().name in task.names else None
+        if name is None or name not in self._scene.world.names:
+            raise UPUsageError(f"{fnode}: not an object of the scene (pieces made by the target "
+                               "cannot be changed)")
+        return self._scene.world.names.index(name)
+
+    def _update_initial_value(self, fluent, value) -> None:
+        fn = fluent if hasattr(fluent, "fluent") else fluent()
+        name = fn.fluent().name
+        v = value if isinstance(value, bool) else bool(value.constant_value())
+        args = [self._index(a) for a in fn.args]
+        if name == "touching":
+            i, j = args
+            if i == j:
+                raise UPUsageError(f"{fn}: an object does not touch itself")
+            for a, b in ((i, j), (j, i)):
+                self._adj[a] = self._adj[a] | 1 << b if v else self._adj[a] & ~(1 << b)
+        elif name == "absent":
+            self._absent = self._absent | 1 << args[0] if v else self._absent & ~(1 << args[0])
+        elif name == "inside":
+            if v and not self._scene.state.inside and self._replan_origin[4].omitted:
+                raise UPUsageError(f"{fn}: the problem was built for a scene with nothing hidden "
+                                   "and omits the actions on contents; build it again with to_up")
+            (self._inside.add if v else self._inside.discard)(tuple(args))
+        else:
+            raise UPUsageError(f"{fn}: {name} is derived from the touching relations and the "
+                               "supports; update touching(...) instead")
+        self._sync()
+
+    def _current_scene(self):
+        from dataclasses import replace
+
+        from secplan.sec.state import State
+
+        st = State(tuple(self._adj), self._absent, tuple(sorted(self._inside)), ())
+        return replace(self._scene, state=st)
+
+    def _sync(self) -> None:
+        """Rewrite the held problem's initial state fluents from the current scene."""
+        from secplan.pddl.up_model import initial_facts
+
+        scene, task, prob = self._current_scene(), self._replan_origin[4], self._problem
+        objs = [prob.object(task.names.pddl(n)) for n in scene.world.names]
+        true = set()
+        for f, *args in initial_facts(scene.state, scene.world):
+            true.add((f"lvl{f}" if isinstance(f, int) else f, *args))
+        for fl in prob.fluents:
+            if fl.name == "done":
+                continue
+            for combo in itertools.product(range(len(objs)), repeat=fl.arity):
+                prob.set_initial_value(fl(*(objs[i] for i in combo)), (fl.name, *combo) in true)
+
+    def _resolve(self, timeout: Optional[float] = None,
+                 output_stream: Optional[IO[str]] = None) -> PlanGenerationResult:
+        from secplan.sec.planner import plan
+
+        _, goal, onto, kn, task = self._replan_origin
+        res = plan(self._current_scene(), goal, onto, knowledge=kn, max_depth=self.max_depth,
+                   timeout=timeout)
+        if not res.solved:
+            return self._result(self._problem, res)
+        from secplan.pddl.up_model import plan_to_up
+
+        held = type(task)(self._problem, task.names, task.target, task.target_args, task.actions, task.omitted)
+        return PlanGenerationResult(S.SOLVED_SATISFICING, plan_to_up(held, _steps(task, res)), self.name,
+                                    {"expanded": str(res.expanded), "seconds": f"{res.seconds:.3f}"})
+
+    def _fixed(self, what: str):
+        raise UPUsageError(f"secplan's replanner keeps the SEC goal the problem was built for; "
+                           f"{what} is not supported (build a new problem with secplan.pddl.to_up)")
+
+    def _add_goal(self, goal) -> None:
+        self._fixed("add_goal")
+
+    def _remove_goal(self, goal) -> None:
+        self._fixed("remove_goal")
+
+    def _add_action(self, action) -> None:
+        self._fixed("add_action")
+
+    def _remove_action(self, name: str) -> None:
+        self._fixed("remove_action")

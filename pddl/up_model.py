@@ -31,7 +31,7 @@ from secplan.pddl.names import sanitise
 from secplan.sec.goal import AnyGoal, Goal, parse_goal_spec
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
-from secplan.sec.state import Analysis, bits
+from secplan.sec.state import Analysis, State, World, bits
 
 # -- the locality check ---------------------------------------------------------------------------
 UNIFORM = ("arg", "arg_or_support", "rests_on", "ground")  # roles whose members share one level
@@ -256,6 +256,27 @@ def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None,
     return task
 
 
+def initial_facts(state: State, world: World) -> list[tuple]:
+    """The true state fluents of the model's initial state for ``state``: ``("touching", i, j)``
+    (both directions), ``("absent", i)``, ``("inside", hidden, holder)``, ``(k, i)`` for level
+    fluent ``lvl<k>(i)`` and ``("gnd", i, g)``; objects by scene index. The levels and grounds
+    are derived (``Analysis``), so anyone who changes the touching relations (the UP
+    replanner, ``secplan.pddl.up_engine``) rewrites them from here."""
+    an = Analysis(state, world.supports)
+    out: list[tuple] = []
+    for i in range(len(state.adj)):
+        out += [("touching", i, j) for j in bits(state.adj[i])]
+        if state.absent >> i & 1:
+            out.append(("absent", i))
+        else:
+            out.append((an.level[i], i))
+            gi = an.ground(i)
+            if gi >= 0:
+                out.append(("gnd", i, gi))
+    out += [("inside", hidden, holder) for hidden, holder in state.inside]
+    return out
+
+
 class _Builder:
     """Builds the UP problem (see the module docstring).
 
@@ -356,19 +377,8 @@ class _Builder:
         self.objs = [up.ObjectExp(o) for o in O]
         self.support = {(O[i].name,) for i in bits(world.supports)}
         self.lower = {(O[i].name, O[j].name) for i, j in itertools.combinations(range(len(O)), 2)}
-        an = Analysis(state, world.supports)
-        for i in range(len(scene_names)):
-            for j in bits(state.adj[i]):
-                prob.set_initial_value(fl["touching"](O[i], O[j]), True)
-            if state.absent >> i & 1:
-                prob.set_initial_value(fl["absent"](O[i]), True)
-            else:
-                prob.set_initial_value(lv[an.level[i]](O[i]), True)
-                gi = an.ground(i)
-                if gi >= 0:
-                    prob.set_initial_value(fl["gnd"](O[i], O[gi]), True)
-        for hidden, holder in state.inside:
-            prob.set_initial_value(fl["inside"](O[hidden], O[holder]), True)
+        for (f, *args) in initial_facts(state, world):
+            prob.set_initial_value((lv[f] if isinstance(f, int) else fl[f])(*(O[i] for i in args)), True)
         kind_of = {n: world.kinds[i] for i, n in enumerate(scene_names)}
         for pname, parent in pn.pieces:
             prob.set_initial_value(fl["absent"](objs[pname]), True)

@@ -122,3 +122,48 @@ def test_cli_up_options(capsys):
     assert r["native_on_up"] == "valid" and r["planners"]["up:secplan"]["length"] == 1
     assert main(["crosscheck", scene, "--up-check", "--planners", "up:secplan"]) == 0
     assert "native on UP" in capsys.readouterr().out
+
+
+def test_the_replanner_plans_again_after_the_scene_changed(plate):
+    """Replanner(problem, name="secplan"): perception saw someone take the red apple off the
+    board; after updating touching(...) the plan has one step fewer, and it validates on the
+    held problem (whose derived levels were rewritten)."""
+    import unified_planning.shortcuts as up
+    from unified_planning.engines import PlanGenerationResultStatus as S
+    from unified_planning.engines import ValidationResultStatus
+    from unified_planning.exceptions import UPUsageError
+
+    _, _, task = plate
+    register()
+    prob = task.problem
+    touching = prob.fluent("touching")
+    apple, board, table = (prob.object(n) for n in ("red_apple", "cutting_board", "table"))
+    with up.Replanner(prob, name="secplan") as rp:
+        first = rp.resolve(timeout=20)
+        assert first.status == S.SOLVED_SATISFICING and len(first.plan.actions) == 3
+        for a, b, v in ((apple, board, False), (board, apple, False), (apple, table, True), (table, apple, True)):
+            rp.update_initial_value(touching(a, b), v)
+        again = rp.resolve(timeout=20)
+        assert again.status == S.SOLVED_SATISFICING
+        assert [s[0] for s in plan_from_up(again.plan)] == ["put_on_top", "goal-put_on_top"]
+        with up.PlanValidator(problem_kind=rp.problem.kind) as v:
+            assert v.validate(rp.problem, again.plan).status == ValidationResultStatus.VALID
+            assert v.validate(rp.problem, first.plan).status != ValidationResultStatus.VALID
+        assert v.validate(prob, again.plan).status != ValidationResultStatus.VALID  # the original is untouched
+        with pytest.raises(UPUsageError, match="derived from the touching"):
+            rp.update_initial_value(prob.fluent("lvl1")(apple), True)
+        with pytest.raises(UPUsageError, match="keeps the SEC goal"):
+            rp.add_goal(touching(apple, board))
+
+
+def test_the_replanner_refuses_a_problem_it_did_not_build():
+    import unified_planning.shortcuts as up
+    from unified_planning.exceptions import UPUsageError
+
+    register()
+    p = up.Problem("plain")
+    x = up.Fluent("x")
+    p.add_fluent(x, default_initial_value=False)
+    p.add_goal(x)
+    with pytest.raises(UPUsageError, match="built by secplan.pddl.to_up"):
+        up.Replanner(p, name="secplan")
