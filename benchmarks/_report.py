@@ -22,15 +22,31 @@ HEADER = (
 )
 
 
+OUTPUTS = ("docs/benchmarks.md", "docs/results/")
+
+
+def changed_sources(porcelain: list[str]) -> list[str]:
+    """The paths of ``git status --porcelain`` lines that are not benchmark outputs.
+
+    >>> changed_sources([" M docs/benchmarks.md", " M docs/results/a.json", " M sec/search.py", ""])
+    ['sec/search.py']
+    """
+    return [ln[3:] for ln in porcelain if ln.strip() and not ln[3:].startswith(OUTPUTS)]
+
+
 def commit_line() -> str:
-    """``commit abc1234`` and, when the work tree differs from it, ``(dirty: N files)``."""
+    """``commit abc1234`` and, when the work tree differs from it, ``(dirty: N files)``.
+
+    The benchmarks' own outputs (docs/benchmarks.md, docs/results/) do not count: a script
+    that writes its results file before its section would otherwise call its own tree dirty."""
     try:
         commit = subprocess.run(
             ["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True
         ).stdout.strip()
         dirty = subprocess.run(
             ["git", "status", "--porcelain", "--untracked-files=no"], cwd=ROOT,
-            capture_output=True, text=True).stdout.strip().splitlines()
+            capture_output=True, text=True).stdout.splitlines()
+        dirty = changed_sources(dirty)
     except OSError:
         return "commit ?"
     return f"commit {commit or '?'}" + (f" (dirty: {len(dirty)} files)" if dirty else "")

@@ -98,9 +98,9 @@ def main(argv: list[str] | None = None) -> int:
         md = report(part, rows, len(todo), wall, a)
         print(md)
         if not a.no_write:
-            from _report import command_line, commit_line, machine_line, write_section
+            from _report import command_line, machine_line, write_section
 
-            write_section(f"up_model_{part}", md + f"\n\n`{command_line()}` - {commit_line()}, {machine_line()}")
+            write_section(f"up_model_{part}", md + f"\n\n`{command_line()}` - {machine_line()}")
     return 0
 
 
