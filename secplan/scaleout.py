@@ -19,9 +19,13 @@ truncated last line, and :class:`ResultsWriter` cuts it off before appending. ``
 FILE`` skips the tasks whose last record in FILE is ``ok`` and appends to FILE.
 
 Faults: a worker that dies mid-task (killed, out of memory, a segfaulting library) has its
-task retried on another worker by Dask; a task that has been running on
-:data:`ALLOWED_FAILURES` + 1 workers that all died is given up (Dask's ``KilledWorker``) and
-recorded as ``"status": "error"`` with the reason, and the run goes on. A task that raises
+task retried on another worker by Dask. Dask gives a task up (``KilledWorker``) when
+:data:`ALLOWED_FAILURES` + 1 workers died while holding it - which can also befall a task that
+merely sat beside the one that kills them, on the worker left while the other restarts. So a
+task given up is tried once more at the end of the batch, alone (nothing else submitted): if
+it kills its workers :data:`ALLOWED_FAILURES` + 1 times there too, it is recorded as
+``"status": "error"`` with the reason; an innocent task finishes. The rest of the run goes on
+meanwhile. A task that raises
 is recorded the same way. Dask is imported only when a Dask scheduler is asked for, so the
 core installs and runs without the ``scale`` extra.
 """
@@ -306,20 +310,24 @@ class DaskExecutor:
         self.window = 2 * self.workers + 2
 
     def run(self, tasks: Iterable[Task]) -> Iterator[dict]:
-        from distributed import as_completed
+        from distributed import as_completed, wait
 
         batch = uuid.uuid4().hex[:8]
         it = iter(tasks)
         pending: dict[Any, Task] = {}
         done = as_completed()
         refetched: dict[str, int] = {}
+        suspects: list[Task] = []
+
+        def submit(task: Task):
+            fut = self.client.submit(_call, task.fn, task.args, pure=False,
+                                     key=f"secplan-{batch}-{uuid.uuid4().hex[:12]}")
+            pending[fut] = task
+            return fut
 
         def submit_next() -> bool:
             for task in it:
-                fut = self.client.submit(_call, task.fn, task.args, pure=False,
-                                         key=f"secplan-{batch}-{len(pending)}-{uuid.uuid4().hex[:6]}")
-                pending[fut] = task
-                done.add(fut)
+                done.add(submit(task))
                 return True
             return False
 
@@ -328,8 +336,12 @@ class DaskExecutor:
                 break
         for fut in done:
             task = pending.pop(fut)
-            if fut.status == "finished":
+            lost = fut.status not in ("finished", "cancelled", "error") or (
+                fut.status == "error" and fut.exception() is None)
+            if fut.status == "finished" or lost:
                 try:
+                    if lost:
+                        raise LookupError(fut.status)
                     out = fut.result()
                 except Exception:  # noqa: BLE001 - the result was lost with a dead worker
                     # the task had finished; the worker holding its result died before the
@@ -337,20 +349,40 @@ class DaskExecutor:
                     if refetched.get(task.key, 0) < ALLOWED_FAILURES:
                         refetched[task.key] = refetched.get(task.key, 0) + 1
                         fut.release()
-                        again = self.client.submit(_call, task.fn, task.args, pure=False,
-                                                   key=f"secplan-{batch}-{uuid.uuid4().hex[:12]}")
-                        pending[again] = task
-                        done.add(again)
+                        done.add(submit(task))
                         continue
                     out = {"status": "error", "error": "the result was lost with its worker "
                            f"{ALLOWED_FAILURES + 1} times"}
             elif fut.status == "cancelled":
                 out = {"status": "error", "error": "cancelled by the scheduler"}
+            elif type(fut.exception()).__name__ == "KilledWorker":
+                # Dask counts a death against every task the worker held, and while a killed
+                # worker restarts, the one left may hold an innocent task beside the one
+                # that kills it: such a task is tried again at the end, alone (below)
+                fut.release()
+                suspects.append(task)
+                submit_next()
+                continue
             else:
                 out = {"status": "error", "error": _reason(fut.exception())}
             fut.release()
             yield _record(task, out)
             submit_next()
+        for task in suspects:  # one at a time, nothing else running: a death is its own
+            fut = submit(task)
+            wait(fut)
+            pending.pop(fut)
+            if fut.status == "finished":
+                try:
+                    out = fut.result()
+                except Exception as exc:  # noqa: BLE001 - a lost result, this time alone
+                    out = {"status": "error", "error": f"the result was lost with its worker: {exc}"}
+            elif type(fut.exception()).__name__ == "KilledWorker":
+                out = {"status": "error", "error": _reason(fut.exception(), alone=True)}
+            else:
+                out = {"status": "error", "error": _reason(fut.exception())}
+            fut.release()
+            yield _record(task, out)
 
     def close(self) -> None:
         import logging
@@ -366,11 +398,11 @@ class DaskExecutor:
                 self.cluster.close()
 
 
-def _reason(exc: BaseException | None) -> str:
+def _reason(exc: BaseException | None, *, alone: bool = False) -> str:
     name = type(exc).__name__
-    if name == "KilledWorker":
+    if name == "KilledWorker" and alone:
         return (f"KilledWorker: every worker that ran this task died ({ALLOWED_FAILURES + 1} "
-                f"tries); {exc}")
+                f"tries beside other tasks, then {ALLOWED_FAILURES + 1} tries alone); {exc}")
     return f"{name}: {exc}"
 
 

@@ -95,11 +95,11 @@ def test_dask_workers_killed_twice_lose_no_result(tmp_path):
     assert {r["task"]: r["value"] for r in lines} == {f"t{i}": i * i for i in range(12)}
 
 
-@pytest.mark.xfail(strict=False, reason="known gap: a task that shares a killed worker with the "
-                   "poison task may use up its own retries too (issue 15 note)")
 def test_a_task_that_kills_every_worker_is_an_error_and_the_run_finishes(tmp_path):
+    """The innocent tasks take a while, so some sit on the worker the killer lands on while
+    the other restarts: Dask gives them up too, and the retry alone at the end saves them."""
     out = tmp_path / "r.jsonl"
-    batch = [Task(f"t{i}", tasks.slow_square, (i,)) for i in range(4)]
+    batch = [Task(f"t{i}", tasks.slow_square, (i, 0.5)) for i in range(4)]
     batch.insert(1, Task("killer", tasks.kill_my_worker, (), {"name": "killer"}))
     recs = list(run_batch(batch, scheduler="local", jobs=2, results=out, progress=False,
                           dashboard=False))
@@ -107,7 +107,7 @@ def test_a_task_that_kills_every_worker_is_an_error_and_the_run_finishes(tmp_pat
     assert len(recs) == 5 and set(got) == {"killer", "t0", "t1", "t2", "t3"}
     assert got["killer"]["status"] == "error" and got["killer"]["name"] == "killer"
     assert got["killer"]["error"].startswith("KilledWorker")
-    assert f"({ALLOWED_FAILURES + 1} tries)" in got["killer"]["error"]
+    assert f"then {ALLOWED_FAILURES + 1} tries alone)" in got["killer"]["error"]
     assert all(got[f"t{i}"]["status"] == "ok" and got[f"t{i}"]["value"] == i * i for i in range(4))
 
 
