@@ -11,7 +11,7 @@ file also lists it as comments (``; name <pddl> <scene>``) for a human reader.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 RESERVED = frozenset({
     "and", "or", "not", "imply", "exists", "forall", "when", "either", "object", "define",
@@ -22,22 +22,34 @@ RESERVED = frozenset({
 _BAD = re.compile(r"[^a-z0-9_\-]")
 
 
+def unique_names(names: Iterable[str], ident: Callable[[str], str], sep: str,
+                 taken: Iterable[str] = ()) -> dict[str, str]:
+    """``name -> identifier`` for ``names`` in order: ``ident(name)``, with ``<sep>2``,
+    ``<sep>3``... appended where that is already used (by an earlier name or ``taken``).
+    PDDL names join with ``-``; UP names, which may not hold ``-``, with ``_``.
+
+    >>> unique_names(["a b", "a_b", "c"], lambda n: n.replace(" ", "_"), "-", taken=["c"])
+    {'a b': 'a_b', 'a_b': 'a_b-2', 'c': 'c-2'}
+    """
+    out: dict[str, str] = {}
+    used = set(taken)
+    for name in names:
+        base = ident(name)
+        cand, k = base, 1
+        while cand in used:
+            k += 1
+            cand = f"{base}{sep}{k}"
+        used.add(cand)
+        out[name] = cand
+    return out
+
+
 class NameMap:
     """Two-way map between original names and PDDL identifiers."""
 
     def __init__(self, names: Iterable[str], taken: Iterable[str] = ()) -> None:
-        self.to_pddl: dict[str, str] = {}
-        self.to_scene: dict[str, str] = {}
-        used = {t.lower() for t in taken}
-        for name in names:
-            base = sanitise(name)
-            cand, k = base, 1
-            while cand in used:
-                k += 1
-                cand = f"{base}-{k}"
-            used.add(cand)
-            self.to_pddl[name] = cand
-            self.to_scene[cand] = name
+        self.to_pddl = unique_names(names, sanitise, "-", {t.lower() for t in taken})
+        self.to_scene = {v: k for k, v in self.to_pddl.items()}
 
     def pddl(self, name: str) -> str:
         return self.to_pddl[name]

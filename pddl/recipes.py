@@ -100,12 +100,8 @@ def load_recipes(path: str | Path | None = None, ontology=None) -> Recipes:
 
     With ``ontology`` the action ids and arities are checked; errors name ``file:line:col``.
     """
-    src = str(path) if path is not None else "ontology/recipes.yaml"
-    data, marks = yamlio.load_file_with_marks(path if path is not None else default_path())
-    marks.source = src
-    if not isinstance(data, dict) or not isinstance(data.get("recipes"), dict):
-        raise InputError("a recipe file must be a mapping with a 'recipes' mapping",
-                         where=marks.value(("recipes",)))
+    data, marks = yamlio.load_data_file(path, default_path(), "ontology/recipes.yaml", "recipes",
+                                        dict, "a recipe file")
     extra = sorted(set(map(str, data)) - {"version", "recipes"})
     if extra:
         raise InputError(f"unknown field {extra[0]!r}" + suggest(extra[0], ["version", "recipes"]),
@@ -176,7 +172,7 @@ def load_recipes(path: str | Path | None = None, ontology=None) -> Recipes:
             calls.append(Call(action.id, args, False, where))
         recipes[name] = Recipe(name, tuple(params), tuple(calls), marks.key(base))
     _check_cycles(recipes)
-    return Recipes(recipes, src)
+    return Recipes(recipes, marks.source)
 
 
 def _check_cycles(recipes: dict[str, Recipe]) -> None:

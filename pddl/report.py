@@ -50,6 +50,16 @@ def cell(status: str, length, seconds: float) -> str:
     return f"{length} ({seconds:.2f}s)" if status == "solved" else f"{status} ({seconds:.2f}s)"
 
 
+def row_cells(r: CaseResult, planners: Sequence[str]) -> list[str]:
+    """One problem's row of the per-problem table (terminal and HTML alike)."""
+    n = r.native
+    cells = [r.name, str(r.objects), cell(n["status"], n["length"], n["seconds"])]
+    for p in planners:
+        i = r.planners.get(p)
+        cells.append(cell(i["status"], i["length"], i["seconds"]) if i else "-")
+    return cells + [r.native_on_pddl, r.verdict]
+
+
 def counts(results: Sequence[CaseResult]) -> dict[str, int]:
     return {v: sum(r.verdict == v for r in results)
             for v in ("agree", "disagree", "undecided", "error")}
@@ -80,12 +90,7 @@ def table(results: Sequence[CaseResult], planners: Sequence[str]):
         for col in ("problem", "objs", "native", *planners, "native on PDDL", "verdict"):
             t.add_column(col)
         for r in results:
-            n = r.native
-            cells = [r.name, str(r.objects), cell(n["status"], n["length"], n["seconds"])]
-            for p in planners:
-                i = r.planners.get(p)
-                cells.append(cell(i["status"], i["length"], i["seconds"]) if i else "-")
-            t.add_row(*cells, r.native_on_pddl, r.verdict)
+            t.add_row(*row_cells(r, planners))
         return t
     t = Table(title=f"native planner vs PDDL planners ({len(results)} problems, by object count)")
     for col in ("objs", "problems", "native s (median)", *[f"{p} s (median)" for p in planners],
@@ -212,14 +217,7 @@ def html_report(results: Sequence[CaseResult], planners: Sequence[str], source: 
     rows = []
     if len(results) <= MAX_ROWS:
         head = ["problem", "objs", "native", *planners, "native on PDDL", "verdict"]
-        for r in results:
-            n = r.native
-            cells = [r.name, str(r.objects), cell(n["status"], n["length"], n["seconds"])]
-            for p in planners:
-                i = r.planners.get(p)
-                cells.append(cell(i["status"], i["length"], i["seconds"]) if i else "-")
-            cells += [r.native_on_pddl, r.verdict]
-            rows.append(cells)
+        rows = [row_cells(r, planners) for r in results]
     else:
         head = ["objs", "problems", "native s (median)", *planners, "agree", "disagree",
                 "undecided", "error"]

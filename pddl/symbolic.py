@@ -288,17 +288,9 @@ def to_up(task: SymbolicTask):
 
 
 def _up_names(objects: Sequence[str]) -> dict[str, str]:
-    out: dict[str, str] = {}
-    used: set[str] = set()
-    for n in objects:
-        base = _ident(n)
-        cand, k = base, 1
-        while cand in used:
-            k += 1
-            cand = f"{base}_{k}"
-        used.add(cand)
-        out[n] = cand
-    return out
+    from secplan.pddl.names import unique_names
+
+    return unique_names(objects, _ident, "_")
 
 
 @contextmanager

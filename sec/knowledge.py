@@ -77,12 +77,8 @@ def load_knowledge(path: str | Path | None = None, ontology=None) -> Knowledge:
 
     Errors name the file and the offending field's ``line:column``.
     """
-    src = str(path) if path is not None else "ontology/knowledge.yaml"
-    data, marks = yamlio.load_file_with_marks(path if path is not None else default_path())
-    marks.source = src
-    if not isinstance(data, dict) or not isinstance(data.get("rules"), list):
-        raise InputError("a knowledge file must be a mapping with a 'rules' list",
-                         where=marks.value(("rules",)))
+    data, marks = yamlio.load_data_file(path, default_path(), "ontology/knowledge.yaml", "rules",
+                                        list, "a knowledge file")
     rules = []
     for i, entry in enumerate(data["rules"]):
         def at(field: str | None = None, i: int = i) -> str:

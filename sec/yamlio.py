@@ -261,3 +261,20 @@ def load_file(path: str | os.PathLike[str]) -> Any:
 def load_file_with_marks(path: str | os.PathLike[str]) -> tuple[Any, Marks]:
     """:func:`load_file`, plus the :class:`Marks` of every value."""
     return loads_with_marks(read_text(path), source=str(path))
+
+
+def load_data_file(path: str | os.PathLike[str] | None, default: str | os.PathLike[str], shown: str,
+                   key: str, kind: type, what: str) -> tuple[dict, Marks]:
+    """A shipped-or-user data file whose top level is a mapping holding ``key`` (a ``kind``):
+    the data and its marks, errors naming ``shown`` (the file as given, or its repository
+    path for the default) - the common opening of the knowledge and recipe loaders.
+
+    ``what`` is the sentence's subject, e.g. ``"a knowledge file"``."""
+    from secplan.errors import InputError
+
+    data, marks = load_file_with_marks(path if path is not None else default)
+    marks.source = str(path) if path is not None else shown
+    if not isinstance(data, dict) or not isinstance(data.get(key), kind):
+        noun = "list" if kind is list else "mapping"
+        raise InputError(f"{what} must be a mapping with a {key!r} {noun}", where=marks.value((key,)))
+    return data, marks

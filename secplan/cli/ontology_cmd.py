@@ -148,19 +148,14 @@ def _show(args: argparse.Namespace) -> int:
 
 
 def action_json(a) -> dict:
-    return {
-        "id": a.id, "number": a.number, "name": a.name, "aliases": list(a.aliases),
-        "type": a.type, "goal": a.goal, "category": a.category, "example": a.example,
-        "args": list(a.args),
-        "roles": {r: (b.kind if b.of is None else {b.kind: b.of}) for r, b in a.roles.items()},
-        "sec": {f"{r.a}-{r.b}": " ".join(r.symbols) for r in a.rows},
-        "structure_pre": {r: sorted(v) for r, v in a.structure_pre.items()},
-        "structure_post": sorted(a.structure_post),
-        "changes_structure": a.changes_structure, "intermediate": a.intermediate,
-        "needs_knowledge": a.needs_knowledge, "primitives": [str(p) for p in a.primitives],
-        "same_support": [list(p) for p in a.same_support],
-        "role_aliases": dict(a.role_aliases),
-    }
+    """An action for ``--json``: the diff's field view (one owner: ``sec.ontology_diff``),
+    with the id first and structures as lists of numbers rather than yes/no marks."""
+    from secplan.sec.ontology_diff import action_fields
+
+    out = {"id": a.id, **action_fields(a)}
+    out["structure_pre"] = {r: sorted(v) for r, v in a.structure_pre.items()}
+    out["structure_post"] = sorted(a.structure_post)
+    return out
 
 
 def _marks(allowed: frozenset[int] | None) -> str:

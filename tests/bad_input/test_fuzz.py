@@ -19,6 +19,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from secplan.errors import InputError
+from overlay_data import SLIDE_UNDER  # type: ignore[import-not-found]
 
 REPO = Path(__file__).resolve().parents[2]
 #: examples per loader; SECPLAN_FUZZ_EXAMPLES=1000 for a longer hunt
@@ -99,20 +100,7 @@ ONTOLOGY = b"""actions:
     sec:
       hand-main: N T N
       main-main_support: T T T
-  - id: slide_under
-    number: 40
-    name: Slide under
-    type: release_determined
-    args: [main, secondary]
-    roles: {main: arg, secondary: arg, primary: {touching: main}}
-    sec:
-      hand-main: N T N
-      main-primary: T N N
-      main-secondary: N T T
-    structure_pre: {main: [yes, yes, no], secondary: [yes, yes, no]}
-    structure_post: [yes, yes, no]
-    changes_structure: true
-"""
+""" + SLIDE_UNDER.encode()
 
 
 @SETTINGS

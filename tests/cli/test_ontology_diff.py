@@ -7,22 +7,9 @@ import json
 from secplan.cli.main import main
 from secplan.sec.ontology import load_ontology
 from secplan.sec.ontology_diff import diff_ontologies
+from overlay_data import SLIDE_UNDER  # type: ignore[import-not-found]
 
-NEW_ACTION = """\
-  - id: slide_under
-    number: 40
-    name: Slide under
-    type: release_determined
-    args: [main, secondary]
-    roles: {main: arg, secondary: arg, primary: {touching: main}}
-    sec:
-      hand-main: N T N
-      main-primary: T N N
-      main-secondary: N T T
-    structure_pre: {main: [yes, yes, no], secondary: [yes, yes, no]}
-    structure_post: [yes, yes, no]
-    changes_structure: true
-"""
+NEW_ACTION = SLIDE_UNDER
 
 
 def run(capsys, *argv):

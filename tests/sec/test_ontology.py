@@ -9,6 +9,7 @@ import yaml
 from secplan.sec.ontology import load_ontology
 
 from secplan.errors import InputError
+from overlay_data import SLIDE_UNDER  # type: ignore[import-not-found]
 
 REFERENCE = Path(__file__).resolve().parents[1] / "data" / "thesis_tables.yaml"
 
@@ -100,21 +101,7 @@ def test_overlay_merges_fields_by_id(write):
 
 
 def test_overlay_adds_action(write):
-    path = write("mine.yaml", """actions:
-  - id: slide_under
-    number: 40
-    name: Slide under
-    type: release_determined
-    args: [main, secondary]
-    roles: {main: arg, secondary: arg, primary: {touching: main}}
-    sec:
-      hand-main: N T N
-      main-primary: T N N
-      main-secondary: N T T
-    structure_pre: {main: [yes, yes, no], secondary: [yes, yes, no]}
-    structure_post: [yes, yes, no]
-    changes_structure: true
-""")
+    path = write("mine.yaml", "actions:\n" + SLIDE_UNDER)
     onto = load_ontology([path])
     assert len(onto) == 33
     assert onto.get("slide_under").intermediate  # defaults to changes_structure
