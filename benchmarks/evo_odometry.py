@@ -31,7 +31,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(HERE))  # _report (already there when run as a script)
 
-from _report import machine_line, write_section
+from _report import command_line, machine_line, write_results, write_section
 from secplan.perception.evo.baselines import imu_dead_reckoning, monocular_essential
 from secplan.perception.evo.camera import cylindrical_maps, default_camera, dewarp
 from secplan.perception.evo.dataset import Dataset
@@ -150,6 +150,7 @@ def main(argv=None) -> int:
     if args.quick:
         args.scenarios, args.no_write, duration = ["line"], True, 1.0
     rows, timing, notes = [], None, []
+    raw: dict[str, dict] = {}
     for name in args.scenarios:
         t0 = time.perf_counter()
         _sc, gt, est, metrics, extra, render_s, frames = run_all(name, duration)
@@ -159,6 +160,13 @@ def main(argv=None) -> int:
             mm = metrics[m]
             rows.append((name, len(frames), L, m, mm["ape_rmse"], 100 * mm["ape_rmse"] / L, mm["rpe_rmse"], mm["final_displacement"]))
         ratio = metrics["EVO+IMU"]["ape_rmse"] / max(metrics["mono"]["ape_rmse"], 1e-12)
+        raw[name] = {"frames": len(frames), "path_length_m": float(L), "wall_s": wall,
+                     "render_s": render_s, "evo_over_mono_ape": float(ratio),
+                     "methods": {m: {k: (None if v is None else float(v)) for k, v in metrics[m].items()
+                                     if v is None or np.isscalar(v)} for m in METHODS},
+                     "evo_imu_fps": float(extra["EVO+IMU"]["fps"]),
+                     "degraded_frames": int(extra["EVO+IMU"]["degraded"]),
+                     "mono_failed_frames": int(extra["mono"]["failed_frames"])}
         notes.append(
             f"| {name} | {ratio:.2f} | {100 * metrics['EVO+IMU']['ape_rmse'] / L:.2f} % | {extra['EVO+IMU']['fps']:.1f} | "
             f"{extra['EVO+IMU']['degraded']} | {extra['mono']['failed_frames']} | {render_s:.0f} s | {wall:.0f} s |"
@@ -175,7 +183,7 @@ def main(argv=None) -> int:
     md = [
         "## EVO: embedded visual odometry on synthetic omnidirectional flights",
         "",
-        f"`benchmarks/evo_odometry.py` on {machine_line()}. 480x480 px frames at 30 Hz ray cast through the",
+        f"`{command_line()}` on {machine_line()}; raw figures: docs/results/evo.json. 480x480 px frames at 30 Hz ray cast through the",
         "hyperbolic-mirror model, IMU at 200 Hz with white noise and bias (accelerometer 0.05 m/s^2,",
         "gyroscope 0.003 rad/s). APE/RPE: translation RMSE from the `evo` package, no alignment;",
         "RPE over 1 m of path. mono = OpenCV essential matrix on a dewarped 90 deg forward view, **scaled",
@@ -213,6 +221,9 @@ def main(argv=None) -> int:
     text = "\n".join(md)
     print(text)
     if not args.no_write:
+        if timing is not None:
+            raw[timing[0]]["stage_ms_mean"] = {k: 1000 * float(v.mean()) for k, v in timing[1].items()}
+        write_results("evo", {"scenarios": raw})
         write_section("evo", text)
     return 0
 
