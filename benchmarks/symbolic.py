@@ -54,18 +54,16 @@ def best_of(k: int, fn):
 
 def run(n: int, seed: int, with_fd: bool, repeats: int) -> list[dict]:
     from secplan.pddl.symbolic import compile_task, plan_symbolic, solve_native, solve_up
-    from secplan.sec.goal import parse_goal_spec
+    from secplan.sec.goal import resolve_goal
     from secplan.sec.knowledge import load_knowledge
     from secplan.sec.ontology import load_ontology
     from secplan.sec.planner import plan
-    from secplan.sec.state import bits
 
     onto = load_ontology()
     kn = load_knowledge(ontology=onto)
     rows = []
     for name, scene, goal_text in problems(n, seed):
-        supports = {scene.world.names[i] for i in bits(scene.world.supports)}
-        goal = parse_goal_spec(goal_text, onto, scene.names, supports)
+        goal = resolve_goal(scene, goal_text, onto)
         merged, t_merged = timed(lambda: plan(scene, goal, onto, knowledge=kn, timeout=60))
         sym, t_sym = timed(lambda: plan_symbolic(scene, goal, onto, knowledge=kn,
                                                  planner="native", timeout=60))

@@ -49,7 +49,7 @@ from secplan.sec.goal import (
     GoalSequence,
     Relation,
     RelationGoal,
-    parse_goal_spec,
+    resolve_goal,
     stages_of,
 )
 from secplan.sec.ontology import Action, Ontology
@@ -624,7 +624,7 @@ def compile_problem(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology
                     domain: Domain | None = None) -> Problem:
     """The PDDL problem of ``scene`` and ``goal`` (compiles the domain if not given).
 
-    ``goal`` is any goal form :func:`secplan.sec.goal.parse_goal_spec` reads: a target action
+    ``goal`` is any goal form :func:`secplan.sec.goal.resolve_goal` takes: a target action
     (goal ``(and (done) (settled))``), relations (goal: their derived-predicate literals and
     ``settled``; no target step) or a sequence of stages (stage objects and facts; goal: the
     last stage reached, its relations if it is a relation stage, and ``settled``).
@@ -632,9 +632,7 @@ def compile_problem(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology
     world, state = scene.world, scene.state
     if state.origin:
         raise InputError("scenes with pieces made during planning cannot be exported")
-    if isinstance(goal, (str, list)):
-        supports = {world.names[i] for i in bits(world.supports)}
-        goal = parse_goal_spec(goal, ontology, scene.names, supports)
+    goal = resolve_goal(scene, goal, ontology)
     stages = stages_of(goal)
     staged = isinstance(goal, GoalSequence)
     if domain is None:

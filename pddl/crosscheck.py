@@ -345,15 +345,13 @@ def _native_space(scene, goal, onto, kn, steps) -> bool:
     not visit an SEC state twice (``all_plans`` detects loops on the scene state; the PDDL
     state also holds the last action's main, so SymK's loopless plans may repeat one)."""
     from secplan.sec.engine import try_action
-    from secplan.sec.goal import parse_goal_spec
-    from secplan.sec.state import bits
+    from secplan.sec.goal import resolve_goal
     from secplan.sec.task import PlanningTask
 
     from secplan.pddl.compile import problem_names
 
     world = scene.world
-    supports = {world.names[i] for i in bits(world.supports)}
-    g = parse_goal_spec(goal, onto, scene.names, supports)
+    g = resolve_goal(scene, goal, onto)
     task = PlanningTask(onto, world, scene.state, g, kn)
     names = problem_names(scene, g).names
     state = scene.state

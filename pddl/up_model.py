@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from secplan.pddl.compile import Problem as PddlProblem
 from secplan.pddl.compile import action_cost, bind_order, compile_problem, problem_names
 from secplan.pddl.names import sanitise
-from secplan.sec.goal import AnyGoal, Goal, parse_goal_spec
+from secplan.sec.goal import Goal, resolve_goal
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
 from secplan.sec.state import Analysis, State, World, bits
@@ -212,13 +212,6 @@ class Fallback:
     pddl: PddlProblem | None = None
 
 
-def _goal(scene: Scene, goal, ontology: Ontology) -> AnyGoal:
-    if isinstance(goal, (str, list)):
-        supports = {scene.world.names[i] for i in bits(scene.world.supports)}
-        return parse_goal_spec(goal, ontology, scene.names, supports)
-    return goal
-
-
 def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None,
           actions: Collection[str] | None = None) -> UPTask | Fallback:
     """The UP model of ``scene`` and ``goal`` when :func:`locality` proves it exact, else a
@@ -233,7 +226,7 @@ def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None,
     from secplan.sec.ontology import load_ontology
 
     onto = ontology if ontology is not None else load_ontology()
-    g = _goal(scene, goal, onto)
+    g = resolve_goal(scene, goal, onto)
 
     def fallback(reason: str) -> Fallback:
         return Fallback(reason, compile_problem(scene, g, onto, knowledge))

@@ -26,10 +26,10 @@ from secplan.pddl import formula as F
 from secplan.pddl.compile import PASS_STAGE, Problem, domain_pddl, problem_pddl, problem_names
 from secplan.pddl.names import NameMap
 from secplan.sec.engine import try_action
-from secplan.sec.goal import AnyGoal, Goal, Relation, RelationGoal, Stage, parse_goal_spec, stages_of
+from secplan.sec.goal import AnyGoal, Goal, Relation, RelationGoal, Stage, resolve_goal, stages_of
 from secplan.sec.ontology import Ontology
 from secplan.sec.scene import Scene
-from secplan.sec.state import Analysis, State, World, bits
+from secplan.sec.state import Analysis, State, World
 from secplan.sec.task import RelationStage
 
 from secplan.errors import InputError
@@ -101,13 +101,6 @@ class StageWalk:
             list(objs) == [st.args[r] for r in st.action.args]
 
 
-def _parse_goal(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology) -> AnyGoal:
-    if isinstance(goal, (str, list)):
-        supports = {scene.world.names[i] for i in bits(scene.world.supports)}
-        return parse_goal_spec(goal, ontology, scene.names, supports)
-    return goal
-
-
 def scene_names(scene: Scene, goal: AnyGoal) -> NameMap:
     """The name map :func:`secplan.pddl.compile.compile_problem` uses for this scene and goal."""
     return problem_names(scene, goal).names
@@ -137,7 +130,7 @@ def simulate_plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology,
     from secplan.pddl.compile import compile_problem
 
     world = scene.world
-    goal = _parse_goal(scene, goal, ontology)
+    goal = resolve_goal(scene, goal, ontology)
     problem = compile_problem(scene, goal, ontology, knowledge)
     names = problem.names
     stages = problem.stages

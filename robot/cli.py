@@ -102,15 +102,12 @@ def run_command(args: argparse.Namespace) -> int:
         goal = args.goal or scene.goal
     if not goal:
         raise InputError(f"{args.scene}: no --goal given and the scene has no goal: line")
-    from secplan.sec.goal import parse_goal, parse_goal_spec
-    from secplan.sec.state import bits
+    from secplan.sec.goal import parse_goal, resolve_goal, support_names
 
-    supports = {scene.world.names[i] for i in bits(scene.world.supports)}
     if args.layer == "symbolic" or args.recipe is not None:
-        parse_goal_spec(goal, onto, scene.names, supports,
-                        field="--recipe" if args.recipe else "--goal")
+        resolve_goal(scene, goal, onto, field="--recipe" if args.recipe else "--goal")
     else:
-        parse_goal(goal, onto, scene.names, supports)
+        parse_goal(goal, onto, scene.names, support_names(scene))
     fault = parse_fault(args.inject, scene.names) if args.inject else None
     cell = make_cell(scene, args.backend)
     progress, stop = _progress(args)

@@ -247,12 +247,10 @@ def _run_symbolic(run: _Pursuit, scene, goal: str, planner: str) -> str:
     """The symbolic level of the loop: plan the remaining stages symbolically, pursue each
     target on the SEC level; an unreachable target replans the symbolic level."""
     from secplan.pddl.symbolic import compile_task, place_of, solve, to_sec_goal
-    from secplan.sec.goal import GoalSequence, parse_goal_spec, stages_of
-    from secplan.sec.state import bits
+    from secplan.sec.goal import GoalSequence, resolve_goal, stages_of
 
     res, rec, tm = run.res, run.rec, run.res.timings
-    supports = {scene.world.names[i] for i in bits(scene.world.supports)}
-    remaining = list(stages_of(parse_goal_spec(goal, run.ontology, scene.names, supports)))
+    remaining = list(stages_of(resolve_goal(scene, goal, run.ontology)))
     banned: set[tuple[str, str]] = set()
     while remaining:
         todo = remaining[0] if len(remaining) == 1 else GoalSequence(tuple(remaining))

@@ -15,7 +15,9 @@
 In YAML a scene's ``goal:`` is such a string, or a list of stages (each a string; a stage that
 is a list of strings is a set of relations). :func:`parse_goal_spec` reads all forms;
 :func:`parse_goal` only a single target action (what the PDDL export of targets and the robot
-loop take).
+loop take). :func:`resolve_goal` is what every planner, exporter and validator calls with a
+scene: it reads a string or list against the scene's objects and supports and passes an
+already parsed goal through.
 
 >>> from secplan.sec.ontology import load_ontology
 >>> onto = load_ontology()
@@ -32,12 +34,15 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, Union
+from typing import TYPE_CHECKING, Any, Union
 
 from secplan.sec.ontology import Action, Ontology
-from secplan.sec.state import piece_name
+from secplan.sec.state import bits, piece_name
 
 from secplan.errors import InputError, suggest
+
+if TYPE_CHECKING:
+    from secplan.sec.scene import Scene
 
 GOAL_RE = re.compile(r"^\s*([A-Za-z][\w \-/&]*?)\s*\((.*)\)\s*$")
 
@@ -275,3 +280,19 @@ def parse_goal_spec(spec: Any, ontology: Ontology, names: Sequence[str] | None =
     if len(stages) == 1:
         return stages[0]
     return GoalSequence(tuple(stages))
+
+
+def support_names(scene: Scene) -> set[str]:
+    """The names of ``scene``'s supports (goal parsing refuses them as moved objects)."""
+    world = scene.world
+    return {world.names[i] for i in bits(world.supports)}
+
+
+def resolve_goal(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *,
+                 field: str = "goal") -> AnyGoal:
+    """The goal of a planning problem on ``scene``: a string or a YAML list of stages is read
+    by :func:`parse_goal_spec` against the scene's objects and supports (``field`` names the
+    source in error messages); an already parsed goal is returned as it is."""
+    if isinstance(goal, (str, list)):
+        return parse_goal_spec(goal, ontology, scene.names, support_names(scene), field=field)
+    return goal

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from secplan.sec.engine import apply
-from secplan.sec.goal import AnyGoal, parse_goal_spec
+from secplan.sec.goal import AnyGoal, resolve_goal
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene, describe
 from secplan.sec.search import (
@@ -31,7 +31,7 @@ from secplan.sec.search import (
     greedy_priority,
     weighted_priority,
 )
-from secplan.sec.state import State, World, bits
+from secplan.sec.state import State, World
 from secplan.sec.task import Final, PlanningTask, StepInfo
 
 SEARCHES = ("astar", "bfs", "greedy", "wastar", "anytime")
@@ -177,9 +177,7 @@ def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowle
     if not (isinstance(weight, (int, float)) and weight >= 1.0):
         raise InputError(f"weight: must be a number >= 1, got {weight!r}")
     world = scene.world
-    if isinstance(goal, (str, list)):
-        supports = {world.names[i] for i in bits(world.supports)}
-        goal = parse_goal_spec(goal, ontology, scene.names, supports)
+    goal = resolve_goal(scene, goal, ontology)
     task = PlanningTask(ontology, world, scene.state, goal, knowledge)
     limits = Limits(max_depth=max_depth, max_nodes=max_nodes, timeout=timeout)
 

@@ -144,12 +144,10 @@ def run(args: argparse.Namespace) -> int:
     try:
         if args.layer == "symbolic":
             from secplan.pddl.symbolic import plan_symbolic
-            from secplan.sec.goal import parse_goal_spec
-            from secplan.sec.state import bits
+            from secplan.sec.goal import resolve_goal
 
-            supports = {scene.world.names[i] for i in bits(scene.world.supports)}
             field = "--goal" if args.goal is not None else ("--recipe" if args.recipe else "goal")
-            parsed = parse_goal_spec(goal, onto, scene.names, supports, field=field)
+            parsed = resolve_goal(scene, goal, onto, field=field)
             symbolic = plan_symbolic(scene, parsed, onto, knowledge=kn,
                                      planner=args.symbolic_planner, **options)
             result = symbolic.sec
