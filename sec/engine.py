@@ -22,6 +22,33 @@ affordance, the planner, the PDDL cross-check and lint all call it.
 Each action is compiled once (:class:`Compiled`: role indices, rows and masks as tuples) so
 that the planner's inner loop does no dictionary work; reasons are only formatted when asked
 for (``explain=True``).
+
+Entry points
+------------
+
+Callers use these (arguments by role name, objects as indices of the state):
+
+* :func:`try_action` - one action, all layers in order; an :class:`Outcome` with the
+  binding, the :class:`Denial` (layer and reason) or the successor state. Lint, affordance,
+  recognition, the PDDL validator and the cross-check call it; use it unless you are the search.
+* :func:`bind` - the roles alone (a :data:`Binding` or a :class:`Denial`), e.g. matching;
+  :func:`apply` - the effect of an already bound action (the planner rebuilds a plan's
+  steps with it).
+
+Fast paths for the search (:class:`secplan.sec.task.PlanningTask`), which calls the engine
+for every argument combination of every expanded state and so skips the per-call work above:
+
+* :func:`compiled` - the cached :class:`Compiled` action, taken once per task;
+* :func:`try_args` - :func:`try_action` on a compiled action with the arguments as a
+  sequence in ``action.args`` order (reasons only with ``explain=True``);
+* :func:`successor` - the successor or ``None``, no reasons and no :class:`Outcome`; it
+  trusts the caller's checks of the arguments (present, supports, ``structure_pre``) and
+  skips rows they already decide;
+* :func:`pivot_of` / :class:`Pivot`, :func:`bits_tuple` and :func:`check_effect` - the
+  batched expansion of actions that only rewire ``main`` (docs/engine-speed.md): the task
+  binds and rewires bitmasks itself and asks the engine only for the effect check.
+
+Everything with a leading underscore is private to this module.
 """
 
 from __future__ import annotations
@@ -47,7 +74,9 @@ class Denial:
         return f"{self.layer}: {self.reason}"
 
 
-Binding = dict  # role -> tuple of object indices
+#: the objects bound to each role of an action: role name -> tuple of object indices (not
+#: :class:`secplan.sec.ontology.RoleSpec`, which says *how* a role gets its objects)
+Binding = dict[str, tuple[int, ...]]
 
 
 class Compiled:
@@ -130,7 +159,7 @@ def _names(world: World, state: State, objs: Sequence[int]) -> str:
 _FAIL = Denial("binding", "")  # returned by the fast path instead of a formatted reason
 
 
-def bind_list(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
+def _bind_list(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
               explain: bool = False) -> list | Denial:
     """Bind every role; ``args`` in the order of ``action.args``. A list indexed like roles."""
     b: list = [()] * len(c.roles)
@@ -181,7 +210,7 @@ def bind(action: Action, world: World, state: State, an: Analysis,
     if missing:
         return Denial("binding", f"no object given for role {missing[0]}")
     c = compiled(action)
-    b = bind_list(c, world, state, an, [args[r] for r in action.args], explain=True)
+    b = _bind_list(c, world, state, an, [args[r] for r in action.args], explain=True)
     return b if isinstance(b, Denial) else dict(zip(c.roles, b))
 
 
@@ -309,8 +338,11 @@ def apply(action: Action, world: World, state: State, b: Binding) -> tuple[State
     return _apply(c, state, [b.get(r, ()) for r in c.roles])
 
 
-def _effect(c: Compiled, world: World, new: State, b: list,
-            explain: bool) -> tuple[Denial | None, Analysis]:
+def check_effect(c: Compiled, world: World, new: State, b: list,
+                 explain: bool) -> tuple[Denial | None, Analysis]:
+    """The effect layer on the successor ``new`` (``b``: the binding as a list in compiled role
+    order): every object on a support, main in a structure Table 3.4 allows. Returns the
+    denial (``None`` when it passes) and the successor's :class:`Analysis`."""
     an = Analysis(new, world.supports)
     if not an.grounded():
         if not explain:
@@ -358,7 +390,7 @@ def try_args(c: Compiled, world: World, state: State, an: Analysis, args: Sequen
         if world.supports >> x & 1 and not c.support_ok[k]:
             return Outcome(None, Denial("binding", f"{c.action.args[k]} {world.name(state, x)} is "
                                                    "a support and cannot be moved") if explain else _FAIL)
-    b = bind_list(c, world, state, an, args, explain)
+    b = _bind_list(c, world, state, an, args, explain)
     if isinstance(b, Denial):
         return Outcome(None, b)
     d = _layer1(c, world, state, b, explain) or _layer2(c, world, state, an, b, explain)
@@ -372,7 +404,7 @@ def try_args(c: Compiled, world: World, state: State, an: Analysis, args: Sequen
     if not simulate:
         return Outcome(binding, None)
     new, changed = _apply(c, state, b)
-    d, an2 = _effect(c, world, new, b, explain)
+    d, an2 = check_effect(c, world, new, b, explain)
     return Outcome(binding, d, new, changed, an2)
 
 
@@ -387,7 +419,7 @@ def successor(c: Compiled, world: World, state: State, an: Analysis, args: Seque
     for ka, kb, touch in c.arg_rows:
         if bool(adj[args[ka]] >> args[kb] & 1) != touch:
             return None
-    b = bind_list(c, world, state, an, args)
+    b = _bind_list(c, world, state, an, args)
     if b is _FAIL or _layer1(c, world, state, b, False, c.rows_fast) is not None \
             or _layer2(c, world, state, an, b, False, c.pre_derived) is not None \
             or (c.same and _same_support(c, world, state, an, b, False) is not None):
@@ -396,7 +428,7 @@ def successor(c: Compiled, world: World, state: State, an: Analysis, args: Seque
                                                  dict(zip(c.roles, b))) is not None:
         return None
     new, changed = _apply(c, state, b)
-    d, an2 = _effect(c, world, new, b, False)
+    d, an2 = check_effect(c, world, new, b, False)
     if d is not None:
         return None
     return new, changed, an2, b

@@ -43,8 +43,12 @@ ACTION_FIELDS = REQUIRED_FIELDS + ("aliases", "goal", "category", "example", "in
 
 
 @dataclass(frozen=True)
-class Binding:
-    """How a role gets its objects: named by the goal (``arg``) or derived from the scene."""
+class RoleSpec:
+    """How a role gets its objects: named by the goal (``arg``) or derived from the scene.
+
+    (The objects a role then holds in a state are the engine's
+    :data:`secplan.sec.engine.Binding`.)
+    """
 
     kind: str
     of: str | None = None
@@ -102,7 +106,7 @@ class Action:
     category: str
     example: str
     args: tuple[str, ...]
-    roles: Mapping[str, Binding]
+    roles: Mapping[str, RoleSpec]
     rows: tuple[Row, ...]
     structure_pre: Mapping[str, frozenset[int]]
     structure_post: frozenset[int]
@@ -360,15 +364,15 @@ def _parse_action(entry: Mapping[str, Any], where: str) -> Action:
     aid = entry["id"]
     if entry.get("role_aliases"):
         entry = _rename_roles(entry, entry["role_aliases"], where)
-    roles: dict[str, Binding] = {}
+    roles: dict[str, RoleSpec] = {}
     for role, spec in entry["roles"].items():
         if role == HAND:
             raise InputError(f"action {aid}: the hand is implicit, do not declare it as a role", where=where)
         if isinstance(spec, str):
-            roles[role] = Binding(spec)
+            roles[role] = RoleSpec(spec)
         else:
             (kind, of), = spec.items()
-            roles[role] = Binding(kind, of)
+            roles[role] = RoleSpec(kind, of)
     rows = []
     for pair, text in entry["sec"].items():
         a, b = pair.split("-", 1)

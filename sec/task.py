@@ -31,8 +31,8 @@ from secplan.sec.engine import (
     RESTS_ON,
     Binding,
     Pivot,
-    _effect,
     bits_tuple,
+    check_effect,
     compiled,
     pivot_of,
     successor,
@@ -476,7 +476,7 @@ class PlanningTask:
                 new = State(tuple(lst), absent, inside, origin)
                 if nb & ~(lay[low] | lay[low + 1] | lay[low + 2]):
                     # main bridges levels: others may move, the engine decides
-                    denial, an2 = _effect(p.c, world, new, list(map(bits_tuple, masks)), False)
+                    denial, an2 = check_effect(p.c, world, new, list(map(bits_tuple, masks)), False)
                     if denial is not None:
                         continue
                     pending: Analysis | tuple = an2
@@ -544,7 +544,7 @@ def _same_support(same: tuple, masks: list[int], adj: tuple[int, ...], level: li
 
 def _derive(derived: tuple, masks: list[int], adj: tuple[int, ...], level: list[int],
             layers: list[int], an: Analysis, grounds: dict[int, int]) -> bool:
-    """Bind derived roles as bitmasks into ``masks`` (as :func:`~secplan.sec.engine.bind_list`
+    """Bind derived roles as bitmasks into ``masks`` (as ``secplan.sec.engine._bind_list``
     does with tuples); ``False`` where a binding fails (``rests_on`` nothing, no ground)."""
     for ri, kind, of in derived:
         base = masks[of]
