@@ -13,20 +13,20 @@ Importing this package is cheap; backends load on first use.
 
 from __future__ import annotations
 
-import importlib
+import lazy_loader
 
-_LAZY = {"KinematicCell": ("kinematic", "KinematicCell"), "run_loop": ("loop", "run_loop"),
-         "Backend": ("backend", "Backend"), "SimCell": ("sim", "SimCell"), "compile_step": ("primitives", "compile_step")}
+# The backends load on first attribute access (lazy_loader, as scikit-image does), so the CLI
+# and the plugin lookup can import this package without pybullet or numpy.
+__getattr__, __dir__, _ = lazy_loader.attach(__name__, submod_attrs={
+    "backend": ["Backend"],
+    "kinematic": ["KinematicCell"],
+    "loop": ["run_loop"],
+    "primitives": ["compile_step"],
+    "sim": ["SimCell"],
+})
 
 __all__ = ["Backend", "KinematicCell", "SimCell", "compile_step", "kinematic_cell", "run_loop",
            "sim_cell"]
-
-
-def __getattr__(name: str):
-    if name in _LAZY:
-        module, attr = _LAZY[name]
-        return getattr(importlib.import_module(f"{__name__}.{module}"), attr)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def kinematic_cell(scene):
