@@ -460,8 +460,6 @@ def _suite_objects(text: str | None) -> tuple[int, int] | None:
 
 
 def _suite_generate(args) -> int:
-    from rich.console import Console
-    from rich.progress import Progress
     from secplan.sec.generate import FAMILIES, object_range
 
 
@@ -491,10 +489,10 @@ def _suite_generate(args) -> int:
     kwargs = {"max_objects": max_objects, "families": families, "objects": objects,
               "scheduler": args.scheduler, "jobs": args.jobs}
     if args.n > PROGRESS_OVER:
-        with Progress(console=Console(stderr=True), transient=True) as bar:
-            task = bar.add_task("writing problems", total=args.n)
-            count = write_suite_streaming(args.n, args.seed, args.out,
-                                          advance=lambda k: bar.advance(task, k), **kwargs)
+        from secplan.progress import counter
+
+        with counter("writing problems", args.n) as advance:
+            count = write_suite_streaming(args.n, args.seed, args.out, advance=advance, **kwargs)
     else:
         count = write_suite_streaming(args.n, args.seed, args.out, **kwargs)
     print(f"wrote {count} problems and suite.yaml to {args.out}")

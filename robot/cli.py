@@ -110,13 +110,13 @@ def run_command(args: argparse.Namespace) -> int:
         parse_goal(goal, onto, scene.names, support_names(scene))
     fault = parse_fault(args.inject, scene.names) if args.inject else None
     cell = make_cell(scene, args.backend)
-    progress, stop = _progress(args)
-    try:
+    from secplan.progress import spinner
+
+    show = not args.json and sys.stderr.isatty()
+    with spinner("starting", enabled=show) as say:
         res = run_loop(cell, goal, onto, knowledge=kn, fault=fault, max_replans=args.max_replans,
-                       recorder=Recorder(args.record), progress=progress, layer=args.layer,
-                       symbolic_planner=args.symbolic_planner)
-    finally:
-        stop()
+                       recorder=Recorder(args.record), progress=say if show else None,
+                       layer=args.layer, symbolic_planner=args.symbolic_planner)
     if args.json:
         sys.stdout.write(json.dumps(res.to_json(), indent=2) + "\n")
     else:
@@ -126,15 +126,3 @@ def run_command(args: argparse.Namespace) -> int:
         print(f"{res.status}: {len(res.executed)} action(s) executed, {res.replans} replan(s)"
               + (f" - {res.reason}" if res.reason else ""))
     return 0 if res.status == "done" else 1
-
-
-def _progress(args):
-    if args.json or not sys.stderr.isatty():
-        return None, lambda: None
-    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-
-    bar = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                   transient=True)
-    bar.start()
-    tid = bar.add_task("starting", total=None)
-    return (lambda text: bar.update(tid, description=text)), bar.stop

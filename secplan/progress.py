@@ -6,6 +6,10 @@ Both draw on standard error and only on a terminal, so that piped output and ``-
 clean; both disappear when done (``transient``). Off a terminal they cost nothing: the
 callbacks they hand out do nothing.
 
+A counter can also print lines above its bar (``advance.log``; off a terminal they go to
+standard error as they are). While a bar is drawn, what the program prints to standard output
+appears above it too when standard output is the terminal; piped output is left alone.
+
 >>> with counter("problems", total=3, enabled=False) as advance:
 ...     for _ in range(3):
 ...         advance()
@@ -24,17 +28,40 @@ def _enabled(enabled: bool | None) -> bool:
     return sys.stderr.isatty() if enabled is None else enabled
 
 
+class Counter:
+    """What :func:`counter` yields: call it to advance the bar; :meth:`log` prints a line."""
+
+    def __init__(self, bar=None, task=None) -> None:
+        self._bar, self._task = bar, task
+
+    def __call__(self, n: int = 1, *, total: int | None = None, item: str = "") -> None:
+        """Advance by ``n`` steps; ``total`` sets the size, ``item`` the text after the bar."""
+        if self._bar is None:
+            return
+        changes: dict = {"advance": n, "item": item}
+        if total is not None:
+            changes["total"] = total
+        self._bar.update(self._task, **changes)
+
+    def log(self, text: str) -> None:
+        """Print ``text`` (as it is: no markup) above the bar, or on stderr without one."""
+        if self._bar is None:
+            print(text, file=sys.stderr)
+        else:
+            self._bar.console.print(text, markup=False, highlight=False, soft_wrap=True)
+
+
 @contextmanager
-def counter(label: str, total: int | None, *, enabled: bool | None = None
-            ) -> Iterator[Callable[..., None]]:
-    """A bar of ``total`` steps; yields ``advance(n=1, *, total=None, item="")``.
+def counter(label: str, total: int | None, *, enabled: bool | None = None) -> Iterator[Counter]:
+    """A bar of ``total`` steps; yields a :class:`Counter`, ``advance(n=1, *, total=None,
+    item="")`` with ``advance.log(text)``.
 
     ``total`` may be ``None`` (unknown yet) and set later through ``advance(0, total=N)``;
-    ``item`` names what is being worked on (a file name). ``enabled=None`` means: on a
-    terminal only.
+    ``item`` is the text after the bar: what is being worked on (a file name) or a tally (the
+    batch runner's outcome counts). ``enabled=None`` means: on a terminal only.
     """
     if not _enabled(enabled):
-        yield lambda n=1, *, total=None, item="": None
+        yield Counter()
         return
     from rich.console import Console
     from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
@@ -42,17 +69,10 @@ def counter(label: str, total: int | None, *, enabled: bool | None = None
 
     bar = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
                    TimeElapsedColumn(), TimeRemainingColumn(), TextColumn("{task.fields[item]}"),
-                   console=Console(stderr=True), transient=True)
+                   console=Console(stderr=True), transient=True,
+                   redirect_stdout=sys.stdout.isatty())
     with bar:
-        task = bar.add_task(label, total=total, item="")
-
-        def advance(n: int = 1, *, total: int | None = None, item: str = "") -> None:
-            changes: dict = {"advance": n, "item": item}
-            if total is not None:
-                changes["total"] = total
-            bar.update(task, **changes)
-
-        yield advance
+        yield Counter(bar, bar.add_task(label, total=total, item=""))
 
 
 @contextmanager
@@ -65,7 +85,8 @@ def spinner(text: str, *, enabled: bool | None = None) -> Iterator[Callable[[str
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     bar = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                   console=Console(stderr=True), transient=True)
+                   console=Console(stderr=True), transient=True,
+                   redirect_stdout=sys.stdout.isatty())
     with bar:
         task = bar.add_task(text, total=None)
         yield lambda new: bar.update(task, description=new)

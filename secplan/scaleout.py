@@ -35,8 +35,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import sys
-import time
 import uuid
 import warnings
 from collections.abc import Callable, Iterable, Iterator
@@ -46,6 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from secplan.errors import InputError
+from secplan.progress import counter
 
 #: how many times a task may take a worker down with it and still be retried (Dask's
 #: ``distributed.scheduler.allowed-failures``): the third death records it as an error
@@ -483,50 +482,31 @@ def run_batch(tasks: Iterable[Task], *, scheduler: str = "local", jobs: int | No
             yield task
 
     writer = ResultsWriter(results) if results is not None else None
-    bar = _Bar(label, total, counts) if progress else None
-    log = bar.log if bar is not None else (lambda s: print(s, file=sys.stderr))
     try:
-        with executor(scheduler, jobs, processes=processes, dashboard=dashboard, log=log) as ex:
-            for rec in ex.run(todo()):
-                if writer is not None:
-                    writer.write(rec)
-                counts.add(outcome(rec))
-                if bar is not None:
-                    bar.update()
-                if on_record is not None:
-                    on_record(rec)
-                yield rec
+        # the bar counts finished tasks (resumed ones too) and shows the outcome counts;
+        # the executor's messages print above it
+        with counter(label, total, enabled=None if progress else False) as advance:
+            shown = 0
+
+            def update() -> None:
+                nonlocal shown
+                finished = counts.done + counts.failed + counts.undecided + counts.skipped
+                advance(finished - shown, item=counts.text())
+                shown = finished
+
+            try:
+                with executor(scheduler, jobs, processes=processes, dashboard=dashboard,
+                              log=advance.log) as ex:
+                    for rec in ex.run(todo()):
+                        if writer is not None:
+                            writer.write(rec)
+                        counts.add(outcome(rec))
+                        update()
+                        if on_record is not None:
+                            on_record(rec)
+                        yield rec
+            finally:
+                update()
     finally:
-        if bar is not None:
-            bar.close()
         if writer is not None:
             writer.close()
-
-
-class _Bar:
-    """A rich progress bar on stderr: tasks finished of the total, and the outcome counts."""
-
-    def __init__(self, label: str, total: int | None, counts: Counts) -> None:
-        from rich.console import Console
-        from rich.progress import (BarColumn, MofNCompleteColumn, Progress, TextColumn,
-                                   TimeElapsedColumn)
-
-        self.counts = counts
-        self.progress = Progress(TextColumn(label), BarColumn(), MofNCompleteColumn(),
-                                 TextColumn("{task.fields[counts]}"), TimeElapsedColumn(),
-                                 console=Console(stderr=True), transient=True)
-        self.progress.start()
-        self.task = self.progress.add_task(label, total=total, counts="")
-        self.t0 = time.perf_counter()
-
-    def log(self, text: str) -> None:
-        self.progress.console.print(text, markup=False, highlight=False, soft_wrap=True)
-
-    def update(self) -> None:
-        c = self.counts
-        self.progress.update(self.task, completed=c.done + c.failed + c.undecided + c.skipped,
-                             counts=c.text())
-
-    def close(self) -> None:
-        self.update()
-        self.progress.stop()

@@ -131,17 +131,25 @@ def run(args: argparse.Namespace) -> int:
         goal = args.goal or scene.goal
     if not goal:
         raise InputError(f"{args.scene}: no --goal given and the scene has no goal: line")
-    progress, stop = _progress(args)
+    import sys
+
+    from secplan.progress import spinner
+
+    show = not (args.quiet or args.json) and sys.stderr.isatty()
     on_plan = None
     if args.search == "anytime" and not args.json:
         def on_plan(found) -> None:
             print(f"  found a plan of {len(found.plan)} action(s) after "
                   f"{found.seconds:.2f} s", flush=True)
-    options = dict(max_depth=args.max_depth, max_nodes=args.max_nodes, timeout=args.timeout,
-                   search=args.search, weight=args.weight, all_solutions=args.all_solutions,
-                   max_solutions=args.max_solutions, progress=progress, on_plan=on_plan)
     symbolic = None
-    try:
+    with spinner("searching", enabled=show) as say:
+        def progress(expanded: int, generated: int) -> None:
+            say(f"searching: {expanded} expanded, {generated} generated")
+
+        options = dict(max_depth=args.max_depth, max_nodes=args.max_nodes, timeout=args.timeout,
+                       search=args.search, weight=args.weight, all_solutions=args.all_solutions,
+                       max_solutions=args.max_solutions, progress=progress if show else None,
+                       on_plan=on_plan)
         if args.layer == "symbolic":
             from secplan.pddl.symbolic import plan_symbolic
             from secplan.sec.goal import resolve_goal
@@ -153,9 +161,6 @@ def run(args: argparse.Namespace) -> int:
             result = symbolic.sec
         else:
             result = plan(scene, goal, onto, knowledge=kn, **options)
-    finally:
-        stop()
-    import sys
 
     if symbolic is not None and result is None:  # no symbolic plan
         sp = symbolic.symbolic
@@ -193,26 +198,6 @@ def run(args: argparse.Namespace) -> int:
     if rendered:
         print(rendered, file=sys.stderr if args.json else sys.stdout)
     return 0 if result.solved else 1
-
-
-def _progress(args):
-    if args.quiet or args.json:
-        return None, lambda: None
-    import sys
-
-    if not sys.stderr.isatty():
-        return None, lambda: None
-    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
-
-    bar = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                   transient=True)
-    bar.start()
-    tid = bar.add_task("searching", total=None)
-
-    def update(expanded: int, generated: int) -> None:
-        bar.update(tid, description=f"searching: {expanded} expanded, {generated} generated")
-
-    return update, bar.stop
 
 
 def _print(result, scene) -> None:

@@ -72,13 +72,14 @@ def test_bad_values_exit_2_naming_the_flag(tmp_path, capsys, argv, flag):
 
 
 def test_large_suites_show_progress(tmp_path, monkeypatch):
-    import rich.progress
+    from secplan import progress
     from secplan.pddl import cli
 
     advanced = []
-    real = rich.progress.Progress.advance
-    monkeypatch.setattr(rich.progress.Progress, "advance",
-                        lambda self, task, n=1: (advanced.append(n), real(self, task, n)))
+    real = progress.Counter.__call__
+    monkeypatch.setattr(progress, "_enabled", lambda enabled: True)  # draw as on a terminal
+    monkeypatch.setattr(progress.Counter, "__call__",
+                        lambda self, n=1, **kw: (advanced.append(n), real(self, n, **kw)))
     monkeypatch.setattr(cli, "PROGRESS_OVER", 4)
     assert main(["suite", "generate", "--n", "5", "-o", str(tmp_path / "a")]) == 0
     assert len(advanced) == 5
