@@ -160,7 +160,7 @@ _FAIL = Denial("binding", "")  # returned by the fast path instead of a formatte
 
 
 def _bind_list(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
-              explain: bool = False) -> list | Denial:
+               explain: bool = False) -> list | Denial:
     """Bind every role; ``args`` in the order of ``action.args``. A list indexed like roles."""
     b: list = [()] * len(c.roles)
     for i, x in zip(c.args, args):

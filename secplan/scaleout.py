@@ -461,8 +461,8 @@ def run_batch(tasks: Iterable[Task], *, scheduler: str = "local", jobs: int | No
     Each record is written to ``results`` (and fsync'd) before it is yielded. Tasks whose
     key has an ``ok`` record in ``resume`` are not run (nor yielded). ``outcome(record)``
     returns ``"done"``, ``"failed"`` or ``"undecided"`` for the progress bar, which is drawn
-    on stderr when ``progress``. ``total`` is the number of tasks when ``tasks`` is a
-    generator (for the bar).
+    on stderr when ``progress`` and stderr is a terminal (:func:`secplan.progress.counter`).
+    ``total`` is the number of tasks when ``tasks`` is a generator (for the bar).
     """
     skip: set[str] = set()
     if resume is not None:
