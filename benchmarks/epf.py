@@ -41,7 +41,7 @@ WINDOWS = [3, 5, 7, 10, 14, 20]
 def frame(width: int, height: int, seed: int = 0) -> np.ndarray:
     """A natural photograph (scikit-image's coffee) resized and corrupted as in Sec. 2.3.3."""
     import cv2
-    from secplan.perception.epf_quality import corrupt_image
+    from secplan.perception.epf.quality import corrupt_image
     from skimage import data
 
     image = cv2.resize(data.coffee(), (width, height), interpolation=cv2.INTER_AREA)
@@ -88,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
     from rich.progress import Progress
     from rich.table import Table
     from secplan.perception.epf import denoise
-    from secplan.perception.epf_quality import markdown_table
+    from secplan.perception.epf.quality import markdown_table
 
     console = Console()
     reps = 5 if args.quick else 30

@@ -2,7 +2,7 @@
 
 1. Error by distance to the nearest step of the clean signal (bins 0, 1-2, 3-5, 6-10, >10
    samples) and how the EPF classed the samples of each bin (alternating line and sawtooth).
-2. Every reading of :data:`secplan.perception.epf_analysis.READINGS` on the nine settings
+2. Every reading of :data:`secplan.perception.epf.analysis.READINGS` on the nine settings
    of Sec. 2.3.4, with the Gaussian, bilateral and median baselines on the same draws.
 3. Protocol readings: OpenCV's 2-D bilateral on a one-row image, "variance of sigma = 10",
    an alternating line of 0/255, a unit sinusoid.
@@ -31,7 +31,7 @@ BASELINES = ("Gaussian", "Bilateral", "Median")
 
 def reading_filters(names: list[str]) -> dict[str, Callable[[np.ndarray], np.ndarray]]:
     """EPF N = 11, tau = 30 under each named reading, as ``signal -> filtered`` callables."""
-    from secplan.perception import epf_analysis as A
+    from secplan.perception.epf import analysis as A
 
     return {
         f"EPF {name}": (lambda x, r=A.READINGS[name]: A.epf_1d(x, 11, 30.0, r).out)
@@ -50,8 +50,8 @@ def opencv_bilateral_row(x: np.ndarray) -> np.ndarray:
 
 def analysis_tables(trials: int, readings: list[str], seed: int = 5) -> list[str]:
     """Markdown: error by distance to the nearest step, and class counts, per reading."""
-    from secplan.perception import epf_analysis as A
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import analysis as A
+    from secplan.perception.epf import quality as Q
 
     blocks = []
     rng = np.random.default_rng(seed)
@@ -101,7 +101,7 @@ def settings_table(
 ) -> tuple[str, dict[str, int]]:
     """Markdown RMSE table (best per row in bold) and, per EPF column, the number of rows
     in which it beats all three baselines."""
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
 
     wins = {c: 0 for c in columns if c.startswith("EPF")}
     rows = []
@@ -130,7 +130,7 @@ def two_d_check(quick: bool) -> str:
     The pull across an edge needs a 'noise' classification in a subwindow that passed the
     edge test; where those carry little weight, no reading of the weight can matter.
     """
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
     from secplan.perception.epf import denoise
 
     images = Q.sample_images()
@@ -166,8 +166,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--trials", type=int, default=None, help="trials per setting")
     args = parser.parse_args(argv)
 
-    from secplan.perception import epf_analysis as A
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import analysis as A
+    from secplan.perception.epf import quality as Q
 
     trials = args.trials or (10 if args.quick else 1000)
     small = max(5, trials // 10)  # the slow OpenCV bilateral and the analysis
@@ -253,7 +253,7 @@ def main(argv: list[str] | None = None) -> int:
         f"Command: `{command_line()}`. Machine: {machine_line()}; {elapsed:.0f} s. "
         f"Discussion: docs/epf.md, *The 1-D experiments*. Default reading now: **{default}**.",
         "",
-        "Readings (`perception/epf_analysis.py`, `READINGS`; EPF N = 11, tau = 30 in all):",
+        "Readings (`perception/epf/analysis.py`, `READINGS`; EPF N = 11, tau = 30 in all):",
         "",
         legend,
         "",
@@ -299,8 +299,8 @@ def run_signal(
     filters: Mapping[str, Callable[[np.ndarray], np.ndarray]],
     noises: Mapping[str, Callable[[np.ndarray, np.random.Generator], np.ndarray]],
 ) -> dict[tuple[str, str], dict[str, tuple[float, float]]]:
-    """:func:`epf_quality.run_1d` for one signal that is not in ``SIGNALS``."""
-    from secplan.perception import epf_quality as Q
+    """:func:`secplan.perception.epf.quality.run_1d` for one signal that is not in ``SIGNALS``."""
+    from secplan.perception.epf import quality as Q
 
     return Q.run_1d(trials, seed=seed, filters=filters, noises=noises, signals={name: make})
 

@@ -7,7 +7,7 @@ pixel of the clean image (a 4-neighbour differs by more than ``--jump``, Euclide
 channels), next to the noisy input's and a 3 x 3 median's error in the same bins, and how the
 subwindows over the pixels of each bin classed them (edge / noise moved / noise kept by the
 border rule / neither) with the share of the weight that came from "noise". The EPF is
-:func:`secplan.perception.epf_analysis.epf_2d`, which equals ``denoise`` (tested).
+:func:`secplan.perception.epf.analysis.epf_2d`, which equals ``denoise`` (tested).
 
 Prints the tables and writes the ``epf-2d-edges`` section of docs/benchmarks.md.
 
@@ -35,8 +35,8 @@ IMAGES = ("astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry")
 
 def analyse(name: str, image: np.ndarray, tau: float, jump: float, seed: int) -> dict:
     """One photograph: the per-bin table as plain numbers."""
-    from secplan.perception import epf_analysis as A
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import analysis as A
+    from secplan.perception.epf import quality as Q
 
     rng = np.random.default_rng(seed)
     noisy = Q.corrupt_image(image, rng)
@@ -63,7 +63,7 @@ def analyse(name: str, image: np.ndarray, tau: float, jump: float, seed: int) ->
 
 
 def table(r: dict) -> str:
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
 
     n = r["window"][0] * r["window"][1]
     rows = []
@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--quick", action="store_true", help="one 128 x 128 crop, no report")
     a = ap.parse_args(argv)
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
 
     started = time.time()
     images = Q.sample_images()

@@ -98,7 +98,7 @@ def figure_parameters(plt) -> list[Path]:
 
 def figure_signals(plt) -> list[Path]:
     """Figs. 2.13-2.15: each 1-D signal under the three noises, the first 400 samples."""
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
 
     rng = np.random.default_rng(11)
     paths = []
@@ -131,7 +131,7 @@ def figure_signals(plt) -> list[Path]:
 def figure_images(plt, image: np.ndarray) -> list[Path]:
     """Fig. 2.12: noisy, bilateral, NLM, EPF (and OpenCV's EPF) on a crop; weights; and
     where our EPF and OpenCV's differ."""
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
     from secplan.perception.epf import denoise
 
     rng = np.random.default_rng(5)
@@ -191,7 +191,7 @@ def main(argv: list[str] | None = None) -> int:
     import matplotlib.pyplot as plt
     from rich.console import Console
     from rich.progress import Progress
-    from secplan.perception import epf_quality as Q
+    from secplan.perception.epf import quality as Q
     from secplan.perception.epf import denoise
 
     console = Console()

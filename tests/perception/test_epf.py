@@ -11,9 +11,9 @@ pytest.importorskip("scipy")
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from secplan.perception import epf
+from secplan.perception.epf import filter as epf
 from secplan.perception.epf import denoise
-from secplan.perception.epf_reference import denoise_reference
+from secplan.perception.epf.reference import denoise_reference
 
 CASES = [
     ((40,), 7, None),  # 1-D signal, odd window

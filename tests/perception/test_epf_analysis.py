@@ -8,8 +8,8 @@ import pytest
 pytest.importorskip("scipy")
 pytest.importorskip("numba")
 
-from secplan.perception import epf_analysis as A
-from secplan.perception import epf_quality as Q
+from secplan.perception.epf import analysis as A
+from secplan.perception.epf import quality as Q
 from secplan.perception.epf import denoise
 
 STEP = np.r_[np.zeros(40), np.full(40, 100.0)]  # step between samples 39 and 40

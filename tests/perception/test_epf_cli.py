@@ -8,7 +8,7 @@ import pytest
 cv2 = pytest.importorskip("cv2")
 pytest.importorskip("numba")
 
-from secplan.perception import epf_io
+from secplan.perception.epf import io as epf_io
 from secplan.perception.epf import denoise
 
 from secplan.cli.main import main

@@ -16,9 +16,9 @@ pytest.importorskip("scipy")
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from secplan.perception import epf
+from secplan.perception.epf import filter as epf
 from secplan.perception.epf import denoise
-from secplan.perception.epf_reference import denoise_reference
+from secplan.perception.epf.reference import denoise_reference
 
 
 def _textured(shape, seed=0, channels=None):
@@ -123,7 +123,7 @@ def test_importing_the_kernels_asks_openmp_to_wait_passively():
     code = (
         "import os\n"
         "os.environ.pop('OMP_WAIT_POLICY', None)\n"
-        "from secplan.perception import epf_kernels\n"
+        "import secplan.perception.epf.kernels\n"
         "print(os.environ['OMP_WAIT_POLICY'])\n"
     )
     env = {k: v for k, v in os.environ.items() if k != "OMP_WAIT_POLICY"}

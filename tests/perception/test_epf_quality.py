@@ -9,7 +9,7 @@ pytest.importorskip("cv2")
 pytest.importorskip("scipy")
 pytest.importorskip("numba")
 
-from secplan.perception import epf_quality as Q
+from secplan.perception.epf import quality as Q
 from secplan.perception.epf import denoise
 
 

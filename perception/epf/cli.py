@@ -104,7 +104,7 @@ def parse_window(text: str) -> list[int]:
 
 def run(args: argparse.Namespace) -> int:
     """Filter one file or every supported file of a folder."""
-    from secplan.perception import epf_io
+    from secplan.perception.epf import io as epf_io
 
     source = Path(args.input)
     window = parse_window(args.window)
@@ -177,7 +177,7 @@ _TASK_OPTIONS = ("tau", "sigma", "smoothing_size", "channel_axis", "update", "no
 def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
     """One file of a folder, on a worker: filter and write it; bad input is this file's
     error record (the message names the file), not the end of the batch."""
-    from secplan.perception import epf_io
+    from secplan.perception.epf import io as epf_io
 
     try:
         shape, seconds = _filter_file(Path(src), Path(dst), window,

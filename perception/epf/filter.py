@@ -338,7 +338,7 @@ def _filter(
     ``tau`` carries the work dtype (float32 or float64) that all arithmetic runs in.
     Returns the weight ``Omega - 1`` (the non-channel shape) when ``want_weight``.
     """
-    from secplan.perception import epf_kernels
+    from secplan.perception.epf import kernels as epf_kernels
 
     spatial = tuple(n for ax, n in enumerate(arr.shape) if ax != channel)
     visits = int(np.prod([n + 2 * k for n, k in zip(spatial, sizes)])) * int(np.prod(sizes))

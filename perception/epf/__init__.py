@@ -1,0 +1,27 @@
+"""The Edge-Preserving Filter (EPF) for data of any dimension (thesis Sec. 2.2.2, App. A.1).
+
+The front door of the EPF plugin; :func:`denoise` is also the ``secplan.perception`` entry
+point ``epf``::
+
+    from secplan.perception.epf import denoise
+    clean = denoise(noisy, 10, 10.0, channel_axis=-1)   # an H x W x 3 image, N = 10, tau = 10
+
+Modules behind it, one idea each: :mod:`.filter` (the front door's code: validation, layout,
+work plan), :mod:`.kernels` (the compiled loops), :mod:`.reference` (the slow window-by-window
+reading, the yardstick in tests), :mod:`.io` and :mod:`.cli` (``secplan epf``),
+:mod:`.quality` (the thesis's test protocols) and :mod:`.analysis` (the readings of the text).
+Importing this package is cheap: numpy and numba load on first use of :func:`denoise`, so
+``secplan --help`` works without the perception extra.
+"""
+
+from __future__ import annotations
+
+import lazy_loader
+
+__getattr__, __dir__, _ = lazy_loader.attach(
+    __name__,
+    submodules={"analysis", "cli", "filter", "io", "kernels", "quality", "reference"},
+    submod_attrs={"filter": ["UPDATE_RULES", "denoise", "gaussian_taps", "normalise_window"]},
+)
+
+__all__ = ["UPDATE_RULES", "denoise", "gaussian_taps", "normalise_window"]
