@@ -19,6 +19,7 @@ from __future__ import annotations
 import os
 import tokenize
 from pathlib import Path
+from typing import Literal
 
 import numpy as np
 
@@ -444,15 +445,34 @@ def _read_npz(path: Path, where: str, *, required: tuple[str, ...],
         raise InputError(f"cannot read as .npz ({text})", where=where) from None
 
 
-def write_ply(path: str | os.PathLike[str], points: np.ndarray) -> None:
-    """Write ``points`` as a binary little-endian PLY file, atomically."""
-    pts = np.ascontiguousarray(np.asarray(points, dtype="<f4").reshape(-1, 3))
+def write_ply(path: str | os.PathLike[str], points: np.ndarray, *,
+              encoding: Literal["binary", "ascii"] = "binary", decimals: int = 4) -> None:
+    """Write ``points`` ``(N, 3)`` as a PLY file of float x, y, z vertices, atomically.
+
+    ``encoding="binary"`` (the default) writes little-endian float32; ``"ascii"`` writes one
+    line ``x y z`` per point with ``decimals`` digits after the point (the EVO map cloud).
+
+    >>> import tempfile
+    >>> path = Path(tempfile.mkdtemp()) / "two.ply"
+    >>> write_ply(path, [[0, 0, 0], [1, 2, 3]], encoding="ascii", decimals=1)
+    >>> print(path.read_text().splitlines()[-1])
+    1.0 2.0 3.0
+    """
+    if encoding not in ("binary", "ascii"):
+        raise ValueError(f"encoding: expected 'binary' or 'ascii', got {encoding!r}")
+    dtype = "<f4" if encoding == "binary" else np.float64
+    pts = np.ascontiguousarray(np.asarray(points, dtype=dtype).reshape(-1, 3))
     header = (
-        "ply\nformat binary_little_endian 1.0\n"
+        f"ply\nformat {'binary_little_endian' if encoding == 'binary' else 'ascii'} 1.0\n"
         f"element vertex {len(pts)}\n"
         "property float x\nproperty float y\nproperty float z\nend_header\n"
     ).encode("ascii")
-    write_bytes(path, header + pts.tobytes())
+    if encoding == "binary":
+        body = pts.tobytes()
+    else:
+        body = "".join(f"{x:.{decimals}f} {y:.{decimals}f} {z:.{decimals}f}\n"
+                       for x, y, z in pts.tolist()).encode("ascii")
+    write_bytes(path, header + body)
 
 
 class _quiet_open3d:

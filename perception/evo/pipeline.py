@@ -160,8 +160,10 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
 
 
 def write_ply(path: str | Path, points: np.ndarray) -> None:
-    """ASCII PLY point cloud, written atomically."""
-    from secplan.atomic import write_text
+    """The map cloud as an ASCII PLY file (4 decimals), written atomically.
 
-    head = f"ply\nformat ascii 1.0\nelement vertex {len(points)}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
-    write_text(path, head + "".join(f"{p[0]:.4f} {p[1]:.4f} {p[2]:.4f}\n" for p in points))
+    The writer is :func:`secplan.geometry.pointcloud_io.write_ply`, the one owner of PLY output.
+    """
+    from secplan.geometry.pointcloud_io import write_ply as _write_ply
+
+    _write_ply(path, points, encoding="ascii", decimals=4)
