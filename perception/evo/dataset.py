@@ -123,6 +123,8 @@ def load_dataset(root: str | Path, *, need_imu: bool = True) -> Dataset:
         return arr
 
     q0 = vec("initial_quaternion", 4, [0, 0, 0, 1])
+    if np.linalg.norm(q0) < 1e-9:
+        raise InputError(f"{cam_file}: initial_quaternion has zero length")
     return Dataset(
         d,
         camera,
