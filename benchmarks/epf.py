@@ -85,18 +85,17 @@ def main(argv: list[str] | None = None) -> int:
     import cv2
     import numba
     from rich.console import Console
-    from rich.progress import Progress
     from rich.table import Table
     from secplan.perception.epf import denoise
     from secplan.perception.epf.quality import markdown_table
+    from secplan.progress import counter
 
     console = Console()
     reps = 5 if args.quick else 30
     cv_reps = 1 if args.quick else 2
     load_before = os.getloadavg()[0]
     rows = []
-    with Progress(console=console, transient=True) as progress:
-        task = progress.add_task("frame sizes", total=len(SIZES) + len(WINDOWS) + 2)
+    with counter("frame sizes", len(SIZES) + len(WINDOWS) + 2) as advance:
         for w, h in SIZES:
             img = frame(w, h)
             ours, ours_min = seconds_per_call(
@@ -106,14 +105,14 @@ def main(argv: list[str] | None = None) -> int:
                 lambda img=img: cv2.ximgproc.edgePreservingFilter(img, 10, 10.0), cv_reps
             )
             rows.append((w, h, ours, ours_min, theirs))
-            progress.advance(task)
+            advance()
 
         img = frame(640, 480)
         window_rows = []
         for k in WINDOWS:
             _, t = seconds_per_call(lambda k=k: denoise(img, k, 10.0, channel_axis=-1), reps)
             window_rows.append((k, t))  # best of the repeats: the least disturbed by load
-            progress.advance(task)
+            advance()
 
         # the spreading step only visits subwindows without a colour edge: more pass at
         # a larger tau, so time the same frame where three quarters of them pass
@@ -123,7 +122,7 @@ def main(argv: list[str] | None = None) -> int:
         numba.set_num_threads(1)
         one_core, _ = seconds_per_call(lambda: denoise(img, 10, 10.0, channel_axis=-1), reps)
         numba.set_num_threads(threads)
-        progress.advance(task)
+        advance()
 
         # peak memory of one call on a new size (the workspace is allocated inside it)
         big = frame(1024, 768)
@@ -132,7 +131,7 @@ def main(argv: list[str] | None = None) -> int:
         denoise(big, 10, 10.0, channel_axis=-1)
         peak = tracemalloc.get_traced_memory()[1]
         tracemalloc.stop()
-        progress.advance(task)
+        advance()
 
     with tempfile.TemporaryDirectory() as empty_cache:
         jit_cold = first_call_seconds(empty_cache)

@@ -190,9 +190,9 @@ def main(argv: list[str] | None = None) -> int:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from rich.console import Console
-    from rich.progress import Progress
     from secplan.perception.epf import quality as Q
     from secplan.perception.epf import denoise
+    from secplan.progress import counter
 
     console = Console()
     trials = 20 if args.quick else 1000
@@ -204,9 +204,8 @@ def main(argv: list[str] | None = None) -> int:
     repeats = 1 if args.quick else 2
     started = time.time()
 
-    with Progress(console=console, transient=True) as progress:
-        t1 = progress.add_task("1-D protocol", total=15 * trials)
-        table_1d = Q.run_1d(trials, seed=0, progress=lambda n: progress.advance(t1, n))
+    with counter("1-D protocol", 15 * trials) as advance:
+        table_1d = Q.run_1d(trials, seed=0, progress=advance)
         # the same with salt at 255 (8-bit full scale) instead of the signal's maximum
         full_scale = {
             "s&p 0/255": lambda x, rng: Q.add_salt_pepper(x, 0.05, rng, low=0.0, high=255.0),
@@ -214,25 +213,23 @@ def main(argv: list[str] | None = None) -> int:
                 Q.add_salt_pepper(x, 0.05, rng, low=0.0, high=255.0), 10.0, rng
             ),
         }
-        table_1d_255 = Q.run_1d(
-            trials, seed=1, noises=full_scale, progress=lambda n: progress.advance(t1, n)
-        )
+        table_1d_255 = Q.run_1d(trials, seed=1, noises=full_scale, progress=advance)
 
-        filters_2d = dict(Q.FILTERS_2D)
-        filters_2d["EPF tau 30"] = lambda im: denoise(
-            im, Q.epf_window(im.shape), 30.0, channel_axis=-1
-        )
-        t2 = progress.add_task("2-D protocol", total=len(images) * repeats)
+    filters_2d = dict(Q.FILTERS_2D)
+    filters_2d["EPF tau 30"] = lambda im: denoise(
+        im, Q.epf_window(im.shape), 30.0, channel_axis=-1
+    )
+    with counter("2-D protocol", len(images) * repeats) as advance:
         table_2d = Q.run_2d(
             images,
             Q.corrupt_image,
             filters_2d,
             repeats=repeats,
             seed=0,
-            progress=lambda n: progress.advance(t2, n),
+            progress=advance,
         )
 
-        t3 = progress.add_task("tau sweep", total=len(images))
+    with counter("tau sweep", len(images)) as advance:
         sweep = {tau: [] for tau in TAUS_2D}
         rng = np.random.default_rng(3)
         for im in images.values():
@@ -240,9 +237,9 @@ def main(argv: list[str] | None = None) -> int:
             for tau in TAUS_2D:
                 out = denoise(noisy, Q.epf_window(im.shape), tau, channel_axis=-1)
                 sweep[tau].append(Q.psnr(im, out))
-            progress.advance(t3)
+            advance()
 
-        t4 = progress.add_task("Gaussian sigma (Table 2.7)", total=4)
+    with counter("Gaussian sigma (Table 2.7)", 4) as advance:
         table_sigma = {}
         tuned_tau = {}
         pick = images["astronaut"]
@@ -264,7 +261,7 @@ def main(argv: list[str] | None = None) -> int:
                 im, Q.epf_window(im.shape), t, channel_axis=-1
             )
             table_sigma[sigma] = Q.run_2d(images, corrupt, filters, repeats=1, seed=int(sigma))
-            progress.advance(t4)
+            advance()
 
     elapsed = time.time() - started
     pictures = []

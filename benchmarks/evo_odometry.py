@@ -37,7 +37,7 @@ from secplan.perception.evo.camera import cylindrical_maps, default_camera, dewa
 from secplan.perception.evo.dataset import Dataset
 from secplan.perception.evo.evaluation import evaluate_arrays
 from secplan.perception.evo.pipeline import run_frames
-from secplan.perception.evo.synthetic import Renderer, _progress
+from secplan.perception.evo.synthetic import Renderer
 from secplan.perception.evo.scenarios import (
     SCENARIOS,
     ImuNoise,
@@ -45,6 +45,7 @@ from secplan.perception.evo.scenarios import (
     synthesize_imu,
     true_motion,
 )
+from secplan.progress import counter
 
 IMG_DIR = ROOT / "docs" / "img" / "evo"
 METHODS = ("EVO+IMU", "EVO", "mono", "IMU")
@@ -58,7 +59,7 @@ def render_in_memory(name: str, seed: int = 1, duration: float | None = None):
     rend = Renderer(sc.world, cam)
     frames = []
     t0 = time.perf_counter()
-    with _progress(sys.stderr.isatty(), f"render {name}", len(times)) as advance:
+    with counter(f"render {name}", len(times)) as advance:
         for k in range(len(times)):
             frames.append(rend.render(pos[k], rot[k]))
             advance()

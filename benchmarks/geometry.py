@@ -28,13 +28,13 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from _report import machine_line, write_results, write_section
 from rich.console import Console
-from rich.progress import Progress
 from secplan.geometry.ground_truth import relation_strings, scene_truth
 from secplan.geometry.metrics import SetScore, score_pair, score_sets
 from secplan.geometry.pointcloud_io import voxel_downsample
 from secplan.geometry.reasoning import METHODS, blocked_directions, prepare_cloud
 from secplan.geometry.relations import DEFAULT_VOXEL, perceive
 from secplan.geometry.synthetic import camera_ring, make_scene, observe
+from secplan.progress import counter
 
 IMG = ROOT / "docs" / "img" / "geometry"
 MIN_POINTS = 30
@@ -195,15 +195,14 @@ def main(argv=None) -> int:
     rows = []
     cats_xtion = None
     peers = None
-    with Progress(console=console, transient=True) as bar:
-        task = bar.add_task("scenes", total=len(settings) * n_scenes)
+    with counter("scenes", len(settings) * n_scenes) as advance:
         for noise, density, views, methods in settings:
             stats = defaultdict(Counter)
             stats["_rel"] = [SetScore(0, 0, 0)]
             cats = defaultdict(Counter)
             for seed in range(n_scenes):
                 evaluate(100 + seed, noise, density, views, methods, stats, cats)
-                bar.advance(task)
+                advance()
             h = stats["hybrid"]
             rel = stats["_rel"][0]
             rows.append((noise, density, views, h, rel))

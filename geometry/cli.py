@@ -331,12 +331,14 @@ def _with_progress(run):
     """Run ``run(callback)`` with a rich progress bar on stderr when it is a terminal."""
     if not sys.stderr.isatty():
         return run(None)
-    from rich.progress import Progress
+    from secplan.progress import counter
 
-    with Progress(transient=True) as bar:
-        task = bar.add_task("object pairs", total=None)
+    with counter("object pairs", None) as advance:
+        shown = 0
 
         def cb(done, total):
-            bar.update(task, completed=done, total=total)
+            nonlocal shown
+            advance(done - shown, total=total)
+            shown = done
 
         return run(cb)

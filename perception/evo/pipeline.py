@@ -67,7 +67,7 @@ def run_evo(ds: Dataset, *, use_imu: bool = True, config: EvoConfig | None = Non
 
 def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None, map_heading: str = "visual") -> RunResult:
     """Like :func:`run_evo` over any iterable of ``(k, t, image or None, problem)``."""
-    from .synthetic import _progress
+    from secplan.progress import counter
 
     if map_heading not in MAP_HEADINGS:
         raise InputError(f"map_heading: expected one of {', '.join(MAP_HEADINGS)}, got {map_heading!r}")
@@ -91,7 +91,7 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
     t_prev = None
     window = ekf.noise.rel_window if ekf is not None else 0
     anchor_k = 0
-    with _progress(progress, "EVO", n_frames) as advance:
+    with counter("EVO", n_frames, enabled=progress) as advance:
         for k, t, img, problem in frames:
             dt = 0.0 if t_prev is None else t - t_prev
             if ekf is not None:

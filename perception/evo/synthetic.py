@@ -276,6 +276,7 @@ def render_sequence(
     import yaml
 
     from secplan.atomic import write_bytes, write_text
+    from secplan.progress import counter
 
     sc = make_scenario(scenario, seed=seed) if isinstance(scenario, str) else scenario
     if frames is not None:
@@ -291,7 +292,7 @@ def render_sequence(
     pos, rot = sc.trajectory.pose(times)
     renderer = Renderer(sc.world, cam)
     rng = np.random.default_rng(seed + 1000)
-    with _progress(progress, f"rendering {sc.name}", len(times)) as advance:
+    with counter(f"rendering {sc.name}", len(times), enabled=progress) as advance:
         for k in range(len(times)):
             img = renderer.render(pos[k], rot[k])
             if noise_sigma > 0 or salt_pepper > 0:
@@ -330,25 +331,3 @@ def _quat(R: np.ndarray) -> np.ndarray:
     from .so3 import matrix_to_quat
 
     return matrix_to_quat(R)
-
-
-class _progress:
-    """A rich progress bar as a context manager yielding ``advance()`` (silent when off)."""
-
-    def __init__(self, enabled: bool, label: str, total: int) -> None:
-        self.enabled, self.label, self.total = enabled, label, total
-        self._bar = None
-
-    def __enter__(self):
-        if not self.enabled:
-            return lambda: None
-        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TimeRemainingColumn
-
-        self._bar = Progress("[progress.description]{task.description}", BarColumn(), MofNCompleteColumn(), TimeRemainingColumn(), transient=True)
-        self._bar.__enter__()
-        task = self._bar.add_task(self.label, total=self.total)
-        return lambda: self._bar.advance(task)
-
-    def __exit__(self, *exc) -> None:
-        if self._bar is not None:
-            self._bar.__exit__(*exc)
