@@ -67,7 +67,7 @@ def run_evo(ds: Dataset, *, use_imu: bool = True, config: EvoConfig | None = Non
 
 def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, config: EvoConfig | None = None, noise: EkfNoise | None = None, progress: bool = False, preprocess=None, map_heading: str = "visual") -> RunResult:
     """Like :func:`run_evo` over any iterable of ``(k, t, image or None, problem)``."""
-    from .synthetic import _progress
+    from secplan.progress import counter
 
     if map_heading not in MAP_HEADINGS:
         raise InputError(f"map_heading: expected one of {', '.join(MAP_HEADINGS)}, got {map_heading!r}")
@@ -91,7 +91,7 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
     t_prev = None
     window = ekf.noise.rel_window if ekf is not None else 0
     anchor_k = 0
-    with _progress(progress, "EVO", n_frames) as advance:
+    with counter("EVO", n_frames, enabled=progress) as advance:
         for k, t, img, problem in frames:
             dt = 0.0 if t_prev is None else t - t_prev
             if ekf is not None:
@@ -160,8 +160,10 @@ def run_frames(ds: Dataset, frames, n_frames: int, *, use_imu: bool = True, conf
 
 
 def write_ply(path: str | Path, points: np.ndarray) -> None:
-    """ASCII PLY point cloud, written atomically."""
-    from secplan.atomic import write_text
+    """The map cloud as an ASCII PLY file (4 decimals), written atomically.
 
-    head = f"ply\nformat ascii 1.0\nelement vertex {len(points)}\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
-    write_text(path, head + "".join(f"{p[0]:.4f} {p[1]:.4f} {p[2]:.4f}\n" for p in points))
+    The writer is :func:`secplan.geometry.pointcloud_io.write_ply`, the one owner of PLY output.
+    """
+    from secplan.geometry.pointcloud_io import write_ply as _write_ply
+
+    _write_ply(path, points, encoding="ascii", decimals=4)

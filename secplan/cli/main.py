@@ -125,7 +125,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _plugin_entry_points() -> list[metadata.EntryPoint]:
-    return sorted(metadata.entry_points(group="secplan.cli"), key=lambda e: e.name)
+    from secplan.plugins import CLI, entry_points
+
+    return list(entry_points(CLI).values())
 
 
 def main(argv: Sequence[str] | None = None) -> int:
