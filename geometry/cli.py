@@ -280,7 +280,7 @@ def perceive_task(src: str, dst: str, radius: float, voxel: float, method: str) 
 
 def _perceive_folders(args, folders: list[Path]) -> int:
     from secplan.atomic import prepare_dir
-    from secplan.scaleout import Counts, Task, _cores, check_scheduler, results_path, run_batch
+    from secplan.scaleout import Counts, Task, check_scheduler, fit, results_path, run_batch
 
     if not args.output:
         raise InputError("-o: a folder of scene folders needs an output folder (-o OUT)")
@@ -289,10 +289,7 @@ def _perceive_folders(args, folders: list[Path]) -> int:
     prepare_dir(args.output)
     tasks = [Task(f.name, perceive_task, (str(f), str(Path(args.output) / f"{f.name}.yaml"),
                                           args.radius, args.voxel, args.method)) for f in folders]
-    scheduler, jobs = args.scheduler, args.jobs
-    if scheduler == "local":
-        jobs = min(jobs or _cores(), len(tasks))
-        scheduler = "none" if len(tasks) <= 1 else scheduler
+    scheduler, jobs = fit(args.scheduler, args.jobs, len(tasks))
     counts = Counts()
     for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
                          resume=args.resume, total=len(tasks), label="perceive", counts=counts):

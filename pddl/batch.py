@@ -142,13 +142,9 @@ def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
                                  f"{','.join(rec.get('planners', {})) or 'none'}, not "
                                  f"{','.join(planners) or 'none'} (problem {key})")
     todo = [k for k in keys if old.get(k, {}).get("status") != "ok"]
-    if scheduler == "local":
-        if len(todo) <= 1:
-            scheduler = "none"  # a cluster for one problem costs seconds and gains nothing
-        else:
-            from secplan.scaleout import _cores
+    from secplan.scaleout import fit
 
-            jobs = min(jobs or _cores(), len(todo))
+    scheduler, jobs = fit(scheduler, jobs, len(todo))
     tasks = (Task(k, check_task, (c, planners, kw),
                   {"index": i, "name": c.name, "goal": c.goal, "knowledge": c.knowledge})
              for i, (k, c) in enumerate(zip(keys, cases)))

@@ -405,6 +405,21 @@ def _reason(exc: BaseException | None, *, alone: bool = False) -> str:
     return f"{name}: {exc}"
 
 
+def fit(scheduler: str, jobs: int | None, n_tasks: int) -> tuple[str, int | None]:
+    """``(scheduler, jobs)`` sized to a batch of ``n_tasks``: a local cluster gets no more
+    workers than tasks, and none at all for a single task (starting one costs seconds and
+    gains nothing); other schedulers are left as given.
+
+    >>> fit("local", None, 1), fit("local", 8, 3), fit("tcp://h:8786", 4, 1)
+    (('none', None), ('local', 3), ('tcp://h:8786', 4))
+    """
+    if scheduler != "local":
+        return scheduler, jobs
+    if n_tasks <= 1:
+        return "none", jobs
+    return scheduler, min(jobs or _cores(), n_tasks)
+
+
 def _cores() -> int:
     try:
         return max(1, len(os.sched_getaffinity(0)))

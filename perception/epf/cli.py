@@ -190,18 +190,13 @@ def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
 def _filter_folder(jobs, window, args, epf_io) -> int:
     import sys
 
-    from secplan.scaleout import Counts, Task, check_scheduler, results_path, run_batch
+    from secplan.scaleout import Counts, Task, check_scheduler, fit, results_path, run_batch
 
     check_scheduler(args.scheduler, args.jobs)
     results = results_path(args.results, args.resume)
     options = {k: getattr(args, k) for k in _TASK_OPTIONS}
     tasks = [Task(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
-    scheduler, workers = args.scheduler, args.jobs
-    if scheduler == "local":
-        from secplan.scaleout import _cores
-
-        workers = min(workers or _cores(), len(tasks))
-        scheduler = "none" if len(tasks) <= 1 else scheduler
+    scheduler, workers = fit(args.scheduler, args.jobs, len(tasks))
     counts = Counts()
     for rec in run_batch(tasks, scheduler=scheduler, jobs=workers, results=results,
                          resume=args.resume, total=len(tasks), label="epf", counts=counts):

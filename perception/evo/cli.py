@@ -163,7 +163,7 @@ def _run_many(args, opts: dict) -> int:
 
     from secplan.atomic import prepare_dir
     from secplan.errors import InputError
-    from secplan.scaleout import Counts, Task, _cores, check_scheduler, results_path, run_batch
+    from secplan.scaleout import Counts, Task, check_scheduler, fit, results_path, run_batch
 
     from .odometry import EvoConfig
 
@@ -182,10 +182,7 @@ def _run_many(args, opts: dict) -> int:
                                 str(Path(args.cloud) / f"{n}.ply") if args.cloud else None,
                                 not args.no_imu, args.epf, opts, args.map_heading))
              for d, n in zip(args.dataset, names)]
-    scheduler, jobs = args.scheduler, args.jobs
-    if scheduler == "local":
-        jobs = min(jobs or _cores(), len(tasks))
-        scheduler = "none" if len(tasks) <= 1 else scheduler
+    scheduler, jobs = fit(args.scheduler, args.jobs, len(tasks))
     counts = Counts()
     summaries = {}
     for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
