@@ -36,34 +36,23 @@ examples:
 """
 
 
-def _positive(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not (0 < v < float("inf")):
-        raise argparse.ArgumentTypeError(f"must be a positive number, got {text!r}")
-    return v
+def _number(cast: type, ok, need: str):
+    """An argparse ``type``: ``cast(text)`` that ``ok`` accepts, else a message saying ``need``."""
+    def parse(text: str):
+        try:
+            v = cast(text)
+        except ValueError:
+            noun = "an integer" if cast is int else "a number"
+            raise argparse.ArgumentTypeError(f"not {noun}: {text!r}") from None
+        if not ok(v):
+            raise argparse.ArgumentTypeError(f"must be {need}, got {text!r}")
+        return v
+    return parse
 
 
-def _non_negative(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not v >= 0 or v == float("inf"):
-        raise argparse.ArgumentTypeError(f"must be a non-negative number, got {text!r}")
-    return v
-
-
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-    if v < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
-    return v
+_positive = _number(float, lambda v: 0 < v < float("inf"), "a positive number")
+_non_negative = _number(float, lambda v: 0 <= v < float("inf"), "a non-negative number")
+_positive_int = _number(int, lambda v: v >= 1, "at least 1")
 
 
 def register(subparsers, common) -> None:
