@@ -139,8 +139,9 @@ def report(part: str, rows: list[dict], planned: int, wall: float, a) -> str:
     if part == "check":
         lines = [f"### UP model: native vs derived-PDDL Fast Downward vs UP validator ({len(rows)} of "
                  f"{planned} problems, {wall:.0f} s of problem time)", "",
-                 f"Suite `suite({a.n}, seed={a.seed}, max_objects={a.max_objects})`, in order; the run "
-                 f"stopped at its time budget after {len(rows)} problems (the rest not run).", "",
+                 f"Suite `suite({a.n}, seed={a.seed}, max_objects={a.max_objects})`, in order"
+                 + (f"; the run stopped at its time budget after {len(rows)} problems (the rest not run)."
+                    if len(rows) < planned else "; every problem ran."), "",
                  "| measure | problems |", "|---|---|",
                  f"| agree / disagree / undecided | {count(lambda r: r['verdict'] == 'agree')} / "
                  f"{count(lambda r: r['verdict'] == 'disagree')} / {count(lambda r: r['verdict'] == 'undecided')} |",

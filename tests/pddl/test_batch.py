@@ -17,6 +17,7 @@ from secplan.cli.main import main
 from secplan.scaleout import iter_results, read_results
 
 PLANNERS = "fast-downward-opt"
+N_NATIVE = 120
 
 
 def _suite(tmp_path_factory, n: int, max_objects: int) -> Path:
@@ -34,8 +35,10 @@ def suite(tmp_path_factory):
 
 @pytest.fixture(scope="module")
 def native_suite(tmp_path_factory):
-    """A larger suite for --planners none, big enough to interrupt half-way."""
-    return _suite(tmp_path_factory, 24, 9)
+    """A larger suite for --planners none, big enough to interrupt half-way: a problem takes
+    milliseconds, so with 24 a loaded machine (CI) once finished them all between the 8th
+    result and the Ctrl-C."""
+    return _suite(tmp_path_factory, N_NATIVE, 9)
 
 
 @pytest.fixture(scope="module")
@@ -88,12 +91,12 @@ def test_a_run_interrupted_half_way_resumes_to_the_same_answers(native_suite, na
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 130, err.decode()
     done = list(iter_results(out))  # a valid file: every complete line parses
-    assert 8 <= len(done) < 24, len(done)
+    assert 8 <= len(done) < N_NATIVE, len(done)
     assert "Traceback" not in err.decode()
     assert main(["crosscheck", "--suite", str(native_suite), "--planners", "none",
                  "--scheduler", "local", "--jobs", "2", "--resume", str(out)]) == 0
     lines = [json.loads(x) for x in out.read_text().splitlines()]
-    assert len(lines) == 24  # nothing run twice, nothing lost
+    assert len(lines) == N_NATIVE  # nothing run twice, nothing lost
     assert _answers(out) == _answers(native_in_process)
 
 
