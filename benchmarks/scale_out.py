@@ -9,7 +9,9 @@ Three measurements, each on the real code path of ``secplan crosscheck``:
    submitted one at a time to a 1-worker cluster; a task's overhead is its round trip in
    the driver minus the time the task itself measured. The same for ``none`` (a function
    call).
-3. **A big suite**: ``secplan suite generate`` writes N problems, then ``secplan crosscheck
+3. **Idle cost of the cluster**: CPU seconds an idle 2-worker local cluster spends in 20 s,
+   with Dask's default settings and with secplan's (``secplan.scaleout.DASK_SETTINGS``).
+4. **A big suite**: ``secplan suite generate`` writes N problems, then ``secplan crosscheck
    --suite --planners none --results FILE`` runs them on 2 workers (native plan, replayed in
    the native simulator); the resident memory of the driver and of the workers is sampled
    as the results file grows (memory must be flat in the number of problems).
@@ -101,6 +103,32 @@ def overhead(refs, n: int) -> dict:
     return res
 
 
+def _cpu_seconds() -> float:
+    import psutil
+
+    me = psutil.Process()
+    return sum(p.cpu_times().user + p.cpu_times().system for p in [me, *me.children(recursive=True)])
+
+
+def idle_cost(seconds: float) -> dict:
+    """CPU seconds an idle 2-worker local cluster spends in ``seconds``: Dask's defaults
+    against the settings secplan's executor uses."""
+    import dask
+    from distributed import Client, LocalCluster
+    from secplan.scaleout import DASK_SETTINGS
+
+    out = {}
+    for name, cfg in (("dask defaults", {}), ("secplan settings", DASK_SETTINGS)):
+        with dask.config.set(cfg):
+            with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cl, \
+                    Client(cl):
+                time.sleep(2)
+                c0 = _cpu_seconds()
+                time.sleep(seconds)
+                out[name] = (_cpu_seconds() - c0) / seconds
+    return out
+
+
 def big_suite(n: int, seed: int, max_objects: int, jobs: int, tmp: Path,
               checkpoints: list[int]) -> dict:
     """Generate and run an n-problem suite natively through the CLI; sample memory."""
@@ -178,6 +206,10 @@ def report(res: dict, a) -> str:
               f"| local (1 worker) | {o['local']['median_ms']:.2f} | {o['local']['p90_ms']:.2f} |",
               "", f"Dask minus none, median: **{o['dask_minus_none_median_ms']:.1f} ms** per task "
               "(target <= 50 ms).", "",
+              "**Idle cost of a 2-worker local cluster** (share of one core spent by the driver, "
+              "scheduler, nannies and workers while no task runs):", "",
+              "| settings | share of a core |", "|---|---|",
+              *[f"| {k} | {100 * v:.1f} % |" for k, v in res["idle"].items()], "",
               f"**{b['problems']:,} problems** (`suite generate --n {b['problems']} --seed {b['seed']} "
               f"--max-objects {b['max_objects']}`, then `crosscheck --suite --planners none "
               f"--jobs {b['jobs']} --results`): generated in {b['generate_s']:.0f} s, run in "
@@ -227,6 +259,7 @@ def main() -> int:
         print(f"speedup {res['speedup']['speedup']:.2f}x", file=sys.stderr)
         res["overhead"] = overhead(refs, a.overhead_tasks)
         print(f"overhead {res['overhead']['dask_minus_none_median_ms']:.1f} ms", file=sys.stderr)
+        res["idle"] = idle_cost(3.0 if a.quick else 20.0)
         marks = sorted({max(1, a.big * k // 10) for k in range(1, 11)})
         res["big"] = big_suite(a.big, a.seed, a.big_max_objects, 2, tmp, marks)
     res["load_after"] = " ".join(f"{x:.1f}" for x in os.getloadavg())

@@ -50,6 +50,26 @@ from secplan.progress import counter
 #: ``distributed.scheduler.allowed-failures``): the third death records it as an error
 ALLOWED_FAILURES = 2
 
+#: Dask settings of every executor (local clusters take all of them; a remote scheduler keeps
+#: its own ``allowed-failures``, see docs/scale-out.md)
+DASK_SETTINGS: dict[str, Any] = {
+    "distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
+    # one task per worker thread: a worker's death can then only hit the task it was
+    # running, never one merely queued on it
+    "distributed.scheduler.worker-saturation": 1.0,
+    # tasks may start processes of their own (multiprocessing pools)
+    "distributed.worker.daemon": False,
+    # Dask's own bookkeeping, sized for batch work rather than for the dashboard (its
+    # statistical profiler, memory and system monitors, event-loop tick): an idle 2-worker
+    # local cluster spends a tenth of a core on them with the defaults (benchmarks/scale_out.py)
+    "distributed.worker.profile.enabled": False,
+    "distributed.worker.memory.monitor-interval": "1s",
+    "distributed.admin.system-monitor.interval": "2s",
+    "distributed.admin.tick.interval": "200ms",
+    # with one task per worker thread (above) nothing queues on a worker to steal
+    "distributed.scheduler.work-stealing": False,
+}
+
 SCHEDULER_HELP = ("where tasks run: 'local' (a Dask cluster of --jobs processes on this "
                   "machine), 'tcp://HOST:8786' (a running Dask scheduler) or 'none' (in this "
                   "process, one after another); default: %(default)s")
@@ -269,12 +289,7 @@ class DaskExecutor:
 
         self.name = scheduler
         self.cluster = None
-        cfg = {"distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
-               # one task per worker thread: a worker's death can then only hit the task it
-               # was running, never one merely queued on it
-               "distributed.scheduler.worker-saturation": 1.0,
-               # tasks may start processes of their own (multiprocessing pools)
-               "distributed.worker.daemon": False}
+        cfg = DASK_SETTINGS
         with dask.config.set(cfg):
             if scheduler == "local":
                 n = jobs or _cores()
