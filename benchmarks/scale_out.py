@@ -53,26 +53,33 @@ def _generate(n: int, seed: int, max_objects: int, out: Path) -> float:
     return time.perf_counter() - t0
 
 
-def speedup(refs, planners, timeout: float) -> dict:
-    """Wall seconds of the batch on 1 and 2 workers (after the cluster is up)."""
+def speedup(refs, planners, timeout: float, repeats: int = 2) -> dict:
+    """Wall seconds of the batch on 1 and 2 workers (after the cluster is up), each measured
+    ``repeats`` times, alternating 1, 2, 1, 2...; the least of each is the figure (the 2 cores
+    are shared with the driver, the scheduler and the planners' own processes, and one run
+    varies by 10-20 %: min over repeats is the usual estimate of the machine's speed)."""
     from secplan.pddl.batch import check_task
     from secplan.scaleout import Task, executor
 
-    out = {}
+    out: dict = {1: {"runs_s": []}, 2: {"runs_s": []}}
     answers = {}
+    for _ in range(repeats):
+        for jobs in (1, 2):
+            t0 = time.perf_counter()
+            with executor("local", jobs, dashboard=False) as ex:
+                t_up = time.perf_counter() - t0
+                tasks = [Task(r.name, check_task, (r, tuple(planners), {"timeout": timeout}))
+                         for r in refs]
+                t1 = time.perf_counter()
+                recs = list(ex.run(tasks))
+                wall = time.perf_counter() - t1
+            answers.setdefault(jobs, {r["task"]: (r.get("verdict"), r["native"]["length"] if "native" in r else None)
+                                      for r in recs})
+            out[jobs]["runs_s"].append(wall)
+            out[jobs]["startup_s"] = t_up
+            out[jobs]["errors"] = out[jobs].get("errors", 0) + sum(r["status"] != "ok" for r in recs)
     for jobs in (1, 2):
-        t0 = time.perf_counter()
-        with executor("local", jobs, dashboard=False) as ex:
-            t_up = time.perf_counter() - t0
-            tasks = [Task(r.name, check_task, (r, tuple(planners), {"timeout": timeout}))
-                     for r in refs]
-            t1 = time.perf_counter()
-            recs = list(ex.run(tasks))
-            wall = time.perf_counter() - t1
-        answers[jobs] = {r["task"]: (r.get("verdict"), r["native"]["length"] if "native" in r else None)
-                         for r in recs}
-        out[jobs] = {"startup_s": t_up, "wall_s": wall,
-                     "errors": sum(r["status"] != "ok" for r in recs)}
+        out[jobs]["wall_s"] = min(out[jobs]["runs_s"])
     out["speedup"] = out[1]["wall_s"] / out[2]["wall_s"]
     out["same_answers"] = answers[1] == answers[2]
     return out
@@ -194,9 +201,10 @@ def report(res: dict, a) -> str:
              "the speedup are noisy).", "",
              f"**Speedup** - {len(res['suite'])} problems (`suite generate --n {a.n} --seed {a.seed} "
              f"--max-objects {a.max_objects}`), native + {','.join(a.planners)}, local cluster:", "",
-             "| workers | cluster start s | batch wall s | errors |", "|---|---|---|---|"]
+             "| workers | cluster start s | batch wall s, least (each run) | errors |", "|---|---|---|---|"]
     for j in (1, 2):
-        lines.append(f"| {j} | {s[j]['startup_s']:.1f} | {s[j]['wall_s']:.1f} | {s[j]['errors']} |")
+        runs = ", ".join(f"{x:.1f}" for x in s[j].get("runs_s", [s[j]["wall_s"]]))
+        lines.append(f"| {j} | {s[j]['startup_s']:.1f} | {s[j]['wall_s']:.1f} ({runs}) | {s[j]['errors']} |")
     lines += ["", f"Speedup 2 vs 1 worker: **{s['speedup']:.2f}x** (target >= 1.8x); the same "
               f"answers on both: {s['same_answers']}.", "",
               f"**Per-task overhead** - {o['local']['tasks']} problems one at a time, `--planners "
@@ -242,6 +250,7 @@ def main() -> int:
     ap.add_argument("--overhead-tasks", type=int, default=40)
     ap.add_argument("--big", type=int, default=10_000)
     ap.add_argument("--big-max-objects", type=int, default=12)
+    ap.add_argument("--repeats", type=int, default=2, help="runs of each worker count in the speedup part")
     ap.add_argument("--no-write", action="store_true")
     a = ap.parse_args()
     a.planners = [p for p in a.planners.split(",") if p and p != "none"]
@@ -255,7 +264,7 @@ def main() -> int:
         _generate(a.n, a.seed, a.max_objects, tmp / "suite")
         refs = _suite_refs(tmp / "suite")
         res["suite"] = [r.name for r in refs]
-        res["speedup"] = speedup(refs, a.planners, a.timeout)
+        res["speedup"] = speedup(refs, a.planners, a.timeout, 1 if a.quick else a.repeats)
         print(f"speedup {res['speedup']['speedup']:.2f}x", file=sys.stderr)
         res["overhead"] = overhead(refs, a.overhead_tasks)
         print(f"overhead {res['overhead']['dask_minus_none_median_ms']:.1f} ms", file=sys.stderr)
