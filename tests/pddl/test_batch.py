@@ -79,8 +79,11 @@ def test_a_run_interrupted_half_way_resumes_to_the_same_answers(native_suite, na
     out = tmp_path / "r.jsonl"
     cmd = [sys.executable, "-m", "secplan", "crosscheck", "--suite", str(native_suite),
            "--planners", "none", "--scheduler", "local", "--jobs", "2", "--results", str(out)]
+    # a shell without job control starts background jobs with SIGINT ignored, and Python
+    # then keeps ignoring it (a CI run launched with '&' did): Ctrl-C must reach this one
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                            start_new_session=True)
+                            start_new_session=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and proc.poll() is None:
         if out.exists() and out.read_text().count("\n") >= 8:
