@@ -22,7 +22,7 @@ HEADER = (
 )
 
 
-OUTPUTS = ("docs/benchmarks.md", "docs/results/")
+OUTPUTS = ("docs/benchmarks.md", "docs/results/", "docs/img/")
 
 
 def changed_sources(porcelain: list[str]) -> list[str]:
@@ -37,7 +37,7 @@ def changed_sources(porcelain: list[str]) -> list[str]:
 def commit_line() -> str:
     """``commit abc1234`` and, when the work tree differs from it, ``(dirty: N files)``.
 
-    The benchmarks' own outputs (docs/benchmarks.md, docs/results/) do not count: a script
+    The benchmarks' own outputs (docs/benchmarks.md, docs/results/, docs/img/) do not count: a script
     that writes its results file before its section would otherwise call its own tree dirty."""
     try:
         commit = subprocess.run(
