@@ -24,9 +24,9 @@ answered ``UNSUPPORTED_PROBLEM``. The plan comes back as a
   ``update_initial_value`` on the scene's own fluents (``touching``, ``absent``, ``inside``)
   changes the scene (what perception saw after a failed step), and ``resolve`` plans natively
   on it. The level and ground fluents are derived from the touching relations, so they are not
-  set by hand (a ``UPUsageError`` says so); after each update the held problem's levels are
-  rewritten from the new relations (``up_model.initial_facts``), so a plan ``resolve`` returns
-  validates on ``replanner.problem``. Goals and actions are fixed by the SEC goal the problem
+  set by hand (a ``UPUsageError`` says so); when ``replanner.problem`` is read after updates,
+  its levels are rewritten from the new relations (``up_model.initial_facts``), so a plan
+  ``resolve`` returns validates on it. Goals and actions are fixed by the SEC goal the problem
   was built for: ``add_goal``/``remove_goal``/``add_action``/``remove_action`` raise
   ``UPUsageError`` (build a new problem with ``to_up`` for another goal). ``secplan run``
   itself replans by calling the native planner on the perceived scene; this is the same
@@ -81,11 +81,15 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerM
             origin = self._origin(problem)
             if origin is None:
                 raise UPUsageError("secplan replans only problems built by secplan.pddl.to_up")
+            from dataclasses import replace
+
             ReplannerMixin.__init__(self, problem, error_on_failed_checks)
-            self._scene, *_ = origin
-            self._replan_origin = origin
+            self._scene, self._goal, self._onto, self._kn, task = origin
+            # the model's names and actions over the held copy (whose initial state changes)
+            self._held = replace(task, problem=self._problem)
             st = self._scene.state
             self._adj, self._absent, self._inside = list(st.adj), st.absent, set(st.inside)
+            self._stale = False  # the held initial state lags the updates (rewritten on use)
 
     @property
     def name(self) -> str:
@@ -125,8 +129,8 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerM
     def _origin(self, problem):
         return getattr(problem, "secplan_origin", None)
 
-    def _result(self, problem, res, status=None) -> PlanGenerationResult:
-        task = problem.secplan_origin[4]
+    def _result(self, task, res, status=None) -> PlanGenerationResult:
+        """The native result ``res`` as UP's, the plan over ``task``'s model."""
         if res.solved:
             from secplan.pddl.up_model import plan_to_up
 
@@ -148,7 +152,7 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerM
 
         scene, goal, onto, kn, _ = origin
         res = plan(scene, goal, onto, knowledge=kn, max_depth=self.max_depth, timeout=timeout)
-        return self._result(problem, res)
+        return self._result(origin[4], res)
 
     def _get_solutions(self, problem, timeout: Optional[float] = None,
                        output_stream: Optional[IO[str]] = None) -> Iterator[PlanGenerationResult]:
@@ -163,18 +167,19 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerM
         res = plan(scene, goal, onto, knowledge=kn, max_depth=self.max_depth, timeout=timeout,
                    search="anytime", on_plan=found.append)
         for r in found[:-1] if res.solved else found:
-            yield self._result(problem, r, S.INTERMEDIATE)
-        yield self._result(problem, res)
+            yield self._result(origin[4], r, S.INTERMEDIATE)
+        yield self._result(origin[4], res)
 
     # -- ReplannerMixin ----------------------------------------------------------------------------
     @property
     def problem(self):
         """The held problem, with the initial state of the scene as updated so far."""
+        self._sync()
         return self._problem
 
     def _index(self, fnode) -> int:
-        task = self._replan_origin[4]
-        name = task.names.scene(fnode.object().name) if fnode.object().name in task.names else None
+        names, ident = self._held.names, fnode.object().name
+        name = names.scene(ident) if ident in names else None
         if name is None or name not in self._scene.world.names:
             raise UPUsageError(f"{fnode}: not an object of the scene (pieces made by the target "
                                "cannot be changed)")
@@ -194,14 +199,14 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerM
         elif name == "absent":
             self._absent = self._absent | 1 << args[0] if v else self._absent & ~(1 << args[0])
         elif name == "inside":
-            if v and not self._scene.state.inside and self._replan_origin[4].omitted:
+            if v and not self._scene.state.inside and self._held.omitted:
                 raise UPUsageError(f"{fn}: the problem was built for a scene with nothing hidden "
                                    "and omits the actions on contents; build it again with to_up")
             (self._inside.add if v else self._inside.discard)(tuple(args))
         else:
             raise UPUsageError(f"{fn}: {name} is derived from the touching relations and the "
                                "supports; update touching(...) instead")
-        self._sync()
+        self._stale = True
 
     def _current_scene(self):
         from dataclasses import replace
@@ -212,34 +217,30 @@ class SecplanEngine(Engine, OneshotPlannerMixin, AnytimePlannerMixin, ReplannerM
         return replace(self._scene, state=st)
 
     def _sync(self) -> None:
-        """Rewrite the held problem's initial state fluents from the current scene."""
+        """Rewrite the held problem's initial state fluents from the current scene, once after
+        any number of updates (a perceived change is several ``touching`` updates)."""
+        if not self._stale:
+            return
         from secplan.pddl.up_model import initial_facts
 
-        scene, task, prob = self._current_scene(), self._replan_origin[4], self._problem
-        objs = [prob.object(task.names.pddl(n)) for n in scene.world.names]
-        true = set()
-        for f, *args in initial_facts(scene.state, scene.world):
-            true.add((f"lvl{f}" if isinstance(f, int) else f, *args))
+        scene, prob = self._current_scene(), self._problem
+        objs = [prob.object(self._held.names.pddl(n)) for n in scene.world.names]
+        true = {(f"lvl{f}" if isinstance(f, int) else f, *args)
+                for f, *args in initial_facts(scene.state, scene.world)}
         for fl in prob.fluents:
             if fl.name == "done":
                 continue
             for combo in itertools.product(range(len(objs)), repeat=fl.arity):
                 prob.set_initial_value(fl(*(objs[i] for i in combo)), (fl.name, *combo) in true)
+        self._stale = False
 
     def _resolve(self, timeout: Optional[float] = None,
                  output_stream: Optional[IO[str]] = None) -> PlanGenerationResult:
         from secplan.sec.planner import plan
 
-        _, goal, onto, kn, task = self._replan_origin
-        res = plan(self._current_scene(), goal, onto, knowledge=kn, max_depth=self.max_depth,
-                   timeout=timeout)
-        if not res.solved:
-            return self._result(self._problem, res)
-        from secplan.pddl.up_model import plan_to_up
-
-        held = type(task)(self._problem, task.names, task.target, task.target_args, task.actions, task.omitted)
-        return PlanGenerationResult(S.SOLVED_SATISFICING, plan_to_up(held, _steps(task, res)), self.name,
-                                    {"expanded": str(res.expanded), "seconds": f"{res.seconds:.3f}"})
+        res = plan(self._current_scene(), self._goal, self._onto, knowledge=self._kn,
+                   max_depth=self.max_depth, timeout=timeout)
+        return self._result(self._held, res)
 
     def _fixed(self, what: str):
         raise UPUsageError(f"secplan's replanner keeps the SEC goal the problem was built for; "
