@@ -189,12 +189,13 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     out.seconds["native"] = t_native
     undecided = res.status == "limit"
     up_task = None
-    if check_up or any(p.startswith("up:") for p in planners):
+    up_engines = any(p.startswith("up:") for p in planners)
+    if check_up or up_engines:
         from secplan.pddl.up_model import Fallback, to_up
 
         t0 = time.perf_counter()
         # UP engines need every action; the validator only the plan's own (see to_up)
-        used = None if any(p.startswith("up:") for p in planners) else {s.action.id for s in res.plan}
+        used = None if up_engines else {s.action.id for s in res.plan}
         up_task = to_up(scene, case.goal, onto, kn, actions=used)
         out.seconds["up_model"] = time.perf_counter() - t0
         if isinstance(up_task, Fallback):

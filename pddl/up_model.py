@@ -221,8 +221,9 @@ def to_up(scene: Scene, goal, ontology: Ontology | None = None, knowledge=None,
     that uses only them is a plan of the restricted model exactly when it is one of the whole
     model (each step is checked against its own schema; the others play no part), and UP's
     validator spends most of its time walking every schema of the problem (its ``kind``, its
-    static fluents), so :func:`validate_plan` builds the model of the plan's own actions. The
-    locality check still runs over the whole ontology in use."""
+    static fluents), so the cross-check (``crosscheck.check_case``) validates each native plan
+    on the model of the plan's own actions. The locality check still runs over the whole
+    ontology in use."""
     from secplan.sec.ontology import load_ontology
 
     onto = ontology if ontology is not None else load_ontology()
