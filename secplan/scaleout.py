@@ -350,53 +350,30 @@ class DaskExecutor:
                 break
         for fut in done:
             task = pending.pop(fut)
-            lost = fut.status not in ("finished", "cancelled", "error") or (
-                fut.status == "error" and fut.exception() is None)
-            if fut.status == "finished" or lost:
-                try:
-                    if lost:
-                        raise LookupError(fut.status)
-                    out = fut.result()
-                except Exception:  # noqa: BLE001 - the result was lost with a dead worker
-                    # the task had finished; the worker holding its result died before the
-                    # driver fetched it: run it again as a new task (its own retries)
-                    if refetched.get(task.key, 0) < ALLOWED_FAILURES:
-                        refetched[task.key] = refetched.get(task.key, 0) + 1
-                        fut.release()
-                        done.add(submit(task))
-                        continue
-                    out = {"status": "error", "error": "the result was lost with its worker "
-                           f"{ALLOWED_FAILURES + 1} times"}
-            elif fut.status == "cancelled":
-                out = {"status": "error", "error": "cancelled by the scheduler"}
-            elif type(fut.exception()).__name__ == "KilledWorker":
+            kind, got = _settle(fut)
+            fut.release()
+            if kind == "lost" and refetched.get(task.key, 0) < ALLOWED_FAILURES:
+                # the task had finished; the worker holding its result died before the
+                # driver fetched it: run it again as a new task (its own retries)
+                refetched[task.key] = refetched.get(task.key, 0) + 1
+                done.add(submit(task))
+                continue
+            if kind == "killed":
                 # Dask counts a death against every task the worker held, and while a killed
                 # worker restarts, the one left may hold an innocent task beside the one
                 # that kills it: such a task is tried again at the end, alone (below)
-                fut.release()
                 suspects.append(task)
                 submit_next()
                 continue
-            else:
-                out = {"status": "error", "error": _reason(fut.exception())}
-            fut.release()
-            yield _record(task, out)
+            yield _record(task, _outcome(kind, got))
             submit_next()
         for task in suspects:  # one at a time, nothing else running: a death is its own
             fut = submit(task)
             wait(fut)
             pending.pop(fut)
-            if fut.status == "finished":
-                try:
-                    out = fut.result()
-                except Exception as exc:  # noqa: BLE001 - a lost result, this time alone
-                    out = {"status": "error", "error": f"the result was lost with its worker: {exc}"}
-            elif type(fut.exception()).__name__ == "KilledWorker":
-                out = {"status": "error", "error": _reason(fut.exception(), alone=True)}
-            else:
-                out = {"status": "error", "error": _reason(fut.exception())}
+            kind, got = _settle(fut)
             fut.release()
-            yield _record(task, out)
+            yield _record(task, _outcome(kind, got, alone=True))
 
     def close(self) -> None:
         import logging
@@ -410,6 +387,37 @@ class DaskExecutor:
         finally:
             if self.cluster is not None:
                 self.cluster.close()
+
+
+def _settle(fut) -> tuple[str, Any]:
+    """What a future that left ``as_completed`` came to: ``("ok", record)``, ``("lost",
+    None)`` (it finished but its result went with its worker, or it ended with no exception),
+    ``("cancelled", None)``, ``("killed", exc)`` (Dask gave it up: ``KilledWorker``) or
+    ``("error", exc)``."""
+    if fut.status == "finished":
+        try:
+            return "ok", fut.result()
+        except Exception:  # noqa: BLE001 - the result was lost with a dead worker
+            return "lost", None
+    if fut.status == "cancelled":
+        return "cancelled", None
+    exc = fut.exception() if fut.status == "error" else None
+    if exc is None:
+        return "lost", None
+    return ("killed" if type(exc).__name__ == "KilledWorker" else "error"), exc
+
+
+def _outcome(kind: str, got: Any, *, alone: bool = False) -> dict:
+    """The record part of a settled future that is not retried (``alone``: the retry at the
+    end of the batch, no other task running)."""
+    if kind == "ok":
+        return got
+    if kind == "lost":
+        return {"status": "error", "error": "the result was lost with its worker"
+                + ("" if alone else f" {ALLOWED_FAILURES + 1} times")}
+    if kind == "cancelled":
+        return {"status": "error", "error": "cancelled by the scheduler"}
+    return {"status": "error", "error": _reason(got, alone=alone)}
 
 
 def _reason(exc: BaseException | None, *, alone: bool = False) -> str:
