@@ -38,9 +38,7 @@ def _apply(make, convert, a: np.ndarray, core: int, out_shape: tuple[int, ...]) 
     rows = a.reshape((-1,) + a.shape[a.ndim - core:])
     out = np.full((rows.shape[0],) + out_shape, np.nan)
     finite = np.isfinite(rows).all(axis=tuple(range(1, rows.ndim)))
-    if len(rows) and finite.all():
-        out = convert(make(rows)).reshape(out.shape)
-    elif finite.any():
+    if finite.any():
         out[finite] = convert(make(rows[finite])).reshape((-1,) + out_shape)
     return out.reshape(lead + out_shape)
 
