@@ -302,7 +302,10 @@ class DaskExecutor:
                     self.cluster = distributed.LocalCluster(
                         n_workers=n, threads_per_worker=1, processes=processes,
                         dashboard_address=":8787" if dashboard else None,
-                        silence_logs=logging.ERROR)
+                        # worker processes log on the shared stderr: a Ctrl-C that closes the
+                        # scheduler first made them print heartbeat tracebacks; what a task
+                        # does wrong reaches its record, not the log
+                        silence_logs=logging.CRITICAL)
                     self.client = distributed.Client(self.cluster)
                 finally:
                     for lg, lv in zip(quiet, levels):
