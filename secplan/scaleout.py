@@ -289,6 +289,7 @@ class DaskExecutor:
 
         self.name = scheduler
         self.cluster = None
+        self.processes = processes
         cfg = DASK_SETTINGS
         with dask.config.set(cfg):
             if scheduler == "local":
@@ -385,11 +386,25 @@ class DaskExecutor:
         # callbacks cut short; the results are on disk by then, so they say nothing useful
         for name in ("tornado", "tornado.application", "distributed", "asyncio"):
             logging.getLogger(name).setLevel(logging.CRITICAL)
+        if self.cluster is not None and self.processes:
+            _settle_workers(self.client, self.workers)
         try:
             self.client.close()
         finally:
             if self.cluster is not None:
                 self.cluster.close()
+
+
+def _settle_workers(client, n: int, timeout: float = 10.0) -> None:
+    """Wait (briefly) until a local cluster has its ``n`` workers up again before it is shut
+    down: a nanny whose worker was killed (a task that kills its worker) may be starting a
+    new process when the close arrives, and joining that process then fails inside
+    distributed ("can only join a started process") with the cluster left half closed. A
+    worker that does not come back within ``timeout`` is left to the close."""
+    try:
+        client.wait_for_workers(n, timeout=timeout)
+    except Exception:  # noqa: BLE001 - a timeout or a client already gone: close anyway
+        pass
 
 
 def _settle(fut) -> tuple[str, Any]:
