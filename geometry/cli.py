@@ -269,23 +269,17 @@ def perceive_task(src: str, dst: str, radius: float, voxel: float, method: str) 
 
 def _perceive_folders(args, folders: list[Path]) -> int:
     from secplan.atomic import prepare_dir
-    from secplan.scaleout import Counts, Task, check_scheduler, fit, results_path, run_batch
+    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
 
     if not args.output:
         raise InputError("-o: a folder of scene folders needs an output folder (-o OUT)")
-    check_scheduler(args.scheduler, args.jobs)
-    results = results_path(args.results, args.resume)
+    results = batch_results(args)
     prepare_dir(args.output)
     tasks = [Task(f.name, perceive_task, (str(f), str(Path(args.output) / f"{f.name}.yaml"),
                                           args.radius, args.voxel, args.method)) for f in folders]
-    scheduler, jobs = fit(args.scheduler, args.jobs, len(tasks))
     counts = Counts()
-    for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
-                         resume=args.resume, total=len(tasks), label="perceive", counts=counts):
-        if rec["status"] != "ok":
-            print(f"secplan: error: {rec['error']}", file=sys.stderr)
-        for w in rec.get("warnings", []):
-            print(f"secplan: warning: {rec['task']}: {w}", file=sys.stderr)
+    for _ in run_cli_batch(tasks, args, results, label="perceive", counts=counts):
+        pass
     print(f"perceived {counts.done + counts.skipped} of {len(tasks)} scenes into {args.output}")
     return 2 if counts.failed else 0
 

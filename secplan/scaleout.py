@@ -566,3 +566,32 @@ def run_batch(tasks: Iterable[Task], *, scheduler: str = "local", jobs: int | No
     finally:
         if writer is not None:
             writer.close()
+
+
+# --- a command's batch: the CLI side shared by geometry, epf and evo ----------------------
+
+
+def batch_results(args: argparse.Namespace) -> str | None:
+    """Check a command's scale-out options (``--scheduler``, ``--jobs``, ``--results``,
+    ``--resume``) before it writes anything; returns the results file (or None)."""
+    check_scheduler(args.scheduler, args.jobs)
+    return results_path(args.results, args.resume)
+
+
+def run_cli_batch(tasks: list[Task], args: argparse.Namespace, results: str | None, *,
+                  label: str, counts: Counts, progress: bool = True) -> Iterator[dict]:
+    """Run a command's ``tasks`` as its scale-out options say (a local cluster no bigger than
+    the batch) and yield every new record; a failed task's error and each warning a task
+    records go to stderr as one line each as they come, so a long batch says what went wrong
+    while it runs. ``counts`` holds the outcome counts at the end."""
+    import sys
+
+    scheduler, jobs = fit(args.scheduler, args.jobs, len(tasks))
+    for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
+                         resume=args.resume, total=len(tasks), label=label,
+                         progress=progress, counts=counts):
+        if rec["status"] != "ok":
+            print(f"secplan: error: {rec['error']}", file=sys.stderr)
+        for w in rec.get("warnings", []):
+            print(f"secplan: warning: {rec['task']}: {w}", file=sys.stderr)
+        yield rec

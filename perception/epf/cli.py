@@ -190,18 +190,14 @@ def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
 def _filter_folder(jobs, window, args, epf_io) -> int:
     import sys
 
-    from secplan.scaleout import Counts, Task, check_scheduler, fit, results_path, run_batch
+    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
 
-    check_scheduler(args.scheduler, args.jobs)
-    results = results_path(args.results, args.resume)
+    results = batch_results(args)
     options = {k: getattr(args, k) for k in _TASK_OPTIONS}
     tasks = [Task(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
-    scheduler, workers = fit(args.scheduler, args.jobs, len(tasks))
     counts = Counts()
-    for rec in run_batch(tasks, scheduler=scheduler, jobs=workers, results=results,
-                         resume=args.resume, total=len(tasks), label="epf", counts=counts):
-        if rec["status"] != "ok":
-            print(f"secplan: error: {rec['error']}", file=sys.stderr)
+    for _ in run_cli_batch(tasks, args, results, label="epf", counts=counts):
+        pass
     done = counts.done + counts.skipped
     print(f"filtered {done} of {len(jobs)} files into {Path(args.output)}", file=sys.stdout)
     return 2 if counts.failed else 0

@@ -163,13 +163,12 @@ def _run_many(args, opts: dict) -> int:
 
     from secplan.atomic import prepare_dir
     from secplan.errors import InputError
-    from secplan.scaleout import Counts, Task, check_scheduler, fit, results_path, run_batch
+    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
 
     from .odometry import EvoConfig
 
     EvoConfig(**opts)
-    check_scheduler(args.scheduler, args.jobs)
-    results = results_path(args.results, args.resume)
+    results = batch_results(args)
     names = [Path(d).name for d in args.dataset]
     if len(set(names)) != len(names):
         raise InputError("DIR: two data sets with the same folder name; their outputs would collide")
@@ -182,15 +181,11 @@ def _run_many(args, opts: dict) -> int:
                                 str(Path(args.cloud) / f"{n}.ply") if args.cloud else None,
                                 not args.no_imu, args.epf, opts, args.map_heading))
              for d, n in zip(args.dataset, names)]
-    scheduler, jobs = fit(args.scheduler, args.jobs, len(tasks))
     counts = Counts()
     summaries = {}
-    for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results,
-                         resume=args.resume, total=len(tasks), label="evo",
-                         progress=not args.quiet, counts=counts):
-        if rec["status"] != "ok":
-            print(f"secplan: error: {rec['error']}", file=sys.stderr)
-        else:
+    for rec in run_cli_batch(tasks, args, results, label="evo", counts=counts,
+                             progress=not args.quiet):
+        if rec["status"] == "ok":
             summaries[rec["task"]] = {k: v for k, v in rec.items() if k not in ("task", "status")}
     if args.json:
         print(json.dumps(summaries, indent=2))
