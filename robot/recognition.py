@@ -118,15 +118,12 @@ def record_perceived(action: Action, *, noise: float = 1.0, dropout: float = 0.0
     scene = canonical_scene(action)
     roles = canonical_binding(action, scene)
     rng = np.random.default_rng(seed)
-    cell = SimCell(scene)
-    try:
+    with SimCell(scene) as cell:
         frames = [perceived_keyframe(cell, noise=noise, dropout=dropout, rng=rng)]
         for p in compile_step(action, roles, None):
             cell.execute(p)
             frames.append(perceived_keyframe(cell, noise=noise, dropout=dropout, rng=rng))
         return frames
-    finally:
-        cell.close()
 
 
 def _crop_supports(clouds: dict[str, np.ndarray], supports: list[str]) -> None:

@@ -95,10 +95,16 @@ class SimCell(KinematicCell):
         self._place_gripper()
 
     def close(self) -> None:
-        """Disconnect the physics client."""
+        """Disconnect the physics client (once; closing again does nothing)."""
         if self.cid is not None:
             self.p.disconnect(self.cid)
             self.cid = None
+
+    def __enter__(self) -> SimCell:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     # ------------------------------------------------------------------ bodies
     def _load_gripper(self) -> int:

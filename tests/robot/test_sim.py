@@ -22,8 +22,7 @@ SCENARIOS = ["board_onto_plate", "cut_cucumber", "pour_into_bowl", "push_apple_t
 @pytest.mark.parametrize("name", SCENARIOS)
 def test_cameras_and_geometry_perceive_the_scene_file(name):
     scene = load_scene(EXAMPLES / f"{name}.yaml")
-    cell = SimCell(scene, dmp=False)
-    try:
+    with SimCell(scene, dmp=False) as cell:
         seen = cell.perceive()
         assert seen.relations() == scene.relations()
         assert seen.esec  # ESEC free directions from the geometry module
@@ -31,8 +30,8 @@ def test_cameras_and_geometry_perceive_the_scene_file(name):
         G = cell.observe()
         assert {tuple(sorted(e)) for e in G.edges} == {
             tuple(sorted((a, b))) for a, b in _touching(scene)}
-    finally:
-        cell.close()
+    assert cell.cid is None  # the with block disconnected the physics client
+    cell.close()  # and closing again does nothing
 
 
 def _touching(scene):
@@ -42,43 +41,34 @@ def _touching(scene):
 
 def test_board_onto_plate_end_to_end_in_the_sim(ontology):
     scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
-    cell = SimCell(scene)
-    try:
+    with SimCell(scene) as cell:
         res = run_loop(cell, scene.goal, ontology)
         assert res.status == "done", res.reason
         predicted = plan(scene, scene.goal, ontology).to_json()["final"]
         assert res.final == predicted and ["cutting_board", "plate"] in res.final["on"]
         assert cell.perceive().relations() == res.final  # seen by the cameras, not assumed
         assert cell.stats["motion_s"] > 0 and cell.stats["ik"] > 0
-    finally:
-        cell.close()
 
 
 @pytest.mark.parametrize("name", ["cut_cucumber", "pour_into_bowl", "push_apple_to_pedestal"])
 def test_other_thesis_scenarios_end_to_end_in_the_sim(name, ontology):
     scene = load_scene(EXAMPLES / f"{name}.yaml")
-    cell = SimCell(scene, dmp=False)
-    try:
+    with SimCell(scene, dmp=False) as cell:
         res = run_loop(cell, scene.goal, ontology)
         assert res.status == "done", res.reason
         assert res.final == plan(scene, scene.goal, ontology).to_json()["final"]
         assert cell.perceive().relations() == res.final  # the cameras see the goal reached
-    finally:
-        cell.close()
 
 
 def test_dropped_board_falls_and_is_replanned_in_the_sim(ontology):
     scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
-    cell = SimCell(scene, dmp=False)
-    try:
+    with SimCell(scene, dmp=False) as cell:
         fault = parse_fault("drop:cutting_board", scene.names)
         res = run_loop(cell, scene.goal, ontology, fault=fault)
         assert res.status == "done" and res.replans == 1
         bad = [e for e in res.executed if not e["ok"]]
         assert "hand-main" in bad[0]["reason"]
         assert ["cutting_board", "plate"] in res.final["on"]
-    finally:
-        cell.close()
 
 
 def test_cli_runs_the_sim_backend(tmp_path, capsys):
@@ -95,21 +85,15 @@ def test_cli_runs_the_sim_backend(tmp_path, capsys):
 
 def test_external_push_is_seen_by_the_cameras_and_replanned(ontology):
     scene = load_scene(EXAMPLES / "push_apple_to_pedestal.yaml")
-    cell = SimCell(scene, dmp=False)
-    try:
+    with SimCell(scene, dmp=False) as cell:
         res = run_loop(cell, scene.goal, ontology, fault=parse_fault("push:red_apple", scene.names))
         assert res.status == "done" and res.replans == 1
         assert res.plans[1] == ["push_apart(red_apple, pedestal)", "push_together(red_apple, pedestal)"]
-    finally:
-        cell.close()
 
 
 def test_unreachable_object_is_reported_by_the_ik(ontology):
     scene = load_scene(EXAMPLES / "push_apple_to_pedestal.yaml")
-    cell = SimCell(scene, dmp=False)
-    try:
+    with SimCell(scene, dmp=False) as cell:
         res = run_loop(cell, scene.goal, ontology, fault=parse_fault("unreachable:red_apple", scene.names))
         assert res.status == "unreachable"
         assert "the arm reaches 0.82 m" in res.reason and "red_apple" in res.reason
-    finally:
-        cell.close()
