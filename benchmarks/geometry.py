@@ -2,6 +2,7 @@
 
 Run:  .venv/bin/python benchmarks/geometry.py [--scenes N] [--quick]
       .venv/bin/python benchmarks/geometry.py --relations 200 227   (relations only, other seeds)
+      .venv/bin/python benchmarks/geometry.py --speed   (the speed table only, nothing written)
 
 Writes the ``geometry`` section of docs/benchmarks.md and pictures under docs/img/geometry/.
 For each setting of noise (scale of the Xtion-like model; 1 = Xtion) and point density
@@ -113,6 +114,22 @@ def time_pair(repeats: int = 30) -> tuple[float, float, float, float]:
     return float(r[0]), float(r[1]), float(p[0]), float(p[1])
 
 
+def speed_report() -> int:
+    """``--speed``: the timings of the speed table alone, printed; a quick way to compare
+    commits or machines without the accuracy runs (minutes)."""
+    import os
+
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    raw_w, raw_c, prep_w, prep_c = time_pair(40)
+    n_obj, scene_w, scene_c, _ = time_scene()
+    print(f"geometry speed on {machine_line()}; load average {load:.1f} before measuring")
+    print("| task | wall | CPU |\n|---|---|---|")
+    print(f"| one pair, 5,000 + 5,000 points, from raw arrays | {raw_w:.1f} ms | {raw_c:.1f} ms |")
+    print(f"| one pair, 5,000 + 5,000 points, prepared clouds | {prep_w:.1f} ms | {prep_c:.1f} ms |")
+    print(f"| {n_obj} objects + table, clouds to scene dict | {scene_w:.3f} s | {scene_c:.3f} s |")
+    return 0
+
+
 def time_scene(repeats: int = 5) -> tuple[int, float, float, dict]:
     """Objects in the timing scene and median seconds for clouds -> scene dict."""
     scene = make_scene(11, groups=["tower", "plate", "beside", "near", "knife_on_board"])
@@ -178,9 +195,13 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="two scenes per setting, no pictures")
     ap.add_argument("--relations", type=int, nargs=2, metavar=("FIRST", "LAST"),
                     help="only score the relations on seeds FIRST..LAST and list the misses")
+    ap.add_argument("--speed", action="store_true",
+                    help="only the speed table (pair and scene timings); nothing written")
     args = ap.parse_args(argv)
     if args.relations:
         return relation_report(*args.relations)
+    if args.speed:
+        return speed_report()
     n_scenes = 2 if args.quick else args.scenes
     console = Console(stderr=True)
     settings = [  # (noise, density, views, methods)
