@@ -121,15 +121,25 @@ def task_keys(cases: Sequence[Case | CaseRef]) -> list[str]:
     return keys
 
 
-def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
-              scheduler: str = "none", jobs: int | None = None, results: str | None = None,
-              resume: str | None = None, bar: bool = False, processes: bool = True,
-              dashboard: bool = True, progress: Callable[[CaseResult], None] | None = None,
-              **kw: Any) -> list[CaseResult]:
-    """Cross-check ``cases`` on ``scheduler``; the results in the order of ``cases``.
+def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], **kw: Any) -> list[CaseResult]:
+    """Cross-check ``cases`` (:func:`iter_cases`); the results in the order of ``cases``."""
+    out: list[CaseResult | None] = [None] * len(cases)
+    for i, r in iter_cases(cases, planners, **kw):
+        out[i] = r
+    return out  # type: ignore[return-value] - every index is filled
+
+
+def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
+               scheduler: str = "none", jobs: int | None = None, results: str | None = None,
+               resume: str | None = None, bar: bool = False, processes: bool = True,
+               dashboard: bool = True, progress: Callable[[CaseResult], None] | None = None,
+               **kw: Any) -> Iterator[tuple[int, CaseResult]]:
+    """Cross-check ``cases`` on ``scheduler``: ``(index in cases, result)`` as each finishes.
 
     With ``resume``, problems whose record in that file is ``ok`` are taken from it, not run
-    again (the file must come from the same planners).
+    again (the file must come from the same planners), and come first. Nothing here keeps
+    the results: a caller that keeps only a summary (the CLI, :class:`~secplan.pddl.report.Summary`)
+    holds no per-problem result however big the suite.
     """
     planners = tuple(planners)
     keys = task_keys(cases)
@@ -141,21 +151,26 @@ def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
                 raise InputError(f"--resume: {resume} was run with planners "
                                  f"{','.join(rec.get('planners', {})) or 'none'}, not "
                                  f"{','.join(planners) or 'none'} (problem {key})")
-    todo = [k for k in keys if old.get(k, {}).get("status") != "ok"]
+    done = {k for k, r in old.items() if r["status"] == "ok"}
+    todo = sum(k not in done for k in keys)
     from secplan.scaleout import fit
 
-    scheduler, jobs = fit(scheduler, jobs, len(todo))
+    scheduler, jobs = fit(scheduler, jobs, todo)
     tasks = (Task(k, check_task, (c, planners, kw),
                   {"index": i, "name": c.name, "goal": c.goal, "knowledge": c.knowledge})
              for i, (k, c) in enumerate(zip(keys, cases)))
-    got: dict[str, CaseResult] = {k: to_result(r) for k, r in old.items() if r["status"] == "ok"}
+    for i, k in enumerate(keys):
+        if k in done:
+            yield i, to_result(old[k])
+    del old  # the resumed records are out; only new ones are read from here on
+    index = {k: i for i, k in enumerate(keys)}
     for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results, resume=resume,
                          outcome=outcome, total=len(cases), label="cross-checking",
                          progress=bar, processes=processes, dashboard=dashboard):
-        got[rec["task"]] = r = to_result(rec)
+        r = to_result(rec)
         if progress is not None:
             progress(r)
-    return [got[k] for k in keys]
+        yield index[rec["task"]], r
 
 
 # --- writing a suite: streaming, the scene files optionally on workers -------------------

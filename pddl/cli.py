@@ -333,10 +333,16 @@ def _planner_list(text: str) -> list[str]:
     return planners
 
 
+def _first(item: tuple) -> int:
+    """Sort key: a result's index among the problems given."""
+    return item[0]
+
+
 def _crosscheck(args) -> int:
     from secplan.pddl import crosscheck as cc
     from secplan.pddl.batch import CaseRef
-    from secplan.pddl.report import print_summary
+    from secplan.pddl.crosscheck import CaseResult
+    from secplan.pddl.report import Summary
     from secplan.scaleout import check_scheduler, results_path
 
     planners = _planner_list(args.planners)
@@ -349,36 +355,50 @@ def _crosscheck(args) -> int:
     kfile = None if args.knowledge in (None, "default") else args.knowledge
     if args.top_k is not None:
         return _topk(args, cases, kfile)
-    results = cc.crosscheck(cases, planners, jobs=args.jobs, scheduler=args.scheduler,
-                            results=results_file if args.resume is None else None,
-                            resume=args.resume, bar=True, overlays=args.ontology or (),
-                            knowledge_file=kfile, timeout=args.timeout,
-                            **({"check_up": True} if args.up_check else {}))
-    bad = [(c, r) for c, r in zip(cases, results) if r.verdict == "disagree"]
-    for c, r in bad:
+    # the run keeps a summary, the disagreements (for their reproductions) and the failures;
+    # every result only for --json (the results file has them all in any case)
+    summary = Summary(planners)
+    kept: list[tuple[int, CaseResult]] = []
+    bad: list[tuple[int, CaseResult]] = []
+    failed: list[tuple[int, str, str, str]] = []
+    errors: list[tuple[int, CaseResult]] = []
+    for i, r in cc.iter_crosscheck(cases, planners, jobs=args.jobs, scheduler=args.scheduler,
+                                   results=results_file if args.resume is None else None,
+                                   resume=args.resume, bar=True, overlays=args.ontology or (),
+                                   knowledge_file=kfile, timeout=args.timeout,
+                                   **({"check_up": True} if args.up_check else {})):
+        summary.add(r, i)
+        if args.json:
+            kept.append((i, r))
+        if r.verdict == "disagree":
+            bad.append((i, r))
+        elif r.verdict == "error":
+            errors.append((i, r))
+        failed += [(i, r.name, p, str(info.get("message", ""))) for p, info in r.planners.items()
+                   if info["status"] == "error"]
+    bad.sort(key=_first)
+    for i, r in bad:
+        c = cases[i]
         cc.write_reproduction(c.load() if isinstance(c, CaseRef) else c, r, args.repro)
     if args.json:
-        print(cc.results_json(results))
+        print(cc.results_json([r for _, r in sorted(kept, key=_first)]))
     else:
-        print_summary(results, planners)
+        summary.print()
         if args.up_check:
-            seen = {v: sum(r.native_on_up == v for r in results)
-                    for v in ("valid", "invalid", "fallback", "skipped")}
             print("native on UP (UP's SequentialPlanValidator): "
-                  + ", ".join(f"{n} {v}" for v, n in seen.items() if n))
-        for c, r in bad:
+                  + ", ".join(f"{summary.native_on_up[v]} {v}"
+                              for v in ("valid", "invalid", "fallback", "skipped")
+                              if summary.native_on_up[v]))
+        for _, r in bad:
             print(f"{r.name}: " + "; ".join(r.problems), file=sys.stderr)
         if bad:
             print(f"reproductions in {args.repro}/", file=sys.stderr)
     # a planner that failed (crashed, unreadable output) decides nothing: that is not "all
     # agree", so it gives exit 1 like a disagreement, with the planner's message on stderr;
     # so does a problem whose task failed (it raised, or killed every worker that ran it)
-    failed = [(r.name, p, i.get("message", "")) for r in results for p, i in r.planners.items()
-              if i["status"] == "error"]
-    for name, p, msg in failed:
-        print(f"{name}: {p} failed: {' '.join(str(msg).split())[:300]}", file=sys.stderr)
-    errors = [r for r in results if r.verdict == "error"]
-    for r in errors:
+    for _, name, p, msg in sorted(failed, key=_first):
+        print(f"{name}: {p} failed: {' '.join(msg.split())[:300]}", file=sys.stderr)
+    for _, r in sorted(errors, key=_first):
         print(f"{r.name}: error: {' '.join(' '.join(r.problems).split())[:300]}", file=sys.stderr)
     return 1 if bad or failed or errors else 0
 

@@ -13,7 +13,9 @@ import html
 import io
 import statistics
 import sys
+from collections import Counter
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 
 from secplan.pddl.crosscheck import CaseResult
 
@@ -61,57 +63,145 @@ def row_cells(r: CaseResult, planners: Sequence[str]) -> list[str]:
 
 
 def counts(results: Sequence[CaseResult]) -> dict[str, int]:
-    return {v: sum(r.verdict == v for r in results)
-            for v in ("agree", "disagree", "undecided", "error")}
+    return Summary.of(results).counts()
+
+
+VERDICTS = ("agree", "disagree", "undecided", "error")
+
+
+@dataclass
+class _Bucket:
+    """The problems of one object count: their verdicts and solve times."""
+
+    verdicts: Counter = field(default_factory=Counter)
+    native: list[float] = field(default_factory=list)
+    planners: dict[str, list[float]] = field(default_factory=dict)
+
+
+class Summary:
+    """What the end of a cross-check shows, gathered one result at a time.
+
+    ``crosscheck`` and ``report`` print a table (one row per problem up to ``max_rows``
+    problems, one per object count above) and the verdict and plan-cost lines; the HTML page
+    shows the same. None of it needs a problem's plans, and above ``max_rows`` problems not
+    the problem either: a few numbers per problem are kept (its solve times, in the bucket of
+    its object count) and the results themselves only while there are at most ``max_rows``.
+    So a run of 100,000 problems holds floats, not 100,000 results with their plans.
+    """
+
+    def __init__(self, planners: Sequence[str] = (), max_rows: int = MAX_ROWS) -> None:
+        self.planners = list(planners)
+        self.max_rows = max_rows
+        self.n = 0
+        self._rows: list[tuple[int, CaseResult]] | None = []
+        self._buckets: dict[int, _Bucket] = {}
+        self._costs: dict[str, list[int]] = {p: [0, 0] for p in self.planners}  # same, both
+        self.native_on_up: Counter = Counter()
+
+    @classmethod
+    def of(cls, results: Sequence[CaseResult], planners: Sequence[str] = (),
+           max_rows: int = MAX_ROWS) -> Summary:
+        out = cls(planners, max_rows)
+        for i, r in enumerate(results):
+            out.add(r, i)
+        return out
+
+    def add(self, r: CaseResult, index: int | None = None) -> None:
+        """Count ``r``; ``index`` (its place among the problems given) orders the rows."""
+        self.n += 1
+        if self._rows is not None:
+            self._rows.append((self.n if index is None else index, r))
+            if len(self._rows) > self.max_rows:
+                self._rows = None  # a table by object count from now on
+        b = self._buckets.setdefault(r.objects, _Bucket())
+        b.verdicts[r.verdict] += 1
+        b.native.append(r.native["seconds"])
+        for p in self.planners:
+            info = r.planners.get(p)
+            if info is None:
+                continue
+            b.planners.setdefault(p, []).append(info["seconds"])
+            if r.native.get("cost") is not None and info.get("cost") is not None:
+                c = self._costs[p]
+                c[0] += r.native["cost"] == info["cost"]
+                c[1] += 1
+        self.native_on_up[r.native_on_up] += 1
+
+    def counts(self) -> dict[str, int]:
+        """Problems per verdict."""
+        total: Counter = Counter()
+        for b in self._buckets.values():
+            total.update(b.verdicts)
+        return {v: total[v] for v in VERDICTS}
+
+    def lines(self) -> list[str]:
+        """The verdict counts and, per planner, how often its cost equals the native plan's."""
+        c = self.counts()
+        lines = [f"{c['agree']} agree, {c['disagree']} disagree, {c['undecided']} undecided"
+                 + (f", {c['error']} error" if c["error"] else "")]
+        for p in self.planners:
+            same, both = self._costs[p]
+            if both:
+                rest = "" if same == both else " (the rest: a cheaper choice among equally short plans)"
+                lines.append(f"{p}: plan cost equal to the native plan's on {same} of {both} "
+                             f"solved problems{rest}")
+        return lines
+
+    def by_problem(self) -> bool:
+        """Whether the table has a row per problem (at most ``max_rows`` of them)."""
+        return self._rows is not None
+
+    def head_and_rows(self) -> tuple[list[str], list[list[str]]]:
+        """The table's column names and cells, for the terminal and the HTML page alike."""
+        planners = self.planners
+        if self._rows is not None:
+            head = ["problem", "objs", "native", *planners, "native on PDDL", "verdict"]
+            return head, [row_cells(r, planners) for _, r in sorted(self._rows, key=lambda t: t[0])]
+        head = ["objs", "problems", "native s (median)", *[f"{p} s (median)" for p in planners],
+                *VERDICTS]
+        rows = []
+        for n, b in sorted(self._buckets.items()):
+            rows.append([str(n), str(sum(b.verdicts.values())), f"{_median(b.native):.3f}",
+                         *[f"{_median(b.planners.get(p, [])):.2f}" for p in planners],
+                         *(str(b.verdicts[v]) for v in VERDICTS)])
+        return head, rows
+
+    def table(self):
+        """The rich table of :meth:`head_and_rows`."""
+        from rich.table import Table
+
+        title = ("native planner vs PDDL planners" if self._rows is not None else
+                 f"native planner vs PDDL planners ({self.n} problems, by object count)")
+        head, rows = self.head_and_rows()
+        t = Table(title=title)
+        for col in head:
+            t.add_column(col)
+        for row in rows:
+            t.add_row(*row)
+        return t
+
+    def print(self) -> None:
+        """What ``crosscheck`` and ``report`` print: the table and the summary lines."""
+        from rich.console import Console
+
+        Console(width=None if sys.stdout.isatty() else 160).print(self.table())
+        for line in self.lines():
+            print(line)
 
 
 def summary_lines(results: Sequence[CaseResult], planners: Sequence[str]) -> list[str]:
     """The verdict counts and, per planner, how often its cost equals the native plan's."""
-    c = counts(results)
-    lines = [f"{c['agree']} agree, {c['disagree']} disagree, {c['undecided']} undecided"
-             + (f", {c['error']} error" if c["error"] else "")]
-    for p in planners:
-        pairs = [(r.native.get("cost"), r.planners[p]["cost"]) for r in results if p in r.planners
-                 and r.native.get("cost") is not None and r.planners[p].get("cost") is not None]
-        if pairs:
-            same = sum(a == b for a, b in pairs)
-            rest = "" if same == len(pairs) else " (the rest: a cheaper choice among equally short plans)"
-            lines.append(f"{p}: plan cost equal to the native plan's on {same} of {len(pairs)} "
-                         f"solved problems{rest}")
-    return lines
+    return Summary.of(results, planners).lines()
 
 
 def table(results: Sequence[CaseResult], planners: Sequence[str]):
     """A rich table: one row per problem, or (over :data:`MAX_ROWS`) per object count."""
-    from rich.table import Table
-
-    if len(results) <= MAX_ROWS:
-        t = Table(title="native planner vs PDDL planners")
-        for col in ("problem", "objs", "native", *planners, "native on PDDL", "verdict"):
-            t.add_column(col)
-        for r in results:
-            t.add_row(*row_cells(r, planners))
-        return t
-    t = Table(title=f"native planner vs PDDL planners ({len(results)} problems, by object count)")
-    for col in ("objs", "problems", "native s (median)", *[f"{p} s (median)" for p in planners],
-                "agree", "disagree", "undecided", "error"):
-        t.add_column(col)
-    for n, rs in sorted(_by_objects(results).items()):
-        c = counts(rs)
-        t.add_row(str(n), str(len(rs)), f"{_median([r.native['seconds'] for r in rs]):.3f}",
-                  *[f"{_median([r.planners[p]['seconds'] for r in rs if p in r.planners]):.2f}"
-                    for p in planners],
-                  str(c["agree"]), str(c["disagree"]), str(c["undecided"]), str(c["error"]))
-    return t
+    return Summary.of(results, planners).table()
 
 
 def print_summary(results: Sequence[CaseResult], planners: Sequence[str]) -> None:
     """What ``crosscheck`` and ``report`` print: the table and the summary lines."""
-    from rich.console import Console
-
-    Console(width=None if sys.stdout.isatty() else 160).print(table(results, planners))
-    for line in summary_lines(results, planners):
-        print(line)
+    Summary.of(results, planners).print()
 
 
 def _by_objects(results: Sequence[CaseResult]) -> dict[int, list[CaseResult]]:
@@ -214,19 +304,8 @@ def plots(results: Sequence[CaseResult], planners: Sequence[str]) -> dict[str, s
 def html_report(results: Sequence[CaseResult], planners: Sequence[str], source: str) -> str:
     """A self-contained HTML page: summary lines, the two plots and the table."""
     imgs = plots(results, planners)
-    rows = []
-    if len(results) <= MAX_ROWS:
-        head = ["problem", "objs", "native", *planners, "native on PDDL", "verdict"]
-        rows = [row_cells(r, planners) for r in results]
-    else:
-        head = ["objs", "problems", "native s (median)", *planners, "agree", "disagree",
-                "undecided", "error"]
-        for n, rs in sorted(_by_objects(results).items()):
-            c = counts(rs)
-            rows.append([str(n), str(len(rs)), f"{_median([r.native['seconds'] for r in rs]):.3f}",
-                         *[f"{_median([r.planners[p]['seconds'] for r in rs if p in r.planners]):.2f}"
-                           for p in planners],
-                         *(str(c[k]) for k in ("agree", "disagree", "undecided", "error"))])
+    summary = Summary.of(results, planners)
+    head, rows = summary.head_and_rows()
     esc = html.escape
     table_html = ("<table><tr>" + "".join(f"<th>{esc(h)}</th>" for h in head) + "</tr>"
                   + "".join("<tr>" + "".join(f"<td>{esc(c)}</td>" for c in row) + "</tr>"
@@ -238,7 +317,7 @@ def html_report(results: Sequence[CaseResult], planners: Sequence[str], source: 
 <style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}
 td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head><body>
 <h1>Cross-check {esc(source)}</h1>
-<p>{'<br>'.join(esc(s) for s in summary_lines(results, planners))}</p>
+<p>{'<br>'.join(esc(s) for s in summary.lines())}</p>
 <ul>{problems}</ul>
 <img alt="time per object count" src="data:image/png;base64,{imgs['time']}">
 <img alt="agreement matrix" src="data:image/png;base64,{imgs['agreement']}">

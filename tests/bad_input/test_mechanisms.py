@@ -73,13 +73,14 @@ def test_crosscheck_exits_1_when_a_planner_fails(monkeypatch, capsys):
     from secplan.cli.main import main
 
     def fake(cases, planners, **kw):
-        return [cc.CaseResult(c.name, 5, c.goal, False,
-                              {"status": "solved", "length": 3, "seconds": 0.0, "plan": []},
-                              {p: {"status": "error", "length": None, "cost": None, "seconds": 0.0,
-                                   "message": "translator crashed"} for p in planners},
-                              verdict="undecided") for c in cases]
+        return iter([(i, cc.CaseResult(c.name, 5, c.goal, False,
+                                       {"status": "solved", "length": 3, "seconds": 0.0, "plan": []},
+                                       {p: {"status": "error", "length": None, "cost": None,
+                                            "seconds": 0.0, "message": "translator crashed"}
+                                        for p in planners}, verdict="undecided"))
+                     for i, c in enumerate(cases)])
 
-    monkeypatch.setattr(cc, "crosscheck", fake)
+    monkeypatch.setattr(cc, "iter_crosscheck", fake)
     assert main(["crosscheck", str(REPO / "examples" / "board_onto_plate.yaml")]) == 1
     assert "fast-downward-opt failed: translator crashed" in capsys.readouterr().err
 

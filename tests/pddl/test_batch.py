@@ -125,6 +125,26 @@ def test_native_only_replays_every_plan(suite, in_process, native_in_process, tm
             assert r["native"]["native_check"].startswith("valid plan of")
 
 
+def test_a_streamed_run_on_a_cluster_prints_what_report_prints_of_its_file(native_suite,
+                                                                          tmp_path, capsys):
+    """crosscheck keeps a summary, not its results (results arrive in completion order from
+    two workers): its table and lines equal those ``report`` makes from the results file,
+    rows in the order of the suite; --json lists every result in that order too."""
+    out = tmp_path / "r.jsonl"
+    args = ["crosscheck", "--suite", str(native_suite), "--planners", "none",
+            "--scheduler", "local", "--jobs", "2"]
+    assert main([*args, "--results", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert main(["report", str(out)]) == 0
+    assert capsys.readouterr().out == printed
+    names = [r["name"] for r in sorted(read_results(out).values(), key=lambda r: r["index"])]
+    assert len(names) == N_NATIVE
+    at = [printed.index(f" {n} ") for n in names]
+    assert at == sorted(at)
+    assert main([*args, "--json"]) == 0
+    assert [r["name"] for r in json.loads(capsys.readouterr().out)] == names
+
+
 def test_report_prints_the_summary_and_writes_html(in_process, tmp_path, capsys):
     page = tmp_path / "report.html"
     assert main(["report", str(in_process), "--html", str(page)]) == 0
