@@ -176,8 +176,10 @@ def big_suite(n: int, seed: int, max_objects: int, jobs: int, tmp: Path,
                          "driver_rss_mib": driver / 2**20,
                          "worker_rss_mib": max(workers, default=0) / 2**20})
         time.sleep(0.5)
+    # the loop also ends when the process is gone between poll() and the memory sample,
+    # before poll() saw its exit status: wait() sets it
+    err = proc.communicate()[1].decode()
     wall = time.perf_counter() - t0
-    err = proc.stderr.read().decode()
     from secplan.scaleout import read_results
 
     recs = read_results(results)
