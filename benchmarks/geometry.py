@@ -114,19 +114,38 @@ def time_pair(repeats: int = 30) -> tuple[float, float, float, float]:
     return float(r[0]), float(r[1]), float(p[0]), float(p[1])
 
 
-def speed_report() -> int:
-    """``--speed``: the timings of the speed table alone, printed; a quick way to compare
-    commits or machines without the accuracy runs (minutes)."""
+def measure_speed() -> dict:
+    """The speed table's timings (and the load average before them), the same for the full
+    run and ``--speed``."""
     import os
 
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    raw_w, raw_c, prep_w, prep_c = time_pair(40)
+    raw_w, raw_c, prep_w, prep_c = time_pair()
     n_obj, scene_w, scene_c, _ = time_scene()
-    print(f"geometry speed on {machine_line()}; load average {load:.1f} before measuring")
-    print("| task | wall | CPU |\n|---|---|---|")
-    print(f"| one pair, 5,000 + 5,000 points, from raw arrays | {raw_w:.1f} ms | {raw_c:.1f} ms |")
-    print(f"| one pair, 5,000 + 5,000 points, prepared clouds | {prep_w:.1f} ms | {prep_c:.1f} ms |")
-    print(f"| {n_obj} objects + table, clouds to scene dict | {scene_w:.3f} s | {scene_c:.3f} s |")
+    return {"load": load, "raw": (raw_w, raw_c), "prepared": (prep_w, prep_c),
+            "objects": n_obj, "scene": (scene_w, scene_c)}
+
+
+def speed_lines(sp: dict) -> list[str]:
+    """The speed table (with its targets) of :func:`measure_speed`'s timings."""
+    import os
+
+    (raw_w, raw_c), (prep_w, prep_c), (scene_w, scene_c) = sp["raw"], sp["prepared"], sp["scene"]
+    return ["Speed (median; wall clock and the process's CPU time, which is what one free core "
+            f"would take; load average {sp['load']:.1f} on {os.cpu_count()} cores while measuring):\n",
+            "| task | wall | CPU | target |",
+            "|---|---|---|---|",
+            f"| one pair, 5,000 + 5,000 points, from raw arrays (validation, KD-trees, noise) "
+            f"| {raw_w:.1f} ms | {raw_c:.1f} ms | <= 20 ms |",
+            f"| one pair, 5,000 + 5,000 points, prepared clouds | {prep_w:.1f} ms | {prep_c:.1f} ms | <= 20 ms |",
+            f"| {sp['objects']} objects + table, clouds to scene dict | {scene_w:.3f} s | {scene_c:.3f} s | < 0.5 s |\n"]
+
+
+def speed_report() -> int:
+    """``--speed``: the speed table alone, printed; a quick way to compare commits or
+    machines without the accuracy runs (minutes)."""
+    print(f"geometry speed on {machine_line()}\n")
+    print("\n".join(speed_lines(measure_speed())))
     return 0
 
 
@@ -230,11 +249,7 @@ def main(argv=None) -> int:
             if len(methods) > 1:
                 peers, cats_xtion = stats, cats
 
-    import os
-
-    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
-    raw_w, raw_c, prep_w, prep_c = time_pair()
-    n_obj, scene_w, scene_c, _ = time_scene()
+    sp = measure_speed()
     img_lines = [] if args.quick else pictures(console)
 
     md = [f"## geometry\n\n`benchmarks/geometry.py --scenes {n_scenes}` on {machine_line()}.\n"]
@@ -273,28 +288,22 @@ def main(argv=None) -> int:
         md.append("|---|---|---|---|")
         for t, c in sorted(cats_xtion.items()):
             md.append(f"| {t} | {c['n']} | {100 * c['strict'] / c['n']:.1f}% | {100 * c['relaxed'] / c['n']:.1f}% |")
-    md.append("\nSpeed (median; wall clock and the process's CPU time, which is what one free core "
-              f"would take; load average {load:.1f} on {os.cpu_count()} cores while measuring):\n")
-    md.append("| task | wall | CPU | target |")
-    md.append("|---|---|---|---|")
-    md.append(f"| one pair, 5,000 + 5,000 points, from raw arrays (validation, KD-trees, noise) "
-              f"| {raw_w:.1f} ms | {raw_c:.1f} ms | <= 20 ms |")
-    md.append(f"| one pair, 5,000 + 5,000 points, prepared clouds | {prep_w:.1f} ms | {prep_c:.1f} ms | <= 20 ms |")
-    md.append(f"| {n_obj} objects + table, clouds to scene dict | {scene_w:.3f} s | {scene_c:.3f} s | < 0.5 s |\n")
+    md.append("")
+    md.extend(speed_lines(sp))
     md.extend(img_lines)
     text = "\n".join(md) + "\n"
     print(text)
     if not args.quick:
         write_section("geometry", text)
         write_results("geometry", {
-            "scenes_per_setting": n_scenes, "load_average": load,
+            "scenes_per_setting": n_scenes, "load_average": sp["load"],
             "settings": [{"noise": noise, "density": density, "views": views,
                           "pairs": h["all:n"], "strict": h["all:strict"], "relaxed": h["all:relaxed"],
                           "relation_precision": rel.precision, "relation_recall": rel.recall,
                           "relation_f1": rel.f1} for noise, density, views, h, rel in rows],
-            "pair_ms": {"raw_wall": raw_w, "raw_cpu": raw_c, "prepared_wall": prep_w,
-                        "prepared_cpu": prep_c},
-            "scene_s": {"objects": n_obj, "wall": scene_w, "cpu": scene_c},
+            "pair_ms": {"raw_wall": sp["raw"][0], "raw_cpu": sp["raw"][1],
+                        "prepared_wall": sp["prepared"][0], "prepared_cpu": sp["prepared"][1]},
+            "scene_s": {"objects": sp["objects"], "wall": sp["scene"][0], "cpu": sp["scene"][1]},
         })
         console.print("wrote the geometry section of docs/benchmarks.md")
     return 0
