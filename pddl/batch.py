@@ -121,14 +121,6 @@ def task_keys(cases: Sequence[Case | CaseRef]) -> list[str]:
     return keys
 
 
-def run_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], **kw: Any) -> list[CaseResult]:
-    """Cross-check ``cases`` (:func:`iter_cases`); the results in the order of ``cases``."""
-    out: list[CaseResult | None] = [None] * len(cases)
-    for i, r in iter_cases(cases, planners, **kw):
-        out[i] = r
-    return out  # type: ignore[return-value] - every index is filled
-
-
 def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
                scheduler: str = "none", jobs: int | None = None, results: str | None = None,
                resume: str | None = None, bar: bool = False, processes: bool = True,
@@ -163,14 +155,13 @@ def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
         if k in done:
             yield i, to_result(old[k])
     del old  # the resumed records are out; only new ones are read from here on
-    index = {k: i for i, k in enumerate(keys)}
     for rec in run_batch(tasks, scheduler=scheduler, jobs=jobs, results=results, resume=resume,
                          outcome=outcome, total=len(cases), label="cross-checking",
                          progress=bar, processes=processes, dashboard=dashboard):
         r = to_result(rec)
         if progress is not None:
             progress(r)
-        yield index[rec["task"]], r
+        yield rec["index"], r  # every record carries its task's index (Task meta)
 
 
 # --- writing a suite: streaming, the scene files optionally on workers -------------------

@@ -343,13 +343,12 @@ def _crosscheck(args) -> int:
     from secplan.pddl.batch import CaseRef
     from secplan.pddl.crosscheck import CaseResult
     from secplan.pddl.report import Summary
-    from secplan.scaleout import check_scheduler, results_path
+    from secplan.scaleout import batch_results
 
     planners = _planner_list(args.planners)
     if args.top_k is not None and args.top_k < 1:
         raise InputError(f"--top-k: expected a positive number, got {args.top_k}")
-    check_scheduler(args.scheduler, args.jobs)
-    results_file = results_path(args.results, args.resume)
+    results_file = batch_results(args)
     _load(args, None, None)  # validates --ontology and --knowledge early
     cases = _cases(args)
     kfile = None if args.knowledge in (None, "default") else args.knowledge

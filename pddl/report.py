@@ -62,10 +62,6 @@ def row_cells(r: CaseResult, planners: Sequence[str]) -> list[str]:
     return cells + [r.native_on_pddl, r.verdict]
 
 
-def counts(results: Sequence[CaseResult]) -> dict[str, int]:
-    return Summary.of(results).counts()
-
-
 VERDICTS = ("agree", "disagree", "undecided", "error")
 
 
@@ -187,16 +183,6 @@ class Summary:
         Console(width=None if sys.stdout.isatty() else 160).print(self.table())
         for line in self.lines():
             print(line)
-
-
-def summary_lines(results: Sequence[CaseResult], planners: Sequence[str]) -> list[str]:
-    """The verdict counts and, per planner, how often its cost equals the native plan's."""
-    return Summary.of(results, planners).lines()
-
-
-def table(results: Sequence[CaseResult], planners: Sequence[str]):
-    """A rich table: one row per problem, or (over :data:`MAX_ROWS`) per object count."""
-    return Summary.of(results, planners).table()
 
 
 def print_summary(results: Sequence[CaseResult], planners: Sequence[str]) -> None:

@@ -290,8 +290,7 @@ class DaskExecutor:
         self.name = scheduler
         self.cluster = None
         self.processes = processes
-        cfg = DASK_SETTINGS
-        with dask.config.set(cfg):
+        with dask.config.set(DASK_SETTINGS):
             if scheduler == "local":
                 n = jobs or _cores()
                 quiet = [logging.getLogger(n_) for n_ in ("distributed", "bokeh", "tornado")]
