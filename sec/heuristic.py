@@ -43,6 +43,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from secplan.sec.must_move import must_move_bound
 from secplan.sec.ontology import Action, Row
 from secplan.sec.state import S2, S3, Analysis, State, World, bits, structure_bits
 
@@ -202,6 +203,8 @@ class OntologyFacts:
     can_reveal: bool = True  # ... or make an absent object appear?
     lift_breaks_all: bool = False  # does every lift take main off everything it touches?
     lifting: tuple[Action, ...] = ()  # the intermediate actions that lift main
+    top_after: bool = False  # does every intermediate action leave nothing on top of main?
+    clear_landing: bool = False  # does main only ever come to rest on a clear object or support?
 
     @property
     def local(self) -> bool:
@@ -244,9 +247,11 @@ class OntologyFacts:
                 and action.roles[_partner(r)].kind == "touching"
                 and action.roles[_partner(r)].of == "main" for r in lift_rows(action))
             for action in actions if lift_rows(action))
+        lifting = tuple(a for a in actions if lift_rows(a))
+        top_after = bool(actions) and all(3 not in a.structure_post for a in actions)
+        clear_landing = (breaks_all or not lifting) and all(map(_landing_clear, actions))
         return cls(pivots, stacked_can_move, min(lifts) if lifts else c_any, c_any, drops,
-                   can_hide, can_reveal, breaks_all,
-                   tuple(a for a in actions if lift_rows(a)))
+                   can_hide, can_reveal, breaks_all, lifting, top_after, clear_landing)
 
     def usable_drops(self, height: int, base_is_support: bool, side_ok: bool) -> list[Drop]:
         """The drops that can take an object at ``height`` off the stack (see
@@ -563,6 +568,33 @@ class OntologyBound:
         return flips + self.rest_min_changes
 
 
+def _landing_clear(action: Action) -> bool:
+    """Can main come to rest on an object in ``action`` only when that object has nothing on
+    top (or is a support)? Read from the rows: every new contact of main goes to main's own
+    support or ground, to an argument role whose ``structure_pre`` forbids 3, or - in an action
+    that does not lift main and keeps main on what it rests on - to a ``same_support`` mate
+    (which stands on main's own level, so main does not rest on it). A lift must also break
+    every contact of main (:attr:`OntologyFacts.lift_breaks_all`), so that no old neighbour
+    becomes what main rests on; the caller checks that."""
+    lifting = bool(lift_rows(action))
+    rests = {r for r, b in action.roles.items() if b.kind == "rests_on" and b.of == "main"}
+    keeps_support = any(not q.involves_hand and {q.a, q.b} & rests and "main" in (q.a, q.b)
+                        and q.first == "T" and q.last == "T" for q in action.rows)
+    mates = {r for pair in action.same_support if "main" in pair for r in pair} - {"main"}
+    for _row, other, spec in new_contacts(action):
+        if spec is None:
+            return False
+        if (spec.kind == "rests_on" and spec.of == "main") or spec.kind == "ground":
+            continue
+        allowed = action.structure_pre.get(other)
+        if spec.is_arg and allowed is not None and 3 not in allowed:
+            continue
+        if not lifting and keeps_support and other in mates:
+            continue
+        return False
+    return True
+
+
 def _lift_destinations_clear(facts: OntologyFacts) -> bool:
     """Every lifting action gives main new contacts only with argument roles that may not
     have anything on top, or with supports (read from the rows and ``structure_pre``)."""
@@ -581,40 +613,65 @@ def _destinations_clear(action: Action) -> bool:
     return True
 
 
+def literal_mask(facts: OntologyFacts, state: State, name: str, objs: tuple[int, ...],
+                 positive: bool) -> int | None:
+    """The objects one of which must be the main of an action for an unmet literal to flip
+    (under :attr:`OntologyFacts.local`): its objects, and the holder of a hidden one (pouring
+    or uncovering makes it appear). ``None``: the literal can never flip (it needs hiding or
+    revealing that no intermediate action does, or a piece not made yet)."""
+    n = len(state.adj)
+    if name in ("absent", "inside"):
+        if positive and not facts.can_hide:
+            return None
+        if not positive and not facts.can_reveal:
+            return None
+        if not positive and objs[0] >= n:
+            return None  # a piece not made yet cannot appear by an intermediate step
+    holder = dict(state.inside)
+    m = 0
+    for x in objs:
+        if x < n:
+            m |= 1 << x
+            if x in holder:
+                m |= 1 << holder[x]
+    return m
+
+
 def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,
-                   unmet: Sequence[tuple[str, tuple[int, ...], bool]]) -> tuple[int, int] | None:
-    """Lower bounds (actions, changes) for making every ``unmet`` relation literal true.
+                   literals: Sequence[tuple[str, tuple[int, ...], bool, bool]]
+                   ) -> tuple[int, int] | None:
+    """Lower bounds (actions, changes) for making every relation literal hold; ``literals``
+    are ``(name, objects, positive, holds now)``.
 
     When every intermediate action changes only its main's relations and level
     (:attr:`OntologyFacts.local`), a literal over objects X changes truth only in an action
-    whose main is in X - or, for an object hidden inside a holder, whose main is the holder
-    (pouring or uncovering makes it appear). Literals with disjoint object sets therefore need
-    different actions (greedy packing, as for the target's requirements), each flipping at
-    least ``c_any`` relations. A literal that needs hiding (or revealing) when no intermediate
-    action hides (reveals) anything is out of reach: ``None``.
+    whose main is in X - or, for an object hidden inside a holder, whose main is the holder.
+    Where the ontology also leaves main clear after every action and lands it only on clear
+    objects (``top_after``, ``clear_landing``), :func:`secplan.sec.must_move.must_move_bound`
+    counts the objects that must move, those that must move twice and the deadlocks between
+    them (Slaney & Thiébaux's Blocksworld bound, generalised); otherwise literals with
+    disjoint object sets need different actions (greedy packing). Each action flips at least
+    ``c_any`` relations. ``None``: a literal is out of reach.
     """
+    unmet = [(name, objs, positive) for name, objs, positive, holds in literals
+             if holds != positive]
     if not unmet:
         return 0, 0
-    holder = dict(state.inside)
-    n = len(state.adj)
     masks = []
     for name, objs, positive in unmet:
-        if name in ("absent", "inside"):
-            if positive and not facts.can_hide:
-                return None
-            if not positive and not facts.can_reveal:
-                return None
-            if not positive and objs[0] >= n:
-                return None  # a piece not made yet cannot appear by an intermediate step
-        m = 0
-        for x in objs:
-            if x < n:
-                m |= 1 << x
-                if x in holder:
-                    m |= 1 << holder[x]
+        m = literal_mask(facts, state, name, objs, positive)
+        if m is None:
+            return None
         masks.append(m)
     if not facts.local:
         return 1, 0
+    if facts.top_after and facts.clear_landing:
+        k = must_move_bound(world, state, an, literals,
+                            lambda name, objs, positive: literal_mask(facts, state, name, objs,
+                                                                      positive))
+        if k is None:
+            return None
+        return k, k * facts.c_any
     masks.sort(key=int.bit_count)
     used = k = 0
     for m in masks:

@@ -20,16 +20,14 @@ from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene, describe
 from secplan.sec.search import (
     DEFAULT_LIMITS,
+    PRIORITIES,
+    RANKS,
     Limits,
     SearchResult,
     Status,
     all_plans,
     anytime,
-    astar_priority,
     best_first,
-    bfs_priority,
-    greedy_priority,
-    weighted_priority,
 )
 from secplan.sec.state import State, World
 from secplan.sec.task import Final, PlanningTask, StepInfo
@@ -40,9 +38,27 @@ SEARCH_HELP = {
     "bfs": "breadth-first (uniform-cost) search: the reference the others are tested against",
     "greedy": "greedy best-first on the heuristic: a first plan fast, not necessarily best",
     "wastar": "weighted A* (--weight W, default 2): at most W times longer than the optimum",
-    "anytime": "weighted A* with a falling weight: a first plan fast, improved until --timeout, "
-               "with the proven bound",
+    "anytime": "greedy, then weighted A* with a falling weight: a first plan fast, improved "
+               "until --timeout, with the proven bound",
 }
+RANK_HELP = {
+    "auto": "length,changes when every stage is a target action (the thesis), else length",
+    "length": "fewest actions (what PDDL planners optimise); ties towards fewer changes",
+    "length,changes": "fewest actions, then fewest changed relations, then step keys (thesis)",
+}
+
+
+def resolve_rank(rank: str, task: PlanningTask) -> str:
+    """The ranking a plan is optimal under: ``rank``, or for ``auto`` the thesis's
+    ``length,changes`` when every stage of the goal is a target action and ``length`` when a
+    stage is a set of relations (docs/planner.md, "Rankings")."""
+    from secplan.errors import InputError
+
+    if rank == "auto":
+        return "length,changes" if task.all_targets else "length"
+    if rank not in RANKS:
+        raise InputError(f"rank: unknown ranking {rank!r}; choose auto, {', '.join(RANKS)}")
+    return rank
 
 
 @dataclass
@@ -84,6 +100,7 @@ class PlanResult:
     bound: int | None = None  # proven lower bound on the plan length
     improvements: list[tuple[float, int]] = field(default_factory=list)  # anytime: (s, length)
     stored: int = 0  # most states the search kept at once
+    rank: str = "length,changes"  # the ranking ``optimal`` refers to
 
     @property
     def solved(self) -> bool:
@@ -97,6 +114,7 @@ class PlanResult:
             "status": str(self.status),
             "goal": str(self.goal),
             "optimal": self.optimal,
+            "rank": self.rank,
             "bound": self.bound,
             "plan": [s.to_json() for s in self.plan],
             "final": describe(self.world, self.final) if self.final is not None and self.world else None,
@@ -160,13 +178,16 @@ def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowle
          max_depth: int = DEFAULT_LIMITS.max_depth, max_nodes: int | None = DEFAULT_LIMITS.max_nodes,
          timeout: float | None = DEFAULT_LIMITS.timeout, search: str = "astar",
          weight: float = 2.0, all_solutions: bool = False, max_solutions: int = 50,
+         rank: str = "auto", max_mib: int | None = DEFAULT_LIMITS.max_mib,
          progress: Callable[[int, int], None] | None = None,
          on_plan: Callable[[PlanResult], None] | None = None) -> PlanResult:
     """Find the best plan that reaches ``goal`` (a target action, relations or a sequence:
     :mod:`secplan.sec.goal`).
 
     ``max_depth`` counts actions, the target included; ``max_nodes`` counts expanded states;
-    ``timeout`` is in seconds. ``search`` is one of :data:`SEARCHES` (see
+    ``timeout`` is in seconds; ``max_mib`` caps the process's resident memory; ``None`` lifts
+    a limit. ``rank`` is ``auto`` or one of :data:`~secplan.sec.search.RANKS`: what the plan is
+    optimal under (``PlanResult.rank`` says which was used). ``search`` is one of :data:`SEARCHES` (see
     :data:`SEARCH_HELP`); ``weight`` is weighted A*'s. ``on_plan`` is called with every
     improving plan of an anytime search.
     """
@@ -179,13 +200,15 @@ def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowle
     world = scene.world
     goal = resolve_goal(scene, goal, ontology)
     task = PlanningTask(ontology, world, scene.state, goal, knowledge)
-    limits = Limits(max_depth=max_depth, max_nodes=max_nodes, timeout=timeout)
+    limits = Limits(max_depth=max_depth, max_nodes=max_nodes, timeout=timeout, max_mib=max_mib)
+    rank = resolve_rank(rank, task)
+    prios = PRIORITIES[rank]
 
     def result(res: SearchResult) -> PlanResult:
         out = PlanResult(res.status, goal, limit=res.limit, expanded=res.expanded,
                          generated=res.generated, seconds=res.seconds, search=search, world=world,
                          optimal=res.optimal, bound=res.bound, improvements=res.improvements,
-                         stored=res.stored)
+                         stored=res.stored, rank=rank)
         if res.status is Status.SOLVED:
             out.plan, out.final = _steps(world, scene.state, res.path)
             if all_solutions:
@@ -196,14 +219,16 @@ def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowle
     if all_solutions:
         res = all_plans(task, limits, max_solutions=max_solutions)
     elif search == "anytime":
-        res = anytime(task, limits, progress=progress,
+        res = anytime(task, limits, progress=progress, rank=rank, first=prios.greedy,
                       on_plan=None if on_plan is None else (lambda r: on_plan(result(r))))
     elif search == "greedy":
-        res = best_first(task, limits, greedy_priority, reopen=False, progress=progress)
+        res = best_first(task, limits, prios.greedy, reopen=False, progress=progress, rank=rank)
     elif search == "wastar":
-        res = best_first(task, limits, weighted_priority(float(weight)), progress=progress)
+        res = best_first(task, limits, prios.weighted(float(weight)), progress=progress,
+                         rank=rank)
     elif search == "bfs":
-        res = best_first(task, limits, bfs_priority, use_heuristic=False, progress=progress)
+        res = best_first(task, limits, prios.bfs, use_heuristic=False, progress=progress,
+                         rank=rank)
     else:
-        res = best_first(task, limits, astar_priority, progress=progress)
+        res = best_first(task, limits, prios.astar, progress=progress, rank=rank)
     return result(res)

@@ -56,7 +56,13 @@ class Status(str, Enum):
         return self.value
 
 
-LIMIT_NAMES = ("max-depth", "max-nodes", "timeout", "max-solutions")
+LIMIT_NAMES = ("max-depth", "max-nodes", "timeout", "memory", "max-solutions")
+
+#: What "best plan" means (docs/planner.md, "Rankings"): ``length`` - fewest actions, what
+#: every PDDL planner optimises (ties go towards fewer changed relations where the search
+#: meets them, without proof); ``length,changes`` - fewest actions, then fewest changed
+#: relations, then the step keys (the thesis's ranking: the breadth-first plan, step for step).
+RANKS = ("length", "length,changes")
 
 
 class Task(Protocol):
@@ -71,11 +77,13 @@ class Task(Protocol):
 
 @dataclass
 class Limits:
-    """Search budgets; ``None`` means unlimited. One set of defaults for every front end."""
+    """Search budgets; ``None`` means unlimited. One set of defaults for every front end:
+    time and memory; depth and node counts only when asked for."""
 
-    max_depth: int = 10  # actions in the plan, the target included
-    max_nodes: int | None = 2_000_000  # states expanded
+    max_depth: int | None = None  # actions in the plan, the target included
+    max_nodes: int | None = None  # states expanded
     timeout: float | None = 60.0  # seconds
+    max_mib: int | None = 4096  # resident memory of the process, MiB
 
 
 DEFAULT_LIMITS = Limits()
@@ -88,7 +96,8 @@ class Node:
                  "step_changed")
 
     def __init__(self, state: Hashable, parent: Node | None, key: tuple | None, step_changed: int,
-                 payload: Any, h: tuple[int, int], evaluated: bool = True) -> None:
+                 payload: Any, h: tuple[int, int], evaluated: bool = True,
+                 keys: bool = True) -> None:
         self.state = state
         self.evaluated = evaluated  # False: ``h`` is the parent's bound less this step (lazy A*)
         self.parent = parent
@@ -97,11 +106,12 @@ class Node:
         self.payload = payload
         self.h = h
         if parent is None:
-            self.length, self.changed, self.keys = 0, 0, ()
+            self.length, self.changed, self.keys = 0, 0, (() if keys else None)
         else:
             self.length = parent.length + 1
             self.changed = parent.changed + step_changed
-            self.keys = parent.keys + (key,)
+            # the step keys so far, kept only where the ranking compares them
+            self.keys = None if parent.keys is None else parent.keys + (key,)
 
     @property
     def g(self) -> tuple[int, int, tuple]:
@@ -145,6 +155,53 @@ def weighted_priority(weight: float) -> Priority:
     return priority
 
 
+# -- the same searches under the ``length`` ranking: no step keys; ties on f go to the node
+# -- closer to the goal (smaller h), then to fewer changes; the queue's counter breaks the rest
+def astar_length_priority(node: Node) -> tuple:
+    return node.length + node.h[0], node.h[0], node.changed + node.h[1]
+
+
+def bfs_length_priority(node: Node) -> tuple:
+    return node.length, node.changed
+
+
+def greedy_length_priority(node: Node) -> tuple:
+    return node.h[0], node.h[1], node.length
+
+
+def weighted_length_priority(weight: float) -> Priority:
+    """Weighted A* on the plan length: ``g + weight * h`` actions."""
+    def priority(node: Node) -> tuple:
+        return node.length + weight * node.h[0], node.h[0], node.changed
+    return priority
+
+
+@dataclass(frozen=True)
+class Priorities:
+    """The priority of each search under one ranking (:data:`RANKS`)."""
+
+    rank: str
+    astar: Priority
+    bfs: Priority
+    greedy: Priority
+    weighted: Callable[[float], Priority]
+
+    @property
+    def keys(self) -> bool:
+        """Does this ranking compare step keys (so nodes must carry them)?"""
+        return self.rank == "length,changes"
+
+
+PRIORITIES = {
+    "length,changes": Priorities("length,changes", astar_priority, bfs_priority, greedy_priority,
+                                 weighted_priority),
+    "length": Priorities("length", astar_length_priority, bfs_length_priority,
+                         greedy_length_priority, weighted_length_priority),
+}
+_ADMISSIBLE_ORDERS = (astar_priority, bfs_priority, astar_length_priority, bfs_length_priority)
+_LAZY_ORDERS = (astar_priority, astar_length_priority)
+
+
 @dataclass
 class SearchResult:
     """Outcome of a search: the path (``[(key, changed, state, payload), ...]``) or why not."""
@@ -160,6 +217,7 @@ class SearchResult:
     bound: int | None = None  # proven lower bound on the plan length (actions)
     improvements: list[tuple[float, int]] = field(default_factory=list)  # (seconds, length)
     stored: int = 0  # states kept in memory at the end (the search's memory is proportional)
+    rank: str = "length,changes"  # the ranking ``optimal`` refers to (:data:`RANKS`)
 
 
 class _Budget:
@@ -178,16 +236,37 @@ class _Budget:
             return "max-nodes"
         if lim.timeout is not None and self.elapsed() > lim.timeout:
             return "timeout"
+        if lim.max_mib is not None and (self.expanded & 255) == 0 and resident_mib() > lim.max_mib:
+            return "memory"
         return None
 
     def elapsed(self) -> float:
         return time.perf_counter() - self.t0
 
 
+def resident_mib() -> float:
+    """This process's resident memory in MiB (Linux ``/proc``; 0 where unavailable)."""
+    try:
+        with open("/proc/self/statm", "rb") as fh:
+            pages = int(fh.read().split()[1])
+    except (OSError, ValueError, IndexError):
+        return 0.0
+    return pages * _PAGE / 2**20
+
+
+try:
+    import os as _os
+
+    _PAGE = _os.sysconf("SC_PAGE_SIZE")
+except (AttributeError, ValueError, OSError):  # pragma: no cover - not Linux
+    _PAGE = 4096
+
+
 def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority = astar_priority, *,
                reopen: bool = True, use_heuristic: bool = True,
                incumbent: tuple | None = None,
                progress: Callable[[int, int], None] | None = None,
+               rank: str = "length,changes",
                _budget: _Budget | None = None) -> SearchResult:
     """Best-first search in ``priority`` order; the first goal node popped is returned.
 
@@ -204,8 +283,13 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     popped, then queued again if its estimate rose. Nodes are expanded in the same order as
     with eager evaluation, but most generated nodes (siblings of the path taken) are never
     evaluated.
+
+    ``rank`` (:data:`RANKS`) says which costs a state reached again must beat to be re-queued
+    and whether nodes carry their step keys; ``priority`` should be one of that ranking's
+    (:data:`PRIORITIES`). ``incumbent`` is then ``(actions, changes, keys)`` or ``(actions,)``.
     """
     budget = _budget or _Budget(limits)
+    by_keys = rank == "length,changes"
     if use_heuristic:
         heuristic = task.heuristic
     else:
@@ -214,13 +298,18 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     h0 = heuristic(task.initial)
     if h0 is None:
         return _result(budget, Status.UNSOLVABLE, None, [], optimal=False)
-    root = Node(task.initial, None, None, 0, None, h0)
+    root = Node(task.initial, None, None, 0, None, h0, keys=by_keys)
     best: dict[Hashable, Node] = {root.state: root}
     counter = 0
     open_list: list = [(priority(root), 0, root)]
     depth_cut = False
-    max_depth = limits.max_depth
-    lazy = priority is astar_priority and use_heuristic
+    max_depth = limits.max_depth if limits.max_depth is not None else 1 << 62
+    lazy = priority in _LAZY_ORDERS and use_heuristic
+
+    def pruned(node: Node) -> bool:  # no better than the incumbent plan (anytime)
+        if by_keys:
+            return node.f() >= incumbent
+        return (node.length + node.h[0],) >= incumbent
     while open_list:
         prio, _, node = heapq.heappop(open_list)
         if best.get(node.state) is not node:
@@ -236,7 +325,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
             if node.length + hn[0] > max_depth:
                 depth_cut = True
                 continue
-            if incumbent is not None and node.f() >= incumbent:
+            if incumbent is not None and pruned(node):
                 continue
             new = priority(node)
             if new > prio:
@@ -245,10 +334,10 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 continue
         if task.is_goal(node.state):
             return _result(budget, Status.SOLVED, None, open_list, node=node,
-                           optimal=priority in (astar_priority, bfs_priority))
+                           optimal=priority in _ADMISSIBLE_ORDERS, rank=rank)
         hit = budget.hit()
         if hit is not None:
-            res = _result(budget, Status.LIMIT, hit, open_list, extra=node)
+            res = _result(budget, Status.LIMIT, hit, open_list, extra=node, rank=rank)
             if not reopen:
                 res.bound = None  # without reopening the queue proves no bound
             return res
@@ -262,8 +351,11 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 if not reopen:
                     continue
                 length = node.length + 1
-                if (old.length, old.changed, old.keys) <= (length, node.changed + step_changed,
-                                                           node.keys + (key,)):
+                if by_keys:
+                    if (old.length, old.changed, old.keys) <= (
+                            length, node.changed + step_changed, node.keys + (key,)):
+                        continue
+                elif (old.length, old.changed) <= (length, node.changed + step_changed):
                     continue
             if lazy:
                 child = Node(nxt, node, key, step_changed, payload,
@@ -276,21 +368,22 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                     depth_cut = True
                     continue
                 child = Node(nxt, node, key, step_changed, payload, hn)
-            if incumbent is not None and child.f() >= incumbent:
+            if incumbent is not None and pruned(child):
                 continue
             best[nxt] = child
             budget.stored = max(budget.stored, len(best))
             counter += 1
             heapq.heappush(open_list, (priority(child), counter, child))
     if depth_cut:
-        return _result(budget, Status.LIMIT, "max-depth", [])
-    return _result(budget, Status.UNSOLVABLE, None, [])
+        return _result(budget, Status.LIMIT, "max-depth", [], rank=rank)
+    return _result(budget, Status.UNSOLVABLE, None, [], rank=rank)
 
 
 def _result(budget: _Budget, status: Status, limit: str | None, open_list: list, *,
-            node: Node | None = None, optimal: bool = False, extra: Node | None = None) -> SearchResult:
+            node: Node | None = None, optimal: bool = False, extra: Node | None = None,
+            rank: str = "length,changes") -> SearchResult:
     res = SearchResult(status, [], limit, budget.expanded, budget.generated, budget.elapsed(),
-                       stored=budget.stored)
+                       stored=budget.stored, rank=rank)
     if node is not None:
         res.path = node.extract_solution()
         res.optimal = optimal
@@ -310,18 +403,23 @@ def open_bound(open_list: Sequence, extra: Node | None = None) -> int | None:
 
 
 WEIGHTS = (5.0, 3.0, 2.0, 1.5, 1.25, 1.0)
+ALL_PLANS_DEPTH = 10  # the plan length :func:`all_plans` enumerates to without a depth limit
 
 
 def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float] = WEIGHTS, *,
             on_plan: Callable[[SearchResult], None] | None = None,
-            progress: Callable[[int, int], None] | None = None) -> SearchResult:
+            progress: Callable[[int, int], None] | None = None,
+            rank: str = "length,changes", first: Priority | None = None) -> SearchResult:
     """Weighted A* with a falling weight (restarting), each round pruned by the best plan so
     far; the last weight is 1 (A*), so a round that finishes proves the plan optimal.
 
     Returns the best plan found when the budget runs out (``optimal`` False, ``bound`` the
     proven lower bound on its length), or the proven optimum. ``on_plan`` is called with
-    every improving plan (for printing the first plan fast).
+    every improving plan (for printing the first plan fast). ``first``: the priority of an
+    extra first round without reopening (greedy best-first), for a first plan at once on
+    large problems.
     """
+    prios = PRIORITIES[rank]
     budget = _Budget(limits)
     best: SearchResult | None = None
     incumbent: tuple | None = None
@@ -330,21 +428,29 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
     weights = list(weights)
     if not weights or weights[-1] != 1.0:
         weights.append(1.0)
-    for w in weights:
-        prio = astar_priority if w == 1.0 else weighted_priority(w)
+    rounds: list[tuple[Priority, bool]] = [(first, False)] if first is not None else []
+    rounds += [(prios.astar if w == 1.0 else prios.weighted(w), True) for w in weights]
+    for prio, reopen in rounds:
+        is_astar = prio is prios.astar
         res = best_first(task, limits, prio, incumbent=incumbent, progress=progress,
-                         _budget=budget)
+                         rank=rank, reopen=reopen, _budget=budget)
         if res.status is Status.SOLVED:
-            cost = _cost(res.path)
+            cost = _cost(res.path, rank)
             if incumbent is None or cost < incumbent:
                 incumbent = cost
                 best = res
                 improvements.append((round(budget.elapsed(), 6), len(res.path)))
                 if on_plan is not None:
                     on_plan(res)
-            if w == 1.0:  # A* with an admissible heuristic: the plan is optimal
+            if is_astar:  # A* with an admissible heuristic: the plan is optimal
                 best.optimal = True
                 bound = len(best.path)
+                break
+            continue
+        if not reopen:  # a greedy round proves nothing when it fails
+            if res.status is Status.LIMIT and res.limit != "max-depth":
+                if best is None:
+                    best = res
                 break
             continue
         if res.status is Status.UNSOLVABLE or (res.status is Status.LIMIT and res.limit == "max-depth"):
@@ -372,7 +478,10 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
     return best
 
 
-def _cost(path: list) -> tuple[int, int, tuple]:
+def _cost(path: list, rank: str = "length,changes") -> tuple:
+    """A plan's cost under ``rank``, as :func:`best_first` compares it with an incumbent."""
+    if rank == "length":
+        return (len(path),)
     return len(path), sum(step[1] for step in path), tuple(step[0] for step in path)
 
 
@@ -420,7 +529,7 @@ def all_plans(task: Task, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 
             if limit is not None:
                 return
 
-    for bound in range(1, limits.max_depth + 1):
+    for bound in range(1, (limits.max_depth or ALL_PLANS_DEPTH) + 1):
         cut = False
         dfs(task.initial, [], 0, (), bound)
         if limit is not None or not cut:

@@ -135,6 +135,13 @@ class RelationStage:
         return [lit for lit in self.literals
                 if self.literal_holds(lit[0], lit[1], state, an, supports) != lit[2]]
 
+    def truths(self, state: State, an: Analysis,
+               supports: int) -> list[tuple[str, tuple[int, ...], bool, bool]]:
+        """Every literal with whether it holds in ``state``: ``(name, objects, positive,
+        holds)``."""
+        return [(name, objs, positive, self.literal_holds(name, objs, state, an, supports))
+                for name, objs, positive in self.literals]
+
 
 def resolve_stages(goal: AnyGoal, world: World, initial: State, facts: OntologyFacts,
                    knowledge=None) -> list[TargetStage | RelationStage]:
@@ -199,6 +206,7 @@ class PlanningTask:
         self.facts = OntologyFacts.of(self.actions)
         self.stages = resolve_stages(goal, world, initial, self.facts, knowledge)
         self.single = len(self.stages) == 1 and isinstance(self.stages[0], TargetStage)
+        self.all_targets = all(isinstance(st, TargetStage) for st in self.stages)
         # what every stage after stage k still costs at least: (actions, changes)
         self._later: list[tuple[int, int]] = [(0, 0)] * len(self.stages)
         acc = (0, 0)
@@ -508,7 +516,8 @@ class PlanningTask:
             g = stage.step(inner, an)
             h = (1, g[1]) if g is not None else stage.bound(inner, an)
         else:
-            h = relation_bound(self.facts, self.world, inner, an, stage.unmet(inner, an, self.world.supports))
+            h = relation_bound(self.facts, self.world, inner, an,
+                               stage.truths(inner, an, self.world.supports))
         if h is None:
             return None
         later = self._later[k]

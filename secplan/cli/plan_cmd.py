@@ -13,8 +13,8 @@ from secplan.cli.common import (
 )
 from secplan.errors import InputError
 from secplan.pddl.symbolic import LAYERS, PLANNERS
-from secplan.sec.planner import SEARCH_HELP, SEARCHES
-from secplan.sec.search import DEFAULT_LIMITS
+from secplan.sec.planner import RANK_HELP, SEARCH_HELP, SEARCHES
+from secplan.sec.search import ALL_PLANS_DEPTH, DEFAULT_LIMITS, RANKS
 
 EXAMPLES = """\
 examples:
@@ -71,13 +71,19 @@ def register(sub, common) -> None:
                    help="with --layer symbolic: the unified-planning engine (fast-downward, "
                    "default; pyperplan) or secplan's own breadth-first search (native)")
     p.add_argument("--max-depth", type=int, default=DEFAULT_LIMITS.max_depth, metavar="N",
-                   help=f"most actions in a plan, the target included (default "
-                   f"{DEFAULT_LIMITS.max_depth})")
+                   help="most actions in a plan, the target included (default: no depth "
+                   f"limit; --all enumerates to {ALL_PLANS_DEPTH})")
     p.add_argument("--max-nodes", type=int, default=DEFAULT_LIMITS.max_nodes, metavar="N",
-                   help=f"most states to expand (default {DEFAULT_LIMITS.max_nodes})")
+                   help="most states to expand (default: no node limit)")
     p.add_argument("--timeout", type=float, default=DEFAULT_LIMITS.timeout, metavar="S",
                    help=f"seconds before giving up; anytime search improves its plan until then "
                    f"(default {DEFAULT_LIMITS.timeout:g})")
+    p.add_argument("--max-memory", type=int, default=DEFAULT_LIMITS.max_mib, metavar="MIB",
+                   dest="max_mib", help="stop when the process holds more than MIB MiB "
+                   f"(default {DEFAULT_LIMITS.max_mib})")
+    p.add_argument("--rank", choices=("auto", *RANKS), default="auto",
+                   help="what the best plan is: " + "; ".join(f"{k}: {v}" for k, v in
+                                                               RANK_HELP.items()))
     p.add_argument("--search", choices=SEARCHES, default="astar",
                    help="; ".join(f"{k}: {v}" for k, v in SEARCH_HELP.items()))
     p.add_argument("--weight", type=float, default=2.0, metavar="W",
@@ -98,8 +104,8 @@ def run(args: argparse.Namespace) -> int:
     from secplan.sec.planner import plan
     from secplan.sec.scene import load_scene
 
-    for name in ("max_depth", "max_nodes", "max_solutions"):
-        if getattr(args, name) < 1:
+    for name in ("max_depth", "max_nodes", "max_solutions", "max_mib"):
+        if getattr(args, name) is not None and getattr(args, name) < 1:
             raise InputError(f"--{name.replace('_', '-')}: must be at least 1")
     if not math.isfinite(args.timeout) or args.timeout <= 0:
         raise InputError(f"--timeout: must be a positive number of seconds, got {args.timeout}")
@@ -147,7 +153,7 @@ def run(args: argparse.Namespace) -> int:
             say(f"searching: {expanded} expanded, {generated} generated")
 
         options = dict(max_depth=args.max_depth, max_nodes=args.max_nodes, timeout=args.timeout,
-                       search=args.search, weight=args.weight, all_solutions=args.all_solutions,
+                       max_mib=args.max_mib, rank=args.rank, search=args.search, weight=args.weight, all_solutions=args.all_solutions,
                        max_solutions=args.max_solutions, progress=progress if show else None,
                        on_plan=on_plan)
         if args.layer == "symbolic":
@@ -204,12 +210,15 @@ def _print(result, scene) -> None:
     st = f"{result.expanded} expanded, {result.generated} generated, {result.seconds * 1000:.1f} ms"
     if not result.solved:
         if result.status == "limit":
-            print(f"no plan for {result.goal}: search stopped at the {result.limit} limit ({st})")
+            bound = (f"; a plan needs at least {result.bound} action(s)"
+                     if result.bound is not None else "")
+            print(f"no plan for {result.goal}: search stopped at the {result.limit} limit"
+                  f"{bound} ({st})")
         else:
             print(f"no plan for {result.goal}: unsolvable - no sequence of afforded actions "
                   f"reaches its preconditions ({st})")
         return
-    quality = ""
+    quality = f"; optimal under --rank {result.rank}" if result.rank == "length" else ""
     if not result.optimal:
         quality = (f"; not proven optimal, the best has at least {result.bound} action(s)"
                    if result.bound is not None else "; not proven optimal")

@@ -114,15 +114,23 @@ def sequence_problems(draw):
     return data, "; ".join(stages)
 
 
-def _same(data, goal, knowledge=None, depth=5, onto=ONTO):
+def _same(data, goal, knowledge=None, depth=5, onto=ONTO, rank="length,changes"):
+    """A* and BFS under ``rank``: the same plan step for step under the thesis's ranking, the
+    same length under ``length`` (where ties are broken without proof)."""
     s = scene_from_dict(data)
-    a = plan(s, goal, onto, knowledge=knowledge, max_depth=depth, timeout=30)
-    b = plan(s, goal, onto, knowledge=knowledge, max_depth=depth, timeout=30, search="bfs")
-    assert labels(a) == labels(b), (goal, labels(a), labels(b))
+    a = plan(s, goal, onto, knowledge=knowledge, max_depth=depth, timeout=30, rank=rank)
+    b = plan(s, goal, onto, knowledge=knowledge, max_depth=depth, timeout=30, search="bfs",
+             rank=rank)
+    assert a.rank == b.rank == rank
+    if rank == "length,changes":
+        assert labels(a) == labels(b), (goal, labels(a), labels(b))
+    else:
+        assert len(a.plan) == len(b.plan) and a.solved == b.solved, (goal, labels(a), labels(b))
     if b.status is Status.UNSOLVABLE:
-        assert a.status is Status.UNSOLVABLE
+        # a dead end the bound cannot prove may still lie beyond the depth for A*
+        assert a.status is Status.UNSOLVABLE or a.limit == "max-depth"
     if a.status is Status.LIMIT:
-        assert b.status is Status.LIMIT  # A* prunes more, BFS may not have finished
+        assert b.status is Status.LIMIT or a.limit == "max-depth"
     return a, b
 
 
@@ -139,10 +147,11 @@ def test_astar_returns_the_bfs_plan_for_target_actions(case):
 @given(relation_problems())
 def test_astar_returns_the_bfs_plan_for_relational_goals(case):
     data, goal = case
-    a, _ = _same(data, goal)
-    if a.solved:
-        final = a.to_json()["final"]
-        assert final is not None
+    for rank in ("length,changes", "length"):
+        a, _ = _same(data, goal, rank=rank)
+        if a.solved:
+            final = a.to_json()["final"]
+            assert final is not None and a.optimal
 
 
 @SETTINGS
@@ -150,6 +159,7 @@ def test_astar_returns_the_bfs_plan_for_relational_goals(case):
 def test_astar_returns_the_bfs_plan_for_sequences(case):
     data, goal = case
     _same(data, goal, depth=5)
+    _same(data, goal, depth=5, rank="length")
 
 
 @settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -266,9 +276,11 @@ def test_sequence_takes_the_targets_in_order(example):
 
 def test_a_relation_stage_is_passed_on_the_way(example):
     s = example("board_onto_plate")
-    r = plan(s, "on(red_apple, table); put_on_top(cutting_board, plate)", ONTO)
-    b = plan(s, "on(red_apple, table); put_on_top(cutting_board, plate)", ONTO, search="bfs")
+    goal = "on(red_apple, table); put_on_top(cutting_board, plate)"
+    r = plan(s, goal, ONTO, rank="length,changes")
+    b = plan(s, goal, ONTO, search="bfs", rank="length,changes")
     assert labels(r) == labels(b)
+    assert len(plan(s, goal, ONTO).plan) == len(r.plan)  # auto: length for a relation stage
     assert labels(r)[-1] == "put_on_top(cutting_board, plate)"
 
 
