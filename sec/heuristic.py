@@ -638,8 +638,8 @@ def literal_mask(facts: OntologyFacts, state: State, name: str, objs: tuple[int,
 
 
 def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,
-                   literals: Sequence[tuple[str, tuple[int, ...], bool, bool]]
-                   ) -> tuple[int, int] | None:
+                   literals: Sequence[tuple[str, tuple[int, ...], bool, bool]],
+                   explain: dict | None = None) -> tuple[int, int] | None:
     """Lower bounds (actions, changes) for making every relation literal hold; ``literals``
     are ``(name, objects, positive, holds now)``.
 
@@ -651,7 +651,8 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
     counts the objects that must move, those that must move twice and the deadlocks between
     them (Slaney & Thiébaux's Blocksworld bound, generalised); otherwise literals with
     disjoint object sets need different actions (greedy packing). Each action flips at least
-    ``c_any`` relations. ``None``: a literal is out of reach.
+    ``c_any`` relations. ``None``: a literal is out of reach. ``explain``, when given, receives
+    ``helpful``: a bitmask of the objects whose moves the bound counts (helpful actions).
     """
     unmet = [(name, objs, positive) for name, objs, positive, holds in literals
              if holds != positive]
@@ -666,16 +667,20 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
     if not facts.local:
         return 1, 0
     if facts.top_after and facts.clear_landing:
-        k = must_move_bound(world, state, an, literals,
-                            lambda name, objs, positive: literal_mask(facts, state, name, objs,
-                                                                      positive))
-        if k is None:
+        count = must_move_bound(world, state, an, literals,
+                                lambda name, objs, positive: literal_mask(facts, state, name,
+                                                                          objs, positive))
+        if count is None:
             return None
-        return k, k * facts.c_any
+        if explain is not None:
+            explain["helpful"] = count.helpful
+        return count.actions, count.actions * facts.c_any
     masks.sort(key=int.bit_count)
     used = k = 0
     for m in masks:
         if not m & used:
             used |= m
             k += 1
+    if explain is not None:
+        explain["helpful"] = used
     return max(1, k), max(1, k) * facts.c_any

@@ -92,8 +92,8 @@ DEFAULT_LIMITS = Limits()
 class Node:
     """A search node: a state, how it was reached, and its cost so far."""
 
-    __slots__ = ("changed", "evaluated", "h", "key", "keys", "length", "parent", "payload", "state",
-                 "step_changed")
+    __slots__ = ("changed", "evaluated", "h", "key", "keys", "length", "parent", "payload", "pref",
+                 "state", "step_changed")
 
     def __init__(self, state: Hashable, parent: Node | None, key: tuple | None, step_changed: int,
                  payload: Any, h: tuple[int, int], evaluated: bool = True,
@@ -105,6 +105,7 @@ class Node:
         self.step_changed = step_changed
         self.payload = payload
         self.h = h
+        self.pref = 0  # 0: a helpful step of its parent's (tried first among equals), else 1
         if parent is None:
             self.length, self.changed, self.keys = 0, 0, (() if keys else None)
         else:
@@ -158,7 +159,7 @@ def weighted_priority(weight: float) -> Priority:
 # -- the same searches under the ``length`` ranking: no step keys; ties on f go to the node
 # -- closer to the goal (smaller h), then to fewer changes; the queue's counter breaks the rest
 def astar_length_priority(node: Node) -> tuple:
-    return node.length + node.h[0], node.h[0], node.changed + node.h[1]
+    return node.length + node.h[0], node.h[0], node.pref, node.changed + node.h[1]
 
 
 def bfs_length_priority(node: Node) -> tuple:
@@ -166,13 +167,13 @@ def bfs_length_priority(node: Node) -> tuple:
 
 
 def greedy_length_priority(node: Node) -> tuple:
-    return node.h[0], node.h[1], node.length
+    return node.h[0], node.pref, node.h[1], node.length
 
 
 def weighted_length_priority(weight: float) -> Priority:
     """Weighted A* on the plan length: ``g + weight * h`` actions."""
     def priority(node: Node) -> tuple:
-        return node.length + weight * node.h[0], node.h[0], node.changed
+        return node.length + weight * node.h[0], node.h[0], node.pref, node.changed
     return priority
 
 
@@ -290,6 +291,8 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     """
     budget = _budget or _Budget(limits)
     by_keys = rank == "length,changes"
+    # helpful actions (optional): ``task.preference(state)`` -> key -> 0 (try first) or 1
+    preference = getattr(task, "preference", None) if not by_keys else None
     if use_heuristic:
         heuristic = task.heuristic
     else:
@@ -344,6 +347,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
         budget.expanded += 1
         if progress is not None and (budget.expanded & 1023) == 0:
             progress(budget.expanded, budget.generated)
+        helpful = preference(node.state) if preference is not None else None
         for key, step_changed, nxt, payload in task.successors(node.state):
             budget.generated += 1
             old = best.get(nxt)
@@ -368,6 +372,8 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                     depth_cut = True
                     continue
                 child = Node(nxt, node, key, step_changed, payload, hn)
+            if helpful is not None:
+                child.pref = helpful(key)
             if incumbent is not None and pruned(child):
                 continue
             best[nxt] = child

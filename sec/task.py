@@ -203,6 +203,7 @@ class PlanningTask:
             main_mask = structure_bits(a.structure_pre["main"]) if "main" in a.structure_pre else ALL_STRUCTURES
             self._plan_actions.append((a, compiled(a), main_mask, others))
         self._cache: dict[State, Analysis] = {}
+        self._helpful: dict[State, int] = {}  # state -> objects the relational bound moves
         self.facts = OntologyFacts.of(self.actions)
         self.stages = resolve_stages(goal, world, initial, self.facts, knowledge)
         self.single = len(self.stages) == 1 and isinstance(self.stages[0], TargetStage)
@@ -501,6 +502,17 @@ class PlanningTask:
                     info = infos[mkey] = StepInfo(action, list(map(bits_tuple, masks)))
                 yield (main, number, *combo), (am ^ nb).bit_count(), new, info
 
+    def preference(self, state: Any):
+        """Helpful actions: a function of a step key that is 0 where the step's main is an
+        object the relational bound counts a move of (:func:`~secplan.sec.heuristic.relation_bound`)
+        and 1 otherwise; ``None`` where the bound named none (target stages)."""
+        if type(state) is Final or self.single:
+            return None
+        mask = self._helpful.get(state[1])
+        if mask is None:
+            return None
+        return lambda key: 0 if mask >> key[0] & 1 else 1
+
     def heuristic(self, state: Any) -> tuple[int, int] | None:
         """Lower bounds (actions, changed relations) still needed, the last step included
         (:mod:`secplan.sec.heuristic`); ``None`` when the goal is out of reach."""
@@ -516,8 +528,13 @@ class PlanningTask:
             g = stage.step(inner, an)
             h = (1, g[1]) if g is not None else stage.bound(inner, an)
         else:
+            explain: dict = {}
             h = relation_bound(self.facts, self.world, inner, an,
-                               stage.truths(inner, an, self.world.supports))
+                               stage.truths(inner, an, self.world.supports), explain)
+            if "helpful" in explain:
+                if len(self._helpful) > 4096:
+                    self._helpful.clear()
+                self._helpful[inner] = explain["helpful"]
         if h is None:
             return None
         later = self._later[k]
