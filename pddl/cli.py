@@ -73,8 +73,13 @@ examples:
   secplan suite generate --n 40 --family tray_towers,nested --objects 20-38 -o scale/
   secplan suite generate --n 1000 --family board_towers,nested,mixed --objects 10-40 -o big/
   secplan suite generate --n 10 --family tower --objects 8 -o towers8/
+  secplan suite generate --n 20 --family blocks_kitchen --objects 25 -o bw20/   # 20 blocks + 4
+  secplan suite generate --n 100 --family kitchen_goals --objects 20-40 -o goals/
 families: tower, clutter, container, board, unsolvable (3-16 objects);
-  scale: tray_towers, board_towers, nested, mixed (10-40 objects, plans of about 5-15 actions)
+  scale: tray_towers, board_towers, nested, mixed (10-40 objects, plans of about 5-15 actions);
+  blocksworld: blocks (11-101 objects: the table and 10-100 blocks, uniformly random states,
+  complete goals), blocks_kitchen (12-120: with cups, plates, a cutting board);
+  relational goals: kitchen_goals (10-40: 2-5 literals, solvable by construction)
 """
 
 
@@ -154,7 +159,8 @@ def register(subparsers, common) -> None:
     g = ssub.add_parser("generate", help="write N random problems",
                         description="Write N scenes with goals (towers, clutter, containers, "
                         "cutting boards, unsolvable cases; 3-16 objects; or the scale families, "
-                        "10-40 objects) and suite.yaml. See docs/generators.md.",
+                        "10-40 objects; random Blocksworld, 10-100 blocks; relational goals on "
+                        "kitchen scenes) and suite.yaml. See docs/generators.md.",
                         epilog=SUITE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     g.add_argument("--n", type=int, required=True, help="number of problems")
     g.add_argument("--seed", type=int, default=0, help="random seed (default 0): the same seed "
@@ -445,7 +451,7 @@ PROGRESS_OVER = 200  # suites larger than this show a progress bar
 
 def _suite_families(text: str | None) -> tuple[str, ...] | None:
     """``--family a,b`` as a tuple of known family names (None: the default cycle)."""
-    from secplan.sec.generate import FAMILIES, SCALE_FAMILIES
+    from secplan.sec.generate import ALL_FAMILIES
 
     from secplan.errors import suggest
 
@@ -454,7 +460,7 @@ def _suite_families(text: str | None) -> tuple[str, ...] | None:
     names = [f.strip() for f in text.split(",")]
     if not any(names) or not all(names):
         raise InputError(f"--family: expected NAME[,NAME...], got {text!r}")
-    known = FAMILIES + SCALE_FAMILIES
+    known = ALL_FAMILIES
     for name in names:
         if name not in known:
             raise InputError(f"--family: unknown family {name!r}" + suggest(name, list(known))

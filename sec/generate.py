@@ -33,6 +33,21 @@ scenes for the planner at scale, see docs/generators.md):
 
 Their optimal plan length is exact by construction: :func:`expected_length`.
 
+Blocksworld families (``BLOCKS_FAMILIES``; :mod:`secplan.sec.blocksworld`):
+
+* ``blocks``         - 10-100 blocks (11-101 objects with the table) in a uniformly random
+  state (Slaney & Thiebaux 2001), goal the complete ``on`` conjunction of a second uniformly
+  random state.
+* ``blocks_kitchen`` - the same with kitchen clutter (cups, plates, a cutting board) on the
+  table or on top of towers: about one thing per five blocks (12-120 objects).
+
+Relational goals (``GOAL_FAMILIES``):
+
+* ``kitchen_goals``  - the scene of a random scale family (10-40 objects) with a random goal
+  of 2-5 relation literals (``on``, ``beside``, ``touching``, ``inside``, ``absent``, some
+  negated), solvable by construction: :func:`relational_goal` draws them from the end of a
+  random walk of afforded actions.
+
 >>> g = generate_problem(7, 6, "tower")
 >>> g.goal.startswith("put_on_top(")
 True
@@ -55,6 +70,11 @@ SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS = 10, 40
 MAX_BLOCKERS = 14  # scale plans stay at most MAX_BLOCKERS + 1 actions long
 # the fewest objects an old family can have (suite() has always used these floors)
 _FAMILY_MIN = {"container": 4, "board": 5}
+BLOCKS_FAMILIES = ("blocks", "blocks_kitchen")
+GOAL_FAMILIES = ("kitchen_goals",)
+_NEW_RANGES = {"blocks": (11, 101), "blocks_kitchen": (12, 120),
+               "kitchen_goals": (SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS)}
+ALL_FAMILIES = FAMILIES + SCALE_FAMILIES + BLOCKS_FAMILIES + GOAL_FAMILIES
 
 
 class Generated(NamedTuple):
@@ -153,21 +173,24 @@ def object_range(family: str) -> tuple[int, int]:
         return SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS
     if family in FAMILIES:
         return _FAMILY_MIN.get(family, MIN_OBJECTS), MAX_OBJECTS
-    raise ValueError(f"family: unknown {family!r}; choose {', '.join(FAMILIES + SCALE_FAMILIES)}")
+    if family in _NEW_RANGES:
+        return _NEW_RANGES[family]
+    raise ValueError(f"family: unknown {family!r}; choose {', '.join(ALL_FAMILIES)}")
 
 
 def generate_problem(rng_or_seed: Any, n_objects: int, family: str | None = None) -> Generated:
     """One random problem of ``family`` (random old family when ``None``) with ``n_objects``
-    objects: 3..16 for :data:`FAMILIES`, 10..40 for :data:`SCALE_FAMILIES`."""
+    objects: 3..16 for :data:`FAMILIES`, 10..40 for :data:`SCALE_FAMILIES`, the ranges of
+    :func:`object_range` for the Blocksworld and relational-goal families."""
     low, high = (SCALE_MIN_OBJECTS, SCALE_MAX_OBJECTS) if family in SCALE_FAMILIES \
-        else (MIN_OBJECTS, MAX_OBJECTS)
+        else _NEW_RANGES.get(family, (MIN_OBJECTS, MAX_OBJECTS))
     if not isinstance(n_objects, int) or not low <= n_objects <= high:
         raise ValueError(f"n_objects: expected {low}..{high}, got {n_objects!r}")
     rng = _rng(rng_or_seed)
     if family is None:
         family = rng.choice(FAMILIES)
-    if family not in FAMILIES + SCALE_FAMILIES:
-        raise ValueError(f"family: unknown {family!r}; choose {', '.join(FAMILIES + SCALE_FAMILIES)}")
+    if family not in ALL_FAMILIES:
+        raise ValueError(f"family: unknown {family!r}; choose {', '.join(ALL_FAMILIES)}")
     scene, goal, knowledge = globals()[f"_{family}"](rng, n_objects)
     count = len(scene["objects"]) + len(scene.get("contains", {}))
     scene["name"] = f"{family}-{count}"
@@ -478,6 +501,156 @@ def _mixed(rng: random.Random, n: int):
             goal = g
     _scatter(b, rng, n - b.count())
     return b.scene(), goal, False
+
+
+# ---------------------------------------------------------------- Blocksworld families
+def blocks_clutter(n_objects: int, rng: random.Random) -> int:
+    """How many clutter things a ``blocks_kitchen`` scene of ``n_objects`` gets: 1 to about
+    one per five blocks, as many more as keep the blocks at most 100."""
+    low = max(1, n_objects - 1 - 100)
+    high = max(low, min((n_objects - 1) // 6, n_objects - 11))
+    return rng.randint(low, high)
+
+
+def _blocks(rng: random.Random, n: int):
+    from secplan.sec.blocksworld import random_problem
+
+    scene, goal = random_problem(rng, n - 1)
+    return scene, goal, False
+
+
+def _blocks_kitchen(rng: random.Random, n: int):
+    from secplan.sec.blocksworld import random_problem
+
+    clutter = blocks_clutter(n, rng)
+    scene, goal = random_problem(rng, n - 1 - clutter, clutter)
+    return scene, goal, False
+
+
+# ---------------------------------------------------------------- relational goals
+class Walk(NamedTuple):
+    """What :func:`relational_goal` drew: the goal, the walk's steps (labels) that reach it,
+    and the scene at the walk's end (relations form)."""
+
+    goal: str
+    steps: list[str]
+    end: dict[str, Any]
+
+
+def _literals(world, state) -> dict[str, set]:
+    """The relation literals that hold in ``state``, by kind, as name tuples."""
+    from secplan.sec.scene import derived_relations
+    from secplan.sec.state import bits
+
+    names = world.all_names(state)
+    on, beside = derived_relations(world, state)
+    sup = world.supports
+    n = len(state.adj)
+    present = [i for i in range(n) if not state.absent >> i & 1]
+    def pair(i: int, j: int) -> tuple[str, str]:  # a support, if any, named second
+        return (names[j], names[i]) if sup >> i & 1 else (names[i], names[j])
+
+    return {
+        "on": {(names[i], names[j]) for i, j in on},
+        "beside": {(names[i], names[j]) for i, j in beside
+                   if not (sup >> i & 1 or sup >> j & 1)},
+        "touching": {pair(i, j) for i in present for j in bits(state.adj[i]) if i < j},
+        "inside": {(names[h], names[holder]) for h, holder in state.inside},
+        "absent": {(names[i],) for i in bits(state.absent)},
+    }
+
+
+def _random_step(rng: random.Random, actions, world, state):
+    """One afforded intermediate action, drawn at random: the candidates (action, arguments)
+    are tried in random order until the engine applies one. ``None`` when none applies."""
+    from secplan.sec.engine import try_action
+    from secplan.sec.state import Analysis
+
+    n = len(state.adj)
+    present = [i for i in range(n) if not state.absent >> i & 1]
+    movable = [i for i in present if not world.supports >> i & 1]
+    cands = [(a, (m, *rest)) for a in actions for m in movable
+             for rest in itertools.product(present, repeat=len(a.args) - 1) if m not in rest]
+    rng.shuffle(cands)
+    an = Analysis(state, world.supports)
+    for action, args in cands:
+        out = try_action(action, world, state, an, dict(zip(action.args, args)), explain=False)
+        if out.ok:
+            names = world.all_names(state)
+            return f"{action.id}({', '.join(names[i] for i in args)})", out.state
+    return None
+
+
+def relational_goal(rng: random.Random, scene: dict[str, Any], *, ontology=None,
+                    steps: tuple[int, int] = (2, 6), literals: tuple[int, int] = (2, 5),
+                    tries: int = 20) -> Walk:
+    """A random relational goal for ``scene`` (a scene dict) that is solvable by
+    construction: a random walk of ``steps`` afforded intermediate actions (the engine's
+    successors, drawn uniformly among the afforded ones' candidates) ends in a scene, and
+    ``literals`` relation literals are drawn from what holds there - at least one that does
+    not hold at the start (so the goal is not met at once), and, where some exist, negated
+    literals (``not touching(x, y)``, ``not on(x, y)``, ``not absent(x)``, ...) of relations
+    that held at the start and no longer do. The walk itself is a plan, so the optimum is at
+    most its length. Raises ``ValueError`` when ``tries`` walks change nothing."""
+    from secplan.sec.scene import scene_from_dict, scene_to_dict
+
+    onto = ontology if ontology is not None else _ontology()
+    sc = scene_from_dict(scene)
+    world = sc.world
+    actions = sorted(onto.intermediate(), key=lambda a: a.number)
+    start = _literals(world, sc.state)
+    for _ in range(tries):
+        state, labels = sc.state, []
+        for _k in range(rng.randint(*steps)):
+            nxt = _random_step(rng, actions, world, state)
+            if nxt is None:
+                break
+            labels.append(nxt[0])
+            state = nxt[1]
+        end = _literals(world, state)
+        # touching(x, y) says less than on / beside of the same pair: leave it out there
+        said = {frozenset(p) for lits in (start, end) for p in lits["on"] | lits["beside"]}
+        new = sorted((k, args) for k, held in end.items() for args in held - start[k]
+                     if k != "touching" or frozenset(args) not in said)
+        gone = sorted((k, args) for k, held in start.items() for args in held - end[k]
+                      if k != "touching" or frozenset(args) not in said)
+        same = sorted((k, args) for k, held in end.items() for args in held & start[k]
+                      if k in ("on", "beside", "inside"))
+        if not new and not gone:
+            continue
+        want = rng.randint(*literals)
+        pos = [(k, a, True) for k, a in new]
+        neg = [(k, a, False) for k, a in gone]
+        rng.shuffle(pos)
+        rng.shuffle(neg)
+        chosen = pos[:1] if pos else neg[:1]
+        pool = pos[1:] + (neg[1:] if not pos else neg)
+        rng.shuffle(pool)
+        chosen += pool[: want - 1]
+        if len(chosen) < want and same:  # pad with relations that hold throughout
+            chosen += [(k, a, True) for k, a in rng.sample(same, min(len(same), want - len(chosen)))]
+        goal = ", ".join(("" if positive else "not ") + f"{k}({', '.join(a)})"
+                         for k, a, positive in chosen)
+        return Walk(goal, labels, scene_to_dict(sc, state))
+    raise ValueError("scene: no random walk changed a relation; nothing to build a goal from")
+
+
+_ONTOLOGY: list = []
+
+
+def _ontology():
+    """The built-in ontology, loaded once per process (relational goals need the engine)."""
+    from secplan.sec.ontology import load_ontology
+
+    if not _ONTOLOGY:
+        _ONTOLOGY.append(load_ontology())
+    return _ONTOLOGY[0]
+
+
+def _kitchen_goals(rng: random.Random, n: int):
+    base = rng.choice(SCALE_FAMILIES)
+    scene, _goal, _kn = globals()[f"_{base}"](rng, n)
+    return scene, relational_goal(rng, scene).goal, False
 
 
 _GOAL_ARGS = re.compile(r"^\s*(\w+)\s*\((.*)\)\s*$")
