@@ -228,14 +228,17 @@ def summary_lines(s: dict, with_fd: bool) -> list[str]:
 
 # ------------------------------------------------------------------------------ optima
 def write_optima(names: list[str], timeout: float) -> None:
-    """Prove the optimum of each problem with an optimal planner and write optima.json:
-    SymK's bidirectional symbolic search (``sym_bd()``) within ``timeout``, FD A*+LM-cut
-    (at most 60 s more) where SymK does not finish; a problem neither finishes is ``null``."""
+    """Prove the optimum of each problem with an optimal planner and record it in optima.json
+    (after each problem, atomically; other problems' entries are kept): SymK's bidirectional
+    symbolic search (``sym_bd()``) within ``timeout``, FD A*+LM-cut (at most 60 s more) where
+    SymK does not finish; a problem neither finishes is ``null``."""
     from secplan.atomic import write_text
 
-    out = {}
+    old = json.loads(OPTIMA.read_text())["problems"] if OPTIMA.exists() else {}
     for name in names:
-        rec: dict = {"length_4op": None, "moves": None, "by": None}
+        rec: dict = {"length_4op": None, "moves": None, "by": None,
+                     "tried": f"symk {_fd.SYMK_BD} {timeout:g} s, fast-downward {_fd.LMCUT} "
+                              f"{min(timeout, 60.0):g} s"}
         for planner, search, limit in (("symk", _fd.SYMK_BD, timeout),
                                        ("fast-downward", _fd.LMCUT, min(timeout, 60.0))):
             r = _fd.run(DOMAIN, DATA / f"{name}.pddl", search=search, timeout=limit,
@@ -245,15 +248,17 @@ def write_optima(names: list[str], timeout: float) -> None:
                   flush=True)
             if r["status"] == "solved":
                 rec = {"length_4op": r["length"], "moves": r["length"] // 2,
-                       "by": f"{planner} --search {search!r} ({r['wall_s']:.1f} s)"}
+                       "by": f"{planner} --search {search!r} ({r['wall_s']:.1f} s wall)",
+                       "machine": machine_line()}
                 break
-        out[name] = rec
-    data = {"source": "computed by `python benchmarks/ipc_blocks.py --optima` with the optimal "
-                      "planners up-symk (sym_bd) and up-fast-downward (astar(lmcut())) bundle, on "
-                      "the 4-operator PDDL; moves = length_4op / 2; null: no planner finished",
-            "command": command_line(), "machine": machine_line(), "timeout_s": timeout,
-            "problems": out}
-    write_text(OPTIMA, json.dumps(data, indent=1) + "\n")
+        old[name] = rec
+        order = {n: k for k, n in enumerate(problem_names())}
+        data = {"source": "computed by `python benchmarks/ipc_blocks.py --optima` with the "
+                          "optimal planners up-symk (sym_bd) and up-fast-downward "
+                          "(astar(lmcut())) bundle, on the 4-operator PDDL; moves = length_4op "
+                          "/ 2; null: no planner finished within the limits in 'tried'",
+                "problems": dict(sorted(old.items(), key=lambda kv: order.get(kv[0], 10**6)))}
+        write_text(OPTIMA, json.dumps(data, indent=1) + "\n")
     print(f"wrote {OPTIMA.relative_to(ROOT)}")
 
 
