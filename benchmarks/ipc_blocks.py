@@ -139,20 +139,21 @@ def run_fd(name: str, timeout: float) -> dict:
 # ------------------------------------------------------------------------------ the table
 def agreement(sp: dict, fd: dict | None, opt: int | None) -> str:
     """One word on the lengths: ``agree`` when everything known matches, otherwise what
-    differs (``secplan +2``: two moves over the optimum or FD's; ``invalid``: the replay
-    failed)."""
+    differs (``secplan +2``: two moves over the optimum, or over FD's where the optimum is
+    unknown; ``FD only`` / ``neither``: who found a plan; ``invalid``: the replay failed)."""
     if sp.get("problems"):
         return "invalid"
-    ref = opt if opt is not None else (fd["moves"] if fd and fd["status"] == "solved" else None)
+    fd_moves = fd["moves"] if fd is not None and fd["status"] == "solved" else None
     notes = []
-    if fd is not None and fd["status"] == "solved" and opt is not None and fd["moves"] != opt:
-        notes.append(f"FD {fd['moves'] - opt:+d} vs optimum")
+    if fd_moves is not None and opt is not None and fd_moves != opt:
+        notes.append(f"FD {fd_moves - opt:+d} vs optimum")
     if sp["length"] is None:
-        return "; ".join(notes) or ("FD only" if ref is not None else "neither")
+        return "; ".join(["FD only" if fd_moves is not None else "neither", *notes])
+    ref = opt if opt is not None else fd_moves
     if ref is None:
-        return "; ".join(notes) or "secplan only"
+        return "secplan only"
     if sp["length"] != ref:
-        notes.append(f"secplan {sp['length'] - ref:+d}")
+        notes.append(f"secplan {sp['length'] - ref:+d}" + ("" if opt is not None else " vs FD"))
     return "; ".join(notes) or "agree"
 
 

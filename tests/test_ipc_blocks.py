@@ -54,6 +54,10 @@ def test_agreement_words():
     assert ipc_blocks.agreement({**sp, "length": 6}, fd, 5) == "secplan +1"
     assert ipc_blocks.agreement({**sp, "length": None}, fd, None) == "FD only"
     assert ipc_blocks.agreement({**sp, "length": None}, {"status": "timeout"}, None) == "neither"
+    assert ipc_blocks.agreement({**sp, "length": None}, {"status": "timeout"}, 5) == "neither"
+    assert ipc_blocks.agreement(sp, {"status": "timeout"}, None) == "secplan only"
+    assert ipc_blocks.agreement({**sp, "length": 7}, fd, None) == "secplan +2 vs FD"
+    assert ipc_blocks.agreement(sp, {"status": "solved", "moves": 6}, 5) == "FD +1 vs optimum"
     assert ipc_blocks.agreement({**sp, "problems": ["x"]}, fd, 5) == "invalid"
 
 
