@@ -21,13 +21,15 @@ import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-import networkx as nx
 from secplan.sec import yamlio
 from secplan.sec.state import Analysis, State, World, bits, make_state
 
 from secplan.errors import InputError, suggest
+
+if TYPE_CHECKING:
+    import networkx as nx  # 0.1 s to import: only sec.sem and sec.matching build graphs
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 RELATION_RE = re.compile(r"^\s*(\S+)\s+(on|beside|touches|touching|next_to)\s+(\S+)\s*$")

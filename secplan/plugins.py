@@ -28,9 +28,12 @@ the same name: the first found on ``sys.path`` wins (as ``importlib.metadata`` o
 
 from __future__ import annotations
 
-from importlib import metadata
+from typing import TYPE_CHECKING
 
 from secplan.errors import InputError, suggest
+
+if TYPE_CHECKING:
+    from importlib import metadata
 
 CLI = "secplan.cli"
 ROBOT = "secplan.robot"
@@ -40,6 +43,8 @@ GROUPS = (CLI, ROBOT, PERCEPTION)
 
 def entry_points(group: str) -> dict[str, metadata.EntryPoint]:
     """The entry points registered in ``group``, by name (sorted; first one per name)."""
+    from importlib import metadata  # 20-30 ms to import: only where a plugin is looked up
+
     out: dict[str, metadata.EntryPoint] = {}
     for ep in metadata.entry_points(group=group):
         out.setdefault(ep.name, ep)

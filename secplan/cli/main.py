@@ -9,6 +9,10 @@ appears exactly where it acts (tests/cli/test_help.py checks every command). ``r
 (open3d, OpenCV, pybullet, unified-planning) are imported inside ``func`` so that the core
 installs and runs without the plugins' extras.
 
+Start-up (docs/architecture.md, "Start-up"): :func:`main` registers the plugins only when the
+command is not a core one (or no command is given, or ``--help`` comes before it), so that
+``secplan plan`` neither scans the entry points nor imports a plugin's package.
+
 Errors: :class:`secplan.errors.InputError` becomes ``secplan: error: ...`` on stderr and exit
 code 2; an ``ImportError`` of an optional dependency says which extra to install (exit 2).
 """
@@ -20,10 +24,13 @@ import importlib
 import re
 import sys
 import warnings
-from collections.abc import Callable, Sequence
-from importlib import metadata
+from collections.abc import Callable, Collection, Sequence
+from typing import TYPE_CHECKING
 
 from secplan.errors import InputError, MissingExtraError
+
+if TYPE_CHECKING:
+    from importlib import metadata
 
 CORE_COMMANDS = (
     "secplan.cli.plan_cmd",
@@ -99,8 +106,10 @@ def _common_parser() -> argparse.ArgumentParser:
     return common
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Build the full argument parser, core and plugin commands included."""
+def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
+    """Build the argument parser: the core commands, and the plugin commands unless ``argv``
+    (the command line to be parsed) names a core command (:func:`_needs_plugins`); without
+    ``argv`` the full parser."""
     parser = OneLineParser(
         prog="secplan",
         description="Planning for robot manipulation with Semantic Event Chains.",
@@ -114,6 +123,8 @@ def build_parser() -> argparse.ArgumentParser:
     common = _common_parser()
     for name in CORE_COMMANDS:
         importlib.import_module(name).register(sub, common)
+    if argv is not None and not _needs_plugins(argv, sub.choices):
+        return parser
     for ep in _plugin_entry_points():
         try:
             register: Callable = ep.load()
@@ -122,6 +133,18 @@ def build_parser() -> argparse.ArgumentParser:
             continue
         register(sub, common)
     return parser
+
+
+def _needs_plugins(argv: Sequence[str], core: Collection[str]) -> bool:
+    """Whether parsing ``argv`` needs the plugin commands: its command (the first word that
+    is not an option) is not a core one, or there is none, or a help flag comes first (the
+    top-level help lists every command)."""
+    for tok in argv:
+        if tok in ("-h", "--help") or tok == "--":
+            return True
+        if not tok.startswith("-"):
+            return tok not in core
+    return True
 
 
 def _plugin_entry_points() -> list[metadata.EntryPoint]:
@@ -134,8 +157,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the process exit code."""
     from secplan.cli.common import split_knowledge_equals
 
-    parser = build_parser()
-    args = parser.parse_args(split_knowledge_equals(list(sys.argv[1:] if argv is None else argv)))
+    argv = split_knowledge_equals(list(sys.argv[1:] if argv is None else argv))
+    parser = build_parser(argv)
+    args = parser.parse_args(argv)
     func = getattr(args, "func", None)
     if func is None:
         parser.print_help()

@@ -12,9 +12,14 @@ from secplan.cli.common import (
     ontology_from,
 )
 from secplan.errors import InputError
-from secplan.pddl.symbolic import LAYERS, PLANNERS
 from secplan.sec.planner import SEARCH_HELP, SEARCHES
 from secplan.sec.search import DEFAULT_LIMITS
+
+#: the choices of --layer and --symbolic-planner: secplan.pddl.symbolic's LAYERS and PLANNERS
+#: (tests/cli/test_startup_imports.py pins that they agree), written out so that every plan
+#: does not import the pddl plugin (docs/architecture.md, "Start-up")
+LAYERS = ("merged", "symbolic")
+PLANNERS = ("fast-downward", "pyperplan", "native")
 
 EXAMPLES = """\
 examples:
