@@ -543,7 +543,7 @@ def read_with_marks(path: str | Path | None, text: str | None = None
     if path is None:
         res = resources.files("secplan.ontology").joinpath("actions.yaml")
         source = "ontology/actions.yaml"
-        data, marks = yamlio.loads_with_marks(res.read_text("utf-8"), source=source)
+        data, marks = yamlio.loads_with_marks(res.read_text("utf-8"), source=source, shipped=True)
     else:
         source = str(path)
         data, marks = (yamlio.load_file_with_marks(path) if text is None

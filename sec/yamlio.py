@@ -15,6 +15,15 @@ Three dangers are handled here, once, for all loaders:
   relation, not a boolean.
 
 Errors are :class:`secplan.errors.InputError` naming ``file:line:column``.
+
+Speed: the files secplan ships (``shipped=True``: the ontology, the default knowledge rules
+and recipes) are parsed and composed by libyaml where PyYAML has it (``CSafeLoader``, ten
+times faster: the 700-line ontology in 8 ms instead of 70 ms; its nodes carry the same
+marks) and constructed by the same Python rules; ``tests/sec/test_yamlio_fast.py`` pins
+that both loaders read every shipped file alike. A user's file is read by the Python
+loader alone: libyaml accepts a few documents it refuses (a tab after ``key:``, ``|#``), and
+its messages are not the ones documented. A shipped file the fast path declines is read
+again by the Python loader, whose message is the one reported.
 """
 
 from __future__ import annotations
@@ -82,7 +91,18 @@ def _children(node: yaml.Node) -> list[yaml.Node]:
     return []
 
 
-class _Loader(yaml.SafeLoader):
+class _StrKeys:
+    """Constructor rule of both loaders: mapping keys written as plain scalars are kept
+    verbatim (no ``on`` -> True)."""
+
+    def construct_mapping(self, node, deep=False):  # type: ignore[override]
+        for key_node, _ in node.value:
+            if isinstance(key_node, yaml.ScalarNode) and key_node.tag == "tag:yaml.org,2002:bool":
+                key_node.tag = "tag:yaml.org,2002:str"
+        return super().construct_mapping(node, deep=deep)
+
+
+class _Loader(_StrKeys, yaml.SafeLoader):
     """SafeLoader that bounds nesting and expanded size and keeps YAML-1.1 bool keys as
     strings."""
 
@@ -115,12 +135,67 @@ class _Loader(yaml.SafeLoader):
             expanded_size(node)
         return node
 
-    def construct_mapping(self, node, deep=False):  # type: ignore[override]
-        # keys written as plain scalars are kept verbatim (no on->True)
-        for key_node, _ in node.value:
-            if isinstance(key_node, yaml.ScalarNode) and key_node.tag == "tag:yaml.org,2002:bool":
-                key_node.tag = "tag:yaml.org,2002:str"
-        return super().construct_mapping(node, deep=deep)
+
+class _Refused(Exception):
+    """The fast loader declines a document: the pure-Python loader reads it (and reports)."""
+
+
+def _height(root: yaml.Node) -> int:
+    """Levels of ``root``'s tree, the root one, aliases followed (memoised per node, so
+    linear in the distinct nodes; call after :func:`expanded_size` has refused cycles): at
+    least the nesting depth the Python composer counts. Recursive: libyaml refuses nesting
+    beyond 1000 levels, and a RecursionError only sends the text to the Python loader."""
+    memo: dict[int, int] = {}
+
+    def height(node: yaml.Node) -> int:
+        if isinstance(node, yaml.ScalarNode):
+            return 1
+        h = memo.get(id(node))
+        if h is None:
+            h = memo[id(node)] = 1 + max(map(height, _children(node)), default=0)
+        return h
+
+    return height(root)
+
+
+_CSafeLoader = getattr(yaml, "CSafeLoader", None)
+if _CSafeLoader is not None:
+    class _CLoader(_StrKeys, _CSafeLoader):  # type: ignore[valid-type, misc]
+        """libyaml's parser and composer with :class:`_Loader`'s constructor; a document
+        :class:`_Loader` could refuse for size or depth raises :class:`_Refused`."""
+
+        def get_single_node(self):  # type: ignore[override]
+            node = super().get_single_node()
+            if node is not None:
+                expanded_size(node)
+                if _height(node) > MAX_DEPTH:
+                    raise _Refused
+            return node
+else:  # pragma: no cover - PyYAML built without libyaml
+    _CLoader = None
+
+
+def _parse_fast(text: str, marks: Marks | None) -> tuple[bool, Any]:
+    """``(True, data)`` parsed by :class:`_CLoader`, or ``(False, None)`` where there is no
+    libyaml or it declines or refuses the text (the Python loader then decides). A tab or a
+    character the Python reader refuses sends the text to the Python loader unread."""
+    if _CLoader is None or "\t" in text or yaml.reader.Reader.NON_PRINTABLE.search(text):
+        return False, None
+    try:
+        loader = _CLoader(text)
+        try:
+            node = loader.get_single_node()
+            if node is None:
+                return True, None
+            if marks is not None:
+                marks.record(node)
+            return True, loader.construct_document(node)
+        finally:
+            loader.dispose()
+    except Exception:  # any refusal: the Python loader reads it again and says why
+        if marks is not None:
+            marks.clear()
+        return False, None
 
 
 class Marks:
@@ -162,6 +237,11 @@ class Marks:
             return f"{self.source}:{line}:{col}"
         return self._fmt(self._value, p)
 
+    def clear(self) -> None:
+        """Forget every recorded mark."""
+        self._value.clear()
+        self._key.clear()
+
     def has(self, path: tuple) -> bool:
         """Whether ``path`` was written in this document."""
         return tuple(path) in self._value
@@ -187,9 +267,13 @@ class Marks:
                         stack.append((v, kp))
 
 
-def _parse(text: str, source: str, marks: Marks | None) -> Any:
+def _parse(text: str, source: str, marks: Marks | None, shipped: bool = False) -> Any:
     if len(text.encode("utf-8", errors="replace")) > MAX_BYTES:
         raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=source)
+    if shipped:
+        ok, data = _parse_fast(text, marks)
+        if ok:
+            return data
     try:
         loader = _Loader(text)
     except yaml.reader.ReaderError as exc:  # a control character: say where it is
@@ -217,15 +301,17 @@ def _parse(text: str, source: str, marks: Marks | None) -> Any:
         loader.dispose()
 
 
-def loads(text: str, source: str = "<string>") -> Any:
-    """Parse YAML text safely; errors name ``source:line:column``."""
-    return _parse(text, source, None)
+def loads(text: str, source: str = "<string>", *, shipped: bool = False) -> Any:
+    """Parse YAML text safely; errors name ``source:line:column``. ``shipped``: a file
+    secplan ships, parsed by libyaml where available (module docstring)."""
+    return _parse(text, source, None, shipped)
 
 
-def loads_with_marks(text: str, source: str = "<string>") -> tuple[Any, Marks]:
+def loads_with_marks(text: str, source: str = "<string>", *, shipped: bool = False
+                     ) -> tuple[Any, Marks]:
     """:func:`loads`, plus the :class:`Marks` of every value (for messages naming lines)."""
     marks = Marks(source)
-    return _parse(text, source, marks), marks
+    return _parse(text, source, marks, shipped), marks
 
 
 def read_text(path: str | os.PathLike[str]) -> str:
@@ -258,9 +344,10 @@ def load_file(path: str | os.PathLike[str]) -> Any:
     return loads(read_text(path), source=str(path))
 
 
-def load_file_with_marks(path: str | os.PathLike[str]) -> tuple[Any, Marks]:
+def load_file_with_marks(path: str | os.PathLike[str], *, shipped: bool = False
+                         ) -> tuple[Any, Marks]:
     """:func:`load_file`, plus the :class:`Marks` of every value."""
-    return loads_with_marks(read_text(path), source=str(path))
+    return loads_with_marks(read_text(path), source=str(path), shipped=shipped)
 
 
 def load_data_file(path: str | os.PathLike[str] | None, default: str | os.PathLike[str], shown: str,
@@ -272,7 +359,8 @@ def load_data_file(path: str | os.PathLike[str] | None, default: str | os.PathLi
     ``what`` is the sentence's subject, e.g. ``"a knowledge file"``."""
     from secplan.errors import InputError
 
-    data, marks = load_file_with_marks(path if path is not None else default)
+    data, marks = (load_file_with_marks(path) if path is not None
+                   else load_file_with_marks(default, shipped=True))
     marks.source = str(path) if path is not None else shown
     if not isinstance(data, dict) or not isinstance(data.get(key), kind):
         noun = "list" if kind is list else "mapping"

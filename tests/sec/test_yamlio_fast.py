@@ -1,0 +1,86 @@
+"""libyaml's fast path (``shipped=True``) reads what the Python loader reads.
+
+The shipped files (ontology, knowledge rules, recipes) are parsed by libyaml for speed; the
+Python loader stays the authority: both give the same data and the same marks on every
+shipped file (and every example), and whatever the fast path declines or refuses is read
+again by the Python loader, so a message is the same with or without libyaml.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+import yaml
+
+from secplan.errors import InputError
+from secplan.sec import yamlio
+
+ROOT = Path(__file__).resolve().parents[2]
+SHIPPED = sorted((ROOT / "ontology").glob("*.yaml"))
+EXAMPLES = sorted((ROOT / "examples").glob("*.yaml"))
+
+needs_libyaml = pytest.mark.skipif(not yaml.__with_libyaml__, reason="PyYAML without libyaml")
+
+
+def _read(text: str, shipped: bool):
+    try:
+        data, marks = yamlio.loads_with_marks(text, "f.yaml", shipped=shipped)
+    except InputError as exc:
+        return "error", str(exc)
+    return data, (marks._value, marks._key)
+
+
+@needs_libyaml
+@pytest.mark.parametrize("path", SHIPPED + EXAMPLES, ids=lambda p: p.name)
+def test_both_loaders_read_every_shipped_file_alike(path):
+    text = path.read_text(encoding="utf-8")
+    ok, _ = yamlio._parse_fast(text, None)
+    assert ok, "the fast path declined a shipped file"
+    assert _read(text, shipped=True) == _read(text, shipped=False)
+
+
+@needs_libyaml
+@pytest.mark.parametrize("text", [
+    "a:\t1\nb: 2\n",                         # libyaml accepts a tab here, PyYAML does not
+    "[" * 201 + "]" * 201,                   # deeper than MAX_DEPTH (libyaml allows 1000)
+    "a: " + "[" * 1200 + "]" * 1200,         # deeper than libyaml allows
+    "\n".join("  " * i + f"k{i}:" for i in range(205)) + " 1\n",
+    "a: &x [*x]\n",                          # recursive alias
+    "a: *nope\n",                            # undefined alias
+    "a: 1\n---\nb: 2\n",                     # two documents
+    "a: \x07\n",                             # a control character
+    "a: [1, 2\n",                            # unclosed bracket
+    "on: [x]\nyes: 1\n",                     # YAML-1.1 booleans as keys stay strings
+    "a: &a [1, 2]\nb: [*a, *a]\n",           # aliases
+    "a: 'é ü 😀'\nb: [ключ, {c: ß}]\n",      # marks count characters, not bytes
+    "a: 1\r\nb:\r\n  - 2\r\n",
+    "",
+])
+def test_what_the_fast_path_reads_or_declines_ends_as_the_python_loader_says(text):
+    assert _read(text, shipped=True) == _read(text, shipped=False)
+
+
+def test_a_users_file_never_takes_the_fast_path():
+    """libyaml accepts ``|#`` (a comment right after the block indicator), PyYAML does not:
+    what a user's file means must not depend on how PyYAML was built."""
+    with pytest.raises(InputError, match=r"^f.yaml:1:5: invalid YAML: expected chomping"):
+        yamlio.loads("a: |#\n  x\n", "f.yaml")
+
+
+@needs_libyaml
+def test_an_alias_bomb_is_refused_on_the_fast_path_too():
+    bomb = "a: &a [x, x, x, x, x, x, x, x, x, x]\n" + "".join(
+        f"{chr(98 + i)}: &{chr(98 + i)} [{', '.join(['*' + chr(97 + i)] * 10)}]\n"
+        for i in range(6))
+    assert yamlio._parse_fast(bomb, None) == (False, None)
+    with pytest.raises(InputError, match="more than 1000000 nodes"):
+        yamlio.loads(bomb, "f.yaml", shipped=True)
+
+
+def test_without_libyaml_the_python_loader_reads_shipped_files(monkeypatch):
+    text = (ROOT / "ontology" / "knowledge.yaml").read_text(encoding="utf-8")
+    expected = _read(text, shipped=False)
+    monkeypatch.setattr(yamlio, "_CLoader", None)
+    assert yamlio._parse_fast(text, None) == (False, None)
+    assert _read(text, shipped=True) == expected
