@@ -533,6 +533,35 @@ def _read(path: str | Path | None, text: str | None = None) -> tuple[dict, str]:
     return data, source
 
 
+BUILTIN_SOURCE = "ontology/actions.yaml"
+
+
+def _read_builtin() -> tuple[dict, str]:
+    """The built-in ontology's data, checked against the schema, and its source name.
+
+    Fast (docs/architecture.md, "Start-up"): from :mod:`secplan.cache` when this text was
+    checked against this schema before; else read by libyaml without marks and checked,
+    and stored. Should anything be wrong with it, :func:`read_with_marks` reads it again
+    and raises the message naming the line.
+    """
+    from secplan import cache
+
+    res = resources.files("secplan.ontology")
+    text = res.joinpath("actions.yaml").read_text("utf-8")
+    name = cache.key("ontology", text, res.joinpath("actions.schema.json").read_text("utf-8"))
+    data = cache.load(name)
+    if isinstance(data, dict) and isinstance(data.get("actions"), list):
+        return data, BUILTIN_SOURCE
+    try:
+        data = yamlio.loads(text, BUILTIN_SOURCE, shipped=True)
+    except InputError:
+        data = None
+    if not isinstance(data, dict) or schema_problems(data, BUILTIN_SOURCE):
+        return _read(None)  # raises, naming the line
+    cache.save(name, data)
+    return data, BUILTIN_SOURCE
+
+
 def read_with_marks(path: str | Path | None, text: str | None = None
                     ) -> tuple[dict, str, yamlio.Marks]:
     """Read one ontology file (None: the built-in) and check it against the schema.
@@ -542,7 +571,7 @@ def read_with_marks(path: str | Path | None, text: str | None = None
     """
     if path is None:
         res = resources.files("secplan.ontology").joinpath("actions.yaml")
-        source = "ontology/actions.yaml"
+        source = BUILTIN_SOURCE
         data, marks = yamlio.loads_with_marks(res.read_text("utf-8"), source=source, shipped=True)
     else:
         source = str(path)
@@ -616,7 +645,7 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
     >>> len(onto)
     32
     """
-    base, base_src = _read(None)
+    base, base_src = _read_builtin()
     entries: dict[str, dict] = {}
     where: dict[str, str] = {}
     for e in base["actions"]:
