@@ -19,9 +19,14 @@ from __future__ import annotations
 from pathlib import Path
 from types import SimpleNamespace
 
+import lazy_loader
+
 __all__ = ["SCENARIOS", "evaluate", "plugin", "render", "run"]
 
-from .scenarios import SCENARIOS
+# the scenarios need numpy and scipy: they load on first use, so that registering the CLI
+# (``secplan --help``) and looking the plugin up import neither (docs/architecture.md,
+# "Start-up")
+__getattr__, __dir__, _ = lazy_loader.attach(__name__, submod_attrs={"scenarios": ["SCENARIOS"]})
 
 
 def render(scenario: str, out_dir: str | Path, **kwargs) -> Path:
@@ -59,4 +64,15 @@ def evaluate(estimate: str | Path, groundtruth: str | Path, **kwargs) -> dict:
     return _evaluate(estimate, groundtruth, **kwargs)
 
 
-plugin = SimpleNamespace(name="evo", render=render, run=run, evaluate=evaluate, scenarios=SCENARIOS)
+class _Plugin(SimpleNamespace):
+    """The ``secplan.perception`` entry point ``evo``: ``render``, ``run``, ``evaluate`` and
+    ``scenarios`` (the scenario names, loaded on first use)."""
+
+    @property
+    def scenarios(self):
+        from .scenarios import SCENARIOS
+
+        return SCENARIOS
+
+
+plugin = _Plugin(name="evo", render=render, run=run, evaluate=evaluate)

@@ -22,9 +22,9 @@ ROOT = Path(__file__).resolve().parents[2]
 #: what planning must not import: the plugin packages, the extras' libraries, and the core
 #: libraries that only other commands use (networkx: SEM graphs; importlib.metadata: plugin
 #: lookup)
-FORBIDDEN = ("secplan.pddl", "secplan.perception", "secplan.robot", "secplan.geometry",
-             "scipy", "open3d", "cv2", "numba", "unified_planning", "matplotlib", "dask",
-             "numpy", "networkx", "importlib.metadata")
+PLUGINS = ("secplan.pddl", "secplan.perception", "secplan.robot", "secplan.geometry")
+HEAVY = ("scipy", "open3d", "cv2", "numba", "unified_planning", "matplotlib", "dask", "numpy")
+FORBIDDEN = PLUGINS + HEAVY + ("networkx", "importlib.metadata")
 #: the thesis scenes of `secplan demo` (the cucumber twice: with and without the rules)
 PLANS = [
     ["plan", "examples/push_apple_to_pedestal.yaml"],
@@ -74,6 +74,13 @@ def test_with_the_ontology_cached_planning_skips_the_schema_check(tmp_path):
     codes, modules = _loaded(PLANS[1:2], cache)
     assert codes == [0]
     assert _offending(modules, ("jsonschema",)) == []
+
+
+def test_the_help_registers_every_plugin_without_its_heavy_libraries(tmp_path):
+    codes, modules = _loaded([["--help"]], tmp_path / "cache")
+    assert codes == [0]
+    assert {"secplan.pddl.cli", "secplan.robot.cli", "secplan.perception.evo.cli"} <= set(modules)
+    assert _offending(modules, HEAVY) == []
 
 
 def test_a_plugin_command_still_finds_its_plugin(tmp_path):
