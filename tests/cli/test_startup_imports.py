@@ -121,3 +121,32 @@ def test_plan_names_the_symbolic_layers_the_pddl_plugin_knows():
 
     assert plan_cmd.LAYERS == symbolic.LAYERS
     assert plan_cmd.PLANNERS == symbolic.PLANNERS
+
+
+def test_a_third_party_command_still_registers_and_runs(tmp_path, monkeypatch, capsys):
+    """A distribution's ``secplan.cli`` entry point: its command runs, ``--help`` lists it,
+    and a core command does not load it."""
+    (tmp_path / "secplan_hello_cli.py").write_text(
+        "LOADED = []\n"
+        "def register(sub, common):\n"
+        "    LOADED.append(1)\n"
+        "    p = sub.add_parser('hello', help='say hello (a third-party plugin)')\n"
+        "    p.set_defaults(func=lambda args: print('hello from a plugin') or 0)\n")
+    info = tmp_path / "secplan_hello-0.1.dist-info"
+    info.mkdir()
+    (info / "METADATA").write_text("Metadata-Version: 2.1\nName: secplan-hello\nVersion: 0.1\n")
+    (info / "entry_points.txt").write_text("[secplan.cli]\nhello = secplan_hello_cli:register\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    monkeypatch.delitem(sys.modules, "secplan_hello_cli", raising=False)
+    try:
+        assert cli_main.main(["hello"]) == 0
+        assert capsys.readouterr().out == "hello from a plugin\n"
+        with pytest.raises(SystemExit):
+            cli_main.main(["--help"])
+        assert "say hello (a third-party plugin)" in capsys.readouterr().out
+        loaded = sys.modules["secplan_hello_cli"].LOADED
+        count = len(loaded)
+        assert cli_main.main(["ontology", "list"]) == 0
+        assert len(loaded) == count  # a core command did not register it
+    finally:
+        sys.modules.pop("secplan_hello_cli", None)
