@@ -9,7 +9,8 @@ point ``epf``::
 Modules behind it, one idea each: :mod:`.filter` (the front door's code: validation, layout,
 work plan), :mod:`.kernels` (the compiled loops), :mod:`.reference` (the slow window-by-window
 reading, the yardstick in tests), :mod:`.io` and :mod:`.cli` (``secplan epf``),
-:mod:`.quality` (the thesis's test protocols) and :mod:`.analysis` (the readings of the text).
+:mod:`.noise` (noise estimate, ``tau="auto"``, the no-op warning), :mod:`.quality`
+(the thesis's test protocols) and :mod:`.analysis` (the readings of the text).
 Importing this package is cheap: numpy and numba load on first use of :func:`denoise`, so
 ``secplan --help`` works without the perception extra.
 """
@@ -20,8 +21,10 @@ import lazy_loader
 
 __getattr__, __dir__, _ = lazy_loader.attach(
     __name__,
-    submodules={"analysis", "cli", "filter", "io", "kernels", "quality", "reference"},
-    submod_attrs={"filter": ["UPDATE_RULES", "denoise", "gaussian_taps", "normalise_window"]},
+    submodules={"analysis", "cli", "filter", "io", "kernels", "noise", "quality", "reference"},
+    submod_attrs={"filter": ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise",
+                             "gaussian_taps", "normalise_window"]},
 )
 
-__all__ = ["UPDATE_RULES", "denoise", "gaussian_taps", "normalise_window"]
+__all__ = ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise", "gaussian_taps",
+           "normalise_window"]

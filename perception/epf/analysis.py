@@ -5,8 +5,8 @@ filtering methods" (Sec. 2.3.4); secplan's benchmark found the opposite. This mo
 the tools to find out why:
 
 * :func:`epf_1d`, a vectorised 1-D EPF in which every point where the text of Sec. 2.2.2
-  can be read in more than one way is an option (a :class:`Reading`); with
-  :data:`READINGS` ``["secplan"]`` it computes exactly what
+  can be read in more than one way is an option (a :class:`Reading`); with the readings
+  of :data:`DENOISE_READINGS` it computes exactly what
   :func:`secplan.perception.epf.denoise` computes for a 1-D signal (tested to 1e-9), and
   it also returns how every sample was classed by each of the ``N`` subwindows over it;
 * :func:`edge_distance` and :func:`error_by_edge_distance`: the squared error of a filter
@@ -28,6 +28,7 @@ __all__ = [
     "BINS",
     "CLASSES",
     "DEFAULT_READING",
+    "DENOISE_READINGS",
     "READINGS",
     "EdgeErrorTable",
     "Epf1d",
@@ -53,7 +54,8 @@ class Reading:
         of a "noise" sample *grows* with its distance); ``"centre"``, the distance of the
         subwindow's centre sample to the mean (App. A.5, ``s = (tau - d(f(x), m(x)))**2``,
         one weight per subwindow); ``"mean"``, the subwindow's mean distance ``delta_m``
-        (one weight per subwindow, small for subwindows near the edge threshold).
+        (one weight per subwindow, small for subwindows near the edge threshold; what
+        ``denoise`` does by default).
     border
         The rule "pixels at the border of the subwindow are not smoothed, when detected as
         noise": ``"off"``; ``"outermost"``, the first and last sample of the subwindow;
@@ -63,13 +65,13 @@ class Reading:
         differentiated", extended from one pixel to several).
     factor
         ``psi_rs`` in Eqs. 2.9-2.10: ``"class"``, the indicator of the class Eq. 2.8 defines
-        (secplan); ``"intensity"``, the sample's smoothed value (OpenCV contrib's code).
+        (``denoise``); ``"intensity"``, the sample's smoothed value (OpenCV contrib's code).
     update
         ``"non-edge"``: every sample of a subwindow without an edge moves (OpenCV's code);
         ``"noise"``: only samples classed as noise (Eq. 2.8 text read literally).
     target
         Which sample a subwindow updates: ``"all"``, each of its samples ``(r, s)`` (the
-        scatter secplan and OpenCV do); ``"centre"``, only its centre ``(i, j)``, which
+        scatter ``denoise`` and OpenCV do); ``"centre"``, only its centre ``(i, j)``, which
         Eq. 2.9 writes on the left (``theta_ij <- theta_ij + psi_rs (tau - delta_rs)**2
         psi_m``, summed over the ``(r, s)`` of the subwindow: "each pixel is updated N = k l
         times") and App. A.1 as ``h(x)``, the output at the subwindow's centre.
@@ -89,9 +91,12 @@ class Reading:
         )
 
 
-#: the readings compared in ``benchmarks/epf_1d.py``; "secplan" is denoise()'s behaviour
+#: the readings compared in ``benchmarks/epf_1d.py``. "weight delta_m" is what ``denoise``
+#: does by default (``reading="delta-m"``), "literal (Eq. 2.9)" what it does with
+#: ``reading="literal"`` (the default before issue 29), "weight centre (A.5)" with
+#: ``reading="centre"``
 READINGS: dict[str, Reading] = {
-    "secplan": Reading(),
+    "literal (Eq. 2.9)": Reading(),
     "no border rule": Reading(border="off"),
     "border run": Reading(border="run"),
     "weight centre (A.5)": Reading(weight="centre"),
@@ -103,8 +108,14 @@ READINGS: dict[str, Reading] = {
     "centre target, noise only": Reading(target="centre", update="noise"),
 }
 
-#: the reading ``benchmarks/epf_1d.py`` reports as the default (see docs/epf.md)
-DEFAULT_READING = "secplan"
+#: the reading ``denoise`` uses by default (docs/epf.md, *The default reading*)
+DEFAULT_READING = "weight delta_m"
+#: ``denoise``'s ``reading`` argument -> the READINGS entry it computes (tested to 1e-9)
+DENOISE_READINGS = {
+    "delta-m": "weight delta_m",
+    "literal": "literal (Eq. 2.9)",
+    "centre": "weight centre (A.5)",
+}
 
 
 @dataclass
@@ -127,7 +138,7 @@ def epf_1d(
     x: np.ndarray | Sequence[float],
     window: int = 11,
     tau: float = 30.0,
-    reading: Reading = Reading(),
+    reading: Reading = Reading(weight="mean"),
     *,
     smoothing_sigma: float = 0.3,
     smoothing_size: int = 5,
@@ -338,9 +349,10 @@ def epf_2d(
     protect_border: bool = True,
     smoothing_sigma: float = 0.3,
     smoothing_size: int = 5,
+    reading: str = "delta-m",
 ) -> Epf1d:
     """EPF of an image (``H x W`` or ``H x W x C``) with the class of every pixel per
-    subwindow: :func:`epf_1d`'s ``"secplan"`` reading in two dimensions.
+    subwindow: :func:`epf_1d` in two dimensions, with ``denoise``'s ``reading``.
 
     Same boundary, pre-smoothing, distance (Euclidean over channels), weight, border rule
     (a sample is on the border of a subwindow when it is extreme along either axis) and
@@ -376,6 +388,9 @@ def epf_2d(
     offsets = [(a, b) for a in range(kr) for b in range(kc)]
     delta_m = sum(delta_at(a, b) for a, b in offsets) / len(offsets)
     edge = delta_m > tau
+    shared = {"delta-m": delta_m, "centre": delta_at(kr // 2, kc // 2)}.get(reading)
+    if shared is None and reading != "literal":
+        raise ValueError(f"unknown reading {reading!r}")
     omega = np.zeros((h, w_))
     theta = np.zeros((h, w_, data.shape[2]))
     noise_weight = np.zeros((h, w_))
@@ -386,7 +401,7 @@ def epf_2d(
         border = protect_border and ((kr > 1 and a in (0, kr - 1)) or (kc > 1 and b in (0, kc - 1)))
         protected = noise if border else np.zeros_like(noise)
         moved = (noise & ~protected) | (~noise & ~edge)
-        wt = np.where(moved, (tau - d) ** 2, 0.0)
+        wt = np.where(moved, (tau - (d if shared is None else shared)) ** 2, 0.0)
         rows, cols = slice(kr - 1 - a, kr - 1 - a + h), slice(kc - 1 - b, kc - 1 - b + w_)
         omega += wt[rows, cols]
         theta += (wt[:, :, None] * mean)[rows, cols]

@@ -15,6 +15,8 @@ from secplan.errors import InputError
 EXAMPLES = """\
 examples:
   secplan epf noisy.png -o clean.png --window 10 --tau 10
+  secplan epf noisy.png -o clean.png --tau auto      # tau from a robust noise estimate
+  secplan epf noisy.png -o clean.png --reading literal   # the thesis's Eq. 2.9 as printed
   secplan epf frames/ -o frames_epf/                 # every image, array and table in a folder
   secplan epf frames/ -o frames_epf/ --jobs 2 --results epf.jsonl   # on a local Dask cluster
   secplan epf frames/ -o frames_epf/ --scheduler tcp://head:8786 --resume epf.jsonl
@@ -24,6 +26,8 @@ examples:
 
 Inputs: PNG, JPEG, TIFF, BMP images (8 or 16 bit; an alpha channel is kept as it is),
 .npy arrays of any dimension, .csv tables (one row per sample; a header row is kept).
+A run that changes fewer than 0.1 % of the samples (or changes them by less than a tenth
+of the estimated noise) says so on stderr, with the noise estimate and a suggested tau.
 Without -o the result goes beside the input as NAME.epf.SUFFIX. An output never replaces
 its input unless --overwrite-input is given.
 """
@@ -50,7 +54,26 @@ def register(subparsers, common) -> None:
         help="subwindow size, one number for all axes or one per axis (default 10)",
     )
     p.add_argument(
-        "--tau", type=float, default=10.0, help="edge/noise threshold in data units (default 10)"
+        "--tau",
+        type=parse_tau,
+        default=10.0,
+        metavar="TAU|auto",
+        help="edge/noise threshold in data units (default 10); 'auto' picks it from a robust "
+        "noise estimate of each input (docs/epf.md, 'Choosing tau')",
+    )
+    p.add_argument(
+        "--reading",
+        choices=("delta-m", "literal", "centre"),
+        default="delta-m",
+        help="the distance in the weight (tau - d)^2: 'delta-m' (default), the subwindow's mean "
+        "distance, which reproduces the thesis's 1-D results; 'literal', each sample's own "
+        "distance: the thesis's literal Eq. 2.9 (the default before); 'centre', the centre "
+        "sample's distance (App. A.5)",
+    )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print what the run did as JSON: tau used, noise estimate, share of samples changed",
     )
     p.add_argument(
         "--sigma",
@@ -91,6 +114,16 @@ def register(subparsers, common) -> None:
     p.set_defaults(func=run)
 
 
+def parse_tau(text: str) -> float | str:
+    """``"auto"`` or a number (range checked by the filter, which names ``tau``)."""
+    if text.strip().lower() == "auto":
+        return "auto"
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number or 'auto', got {text!r}") from None
+
+
 def parse_window(text: str) -> list[int]:
     """``"10"`` -> ``[10]``, ``"11,1"`` -> ``[11, 1]``; InputError naming --window."""
     try:
@@ -125,9 +158,23 @@ def run(args: argparse.Namespace) -> int:
             check_writable(dst)
             checked.add(dst.parent)
     if len(jobs) == 1 and not source.is_dir():
+        import sys
+
         src, dst = jobs[0]
-        shape, seconds = _filter_file(src, dst, window, args, epf_io)
-        print(f"{src} -> {dst} ({'x'.join(map(str, shape))}, {seconds * 1e3:.0f} ms)")
+        shape, seconds, report = _filter_file_report(src, dst, window, args, epf_io)
+        if report["warning"]:
+            print(f"secplan: warning: {report['warning']}", file=sys.stderr)
+        if args.json:
+            from secplan.cli.common import emit_json
+
+            emit_json(report)
+        else:
+            auto = " auto" if report["tau_auto"] else ""
+            print(
+                f"{src} -> {dst} ({'x'.join(map(str, shape))}, {seconds * 1e3:.0f} ms, "
+                f"tau{auto} {report['tau']:.3g}, {100 * report['changed_fraction']:.1f} % "
+                f"of the samples changed)"
+            )
         return 0
     return _filter_folder(jobs, window, args, epf_io)
 
@@ -171,7 +218,8 @@ def _same_file(a: Path, b: Path) -> bool:
         return False
 
 
-_TASK_OPTIONS = ("tau", "sigma", "smoothing_size", "channel_axis", "update", "no_border_rule")
+_TASK_OPTIONS = ("tau", "sigma", "smoothing_size", "channel_axis", "update", "no_border_rule",
+                 "reading")
 
 
 def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
@@ -180,11 +228,16 @@ def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
     from secplan.perception.epf import io as epf_io
 
     try:
-        shape, seconds = _filter_file(Path(src), Path(dst), window,
-                                      argparse.Namespace(**options), epf_io)
+        shape, seconds, report = _filter_file_report(Path(src), Path(dst), window,
+                                                     argparse.Namespace(**options), epf_io)
     except InputError as exc:
         return {"status": "error", "error": str(exc)}
-    return {"output": dst, "shape": list(shape), "seconds": seconds}
+    record = {"output": dst, "shape": list(shape), "seconds": seconds, "tau": report["tau"],
+              "changed_fraction": report["changed_fraction"],
+              "noise_sigma": report["noise"]["sigma"]}
+    if report["warning"]:
+        record["warnings"] = [report["warning"]]
+    return record
 
 
 def _filter_folder(jobs, window, args, epf_io) -> int:
@@ -196,17 +249,28 @@ def _filter_folder(jobs, window, args, epf_io) -> int:
     options = {k: getattr(args, k) for k in _TASK_OPTIONS}
     tasks = [Task(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
     counts = Counts()
-    for _ in run_cli_batch(tasks, args, results, label="epf", counts=counts):
-        pass
+    records = list(run_cli_batch(tasks, args, results, label="epf", counts=counts))
     done = counts.done + counts.skipped
-    print(f"filtered {done} of {len(jobs)} files into {Path(args.output)}", file=sys.stdout)
+    if args.json:
+        from secplan.cli.common import emit_json
+
+        emit_json({"files": records, "filtered": done, "total": len(jobs)})
+    else:
+        print(f"filtered {done} of {len(jobs)} files into {Path(args.output)}", file=sys.stdout)
     return 2 if counts.failed else 0
 
 
 def _filter_file(src: Path, dst: Path, window, args, epf_io) -> tuple[tuple[int, ...], float]:
     """Read, filter and write one file; returns the data shape and the filter's seconds."""
-    import numpy as np
+    shape, seconds, _ = _filter_file_report(src, dst, window, args, epf_io)
+    return shape, seconds
+
+
+def _filter_file_report(src: Path, dst: Path, window, args, epf_io):
+    """:func:`_filter_file` and what the run did: the ``tau`` used, the noise estimate, the
+    share of samples changed and the no-op warning (None when the run did its work)."""
     from secplan.perception.epf import denoise
+    from secplan.perception.epf import noise as epf_noise
 
     loaded = epf_io.read(src)
     data = loaded.data
@@ -215,40 +279,61 @@ def _filter_file(src: Path, dst: Path, window, args, epf_io) -> tuple[tuple[int,
         "smoothing_size": args.smoothing_size,
         "update": args.update,
         "protect_border": not args.no_border_rule,
+        "reading": getattr(args, "reading", "delta-m"),
     }
     try:
+        part, sizes, channel_axis, assemble = _what_to_filter(loaded, window, args.channel_axis)
+        estimate = epf_noise.estimate_noise(part, sizes, channel_axis=channel_axis)
+        tau = estimate.tau if args.tau == "auto" else args.tau
         start = time.perf_counter()
-        if loaded.kind == "image":
-            result = _filter_image(data, window, args.tau, options, denoise, np)
-        elif loaded.kind == "table":
-            result = _filter_table(data, window, args.tau, args.channel_axis, options, denoise)
-        else:
-            sizes = window[0] if len(window) == 1 else window
-            result = denoise(data, sizes, args.tau, channel_axis=args.channel_axis, **options)
+        filtered = denoise(part, sizes, tau, channel_axis=channel_axis, **options)
         seconds = time.perf_counter() - start
     except InputError as exc:
         raise InputError(str(exc), where=str(src)) from None
-    epf_io.write(dst, result, loaded)
-    return data.shape, seconds
+    epf_io.write(dst, assemble(filtered), loaded)
+    changed = epf_noise.changed_fraction(part, filtered)
+    report = {
+        "input": str(src),
+        "output": str(dst),
+        "shape": list(data.shape),
+        "seconds": seconds,
+        "tau": float(tau),
+        "tau_auto": args.tau == "auto",
+        "reading": options["reading"],
+        "changed_fraction": changed,
+        "rms_change": epf_noise.rms_change(part, filtered),
+        "noise": estimate.as_dict(),
+    }
+    report["warning"] = epf_noise.no_op_warning(
+        float(tau), changed, report["rms_change"], estimate
+    )
+    return data.shape, seconds, report
 
 
-def _filter_image(image, window, tau, options, denoise, np):
+def _what_to_filter(loaded, window, channel_axis):
+    """``(data, window, channel_axis, assemble)``: the part of a file the filter sees (an
+    image without its alpha channel; a table's columns as separate signals unless they are
+    channels) and how to put the result back into the file's layout."""
+    data = loaded.data
     sizes = window[0] if len(window) == 1 else window
-    if image.ndim == 2:
-        return denoise(image, sizes, tau, **options)
-    if image.shape[-1] in (2, 4):  # colour (or gray) plus alpha: the alpha stays as it is
-        out = image.copy()
-        out[..., :-1] = denoise(image[..., :-1], sizes, tau, channel_axis=-1, **options)
-        return out
-    return denoise(image, sizes, tau, channel_axis=-1, **options)
+    if loaded.kind == "image":
+        if data.ndim == 2:
+            return data, sizes, None, lambda out: out
+        if data.shape[-1] in (2, 4):  # colour (or gray) plus alpha: the alpha stays as it is
+            def with_alpha(out):
+                full = data.copy()
+                full[..., :-1] = out
+                return full
 
-
-def _filter_table(table, window, tau, channel_axis, options, denoise):
-    if channel_axis is None:  # every column its own signal: no window across columns
-        sizes = (window[0], 1) if len(window) == 1 else window
-        return denoise(table, sizes, tau, **options)
-    if channel_axis not in (1, -1):
-        raise InputError(
-            "--channel-axis: for a .csv table only 1 makes sense (the columns are the channels)"
-        )
-    return denoise(table, window[0] if len(window) == 1 else window, tau, channel_axis=1, **options)
+            return data[..., :-1], sizes, -1, with_alpha
+        return data, sizes, -1, lambda out: out
+    if loaded.kind == "table":
+        if channel_axis is None:  # every column its own signal: no window across columns
+            return data, ((window[0], 1) if len(window) == 1 else window), None, lambda o: o
+        if channel_axis not in (1, -1):
+            raise InputError(
+                "--channel-axis: for a .csv table only 1 makes sense (the columns are the "
+                "channels)"
+            )
+        return data, sizes, 1, lambda out: out
+    return data, sizes, channel_axis, lambda out: out

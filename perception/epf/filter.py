@@ -42,7 +42,19 @@ import numpy as np
 
 from secplan.errors import InputError
 
-__all__ = ["UPDATE_RULES", "denoise", "normalise_window"]
+__all__ = ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise", "normalise_window"]
+
+#: which distance ``d`` enters the weight ``(tau - d)**2`` of Eqs. 2.9-2.10 (docs/epf.md,
+#: *The default reading*); "literal" is the equation as the thesis prints it
+READINGS: dict[str, str] = {
+    "delta-m": "the subwindow's mean distance delta_m, one weight per subwindow (default: "
+    "the reading that reproduces the thesis's 1-D claims; no sentence of the text gives it)",
+    "literal": "each sample's own distance delta_rs: the thesis's literal Eq. 2.9 "
+    "(the default before issue 29)",
+    "centre": "the distance of the subwindow's centre sample, one weight per subwindow "
+    "(App. A.5)",
+}
+DEFAULT_READING = "delta-m"
 
 #: classes of Eq. 2.8 that are moved towards the subwindow mean
 UPDATE_RULES: dict[str, str] = {
@@ -66,7 +78,7 @@ _SERIAL_WORK = 2_000_000  # below this many sample visits, one thread is faster
 def denoise(
     x: np.ndarray | Sequence,
     window: int | Sequence[int],
-    tau: float,
+    tau: float | Literal["auto"],
     *,
     smoothing_sigma: float = 0.3,
     smoothing_size: int = 5,
@@ -74,6 +86,7 @@ def denoise(
     update: Literal["non-edge", "noise"] = "non-edge",
     protect_border: bool = True,
     return_weight: bool = False,
+    reading: Literal["delta-m", "literal", "centre"] = DEFAULT_READING,
 ) -> np.ndarray | tuple[np.ndarray, np.ndarray]:
     """Remove Gaussian and salt-and-pepper noise while keeping edges (EPF).
 
@@ -85,9 +98,11 @@ def denoise(
         Subwindow size ``k`` along every non-channel axis (one int for all, or one per
         axis). ``N`` is the product. Each size must be at least 1 and at most the data's
         length along that axis. The thesis uses 11 for signals and 10 x 10 for images.
-    tau : float
+    tau : float or "auto"
         Threshold between noise and colour edge (Eq. 2.8), in the data's units, ``>= 0``.
         A subwindow whose mean pixelwise distance exceeds ``tau`` holds an edge.
+        ``"auto"`` picks it from a robust noise estimate of ``x``
+        (:func:`secplan.perception.epf.noise.estimate_noise`, rule in docs/epf.md).
     smoothing_sigma, smoothing_size : float, int
         Gaussian pre-smoothing of the subwindows (thesis: sigma 0.3, 5 samples). ``0``
         (or size 1) switches it off.
@@ -104,6 +119,11 @@ def denoise(
     return_weight : bool
         Also return the total weight ``Omega - 1`` of every sample (non-channel shape):
         how strongly it was pulled towards subwindow means; 0 where edges kept it as it was.
+    reading : {"delta-m", "literal", "centre"}
+        Which distance ``d`` enters the weight ``(tau - d)**2`` (:data:`READINGS`):
+        ``"delta-m"`` (default), the subwindow's mean distance, the reading that
+        reproduces the thesis's 1-D results; ``"literal"``, each sample's own distance, the
+        thesis's Eq. 2.9 as printed; ``"centre"``, the centre sample's distance (App. A.5).
 
     Returns
     -------
@@ -115,18 +135,26 @@ def denoise(
     ------
     secplan.errors.InputError
         Empty or non-numeric data, NaN or infinity, a window that does not fit, ``tau < 0``,
-        a channel axis out of range, an unknown ``update``.
+        a channel axis out of range, an unknown ``update`` or ``reading``.
     """
     arr = _check_data(x)
     channel = _check_channel_axis(channel_axis, arr.ndim)
     spatial_axes = [ax for ax in range(arr.ndim) if ax != channel]
     sizes = normalise_window(window, [arr.shape[ax] for ax in spatial_axes], spatial_axes)
+    if isinstance(tau, str) and tau == "auto":
+        from secplan.perception.epf.noise import auto_tau
+
+        tau = auto_tau(arr, window, channel_axis=channel_axis)
     tau_f = _check_nonnegative(tau, "tau")
     sigma = _check_nonnegative(smoothing_sigma, "smoothing_sigma")
     size = _check_smoothing_size(smoothing_size)
     if update not in UPDATE_RULES:
         raise InputError(
             f"update: must be one of {', '.join(map(repr, UPDATE_RULES))}, got {update!r}"
+        )
+    if not isinstance(reading, str) or reading not in READINGS:
+        raise InputError(
+            f"reading: must be one of {', '.join(map(repr, READINGS))}, got {reading!r}"
         )
     if not isinstance(protect_border, (bool, np.bool_)):
         raise InputError(f"protect_border: must be True or False, got {protect_border!r}")
@@ -144,6 +172,7 @@ def denoise(
         update == "non-edge",
         bool(protect_border),
         bool(return_weight),
+        reading,
     )
     return (out, weight) if return_weight else out
 
@@ -332,6 +361,7 @@ def _filter(
     smooth_neither: bool,
     protect_border: bool,
     want_weight: bool = False,
+    reading: str = DEFAULT_READING,
 ) -> np.ndarray | None:
     """EPF of ``arr`` (channels on axis ``channel``, or none) into ``out`` (same shape).
 
@@ -445,6 +475,7 @@ def _filter(
             allow_noise,
             allow_neither,
             tau,
+            _WEIGHTING[reading],
             starts,
             lengths,
             groups,
@@ -484,6 +515,10 @@ def _filter(
         np.clip(result, info.min, info.max, out=result)
     np.copyto(_channels_first(out, channel), result, casting="unsafe")
     return total.copy() if want_weight else None
+
+
+#: :data:`READINGS` -> the ``weighting`` code of ``kernels.classify_scatter``
+_WEIGHTING = {"literal": 0, "delta-m": 1, "centre": 2}
 
 
 def _scatter_run(length: int, n_offsets: int) -> int:

@@ -146,8 +146,15 @@ def correlate_rows(src, dst, taps_a, shifts_a, taps_b, before_b, starts, lengths
 
 
 @njit(**_OPTIONS)
-def _weigh_3(g, mean, offsets, allow_noise, allow_neither, tau, start, length, weights, total):
-    """Step 1 of :func:`classify_scatter` for three channels (RGB), fused in one loop."""
+def _weigh_3(
+    g, mean, offsets, allow_noise, allow_neither, tau, per_sample, start, length, weights, total
+):
+    """Step 1 of :func:`classify_scatter` for three channels (RGB), fused in one loop.
+
+    ``weights[t, i]`` is the class factor times ``(tau - delta)**2`` with ``per_sample``
+    (the printed Eq. 2.9), the class factor alone otherwise (the subwindow's own weight is
+    applied in step 2). Two copies of the loop, so that neither tests the flag per sample.
+    """
     s = uint64(start)
     n = uint64(length)
     for i in range(n):
@@ -156,14 +163,23 @@ def _weigh_3(g, mean, offsets, allow_noise, allow_neither, tau, start, length, w
         o = uint64(start + offsets[t])
         a_noise = allow_noise[t]
         a_neither = allow_neither[t]
-        for i in range(n):
-            e0 = g[0, o + i] - mean[0, s + i]
-            e1 = g[1, o + i] - mean[1, s + i]
-            e2 = g[2, o + i] - mean[2, s + i]
-            delta = np.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
-            total[i] += delta
-            step = tau - delta
-            weights[t, i] = step * step * (a_noise if delta > tau else a_neither)
+        if per_sample:
+            for i in range(n):
+                e0 = g[0, o + i] - mean[0, s + i]
+                e1 = g[1, o + i] - mean[1, s + i]
+                e2 = g[2, o + i] - mean[2, s + i]
+                delta = np.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+                total[i] += delta
+                step = tau - delta
+                weights[t, i] = step * step * (a_noise if delta > tau else a_neither)
+        else:
+            for i in range(n):
+                e0 = g[0, o + i] - mean[0, s + i]
+                e1 = g[1, o + i] - mean[1, s + i]
+                e2 = g[2, o + i] - mean[2, s + i]
+                delta = np.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+                total[i] += delta
+                weights[t, i] = a_noise if delta > tau else a_neither
 
 
 @njit(**_OPTIONS)
@@ -184,7 +200,9 @@ def _total_1(g, mean, offsets, start, length, total):
 
 
 @njit(**_OPTIONS)
-def _spread_1(g, mean, offsets, allow_noise, allow_neither, tau, start, lo, hi, kept, theta, omega):
+def _spread_1(
+    g, mean, offsets, allow_noise, allow_neither, tau, per_sample, start, lo, hi, kept, theta, omega
+):
     """Step 2 of :func:`classify_scatter` for one channel, weights formed on the fly."""
     first = uint64(lo)
     n = uint64(hi - lo)
@@ -193,18 +211,28 @@ def _spread_1(g, mean, offsets, allow_noise, allow_neither, tau, start, lo, hi, 
         p = uint64(start + lo + offsets[t])
         a_noise = allow_noise[t]
         a_neither = allow_neither[t]
-        for i in range(n):
-            m = mean[0, c + i]
-            delta = np.abs(g[0, p + i] - m)
-            step = tau - delta
-            wi = step * step * (a_noise if delta > tau else a_neither) * kept[first + i]
-            omega[p + i] += wi
-            theta[0, p + i] += wi * m
+        if per_sample:
+            for i in range(n):
+                m = mean[0, c + i]
+                delta = np.abs(g[0, p + i] - m)
+                step = tau - delta
+                wi = step * step * (a_noise if delta > tau else a_neither) * kept[first + i]
+                omega[p + i] += wi
+                theta[0, p + i] += wi * m
+        else:
+            for i in range(n):
+                m = mean[0, c + i]
+                delta = np.abs(g[0, p + i] - m)
+                wi = (a_noise if delta > tau else a_neither) * kept[first + i]
+                omega[p + i] += wi
+                theta[0, p + i] += wi * m
 
 
 @njit(**_OPTIONS)
-def _weigh_any(g, mean, offsets, allow_noise, allow_neither, tau, start, length, weights, total):
-    """Step 1 of :func:`classify_scatter` for any number of channels."""
+def _weigh_any(
+    g, mean, offsets, allow_noise, allow_neither, tau, per_sample, start, length, weights, total
+):
+    """Step 1 of :func:`classify_scatter` for any number of channels (see :func:`_weigh_3`)."""
     s = uint64(start)
     n = uint64(length)
     d2 = np.empty(length, dtype=g.dtype)
@@ -223,8 +251,11 @@ def _weigh_any(g, mean, offsets, allow_noise, allow_neither, tau, start, length,
         for i in range(n):
             delta = np.sqrt(d2[i])
             total[i] += delta
-            step = tau - delta
-            weights[t, i] = step * step * (a_noise if delta > tau else a_neither)
+            factor = a_noise if delta > tau else a_neither
+            if per_sample:
+                step = tau - delta
+                factor *= step * step
+            weights[t, i] = factor
 
 
 @njit(**_OPTIONS)
@@ -261,6 +292,7 @@ def classify_scatter(
     allow_noise,
     allow_neither,
     tau,
+    weighting,
     starts,
     lengths,
     groups,
@@ -270,6 +302,12 @@ def classify_scatter(
     bridge,
 ):  # pragma: no cover - compiled
     """Eqs. 2.6-2.10 for the subwindows centred on the runs of the groups in ``order``.
+
+    ``weighting`` picks the distance in the weight ``(tau - d)**2`` (docs/epf.md, *The
+    default reading*): :data:`WEIGHT_SAMPLE`, each sample's own ``delta`` (Eq. 2.9 as
+    printed); :data:`WEIGHT_MEAN`, the subwindow's ``delta_m``; :data:`WEIGHT_CENTRE`, the
+    distance of the subwindow's centre sample (App. A.5). The last two give one weight per
+    subwindow, which step 2 multiplies into the class factors.
 
     For the centres ``c`` of a run and every window offset ``o`` (sample ``p = c + o``):
 
@@ -295,6 +333,7 @@ def classify_scatter(
     n_channels = g.shape[0]
     n_off = offsets.shape[0]
     limit = tau * n_off
+    per_sample = weighting == WEIGHT_SAMPLE
     width = 1
     for r in range(lengths.shape[0]):
         width = max(width, lengths[r])
@@ -308,13 +347,30 @@ def classify_scatter(
             s = starts[r]
             n = lengths[r]
             if n_channels == 3:
-                _weigh_3(g, mean, offsets, allow_noise, allow_neither, tau, s, n, weights, total)
+                _weigh_3(g, mean, offsets, allow_noise, allow_neither, tau, per_sample, s, n,
+                         weights, total)
             elif n_channels == 1:
                 _total_1(g, mean, offsets, s, n, total)
             else:
-                _weigh_any(g, mean, offsets, allow_noise, allow_neither, tau, s, n, weights, total)
-            for i in range(n):
-                kept[i] = 1.0 if total[i] <= limit else 0.0
+                _weigh_any(g, mean, offsets, allow_noise, allow_neither, tau, per_sample, s, n,
+                           weights, total)
+            # kept: 0 for a colour edge (Eq. 2.8), else the subwindow's own weight (1 when
+            # the weight is per sample)
+            if per_sample:
+                for i in range(n):
+                    kept[i] = 1.0 if total[i] <= limit else 0.0
+            elif weighting == WEIGHT_MEAN:
+                for i in range(n):
+                    step = tau - total[i] / n_off
+                    kept[i] = step * step if total[i] <= limit else 0.0
+            else:  # the centre sample's distance (offset 0 is the centre itself)
+                for i in range(n):
+                    d2 = 0.0
+                    for ch in range(n_channels):
+                        e = g[ch, s + i] - mean[ch, s + i]
+                        d2 += e * e
+                    step = tau - np.sqrt(d2)
+                    kept[i] = step * step if total[i] <= limit else 0.0
             # spread the stretches of kept centres; gaps shorter than ``bridge`` are
             # crossed (with weight 0) as each stretch costs a loop setup per offset
             lo = 0
@@ -336,6 +392,7 @@ def classify_scatter(
                         allow_noise,
                         allow_neither,
                         tau,
+                        per_sample,
                         s,
                         lo,
                         last + 1,
@@ -412,6 +469,9 @@ def normalise_store(
                 for i in range(n):
                     out[base + i] = values[ch, i]
 
+
+#: ``weighting`` of :func:`classify_scatter`
+WEIGHT_SAMPLE, WEIGHT_MEAN, WEIGHT_CENTRE = 0, 1, 2
 
 _KERNELS = (load_padded, correlate_flat, correlate_rows, classify_scatter, normalise_store)
 PARALLEL = {f.__name__: njit(parallel=True, **_OPTIONS)(f) for f in _KERNELS}

@@ -25,6 +25,7 @@ def denoise_reference(
     channel_axis: int | None = None,
     update: str = "non-edge",
     protect_border: bool = True,
+    reading: str = "delta-m",
 ) -> np.ndarray:
     """Literal EPF in float64; same semantics as :func:`~secplan.perception.epf.denoise`.
 
@@ -67,6 +68,10 @@ def denoise_reference(
         dist = np.sqrt(((values - mean) ** 2).sum(axis=1))  # Eq. 2.6, Euclidean norm
         if dist.mean() > tau:  # Eq. 2.7 / 2.8: colour edge, nothing is smoothed
             continue
+        # the distance in the weight: the sample's own (Eq. 2.9 as printed), the
+        # subwindow's mean (delta-m) or the centre sample's (App. A.5)
+        centre = dist[offsets.index((0,) * ndim)]
+        shared = {"delta-m": dist.mean(), "centre": centre}.get(reading)
         for pt, d, on_border in zip(points, dist, border):
             if not all(0 <= pi < n for pi, n in zip(pt, spatial)):
                 continue  # a sample of the mirrored extension, not part of the output
@@ -75,7 +80,7 @@ def denoise_reference(
             else:  # neither
                 allowed = update == "non-edge"
             if allowed:
-                w = (tau - d) ** 2
+                w = (tau - (d if shared is None else shared)) ** 2
                 theta[pt] += w * mean  # Eq. 2.9
                 omega[pt] += w  # Eq. 2.10
     out = theta / omega[..., None]

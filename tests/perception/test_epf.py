@@ -182,7 +182,7 @@ def test_border_rule_limits_noise_updates_to_windows_that_see_it_inside():
     # with the rule only the window centred on it may pull it towards its mean
     x = np.zeros(21)
     x[10] = 8.0  # window mean 8/3: delta 5.3 > tau (noise), mean delta 3.6 <= tau
-    kw = {"smoothing_sigma": 0.0, "update": "noise"}
+    kw = {"smoothing_sigma": 0.0, "update": "noise", "reading": "literal"}
     protected = denoise(x, 3, 4.0, **kw)
     unprotected = denoise(x, 3, 4.0, protect_border=False, **kw)
     assert unprotected[10] < protected[10] < 8.0

@@ -19,13 +19,23 @@ def _noisy(clean: np.ndarray, sigma: float, seed: int) -> np.ndarray:
     return clean + np.random.default_rng(seed).normal(0.0, sigma, clean.size)
 
 
+@pytest.mark.parametrize("reading", list(A.DENOISE_READINGS))
 @pytest.mark.parametrize("update", ["non-edge", "noise"])
 @pytest.mark.parametrize("border", ["outermost", "off"])
-def test_the_secplan_reading_is_what_denoise_computes(update, border):
+def test_the_denoise_readings_are_what_denoise_computes(reading, update, border):
     x = Q.add_salt_pepper(_noisy(Q.alternating_line(300, 50), 10.0, 1), 0.05, np.random.default_rng(2))
-    ours = A.epf_1d(x, 11, 30.0, A.Reading(update=update, border=border)).out
-    fast = denoise(x, 11, 30.0, update=update, protect_border=border == "outermost")
+    base = A.READINGS[A.DENOISE_READINGS[reading]]
+    ours = A.epf_1d(x, 11, 30.0, A.Reading(weight=base.weight, update=update, border=border)).out
+    fast = denoise(x, 11, 30.0, update=update, protect_border=border == "outermost",
+                   reading=reading)
     np.testing.assert_allclose(ours, fast, atol=1e-9)
+
+
+def test_the_default_reading_is_denoise_s_default():
+    x = _noisy(Q.sawtooth(), 10.0, 8)
+    ours = A.epf_1d(x, 11, 30.0, A.READINGS[A.DEFAULT_READING]).out
+    np.testing.assert_allclose(ours, denoise(x, 11, 30.0), atol=1e-9)
+    assert A.DENOISE_READINGS["delta-m"] == A.DEFAULT_READING
 
 
 def test_class_counts_cover_every_subwindow():
@@ -37,7 +47,7 @@ def test_the_printed_weight_pulls_the_step_samples_across_the_edge():
     # a window holding 2 samples of a 100-step has delta_m = 29.75 <= tau = 30: it passes
     # the edge test, and its inner step sample, 'noise' with delta = 81.8, gets the weight
     # (30 - 81.8)**2 = 2683 towards a mean of 18.2
-    out = A.epf_1d(STEP, 11, 30.0, A.READINGS["secplan"]).out
+    out = A.epf_1d(STEP, 11, 30.0, A.READINGS["literal (Eq. 2.9)"]).out
     assert out[40] < 60 and out[39] > 40  # the step samples land near the middle
     for name in ("border run", "weight delta_m", "weight delta_m + border run"):
         out = A.epf_1d(STEP, 11, 30.0, A.READINGS[name]).out
@@ -50,18 +60,18 @@ def test_the_printed_weight_pulls_the_step_samples_across_the_edge():
 def test_on_a_noisy_step_the_edge_readings_keep_the_samples_on_their_side():
     clean = np.tile(STEP, 5)
     errors = {}
-    for name in ("secplan", "border run", "weight delta_m"):
+    for name in ("literal (Eq. 2.9)", "border run", "weight delta_m"):
         outs = [A.epf_1d(_noisy(clean, 10.0, s), 11, 30.0, A.READINGS[name]).out for s in range(5)]
         t = A.error_by_edge_distance(clean, outs)
         errors[name] = t.rmse[0]  # samples next to a step
-    assert errors["secplan"] > 25
+    assert errors["literal (Eq. 2.9)"] > 25
     assert errors["border run"] < 12 and errors["weight delta_m"] < 8
 
 
 def test_on_a_flat_stretch_the_epf_beats_the_median():
     x = _noisy(np.zeros(1000), 10.0, 4)
     median = Q.rmse(np.zeros(1000), Q.FILTERS_1D["Median"](x))
-    for name in ("secplan", "weight centre (A.5)", "weight delta_m", "border run"):
+    for name in ("literal (Eq. 2.9)", "weight centre (A.5)", "weight delta_m", "border run"):
         out = A.epf_1d(x, 11, 30.0, A.READINGS[name]).out
         assert Q.rmse(np.zeros(1000), out) < 0.7 * median, name
 
@@ -70,7 +80,7 @@ def test_noise_only_leaves_gaussian_noise_in_place():
     x = _noisy(np.full(1000, 50.0), 10.0, 5)
     clean = np.full(1000, 50.0)
     literal = Q.rmse(clean, A.epf_1d(x, 11, 30.0, A.READINGS["noise only"]).out)
-    default = Q.rmse(clean, A.epf_1d(x, 11, 30.0, A.READINGS["secplan"]).out)
+    default = Q.rmse(clean, A.epf_1d(x, 11, 30.0, A.READINGS["literal (Eq. 2.9)"]).out)
     assert literal > 9.0 and default < 3.0
 
 
@@ -97,9 +107,9 @@ def test_the_weight_readings_differ_where_claimed():
     # on the clean 100-step the 2-sample windows pass (delta_m 29.75): there the printed
     # weight, the centre's (A.5) and delta_m's give the step samples 54, 11 and 1.6
     outs = {n: A.epf_1d(STEP, 11, 30.0, A.READINGS[n]).out for n in
-            ("secplan", "weight centre (A.5)", "weight delta_m")}
-    assert np.abs(outs["secplan"] - outs["weight centre (A.5)"]).max() > 10
-    assert np.abs(outs["secplan"] - outs["weight delta_m"]).max() > 10
+            ("literal (Eq. 2.9)", "weight centre (A.5)", "weight delta_m")}
+    assert np.abs(outs["literal (Eq. 2.9)"] - outs["weight centre (A.5)"]).max() > 10
+    assert np.abs(outs["literal (Eq. 2.9)"] - outs["weight delta_m"]).max() > 10
 
 
 def test_edge_distance_counts_from_both_sides_of_a_step():
@@ -132,11 +142,12 @@ def _image(rng, channels=3):
 
 @pytest.mark.parametrize("window,tau,border", [((4, 5), 10.0, True), ((3, 3), 30.0, True),
                                                ((5, 5), 30.0, False), ((10, 10), 10.0, True)])
-def test_epf_2d_is_what_denoise_computes(window, tau, border):
+@pytest.mark.parametrize("reading", ["delta-m", "literal", "centre"])
+def test_epf_2d_is_what_denoise_computes(window, tau, border, reading):
     img = _image(np.random.default_rng(1))
-    res = A.epf_2d(img, window, tau, protect_border=border)
+    res = A.epf_2d(img, window, tau, protect_border=border, reading=reading)
     out, weight = denoise(img, window, tau, channel_axis=-1, protect_border=border,
-                          return_weight=True)
+                          return_weight=True, reading=reading)
     np.testing.assert_allclose(res.out, out, atol=1e-9)
     np.testing.assert_allclose(res.omega, weight, rtol=1e-9, atol=1e-7)
     # every pixel lies in exactly N subwindows, each gives it one class

@@ -40,6 +40,7 @@ def _ours_on_opencv_smoothing(img, d, tau):
         smoothing_sigma=0.0,
         protect_border=False,
         return_weight=True,
+        reading="literal",  # OpenCV weighs each sample by its own distance (Eq. 2.9)
     )
 
 
