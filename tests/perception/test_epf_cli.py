@@ -248,3 +248,116 @@ def test_a_bad_output_fails_before_any_work(noisy_png, tmp_path, capsys, monkeyp
     err = capsys.readouterr().err
     assert "a_file" in err and "is a file" in err and err.count("\n") == 1
     assert read == [] and sorted(tmp_path.rglob("*")) == before
+
+
+# -- issue 29: the no-op warning, --tau auto, --reading, --json ----------------------------------
+@pytest.fixture
+def very_noisy_png(tmp_path):
+    """A grey-level-128 picture with a step and Gaussian noise sigma 35: tau 10 is far too
+    small for it (every 10 x 10 subwindow is an 'edge')."""
+    rng = np.random.default_rng(5)
+    img = np.full((60, 80, 3), 90.0)
+    img[:, 40:] = 170.0
+    img = np.clip(np.rint(img + rng.normal(0, 35, img.shape)), 0, 255).astype(np.uint8)
+    path = tmp_path / "very_noisy.png"
+    assert cv2.imwrite(str(path), img)
+    return path, img
+
+
+def test_a_run_that_changes_nothing_says_so_on_one_line(very_noisy_png, tmp_path, capsys):
+    import json
+
+    path, _ = very_noisy_png
+    out = tmp_path / "o.png"
+    assert main(["epf", str(path), "-o", str(out), "--tau", "10", "--json"]) == 0
+    captured = capsys.readouterr()
+    report = json.loads(captured.out)
+    assert report["changed_fraction"] < 1e-3 and report["tau"] == 10.0
+    assert 30 < report["noise"]["sigma"] < 40  # sigma 35, a little less after clipping
+    err = captured.err
+    assert err.count("\n") == 1 and err.startswith("secplan: warning: tau 10 changed only")
+    assert f"estimated noise sigma {report['noise']['sigma']:.3g}" in err
+    assert f"try --tau {report['noise']['tau']:.3g}" in err
+    assert report["warning"] in err
+
+
+def test_tau_auto_picks_tau_from_the_noise_and_does_its_work(very_noisy_png, tmp_path, capsys):
+    import json
+
+    from secplan.perception.epf.noise import estimate_noise
+
+    path, img = very_noisy_png
+    out = tmp_path / "o.png"
+    assert main(["epf", str(path), "-o", str(out), "--tau", "auto", "--json"]) == 0
+    captured = capsys.readouterr()
+    report = json.loads(captured.out)
+    assert captured.err == "" and report["warning"] is None and report["tau_auto"]
+    assert report["tau"] == pytest.approx(estimate_noise(img, 10, channel_axis=-1).tau)
+    assert report["changed_fraction"] > 0.5
+    np.testing.assert_array_equal(cv2.imread(str(out)),
+                                  denoise(img, 10, report["tau"], channel_axis=-1))
+    assert main(["epf", str(path), "-o", str(out), "--tau", "auto"]) == 0
+    line = capsys.readouterr().out
+    assert f"tau auto {report['tau']:.3g}" in line and "% of the samples changed" in line
+
+
+def test_the_reading_option_selects_the_weight(noisy_png, tmp_path):
+    path, img = noisy_png
+    for reading in ("literal", "centre", "delta-m"):
+        out = tmp_path / f"{reading}.png"
+        assert main(["epf", str(path), "-o", str(out), "--tau", "30", "--reading", reading]) == 0
+        np.testing.assert_array_equal(
+            cv2.imread(str(out)), denoise(img, 10, 30.0, channel_axis=-1, reading=reading))
+
+
+def test_help_names_the_literal_equation(capsys):
+    with pytest.raises(SystemExit):
+        main(["epf", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "'literal', each sample's own distance: the thesis's literal Eq. 2.9" in text
+    assert "--tau auto" in text
+
+
+def test_a_folder_run_warns_per_file_and_json_carries_the_changed_fraction(
+    very_noisy_png, tmp_path, capsys
+):
+    import json
+
+    path, _ = very_noisy_png
+    folder = tmp_path / "in"
+    folder.mkdir()
+    (folder / "a.png").write_bytes(path.read_bytes())
+    rc = main(["epf", str(folder), "-o", str(tmp_path / "out"), "--tau", "10", "--json",
+               "--scheduler", "none"])
+    captured = capsys.readouterr()
+    assert rc == 0
+    assert "secplan: warning: a.png: tau 10 changed only" in captured.err
+    (record,) = json.loads(captured.out)["files"]
+    assert record["changed_fraction"] < 1e-3
+
+
+@pytest.mark.parametrize(
+    "extra, message",
+    [
+        (["--tau", "often"], "argument --tau: expected a number or 'auto', got 'often'"),
+        (["--reading", "loose"], "argument --reading: invalid choice: 'loose'"),
+    ],
+)
+def test_bad_tau_and_reading_are_usage_errors_of_one_line(noisy_png, tmp_path, capsys, extra,
+                                                         message):
+    path, _ = noisy_png
+    out = tmp_path / "o.png"
+    with pytest.raises(SystemExit) as caught:
+        main(["epf", str(path), "-o", str(out)] + extra)
+    err = capsys.readouterr().err
+    assert caught.value.code == 2 and message in err and err.count("\n") == 1
+    assert not out.exists()
+
+
+def test_a_negative_tau_is_refused_before_anything_is_written(noisy_png, tmp_path, capsys):
+    path, _ = noisy_png
+    out = tmp_path / "o.png"
+    assert main(["epf", str(path), "-o", str(out), "--tau", "-3", "--json"]) == 2
+    captured = capsys.readouterr()
+    assert "tau: must be a finite number >= 0" in captured.err and captured.out == ""
+    assert captured.err.count("\n") == 1 and not out.exists()
