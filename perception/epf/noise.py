@@ -215,7 +215,7 @@ def no_op_warning(
         else f"changed the samples by {change:.3g} RMS"
     )
     noise = f"estimated noise sigma {estimate.sigma:.3g}"
-    if estimate.impulse_fraction > 0:
+    if estimate.impulse_fraction >= 1e-3:
         noise += f" and {100 * estimate.impulse_fraction:.1f} % impulses"
     if estimate.tau <= 0:
         hint = "the data look noise-free"
