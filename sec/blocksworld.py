@@ -21,7 +21,7 @@ Two halves:
 
 >>> count_states(3), count_states(4)
 (13, 73)
->>> sorted(state_from_index(["a", "b"], 1).items())
+>>> sorted(state_from_index(["a", "b"], 2).items())
 [('a', 'b'), ('b', 'table')]
 """
 

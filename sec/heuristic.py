@@ -652,7 +652,8 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
     them (Slaney & Thiébaux's Blocksworld bound, generalised); otherwise literals with
     disjoint object sets need different actions (greedy packing). Each action flips at least
     ``c_any`` relations. ``None``: a literal is out of reach. ``explain``, when given, receives
-    ``helpful``: a bitmask of the objects whose moves the bound counts (helpful actions).
+    ``helpful``: a bitmask of the objects whose moves the bound counts (helpful actions), and
+    ``dest``: each object's goal destination where an ``on`` literal names one.
     """
     unmet = [(name, objs, positive) for name, objs, positive, holds in literals
              if holds != positive]
@@ -674,6 +675,7 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
             return None
         if explain is not None:
             explain["helpful"] = count.helpful
+            explain["dest"] = count.dest
         return count.actions, count.actions * facts.c_any
     masks.sort(key=int.bit_count)
     used = k = 0

@@ -21,11 +21,11 @@ From those, for a state and a goal (relation literals), :func:`must_move_bound` 
 2. the objects of ``M`` that must be main **twice**: ``v`` resting on its goal destination
    ``d`` now, when ``d`` must move or receive something else, or ``v`` lying above ``d`` -
    ``v`` has to leave and land on ``d`` later;
-3. **deadlocks** among the others (each moved once): a move of ``u`` must come before the one
-   move of ``v`` when ``u`` lies above ``v``, above ``v``'s destination, or is that
-   destination; a cycle of such precedences cannot be served by single moves, so one object
-   of every cycle moves twice. Vertex-disjoint cycles each add one action (a cycle packing is
-   a lower bound on the feedback vertex set).
+3. **deadlocks** among the others: a first or last move of ``u`` must come before a first
+   or last move of ``v`` when ``u`` lies on ``v``, on ``v``'s destination, or is that
+   destination (:func:`deadlocks`); a cycle of such precedences cannot be served by moving
+   each object once, so some object on it moves twice. A greedy sequence of cycles, each
+   needing an extra move of an object no earlier cycle used, adds one action per cycle.
 
 Every counted action has a distinct main-slot, so the sum is a lower bound on the plan
 length (docs/planner.md, "Relational goals"). Literals the analysis does not cover (beside,
@@ -156,7 +156,14 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
                 twice |= 1 << v  # it must leave d and land on it again
         elif not supports >> d & 1 and up[d] >> v & 1:
             twice |= 1 << v  # it lies above its destination: off first, back on later
+    # the greedy count depends on which cycles are shortest: with every object above (short
+    # cycles) or only the direct contacts (the same cycles, through more objects); both are
+    # lower bounds, so the larger is one too
+    tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
     cycles = deadlocks(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
+    if cycles:
+        cycles = max(cycles, deadlocks(_precedences(tops, must, dest, ambiguous, supports),
+                                       must, twice, n))
     count = must.bit_count() + twice.bit_count() + cycles
     used = helpful = must
     others.sort(key=int.bit_count)
@@ -169,28 +176,33 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
 
 
 F, L = 0, 1  # an object's first and last move
+CYCLE_TRIES = 3  # cycles compared before the shortest of them is counted
 
 
-def _precedences(up: list[int], must: int, dest: dict[int, int], ambiguous: int,
+def _precedences(over: list[int], must: int, dest: dict[int, int], ambiguous: int,
                  supports: int) -> list[tuple[int, int, int, int]]:
     """The order the moves must keep: edges ``(u, kind, v, kind)`` meaning "that move of ``u``
     comes before that move of ``v``", where the kind is :data:`F` (first) or :data:`L` (last):
 
-    * ``u`` above ``v``: ``u``'s first move before ``v``'s first (``v`` cannot move with ``u``
-      on it);
-    * ``u`` above ``v``'s destination ``d``: ``u``'s first move before ``v``'s last (``d`` must
-      be clear when ``v`` lands);
+    * ``u`` above ``v`` (in ``over[v]``): ``u``'s first move before ``v``'s first (``v``
+      cannot move with ``u`` on it);
+    * ``u`` above ``v``'s destination ``d``: ``u``'s first move before ``v``'s last (``d``
+      must be clear when ``v`` lands);
     * ``d`` itself must move: ``d``'s last move before ``v``'s last (nothing moves with ``v``
       on it).
+
+    ``over`` may hold everything above an object or only what rests on it directly: an
+    object higher up reaches the same moves through the first moves of those between (which
+    must move too), so both graphs have the same cycles, of different lengths.
     """
     edges = []
     for v in bits(must):
-        for u in bits(up[v] & must):
+        for u in bits(over[v] & must):
             edges.append((u, F, v, F))
         d = dest.get(v)
         if d is None or ambiguous >> v & 1 or supports >> d & 1:
             continue
-        for u in bits(up[d] & must):
+        for u in bits(over[d] & must):
             edges.append((u, F, v, L))
         if must >> d & 1:
             edges.append((d, L, v, L))
@@ -205,10 +217,10 @@ def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
     move before its last. A cycle of precedences is contradictory; making ``v`` move twice
     breaks it only where the cycle enters ``v``'s last move and leaves from its first (a
     *breakable* object). Greedily: find a shortest cycle with a breakable object, count one,
-    let every object moved once on it move twice, repeat. The count is a lower bound: the
+    let every breakable object on it move twice, repeat. The count is a lower bound: the
     optimal set of extra moves must hold a breakable object of each cycle found that is not
     among those split before it (splitting more objects never adds a cycle), and these are
-    distinct.
+    distinct, since each is split as the cycle is counted.
     """
     split = twice
     count = 0
@@ -222,38 +234,94 @@ def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
 
 def _breakable_cycle(edges, single: int, split: int, n: int) -> int | None:
     """The once-moved objects (bitmask) of a shortest cycle through a breakable object."""
-    def node(x: int, kind: int) -> int:
-        return x + n if kind == L and split >> x & 1 else x
-
     succ: dict[int, int] = {}
     out_first: dict[int, int] = {}
     in_last: dict[int, int] = {}
     for u, ku, v, kv in edges:
-        a, b = node(u, ku), node(v, kv)
+        a = u + n if ku and split >> u & 1 else u
+        b = v + n if kv and split >> v & 1 else v
         succ[a] = succ.get(a, 0) | 1 << b
-        if single >> u & 1 and ku == F:
+        if not ku and single >> u & 1:
             out_first[u] = out_first.get(u, 0) | 1 << b
-        if single >> v & 1 and kv == L:
+        if kv and single >> v & 1:
             in_last[v] = in_last.get(v, 0) | 1 << a
-    for x in bits(split & must_of(edges)):
-        succ[x] = succ.get(x, 0) | 1 << (x + n)  # a first move before the last
+    # a node ``x`` of a once-moved object is breakable on a cycle ``p -> x -> q`` when some
+    # edge p -> x enters x's last move and some edge x -> q leaves from its first
+    for x in bits(split):
+        if x in succ or x + n in succ:
+            succ[x] = succ.get(x, 0) | 1 << (x + n)  # a first move before the last
+    comp = _components(succ)
     best: list[int] | None = None
+    found = 0
     for s in bits(single):
         start, goal = out_first.get(s, 0) & ~(1 << s), in_last.get(s, 0)
-        if not start or not goal:
-            continue
-        path = _path(succ, start, goal, 1 << s, best)
+        mine = comp.get(s, 0)
+        if not start & mine or not goal & mine:
+            continue  # no cycle through s: it lies in no strongly connected component
+        path = _path(succ, start & mine, goal & mine, ~mine | 1 << s, best)
         if path is not None:
             best = path + [s]
-            if len(best) <= 2:
-                break
+            found += 1
+            if len(best) <= 2 or found >= CYCLE_TRIES:
+                break  # a short one, or enough tries: any cycle keeps the count a bound
     if best is None:
         return None
     out = 0
-    for x in best:
-        x = x - n if x >= n else x
-        if single >> x & 1:
-            out |= 1 << x
+    k = len(best)
+    for i, x in enumerate(best):  # best is the cycle backwards: best[i + 1] -> best[i]
+        if x < n and single >> x & 1:
+            prev, nxt = best[(i + 1) % k], best[i - 1]
+            if in_last.get(x, 0) >> prev & 1 and out_first.get(x, 0) >> nxt & 1:
+                out |= 1 << x
+    return out
+
+
+def _components(succ: dict[int, int]) -> dict[int, int]:
+    """Node -> bitmask of its strongly connected component, for the nodes in components of
+    more than one node (Tarjan's algorithm, iteratively)."""
+    index: dict[int, int] = {}
+    low: dict[int, int] = {}
+    stack: list[int] = []
+    on_stack = 0
+    out: dict[int, int] = {}
+    counter = 0
+    for root in succ:
+        if root in index:
+            continue
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack |= 1 << root
+        work = [(root, bits(succ.get(root, 0)))]
+        while work:
+            v, it = work[-1]
+            for u in it:
+                if u not in index:
+                    index[u] = low[u] = counter
+                    counter += 1
+                    stack.append(u)
+                    on_stack |= 1 << u
+                    work.append((u, bits(succ.get(u, 0))))
+                    break
+                if on_stack >> u & 1 and index[u] < low[v]:
+                    low[v] = index[u]
+            else:
+                work.pop()
+                if work:
+                    p = work[-1][0]
+                    if low[v] < low[p]:
+                        low[p] = low[v]
+                if low[v] == index[v]:
+                    members = 0
+                    while True:
+                        w = stack.pop()
+                        on_stack &= ~(1 << w)
+                        members |= 1 << w
+                        if w == v:
+                            break
+                    if members & (members - 1):
+                        for w in bits(members):
+                            out[w] = members
     return out
 
 

@@ -33,7 +33,7 @@ if TYPE_CHECKING:
 
 NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]*$")
 RELATION_RE = re.compile(r"^\s*(\S+)\s+(on|beside|touches|touching|next_to)\s+(\S+)\s*$")
-MAX_OBJECTS = 60  # bitmask states stay fast far beyond this, but planning does not
+MAX_OBJECTS = 128  # Python ints hold any bitmask; beyond this a scene is no longer a table top
 KNOWN_FIELDS = {
     "objects", "supports", "sem", "relations", "absent", "kinds", "contains",
     "positions", "sizes", "esec", "goal", "name", "description", "notes",

@@ -200,7 +200,7 @@ PRIORITIES = {
                          greedy_length_priority, weighted_length_priority),
 }
 _ADMISSIBLE_ORDERS = (astar_priority, bfs_priority, astar_length_priority, bfs_length_priority)
-_LAZY_ORDERS = (astar_priority, astar_length_priority)
+_LAZY_ORDERS = (astar_priority, astar_length_priority, greedy_length_priority)
 
 
 @dataclass

@@ -503,15 +503,31 @@ class PlanningTask:
                 yield (main, number, *combo), (am ^ nb).bit_count(), new, info
 
     def preference(self, state: Any):
-        """Helpful actions: a function of a step key that is 0 where the step's main is an
-        object the relational bound counts a move of (:func:`~secplan.sec.heuristic.relation_bound`)
-        and 1 otherwise; ``None`` where the bound named none (target stages)."""
+        """Helpful actions: a function of a step key, lower for the steps to try first - 0 a
+        step of an object the relational bound counts a move of
+        (:func:`~secplan.sec.heuristic.relation_bound`) onto its goal destination, 1 onto a
+        support, 2 elsewhere, 3 a step of any other object; ``None`` where the bound named no
+        objects (target stages). Only the order among equally good nodes depends on it."""
         if type(state) is Final or self.single:
             return None
-        mask = self._helpful.get(state[1])
-        if mask is None:
+        hit = self._helpful.get(state[1])
+        if hit is None:
             return None
-        return lambda key: 0 if mask >> key[0] & 1 else 1
+        mask, dest = hit
+        supports = self.world.supports
+
+        def rank(key: tuple) -> int:
+            main = key[0]
+            if not mask >> main & 1:
+                return 3
+            if len(key) > 2:
+                other = key[2]
+                if dest.get(main) == other:
+                    return 0
+                if supports >> other & 1:
+                    return 1
+            return 2
+        return rank
 
     def heuristic(self, state: Any) -> tuple[int, int] | None:
         """Lower bounds (actions, changed relations) still needed, the last step included
@@ -534,7 +550,7 @@ class PlanningTask:
             if "helpful" in explain:
                 if len(self._helpful) > 4096:
                     self._helpful.clear()
-                self._helpful[inner] = explain["helpful"]
+                self._helpful[inner] = (explain["helpful"], explain.get("dest", {}))
         if h is None:
             return None
         later = self._later[k]
