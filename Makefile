@@ -59,6 +59,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/evo_tuning.py --quick --jobs 1 > /dev/null
 	$(BIN)/python benchmarks/symbolic.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/up_model.py --quick --no-write > /dev/null
+	$(BIN)/python benchmarks/relational.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/ipc_blocks.py --quick --no-write > /dev/null
 
 bench: setup

@@ -639,7 +639,7 @@ def literal_mask(facts: OntologyFacts, state: State, name: str, objs: tuple[int,
 
 def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,
                    literals: Sequence[tuple[str, tuple[int, ...], bool, bool]],
-                   explain: dict | None = None) -> tuple[int, int] | None:
+                   explain: dict | None = None, cheap: bool = False) -> tuple[int, int] | None:
     """Lower bounds (actions, changes) for making every relation literal hold; ``literals``
     are ``(name, objects, positive, holds now)``.
 
@@ -653,7 +653,9 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
     disjoint object sets need different actions (greedy packing). Each action flips at least
     ``c_any`` relations. ``None``: a literal is out of reach. ``explain``, when given, receives
     ``helpful``: a bitmask of the objects whose moves the bound counts (helpful actions), and
-    ``dest``: each object's goal destination where an ``on`` literal names one.
+    ``dest``: each object's goal destination where an ``on`` literal names one, ``must``: the
+    objects that must move. ``cheap``
+    leaves out the deadlock count (linear time, weaker; for greedy search).
     """
     unmet = [(name, objs, positive) for name, objs, positive, holds in literals
              if holds != positive]
@@ -670,12 +672,14 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
     if facts.top_after and facts.clear_landing:
         count = must_move_bound(world, state, an, literals,
                                 lambda name, objs, positive: literal_mask(facts, state, name,
-                                                                          objs, positive))
+                                                                          objs, positive),
+                                with_deadlocks=not cheap)
         if count is None:
             return None
         if explain is not None:
             explain["helpful"] = count.helpful
             explain["dest"] = count.dest
+            explain["must"] = count.must
         return count.actions, count.actions * facts.c_any
     masks.sort(key=int.bit_count)
     used = k = 0

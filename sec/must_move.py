@@ -76,11 +76,15 @@ class MoveCount:
     actions: int
     helpful: int  # bitmask: objects of M and of the uncovered literals
     dest: dict[int, int]  # object -> its goal destination (positive ``on`` literals)
+    must: int = 0  # bitmask: M, the objects that must move
 
 
 def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence[Literal],
-                    fallback_mask) -> MoveCount | None:
+                    fallback_mask, *, with_deadlocks: bool = True) -> MoveCount | None:
     """Fewest actions that make every literal hold (``None``: never).
+
+    ``with_deadlocks=False`` leaves out the deadlock count (the part whose cost grows fastest
+    with the scene): a weaker bound, linear in the objects, for greedy search on large scenes.
 
     ``fallback_mask(name, objs, positive)`` gives, for a literal this analysis does not cover,
     the objects one of which must be a main (or ``None`` for a dead end); see
@@ -141,7 +145,7 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
             return None
         others.append(m)
     if not unmet:
-        return MoveCount(0, 0, dest)
+        return MoveCount(0, 0, dest, 0)
     up = above_all(state, an)
     for y in bits(receive):
         must |= up[y]
@@ -159,11 +163,9 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
     # the greedy count depends on which cycles are shortest: with every object above (short
     # cycles) or only the direct contacts (the same cycles, through more objects); both are
     # lower bounds, so the larger is one too
-    tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
-    cycles = deadlocks(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
-    if cycles:
-        cycles = max(cycles, deadlocks(_precedences(tops, must, dest, ambiguous, supports),
-                                       must, twice, n))
+    cycles = 0
+    if with_deadlocks:
+        cycles = _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports, n)
     count = must.bit_count() + twice.bit_count() + cycles
     used = helpful = must
     others.sort(key=int.bit_count)
@@ -172,7 +174,17 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
         if not m & used:
             used |= m
             count += 1
-    return MoveCount(max(1, count), helpful, dest)
+    return MoveCount(max(1, count), helpful, dest, must)
+
+
+def _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports, n) -> int:
+    """:func:`deadlocks` over both forms of the precedence graph, the larger count."""
+    tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
+    cycles = deadlocks(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
+    if cycles:
+        cycles = max(cycles, deadlocks(_precedences(tops, must, dest, ambiguous, supports),
+                                       must, twice, n))
+    return cycles
 
 
 F, L = 0, 1  # an object's first and last move

@@ -220,9 +220,11 @@ def plan(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology, *, knowle
         res = all_plans(task, limits, max_solutions=max_solutions)
     elif search == "anytime":
         res = anytime(task, limits, progress=progress, rank=rank, first=prios.greedy,
+                      first_heuristic=task.estimate,
                       on_plan=None if on_plan is None else (lambda r: on_plan(result(r))))
     elif search == "greedy":
-        res = best_first(task, limits, prios.greedy, reopen=False, progress=progress, rank=rank)
+        res = best_first(task, limits, prios.greedy, reopen=False, progress=progress, rank=rank,
+                         heuristic=task.estimate)
     elif search == "wastar":
         res = best_first(task, limits, prios.weighted(float(weight)), progress=progress,
                          rank=rank)

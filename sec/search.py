@@ -167,7 +167,8 @@ def bfs_length_priority(node: Node) -> tuple:
 
 
 def greedy_length_priority(node: Node) -> tuple:
-    return node.h[0], node.pref, node.h[1], node.length
+    # deeper first among equals: a plateau is walked down, not searched across
+    return node.h[0], node.pref, -node.length
 
 
 def weighted_length_priority(weight: float) -> Priority:
@@ -267,7 +268,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                reopen: bool = True, use_heuristic: bool = True,
                incumbent: tuple | None = None,
                progress: Callable[[int, int], None] | None = None,
-               rank: str = "length,changes",
+               rank: str = "length,changes", heuristic: Callable | None = None,
                _budget: _Budget | None = None) -> SearchResult:
     """Best-first search in ``priority`` order; the first goal node popped is returned.
 
@@ -285,6 +286,8 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     with eager evaluation, but most generated nodes (siblings of the path taken) are never
     evaluated.
 
+    ``heuristic`` replaces ``task.heuristic`` (greedy search may use a cheaper estimate).
+
     ``rank`` (:data:`RANKS`) says which costs a state reached again must beat to be re-queued
     and whether nodes carry their step keys; ``priority`` should be one of that ranking's
     (:data:`PRIORITIES`). ``incumbent`` is then ``(actions, changes, keys)`` or ``(actions,)``.
@@ -294,7 +297,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     # helpful actions (optional): ``task.preference(state)`` -> key -> 0 (try first) or 1
     preference = getattr(task, "preference", None) if not by_keys else None
     if use_heuristic:
-        heuristic = task.heuristic
+        heuristic = heuristic or task.heuristic
     else:
         def heuristic(state: Any) -> tuple[int, int]:
             return (0, 0) if task.is_goal(state) else (1, 0)
@@ -308,6 +311,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     depth_cut = False
     max_depth = limits.max_depth if limits.max_depth is not None else 1 << 62
     lazy = priority in _LAZY_ORDERS and use_heuristic
+    drop = 0 if priority is greedy_length_priority else 1
 
     def pruned(node: Node) -> bool:  # no better than the incumbent plan (anytime)
         if by_keys:
@@ -361,9 +365,10 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                         continue
                 elif (old.length, old.changed) <= (length, node.changed + step_changed):
                     continue
-            if lazy:
+            if lazy:  # A*: the parent's bound less the step (pathmax); greedy: the parent's
                 child = Node(nxt, node, key, step_changed, payload,
-                             (node.h[0] - 1, node.h[1] - step_changed), evaluated=False)
+                             (node.h[0] - drop, node.h[1] - drop * step_changed),
+                             evaluated=False)
             else:
                 hn = heuristic(nxt)
                 if hn is None:  # the heuristic proved the goal unreachable from nxt
@@ -415,7 +420,8 @@ ALL_PLANS_DEPTH = 10  # the plan length :func:`all_plans` enumerates to without 
 def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float] = WEIGHTS, *,
             on_plan: Callable[[SearchResult], None] | None = None,
             progress: Callable[[int, int], None] | None = None,
-            rank: str = "length,changes", first: Priority | None = None) -> SearchResult:
+            rank: str = "length,changes", first: Priority | None = None,
+            first_heuristic: Callable | None = None) -> SearchResult:
     """Weighted A* with a falling weight (restarting), each round pruned by the best plan so
     far; the last weight is 1 (A*), so a round that finishes proves the plan optimal.
 
@@ -423,7 +429,7 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
     proven lower bound on its length), or the proven optimum. ``on_plan`` is called with
     every improving plan (for printing the first plan fast). ``first``: the priority of an
     extra first round without reopening (greedy best-first), for a first plan at once on
-    large problems.
+    large problems, with ``first_heuristic`` in place of the task's where given.
     """
     prios = PRIORITIES[rank]
     budget = _Budget(limits)
@@ -439,7 +445,8 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
     for prio, reopen in rounds:
         is_astar = prio is prios.astar
         res = best_first(task, limits, prio, incumbent=incumbent, progress=progress,
-                         rank=rank, reopen=reopen, _budget=budget)
+                         rank=rank, reopen=reopen, _budget=budget,
+                         heuristic=None if reopen else first_heuristic)
         if res.status is Status.SOLVED:
             cost = _cost(res.path, rank)
             if incumbent is None or cost < incumbent:

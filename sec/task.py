@@ -135,6 +135,12 @@ class RelationStage:
         return [lit for lit in self.literals
                 if self.literal_holds(lit[0], lit[1], state, an, supports) != lit[2]]
 
+    def all_hold(self, state: State, an: Analysis, supports: int) -> bool:
+        """Do all literals hold in ``state``? (stops at the first that does not)"""
+        holds = self.literal_holds
+        return all(holds(name, objs, state, an, supports) == positive
+                   for name, objs, positive in self.literals)
+
     def truths(self, state: State, an: Analysis,
                supports: int) -> list[tuple[str, tuple[int, ...], bool, bool]]:
         """Every literal with whether it holds in ``state``: ``(name, objects, positive,
@@ -253,7 +259,7 @@ class PlanningTask:
         are passed at once; past the last stage the plan has ended."""
         stages = self.stages
         while k < len(stages) and isinstance(stages[k], RelationStage) and \
-                not stages[k].unmet(state, self.analysis(state), self.world.supports):
+                stages[k].all_hold(state, self.analysis(state), self.world.supports):
             k += 1
         return Final(state) if k == len(stages) else (k, state)
 
@@ -505,15 +511,17 @@ class PlanningTask:
     def preference(self, state: Any):
         """Helpful actions: a function of a step key, lower for the steps to try first - 0 a
         step of an object the relational bound counts a move of
-        (:func:`~secplan.sec.heuristic.relation_bound`) onto its goal destination, 1 onto a
-        support, 2 elsewhere, 3 a step of any other object; ``None`` where the bound named no
-        objects (target stages). Only the order among equally good nodes depends on it."""
+        (:func:`~secplan.sec.heuristic.relation_bound`) onto its goal destination when that
+        need not move itself, 1 onto a support, 2 elsewhere, 3 a step of any other object;
+        ``None`` where the bound named no objects (target stages). Only the order among
+        equally good nodes depends on it ("move what is misplaced, clear before you
+        stack")."""
         if type(state) is Final or self.single:
             return None
         hit = self._helpful.get(state[1])
         if hit is None:
             return None
-        mask, dest = hit
+        mask, dest, must = hit
         supports = self.world.supports
 
         def rank(key: tuple) -> int:
@@ -522,14 +530,19 @@ class PlanningTask:
                 return 3
             if len(key) > 2:
                 other = key[2]
-                if dest.get(main) == other:
+                if dest.get(main) == other and not must >> other & 1:
                     return 0
                 if supports >> other & 1:
                     return 1
             return 2
         return rank
 
-    def heuristic(self, state: Any) -> tuple[int, int] | None:
+    def estimate(self, state: Any) -> tuple[int, int] | None:
+        """A cheaper lower bound for greedy search on large scenes: :meth:`heuristic` without
+        the relational bound's deadlock count (linear in the objects)."""
+        return self.heuristic(state, cheap=True)
+
+    def heuristic(self, state: Any, cheap: bool = False) -> tuple[int, int] | None:
         """Lower bounds (actions, changed relations) still needed, the last step included
         (:mod:`secplan.sec.heuristic`); ``None`` when the goal is out of reach."""
         if type(state) is Final:
@@ -546,11 +559,12 @@ class PlanningTask:
         else:
             explain: dict = {}
             h = relation_bound(self.facts, self.world, inner, an,
-                               stage.truths(inner, an, self.world.supports), explain)
+                               stage.truths(inner, an, self.world.supports), explain, cheap)
             if "helpful" in explain:
                 if len(self._helpful) > 4096:
                     self._helpful.clear()
-                self._helpful[inner] = (explain["helpful"], explain.get("dest", {}))
+                self._helpful[inner] = (explain["helpful"], explain.get("dest", {}),
+                                        explain.get("must", 0))
         if h is None:
             return None
         later = self._later[k]
