@@ -132,21 +132,37 @@ class PlanResult:
 
 
 def changed_pairs(world: World, before: State, after: State) -> list[dict[str, str]]:
-    """Touching relations that differ between two states, by name, e.g. T->N."""
+    """Touching relations that differ between two states, by name, e.g. T->N.
+
+    Only pairs with an object whose contacts or presence changed can differ, so the cost is
+    that of the change, not of all pairs (a plan of 178 steps on 120 objects spent 7 s here).
+    """
     names = world.all_names(after)
     n = len(after.adj)
-    out = []
+    nb = len(before.adj)
 
     def rel(st: State, i: int, j: int) -> str:
         if i >= len(st.adj) or j >= len(st.adj) or st.absent >> i & 1 or st.absent >> j & 1:
             return "A"
         return "T" if st.adj[i] >> j & 1 else "N"
 
+    everything = (1 << n) - 1
+    flipped = (before.absent ^ after.absent) & everything | (everything & ~((1 << nb) - 1))
+    pairs: set[tuple[int, int]] = set()
     for i in range(n):
-        for j in range(i + 1, n):
-            a, b = rel(before, i, j), rel(after, i, j)
-            if a != b and "T" in (a, b):
-                out.append({"objects": f"{names[i]}-{names[j]}", "from": a, "to": b})
+        diff = (before.adj[i] if i < nb else 0) ^ after.adj[i]
+        if flipped >> i & 1:
+            diff = everything & ~(1 << i)
+        while diff:
+            low = diff & -diff
+            j = low.bit_length() - 1
+            diff ^= low
+            pairs.add((i, j) if i < j else (j, i))
+    out = []
+    for i, j in sorted(pairs):
+        a, b = rel(before, i, j), rel(after, i, j)
+        if a != b and "T" in (a, b):
+            out.append({"objects": f"{names[i]}-{names[j]}", "from": a, "to": b})
     return out
 
 

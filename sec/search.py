@@ -175,6 +175,7 @@ def weighted_length_priority(weight: float) -> Priority:
     """Weighted A* on the plan length: ``g + weight * h`` actions."""
     def priority(node: Node) -> tuple:
         return node.length + weight * node.h[0], node.h[0], node.pref, node.changed
+    priority.lazy = True  # type: ignore[attr-defined]  # evaluated when popped, as A*
     return priority
 
 
@@ -310,23 +311,35 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     open_list: list = [(priority(root), 0, root)]
     depth_cut = False
     max_depth = limits.max_depth if limits.max_depth is not None else 1 << 62
-    lazy = priority in _LAZY_ORDERS and use_heuristic
+    lazy = (priority in _LAZY_ORDERS or getattr(priority, "lazy", False)) and use_heuristic
     drop = 0 if priority is greedy_length_priority else 1
 
     def pruned(node: Node) -> bool:  # no better than the incumbent plan (anytime)
         if by_keys:
             return node.f() >= incumbent
         return (node.length + node.h[0],) >= incumbent
+    # greedy search expands a node's helpful steps first (``task.preferred_successors``) and
+    # queues the node again, behind them, to expand the rest only if the search comes back
+    defer = getattr(task, "preferred_successors", None) \
+        if priority is greedy_length_priority and not reopen else None
     while open_list:
-        prio, _, node = heapq.heappop(open_list)
+        entry = heapq.heappop(open_list)
+        prio, node = entry[0], entry[2]
+        rest = len(entry) > 3  # the second visit of a node whose helpful steps came first
         if best.get(node.state) is not node:
             continue  # a better path reached this state after this entry was queued
         if not node.evaluated:
+            if limits.timeout is not None and budget.elapsed() > limits.timeout:
+                # evaluating can take long on a big scene: stop on time here too
+                res = _result(budget, Status.LIMIT, "timeout", open_list, extra=node, rank=rank)
+                if not reopen:
+                    res.bound = None
+                return res
             hn = heuristic(node.state)
             node.evaluated = True
             if hn is None:
                 continue
-            if hn < node.h:
+            if drop and hn < node.h:
                 hn = node.h  # pathmax: the parent's bound less the step still holds
             node.h = hn
             if node.length + hn[0] > max_depth:
@@ -339,7 +352,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 counter += 1
                 heapq.heappush(open_list, (new, counter, node))
                 continue
-        if task.is_goal(node.state):
+        if not rest and task.is_goal(node.state):
             return _result(budget, Status.SOLVED, None, open_list, node=node,
                            optimal=priority in _ADMISSIBLE_ORDERS, rank=rank)
         hit = budget.hit()
@@ -352,7 +365,15 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
         if progress is not None and (budget.expanded & 1023) == 0:
             progress(budget.expanded, budget.generated)
         helpful = preference(node.state) if preference is not None else None
-        for key, step_changed, nxt, payload in task.successors(node.state):
+        steps = None
+        if defer is not None and not rest:
+            steps = defer(node.state)
+            if steps is not None:
+                counter += 1
+                heapq.heappush(open_list, ((node.h[0], 4, -node.length), counter, node, True))
+        if steps is None:
+            steps = task.successors(node.state)
+        for key, step_changed, nxt, payload in steps:
             budget.generated += 1
             old = best.get(nxt)
             if old is not None:

@@ -109,6 +109,7 @@ class RelationStage:
 
     def __init__(self, literals: Sequence[tuple[str, tuple[int, ...], bool]]) -> None:
         self.literals = tuple(literals)
+        self._last_fail = 0  # index of the literal that failed the last all_hold
 
     @staticmethod
     def literal_holds(name: str, objs: tuple[int, ...], state: State, an: Analysis,
@@ -136,10 +137,20 @@ class RelationStage:
                 if self.literal_holds(lit[0], lit[1], state, an, supports) != lit[2]]
 
     def all_hold(self, state: State, an: Analysis, supports: int) -> bool:
-        """Do all literals hold in ``state``? (stops at the first that does not)"""
+        """Do all literals hold in ``state``? It stops at the first that does not, trying
+        first the one that failed last time: the states asked about in a row are mostly
+        siblings, which fail on the same literal."""
         holds = self.literal_holds
-        return all(holds(name, objs, state, an, supports) == positive
-                   for name, objs, positive in self.literals)
+        lits = self.literals
+        k = self._last_fail
+        name, objs, positive = lits[k]
+        if holds(name, objs, state, an, supports) != positive:
+            return False
+        for i, (name, objs, positive) in enumerate(lits):
+            if i != k and holds(name, objs, state, an, supports) != positive:
+                self._last_fail = i
+                return False
+        return True
 
     def truths(self, state: State, an: Analysis,
                supports: int) -> list[tuple[str, tuple[int, ...], bool, bool]]:
@@ -295,11 +306,36 @@ class PlanningTask:
         for key, changed, nxt, info in self.steps(inner):
             yield key, changed, self._enter(k, nxt), info
 
-    def steps(self, state: State) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+    def preferred_successors(self, state: Any) -> Iterator[tuple[tuple, int, Any, StepInfo]] | None:
+        """The helpful part of :meth:`successors` in a relation stage (``None`` elsewhere, or
+        before the stage's bound was computed for ``state``): steps whose main is an object
+        that must move and whose other arguments are supports or goal destinations that stay
+        put. Greedy search expands these first and the rest only if it comes back
+        (:func:`~secplan.sec.search.best_first`); they cost a fraction of all steps on a large
+        table."""
+        if type(state) is Final or self.single:
+            return None
+        k, inner = state
+        hit = self._helpful.get(inner)
+        if hit is None or not isinstance(self.stages[k], RelationStage):
+            return None
+        _mask, dest, must = hit
+        if not must:
+            return None
+        others = self.world.supports
+        for v, d in dest.items():
+            if must >> v & 1 and not must >> d & 1:
+                others |= 1 << d
+        return ((key, changed, self._enter(k, nxt), info)
+                for key, changed, nxt, info in self.steps(inner, must, others))
+
+    def steps(self, state: State, mains_in: int = -1,
+              others_in: int = -1) -> Iterator[tuple[tuple, int, State, StepInfo]]:
         """Every afforded intermediate action in ``state``: ``(key, changed, next, info)``.
 
         Order: actions by number, main by index, then the other arguments by index in role
-        order. Actions with a :class:`~secplan.sec.engine.Pivot` are expanded by the batched
+        order. ``mains_in`` / ``others_in`` (bitmasks) keep only steps whose main / other
+        arguments lie in them. Actions with a :class:`~secplan.sec.engine.Pivot` are expanded by the batched
         fast path (docs/engine-speed.md); it gives the same steps as
         :func:`~secplan.sec.engine.successor` (``tests/sec/test_successors.py``).
         """
@@ -335,11 +371,12 @@ class PlanningTask:
             holding |= 1 << holder
         for (action, comp, main_mask, others), pivot, ruled, needs_contents in zip(
                 self._plan_actions, self._pivots, self._ruled, self._needs_contents):
-            mains = list(bits((movable & holding if needs_contents else movable)
+            mains = list(bits((movable & holding if needs_contents else movable) & mains_in
                               & ~forbidden(main_mask)))
             if not mains:
                 continue
-            pools = [list(bits((present if support_ok else movable) & ~forbidden(allowed)))
+            pools = [list(bits((present if support_ok else movable) & ~forbidden(allowed)
+                               & others_in))
                      for _role, allowed, support_ok in others]
             if pivot is None or not fast_state:
                 for main in mains:
