@@ -188,7 +188,7 @@ def _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, suppor
 
 
 F, L = 0, 1  # an object's first and last move
-CYCLE_TRIES = 3  # cycles compared before the shortest of them is counted
+CYCLE_TRIES = 32  # cycles compared before the best of them is counted
 
 
 def _precedences(over: list[int], must: int, dest: dict[int, int], ambiguous: int,
@@ -228,20 +228,34 @@ def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
     An object moved once has one move for both its first and last; one moved twice has a first
     move before its last. A cycle of precedences is contradictory; making ``v`` move twice
     breaks it only where the cycle enters ``v``'s last move and leaves from its first (a
-    *breakable* object). Greedily: find a shortest cycle with a breakable object, count one,
-    let every breakable object on it move twice, repeat. The count is a lower bound: the
+    *breakable* object). Greedily: find a cycle with as few breakable objects as possible (one:
+    that object's extra move is forced), count one, let every breakable object on it move
+    twice, repeat. The count is a lower bound: the
     optimal set of extra moves must hold a breakable object of each cycle found that is not
     among those split before it (splitting more objects never adds a cycle), and these are
     distinct, since each is split as the cycle is counted.
     """
+    key = (tuple(edges), must, twice, n)
+    hit = _DEADLOCKS.get(key)
+    if hit is not None:
+        return hit
     split = twice
     count = 0
     while True:
         cyc = _breakable_cycle(edges, must & ~split, split, n)
         if cyc is None:
-            return count
+            break
         count += 1
         split |= cyc
+    if len(_DEADLOCKS) > 100_000:
+        _DEADLOCKS.clear()
+    _DEADLOCKS[key] = count
+    return count
+
+
+#: deadlocks() results by its arguments: sibling states whose moved object is not in M have
+#: the same precedences, so their count is looked up, not recomputed
+_DEADLOCKS: dict[tuple, int] = {}
 
 
 def _breakable_cycle(edges, single: int, split: int, n: int) -> int | None:
@@ -263,29 +277,38 @@ def _breakable_cycle(edges, single: int, split: int, n: int) -> int | None:
         if x in succ or x + n in succ:
             succ[x] = succ.get(x, 0) | 1 << (x + n)  # a first move before the last
     comp = _components(succ)
-    best: list[int] | None = None
+
+    def breakable(cycle: list[int]) -> int:
+        out = 0
+        k = len(cycle)
+        for i, x in enumerate(cycle):  # the cycle backwards: cycle[i + 1] -> cycle[i]
+            if x < n and single >> x & 1:
+                prev, nxt = cycle[(i + 1) % k], cycle[i - 1]
+                if in_last.get(x, 0) >> prev & 1 and out_first.get(x, 0) >> nxt & 1:
+                    out |= 1 << x
+        return out
+
+    # prefer a cycle with one breakable object (its extra move is forced, none is wasted),
+    # then fewer breakable objects, then a shorter cycle
+    best: tuple[int, int, int] | None = None
     found = 0
     for s in bits(single):
         start, goal = out_first.get(s, 0) & ~(1 << s), in_last.get(s, 0)
         mine = comp.get(s, 0)
         if not start & mine or not goal & mine:
             continue  # no cycle through s: it lies in no strongly connected component
-        path = _path(succ, start & mine, goal & mine, ~mine | 1 << s, best)
-        if path is not None:
-            best = path + [s]
-            found += 1
-            if len(best) <= 2 or found >= CYCLE_TRIES:
-                break  # a short one, or enough tries: any cycle keeps the count a bound
-    if best is None:
-        return None
-    out = 0
-    k = len(best)
-    for i, x in enumerate(best):  # best is the cycle backwards: best[i + 1] -> best[i]
-        if x < n and single >> x & 1:
-            prev, nxt = best[(i + 1) % k], best[i - 1]
-            if in_last.get(x, 0) >> prev & 1 and out_first.get(x, 0) >> nxt & 1:
-                out |= 1 << x
-    return out
+        path = _path(succ, start & mine, goal & mine, ~mine | 1 << s, None)
+        if path is None:
+            continue
+        cycle = path + [s]
+        mask = breakable(cycle)
+        score = (mask.bit_count(), len(cycle), mask)
+        if best is None or score < best:
+            best = score
+        found += 1
+        if best[0] == 1 or found >= CYCLE_TRIES:
+            break
+    return None if best is None else best[2]
 
 
 def _components(succ: dict[int, int]) -> dict[int, int]:
