@@ -55,6 +55,19 @@ _non_negative = _number(float, lambda v: 0 <= v < float("inf"), "a non-negative 
 _positive_int = _number(int, lambda v: v >= 1, "at least 1")
 
 
+def _cloud_files(folder: Path) -> list[Path]:
+    """The files of a ``perceive`` source folder (or folder of scene folders) it reads."""
+    keep = (".ply", ".pcd", ".npy", ".npz")
+    out = []
+    for f in sorted(folder.iterdir()):
+        if f.is_dir():
+            out += [g for g in sorted(f.iterdir()) if g.suffix.lower() in keep
+                    or g.name == "supports.txt"]
+        elif f.suffix.lower() in keep or f.name == "supports.txt":
+            out.append(f)
+    return out
+
+
 def register(subparsers, common) -> None:
     """Add ``geometry directions``, ``geometry synth`` and ``perceive``."""
     g = subparsers.add_parser(
@@ -92,7 +105,11 @@ def register(subparsers, common) -> None:
         "Xtion-like noise, and write one cloud per object plus truth.yaml (exact relations).",
         epilog=SYNTH_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    s.add_argument("out", metavar="DIR", help="folder to write (created if missing)")
+    from secplan.outputs import add_output, reads
+
+    add_output(s, "out", kind="dir", metavar="DIR",
+               help="folder to write (created if missing; a folder that holds files only "
+               "with --force)")
     s.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     s.add_argument("--groups", default=None,
                    help="comma-separated templates (single, plate, knife_on_board, holder, tower, "
@@ -108,10 +125,12 @@ def register(subparsers, common) -> None:
         "and write a scene file the planner reads (YAML, with Enriched-SEC pose vectors).",
         epilog=PERCEIVE_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("source", metavar="DIR", help="folder of NAME.ply/.pcd/.npy clouds, or a labelled "
-                   ".npz; or a folder of such scene folders (then -o is an output folder)")
-    p.add_argument("-o", "--output", metavar="FILE", help="write the scene here (default: stdout); "
-                   "for a folder of scenes, the folder for NAME.yaml files")
+    reads(p.add_argument("source", metavar="DIR", help="folder of NAME.ply/.pcd/.npy clouds, or a "
+                         "labelled .npz; or a folder of such scene folders (then -o is an "
+                         "output folder)"), _cloud_files)
+    add_output(p, "-o", "--output", kind="claimed", metavar="FILE",
+               help="write the scene here (default: stdout); "
+               "for a folder of scenes, the folder for NAME.yaml files")
     p.add_argument("--radius", type=_positive, default=0.10, metavar="M",
                    help="neighbourhood radius for pose vectors (default 0.10 m)")
     p.add_argument("--voxel", type=_non_negative, default=0.003, metavar="M",
@@ -274,6 +293,9 @@ def _perceive_folders(args, folders: list[Path]) -> int:
     if not args.output:
         raise InputError("-o: a folder of scene folders needs an output folder (-o OUT)")
     results = batch_results(args)
+    from secplan.outputs import claim
+
+    claim("-o", [Path(args.output) / f"{f.name}.yaml" for f in folders])
     prepare_dir(args.output)
     tasks = [Task(f.name, perceive_task, (str(f), str(Path(args.output) / f"{f.name}.yaml"),
                                           args.radius, args.voxel, args.method)) for f in folders]
@@ -291,6 +313,9 @@ def _cmd_perceive(args) -> int:
     if folders:
         return _perceive_folders(args, folders)
     if args.output:
+        from secplan.outputs import claim
+
+        claim("-o", [args.output])  # never onto an input cloud, never over a file without --force
         check_writable(args.output)  # a bad -o FILE fails before the clouds are read
     result = _with_progress(lambda cb: perceive_directory(
         args.source, radius=args.radius, voxel=args.voxel, method=args.method, progress=cb))

@@ -12,6 +12,7 @@ import sys
 from pathlib import Path
 
 from secplan.errors import InputError
+from secplan.outputs import add_output
 
 EXPORT_EXAMPLES = """\
 examples:
@@ -98,7 +99,8 @@ def register(subparsers, common) -> None:
                    "(default: the scene's goal)")
     _knowledge_arg(e)
     e.add_argument("--domain-only", action="store_true", help="write domain.pddl only (every target)")
-    e.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder")
+    add_output(e, "-o", "--out", kind="dir", files=_export_files, required=True, metavar="DIR",
+               help="output folder: domain.pddl and problem.pddl")
     e.set_defaults(func=_export)
     p.set_defaults(func=lambda a: (p.print_help(), 2)[1])
 
@@ -136,7 +138,7 @@ def register(subparsers, common) -> None:
 
     add_options(c)
     c.add_argument("--timeout", type=float, default=120.0, help="seconds per planner and problem")
-    c.add_argument("--repro", metavar="DIR", default="crosscheck-repro",
+    add_output(c, "--repro", kind="dir", metavar="DIR", default="crosscheck-repro",
                    help="where reproductions of disagreements go (default: %(default)s)")
     c.add_argument("--json", action="store_true", help="print the results as JSON")
     c.set_defaults(func=_crosscheck)
@@ -148,7 +150,7 @@ def register(subparsers, common) -> None:
                               epilog=REPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("results", metavar="RESULTS.jsonl",
                    help="a results file written by 'crosscheck --results' (or --resume)")
-    r.add_argument("--html", metavar="FILE", help="also write an HTML page with plots (time per "
+    add_output(r, "--html", metavar="FILE", help="also write an HTML page with plots (time per "
                    "object count, agreement matrix)")
     r.add_argument("--json", action="store_true", help="print the problems' records as JSON")
     r.set_defaults(func=_report)
@@ -173,13 +175,20 @@ def register(subparsers, common) -> None:
     g.add_argument("--objects", metavar="LOW-HIGH",
                    help="object counts, e.g. 10-40 or 12 (default: 3-16, or 3-MAX with "
                    "--max-objects); clipped to each family's limits")
-    g.add_argument("-o", "--out", required=True, metavar="DIR",
-                   help="folder to write the scenes and suite.yaml to (created if missing)")
+    add_output(g, "-o", "--out", kind="dir", required=True, metavar="DIR",
+               help="folder to write the scenes and suite.yaml to (created if missing; a "
+               "folder that holds files only with --force)")
     from secplan.scaleout import add_options
 
     add_options(g, default="none", results=False)
     g.set_defaults(func=_suite_generate)
     s.set_defaults(func=lambda a: (s.print_help(), 2)[1])
+
+
+def _export_files(args, out: str) -> list[str]:
+    """The files ``pddl export -o DIR`` writes."""
+    names = ["domain.pddl"] if args.domain_only else ["domain.pddl", "problem.pddl"]
+    return [str(Path(out) / n) for n in names]
 
 
 def _driver_text() -> str:

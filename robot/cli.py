@@ -59,7 +59,11 @@ def register(subparsers, common) -> None:
                    default="fast-downward", help="with --layer symbolic (default fast-downward)")
     p.add_argument("--inject", metavar="FAULT", default=None,
                    help="miss-cut-piece, drop:OBJECT, push:OBJECT or unreachable:OBJECT")
-    p.add_argument("--record", metavar="DIR", help="write per-step images, observed SECs, plans and a log")
+    from secplan.outputs import add_output
+
+    add_output(p, "--record", kind="dir", metavar="DIR",
+               help="write per-step images, observed SECs, plans and a log (a folder that "
+               "holds files only with --force)")
     p.add_argument("--max-replans", type=int, default=4, metavar="N",
                    help="stop after N replans (default 4)")
     p.add_argument("--json", action="store_true", help="machine-readable result")

@@ -3,6 +3,9 @@
 Data is written to a temporary file in the target's folder and moved into place with
 ``os.replace``, which is atomic on POSIX and Windows for paths on one file system.
 
+The output rule (no output onto an input, no existing file replaced without ``--force``:
+:mod:`secplan.outputs`) is checked here too, for every file at the moment it is written.
+
 Every output path of every command goes through :func:`atomic_open` (or
 :func:`prepare_dir` for output folders), so one mechanism turns the ways a path cannot be
 written (no permission, read-only or pseudo file system, a parent that is a file, a target
@@ -93,6 +96,9 @@ def _temp_beside(path: str | os.PathLike[str]) -> tuple[Path, str, list[Path], i
     where = str(path)
     if target.is_dir():
         raise InputError("cannot write: is a folder, expected a file name", where=where)
+    from secplan.outputs import check_write
+
+    check_write(target)  # never onto an input, never over a file without --force
     made = _make_parents(target.parent, where)
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)

@@ -101,8 +101,11 @@ def add_options(parser: argparse.ArgumentParser, *, default: str = "local",
     parser.add_argument("--jobs", "-j", type=int, default=None, metavar="N",
                         help="worker processes of --scheduler local (default: one per core)")
     if results:
-        parser.add_argument("--results", metavar="FILE.jsonl",
-                            help="append one JSON line per finished task to FILE as it finishes")
+        from secplan.outputs import add_output
+
+        add_output(parser, "--results", kind="append", exclude=("resume",),
+                   metavar="FILE.jsonl",
+                   help="append one JSON line per finished task to FILE as it finishes")
         parser.add_argument("--resume", metavar="FILE.jsonl",
                             help="skip the tasks already done in FILE (a --results file of an "
                             "interrupted run) and append the rest to it")
@@ -189,7 +192,10 @@ class ResultsWriter:
     """
 
     def __init__(self, path: str | os.PathLike[str]) -> None:
+        from secplan.outputs import check_write
+
         self.path = Path(path)
+        check_write(self.path, append=True)  # never appended to an input of the command
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._fh = open(self.path, "a+b")
         self._fh.seek(0, os.SEEK_END)

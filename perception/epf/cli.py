@@ -46,7 +46,10 @@ def register(subparsers, common) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("input", metavar="IN", help="file or folder to filter")
-    p.add_argument("-o", "--output", metavar="OUT", help="output file (or folder)")
+    from secplan.outputs import add_output
+
+    add_output(p, "-o", "--output", kind="claimed", override="overwrite_input", metavar="OUT",
+               help="output file (or folder)")
     p.add_argument(
         "--window",
         default="10",
@@ -150,6 +153,9 @@ def run(args: argparse.Namespace) -> int:
     for src, dst in jobs:
         if _same_file(src, dst) and not args.overwrite_input:
             raise InputError(f"-o: {dst} is the input itself; pass --overwrite-input to replace it")
+    from secplan.outputs import claim
+
+    claim("-o", [dst for _, dst in jobs], override=args.overwrite_input)
     from secplan.atomic import check_writable
 
     checked: set[Path] = set()

@@ -38,7 +38,9 @@ def register(subparsers, common) -> None:
 
     r = sub.add_parser("render", help="render a synthetic data set with ground truth", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("--scenario", required=True, help="urban, indoor, line, liftoff, square, square_fixed, circle, circle_fixed")
-    r.add_argument("-o", "--output", required=True, metavar="DIR", help="folder to write (images/, groundtruth.txt, imu.txt, times.txt, camera.yaml)")
+    from secplan.outputs import add_output, reads
+
+    add_output(r, "-o", "--output", kind="dir", files=_render_files, required=True, metavar="DIR", help="folder to write (images/, groundtruth.txt, imu.txt, times.txt, camera.yaml)")
     r.add_argument("--frames", type=int, default=None, help="render only the first N frames")
     r.add_argument("--noise", type=float, default=0.0, metavar="SIGMA", help="Gaussian image noise (grey levels)")
     r.add_argument("--salt-pepper", type=float, default=0.0, metavar="FRAC", help="fraction of pixels set to 0 or 255")
@@ -48,12 +50,15 @@ def register(subparsers, common) -> None:
     r.set_defaults(func=_render)
 
     u = sub.add_parser("run", help="run EVO (+ IMU EKF) on a data set, write a TUM trajectory", epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    u.add_argument("dataset", metavar="DIR", nargs="+", help="a data set folder; several: one "
-                   "task each on the scale-out layer (docs/scale-out.md)")
-    u.add_argument("-o", "--output", required=True, metavar="TRAJ", help="TUM trajectory file to "
-                   "write; with several DIRs a folder for NAME.txt files")
+    reads(u.add_argument("dataset", metavar="DIR", nargs="+", help="a data set folder; several: one "
+                         "task each on the scale-out layer (docs/scale-out.md)"), _dataset_files)
+    add_output(u, "-o", "--output", kind="dir", files=_per_dataset(".txt"), required=True,
+               metavar="TRAJ", help="TUM trajectory file to "
+               "write; with several DIRs a folder for NAME.txt files")
     u.add_argument("--no-imu", action="store_true", help="vision only (constant-velocity prediction)")
-    u.add_argument("--cloud", metavar="PLY", help="also write the triangulated point cloud")
+    add_output(u, "--cloud", kind="dir", files=_per_dataset(".ply"), metavar="PLY",
+               help="also write the triangulated point cloud (with several DIRs a folder for "
+               "NAME.ply files)")
     u.add_argument("--epf", action="store_true", help="denoise every frame with the EPF first (needs the epf plugin)")
     u.add_argument("--pixel-sigma", type=float, default=None, metavar="PX", help="tracking noise the odometry assumes (default 0.4 px, chosen on urban tuning worlds; docs/evo.md)")
     u.add_argument("--derotate", action="store_true", help="turn the previous image with the predicted turn before tracking (docs/evo.md)")
@@ -73,6 +78,37 @@ def register(subparsers, common) -> None:
     e.add_argument("--align", action="store_true", help="SE(3)-align before the APE (default: none, as in the thesis)")
     e.add_argument("--json", action="store_true", help="print JSON with ape_rmse, rpe_rmse, final_displacement, path_length (m)")
     e.set_defaults(func=_eval)
+
+
+DATASET_FILES = ("camera.yaml", "times.txt", "imu.txt", "groundtruth.txt")
+
+
+def _dataset_files(folder):
+    """The files of a data set folder that ``evo run`` reads (the output rule's inputs)."""
+    files = [folder / n for n in DATASET_FILES]
+    images = folder / "images"
+    if images.is_dir():
+        files += sorted(images.iterdir())
+    return files
+
+
+def _render_files(args, out: str) -> list[str]:
+    """What ``evo render -o DIR`` writes: its four tables and the images already there."""
+    from pathlib import Path
+
+    return [str(p) for p in _dataset_files(Path(out))]
+
+
+def _per_dataset(suffix: str):
+    """``evo run -o``/``--cloud``: the file itself, or FOLDER/NAME.SUFFIX per data set."""
+    def files(args, out: str) -> list[str]:
+        from pathlib import Path
+
+        if len(args.dataset) == 1:
+            return [out]
+        return [str(Path(out) / f"{Path(d).name}{suffix}") for d in args.dataset]
+
+    return files
 
 
 def _render(args) -> int:

@@ -164,8 +164,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if func is None:
         parser.print_help()
         return 2
+    from secplan.outputs import session
+
     try:
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), session(parser, args):
             warnings.simplefilter("default", DeprecationWarning)
             warnings.showwarning = _show_warning
             return int(func(args) or 0)

@@ -12,6 +12,7 @@ from secplan.cli.common import (
     ontology_from,
 )
 from secplan.errors import InputError
+from secplan.outputs import add_output
 from secplan.sec.planner import RANK_HELP, SEARCH_HELP, SEARCHES
 from secplan.sec.search import ALL_PLANS_DEPTH, DEFAULT_LIMITS, RANKS
 
@@ -98,7 +99,7 @@ def register(sub, common) -> None:
     p.add_argument("--max-solutions", type=int, default=50, metavar="N",
                    help="with --all: stop after N plans (default 50)")
     p.add_argument("--json", action="store_true", help="machine-readable result")
-    p.add_argument("--render", metavar="FILE", help="draw the plan as a storyboard (.svg or .png)")
+    add_output(p, "--render", metavar="FILE", help="draw the plan as a storyboard (.svg or .png)")
     p.add_argument("--quiet", "-q", action="store_true", help="no progress display")
     p.set_defaults(func=run)
 

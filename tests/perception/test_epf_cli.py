@@ -296,7 +296,7 @@ def test_tau_auto_picks_tau_from_the_noise_and_does_its_work(very_noisy_png, tmp
     assert report["changed_fraction"] > 0.5
     np.testing.assert_array_equal(cv2.imread(str(out)),
                                   denoise(img, 10, report["tau"], channel_axis=-1))
-    assert main(["epf", str(path), "-o", str(out), "--tau", "auto"]) == 0
+    assert main(["epf", str(path), "-o", str(out), "--tau", "auto", "--force"]) == 0
     line = capsys.readouterr().out
     assert f"tau auto {report['tau']:.3g}" in line and "% of the samples changed" in line
 
@@ -305,7 +305,7 @@ def test_the_reading_option_selects_the_weight(noisy_png, tmp_path):
     path, img = noisy_png
     for reading in ("literal", "centre", "delta-m"):
         out = tmp_path / f"{reading}.png"
-        assert main(["epf", str(path), "-o", str(out), "--tau", "30", "--reading", reading]) == 0
+        assert main(["epf", str(path), "-o", str(out), "--tau", "30", "--reading", reading, "--force"]) == 0
         np.testing.assert_array_equal(
             cv2.imread(str(out)), denoise(img, 10, 30.0, channel_axis=-1, reading=reading))
 
