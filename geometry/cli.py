@@ -31,8 +31,8 @@ examples:
   secplan geometry synth demo --seed 3 && secplan perceive demo -o demo/scene.yaml
   secplan perceive clouds/                 # NAME.ply / NAME.pcd per object, optional supports.txt
   secplan perceive scene.npz --radius 0.12 # one labelled cloud (points, labels[, names])
-  secplan perceive scenes/ -o perceived/ --jobs 2 --results perceive.jsonl
-                                           # every sub-folder a scene: perceived/NAME.yaml
+  secplan perceive scenes/ -o perceived/ --jobs 2 --results perceive.jsonl  # perceived/NAME.yaml
+  secplan perceive clouds/ -o scene.yaml --force   # replace a scene.yaml written before
 """
 
 

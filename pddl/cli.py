@@ -22,6 +22,9 @@ examples:
   secplan pddl export examples/cut_cucumber.yaml -o out/ \\
       --goal "cut(cucumber, knife); put_on_top(cucumber_piece1, cutting_board)"
   secplan pddl export --domain-only -o out/
+  secplan pddl export examples/board_onto_plate.yaml -o out/ --force   # replace an earlier export
+
+Then, with Fast Downward:
   python DRIVER out/domain.pddl out/problem.pddl --search "astar(blind())"
 
 Fast Downward is not on PATH: the 'pddl' extra (pip install 'secplan[pddl]') installs it

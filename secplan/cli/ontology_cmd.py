@@ -64,7 +64,8 @@ def register(sub, common) -> None:
     table.add_argument("--markdown", action="store_true", help="markdown instead of text")
     table.set_defaults(func=_table)
 
-    lst = osub.add_parser("list", parents=[common], help="all actions, one per line")
+    lst = osub.add_parser("list", parents=[common], help="all actions, one per line",
+                          epilog=EXAMPLES, formatter_class=formatter())
     lst.add_argument("--json", action="store_true", help="the list as JSON")
     lst.set_defaults(func=_list)
 

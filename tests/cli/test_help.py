@@ -110,3 +110,44 @@ def test_ontology_diff_and_schema_help(capsys):
     assert "FIELD: OLD -> NEW" in text and "--json" in text
     text = _help(capsys, "ontology", "schema")
     assert "yaml-language-server" in text and "{actions,scene,knowledge}" in text
+
+
+def _examples(text: str) -> list[str]:
+    """The example lines of a help text: the indented lines under ``examples:`` (or
+    ``example:``) up to the first blank line; a line ending in ``\\`` continues."""
+    out: list[str] = []
+    on = cont = False
+    for line in text.splitlines():
+        if line.strip() in ("examples:", "example:"):
+            on = True
+            continue
+        if not on:
+            continue
+        if not line.strip() or not line.startswith(" "):
+            break
+        if not cont:
+            out.append(line.strip())
+        cont = line.rstrip().endswith("\\")
+    return out
+
+
+@pytest.mark.parametrize("cmd", sorted(LEAVES))
+def test_every_command_has_examples_that_are_secplan_commands(cmd):
+    """Every sub-command (enumerated from the parser, plugins included) shows a non-empty
+    examples section, and each example is a ``secplan`` command line."""
+    lines = _examples(LEAVES[cmd].format_help())
+    assert lines, f"{cmd}: no examples in --help"
+    assert [ln for ln in lines if ln.split()[0] != "secplan"] == [], cmd
+
+
+def test_every_writing_command_documents_force():
+    """The output rule's ``--force`` is offered, with its help, by every command that
+    writes (docs/reliability.md, "Outputs")."""
+    from secplan.outputs import FORCE_HELP, output_actions
+
+    writing = [cmd for cmd, p in LEAVES.items() if output_actions(p)]
+    assert {"plan", "pddl export", "report", "suite generate", "epf", "evo run",
+            "perceive", "run", "geometry synth", "crosscheck", "evo render"} <= set(writing)
+    for cmd in writing:
+        force = [a for a in LEAVES[cmd]._actions if "--force" in a.option_strings]
+        assert len(force) == 1 and force[0].help == FORCE_HELP, cmd
