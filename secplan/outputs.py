@@ -181,6 +181,8 @@ class Session:
         real = os.path.realpath(path)
         if real in self.allowed:
             return
+        if os.path.isdir(path):
+            raise InputError("cannot write: is a folder, expected a file name", where=str(path))
         if not override:
             hit = self.input_at(path)
             if hit is not None and hit[0] not in exclude:
@@ -197,10 +199,20 @@ class Session:
                                  where=where or None)
         self.allowed.add(real)
 
+    def check_folder_path(self, where: str, folder: str | os.PathLike[str]) -> None:
+        """A folder output whose files are known: it must not be a file (an input least)."""
+        if os.path.lexists(folder) and not os.path.isdir(folder):
+            hit = self.input_at(folder)
+            if hit is not None:
+                raise InputError(f"{folder} is the input {hit[0]} {hit[1]}; an output never "
+                                 "replaces an input: write it elsewhere", where=where)
+            raise InputError("cannot write: exists and is not a folder", where=str(folder))
+
     def check_folder(self, where: str, folder: str | os.PathLike[str]) -> None:
         """A folder output whose files are not known in advance: no input below it, and
         without ``--force`` no file in it already."""
         real = os.path.realpath(folder)
+        self.check_folder_path(where, folder)
         for rpath, (label, shown) in self.by_path.items():
             if rpath == real:
                 raise InputError(f"{folder} is the input {label} {shown}; an output never "
@@ -293,7 +305,10 @@ def begin(parser: argparse.ArgumentParser, args: argparse.Namespace) -> Session:
         elif spec.kind == "append":
             s.check(where, value, append=True, exclude=exclude)
         elif spec.files is not None:
-            for f in spec.files(args, value):
+            files = spec.files(args, value)
+            if files != [value]:  # a folder of files (evo run -o with one DIR: the file)
+                s.check_folder_path(where, value)
+            for f in files:
                 s.check(where, f, override=override)
         else:
             s.check_folder(where, value)
