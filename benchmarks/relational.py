@@ -52,42 +52,42 @@ def pct(values: list[float], q: float) -> float:
     return s[min(len(s) - 1, max(0, round(q * (len(s) - 1))))]
 
 
-def blocks_rows(sizes, timeout: float, onto, show: bool) -> list[dict]:
-    rows = []
-    total = sum(k for _, k in sizes)
-    with counter("random blocks (A*)", total, enabled=show) as bar:
+def random_blocks(sizes, label: str, show: bool):
+    """``(blocks, seed, scene dict, goal)`` for every problem of ``sizes`` (``(blocks,
+    problems)`` pairs), with a progress bar: the same problems for every table."""
+    with counter(label, sum(k for _, k in sizes), enabled=show) as bar:
         for n, k in sizes:
             for seed in range(k):
                 data, goal = random_problem(random.Random(10_000 * n + seed), n, clutter=n // 5)
-                s = scene_from_dict(data)
-                t = time.perf_counter()
-                r = plan(s, goal, onto, rank="length", timeout=timeout)
-                wall = time.perf_counter() - t
-                rows.append({"blocks": n, "objects": len(data["objects"]), "seed": seed,
-                             "status": str(r.status), "optimal": r.optimal, "length": len(r.plan),
-                             "bound": r.bound, "expanded": r.expanded, "generated": r.generated,
-                             "wall_s": round(wall, 4)})
+                yield n, seed, data, goal
                 bar()
+
+
+def blocks_rows(sizes, timeout: float, onto, show: bool) -> list[dict]:
+    rows = []
+    for n, seed, data, goal in random_blocks(sizes, "random blocks (A*)", show):
+        t = time.perf_counter()
+        r = plan(scene_from_dict(data), goal, onto, rank="length", timeout=timeout)
+        wall = time.perf_counter() - t
+        rows.append({"blocks": n, "objects": len(data["objects"]), "seed": seed,
+                     "status": str(r.status), "optimal": r.optimal, "length": len(r.plan),
+                     "bound": r.bound, "expanded": r.expanded, "generated": r.generated,
+                     "wall_s": round(wall, 4)})
     return rows
 
 
 def anytime_rows(sizes, timeout: float, onto, show: bool) -> list[dict]:
     rows = []
-    total = sum(k for _, k in sizes)
-    with counter("random blocks (anytime)", total, enabled=show) as bar:
-        for n, k in sizes:
-            for seed in range(k):
-                data, goal = random_problem(random.Random(10_000 * n + seed), n, clutter=n // 5)
-                s = scene_from_dict(data)
-                r = plan(s, goal, onto, search="anytime", rank="length", timeout=timeout)
-                first = r.improvements[0] if r.improvements else None
-                rows.append({"blocks": n, "objects": len(data["objects"]), "seed": seed,
-                             "status": str(r.status), "optimal": r.optimal,
-                             "first_s": first[0] if first else None,
-                             "first_length": first[1] if first else None,
-                             "length": len(r.plan) if r.solved else None, "bound": r.bound,
-                             "expanded": r.expanded})
-                bar()
+    for n, seed, data, goal in random_blocks(sizes, "random blocks (anytime)", show):
+        r = plan(scene_from_dict(data), goal, onto, search="anytime", rank="length",
+                 timeout=timeout)
+        first = r.improvements[0] if r.improvements else None
+        rows.append({"blocks": n, "objects": len(data["objects"]), "seed": seed,
+                     "status": str(r.status), "optimal": r.optimal,
+                     "first_s": first[0] if first else None,
+                     "first_length": first[1] if first else None,
+                     "length": len(r.plan) if r.solved else None, "bound": r.bound,
+                     "expanded": r.expanded})
     return rows
 
 

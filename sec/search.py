@@ -310,6 +310,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     counter = 0
     open_list: list = [(priority(root), 0, root)]
     depth_cut = False
+    cut_low: int | None = None  # the least plan length through a node the depth limit cut
     max_depth = limits.max_depth if limits.max_depth is not None else 1 << 62
     lazy = (priority in _LAZY_ORDERS or getattr(priority, "lazy", False)) and use_heuristic
     drop = 0 if priority is greedy_length_priority else 1
@@ -344,6 +345,8 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
             node.h = hn
             if node.length + hn[0] > max_depth:
                 depth_cut = True
+                low = node.length + hn[0]
+                cut_low = low if cut_low is None else min(cut_low, low)
                 continue
             if incumbent is not None and pruned(node):
                 continue
@@ -396,6 +399,8 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                     continue
                 if node.length + 1 + hn[0] > max_depth:
                     depth_cut = True
+                    low = node.length + 1 + hn[0]
+                    cut_low = low if cut_low is None else min(cut_low, low)
                     continue
                 child = Node(nxt, node, key, step_changed, payload, hn)
             if helpful is not None:
@@ -407,7 +412,11 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
             counter += 1
             heapq.heappush(open_list, (priority(child), counter, child))
     if depth_cut:
-        return _result(budget, Status.LIMIT, "max-depth", [], rank=rank)
+        res = _result(budget, Status.LIMIT, "max-depth", [], rank=rank)
+        # every plan passes through a node the depth limit cut (with reopening: at its least
+        # cost), so the least of their estimates is a proven bound
+        res.bound = cut_low if reopen else None
+        return res
     return _result(budget, Status.UNSOLVABLE, None, [], rank=rank)
 
 

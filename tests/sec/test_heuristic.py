@@ -251,6 +251,8 @@ def test_every_search_reports_the_depth_limit(example, search):
     r = plan(s, "put_on_top(cutting_board, plate)", ONTO, search=search, max_depth=2)
     assert r.status is Status.LIMIT and r.limit == "max-depth"
     assert r.to_json()["status"] == "limit"
+    if search in ("astar", "bfs"):  # with reopening the cut nodes prove the bound: 3 actions
+        assert r.bound == 3 == len(plan(s, "put_on_top(cutting_board, plate)", ONTO).plan)
 
 
 def test_relational_goal_already_true_is_an_empty_plan(example):
