@@ -661,15 +661,9 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
              if holds != positive]
     if not unmet:
         return 0, 0
-    masks = []
-    for name, objs, positive in unmet:
-        m = literal_mask(facts, state, name, objs, positive)
-        if m is None:
-            return None
-        masks.append(m)
-    if not facts.local:
-        return 1, 0
-    if facts.top_after and facts.clear_landing:
+    if facts.local and facts.top_after and facts.clear_landing:
+        # the bound asks for literal_mask itself, for the literals it does not cover (dead
+        # ends included), so the masks of every literal are not built first
         count = must_move_bound(world, state, an, literals,
                                 lambda name, objs, positive: literal_mask(facts, state, name,
                                                                           objs, positive),
@@ -681,6 +675,14 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
             explain["dest"] = count.dest
             explain["must"] = count.must
         return count.actions, count.actions * facts.c_any
+    masks = []
+    for name, objs, positive in unmet:
+        m = literal_mask(facts, state, name, objs, positive)
+        if m is None:
+            return None
+        masks.append(m)
+    if not facts.local:
+        return 1, 0
     masks.sort(key=int.bit_count)
     used = k = 0
     for m in masks:

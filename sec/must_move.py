@@ -179,9 +179,9 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
 
 def _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports, n) -> int:
     """:func:`deadlocks` over both forms of the precedence graph, the larger count."""
-    tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
     cycles = deadlocks(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
-    if cycles:
+    if cycles:  # the second form can only add where the first found a cycle
+        tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
         cycles = max(cycles, deadlocks(_precedences(tops, must, dest, ambiguous, supports),
                                        must, twice, n))
     return cycles
@@ -357,14 +357,6 @@ def _components(succ: dict[int, int]) -> dict[int, int]:
                     if members & (members - 1):
                         for w in bits(members):
                             out[w] = members
-    return out
-
-
-def must_of(edges) -> int:
-    """Bitmask of the objects the edges mention."""
-    out = 0
-    for u, _ku, v, _kv in edges:
-        out |= 1 << u | 1 << v
     return out
 
 

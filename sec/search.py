@@ -38,6 +38,7 @@ Every search stops at :class:`Limits` (depth, expanded nodes, time) and says whi
 from __future__ import annotations
 
 import heapq
+import os
 import time
 from collections.abc import Callable, Hashable, Iterable, Sequence
 from dataclasses import dataclass, field
@@ -202,7 +203,10 @@ PRIORITIES = {
                          greedy_length_priority, weighted_length_priority),
 }
 _ADMISSIBLE_ORDERS = (astar_priority, bfs_priority, astar_length_priority, bfs_length_priority)
-_LAZY_ORDERS = (astar_priority, astar_length_priority, greedy_length_priority)
+# orders whose nodes are evaluated when popped (lazy): A*'s, and greedy and weighted A* under
+# ``length`` (weighted_length_priority marks its closures the same way)
+for _order in (astar_priority, astar_length_priority, greedy_length_priority):
+    _order.lazy = True  # type: ignore[attr-defined]
 
 
 @dataclass
@@ -258,10 +262,8 @@ def resident_mib() -> float:
 
 
 try:
-    import os as _os
-
-    _PAGE = _os.sysconf("SC_PAGE_SIZE")
-except (AttributeError, ValueError, OSError):  # pragma: no cover - not Linux
+    _PAGE = os.sysconf("SC_PAGE_SIZE")
+except (AttributeError, ValueError, OSError):  # pragma: no cover - not POSIX
     _PAGE = 4096
 
 
@@ -294,7 +296,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     (:data:`PRIORITIES`). ``incumbent`` is then ``(actions, changes, keys)`` or ``(actions,)``.
     """
     budget = _budget or _Budget(limits)
-    by_keys = rank == "length,changes"
+    by_keys = PRIORITIES[rank].keys
     # helpful actions (optional): ``task.preference(state)`` -> key -> 0 (try first) or 1
     preference = getattr(task, "preference", None) if not by_keys else None
     if use_heuristic:
@@ -309,11 +311,16 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     best: dict[Hashable, Node] = {root.state: root}
     counter = 0
     open_list: list = [(priority(root), 0, root)]
-    depth_cut = False
     cut_low: int | None = None  # the least plan length through a node the depth limit cut
     max_depth = limits.max_depth if limits.max_depth is not None else 1 << 62
-    lazy = (priority in _LAZY_ORDERS or getattr(priority, "lazy", False)) and use_heuristic
+    lazy = getattr(priority, "lazy", False) and use_heuristic
     drop = 0 if priority is greedy_length_priority else 1
+
+    def stopped(limit: str, node: Node) -> SearchResult:
+        res = _result(budget, Status.LIMIT, limit, open_list, extra=node, rank=rank)
+        if not reopen:
+            res.bound = None  # without reopening the queue proves no bound
+        return res
 
     def pruned(node: Node) -> bool:  # no better than the incumbent plan (anytime)
         if by_keys:
@@ -332,10 +339,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
         if not node.evaluated:
             if limits.timeout is not None and budget.elapsed() > limits.timeout:
                 # evaluating can take long on a big scene: stop on time here too
-                res = _result(budget, Status.LIMIT, "timeout", open_list, extra=node, rank=rank)
-                if not reopen:
-                    res.bound = None
-                return res
+                return stopped("timeout", node)
             hn = heuristic(node.state)
             node.evaluated = True
             if hn is None:
@@ -344,9 +348,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 hn = node.h  # pathmax: the parent's bound less the step still holds
             node.h = hn
             if node.length + hn[0] > max_depth:
-                depth_cut = True
-                low = node.length + hn[0]
-                cut_low = low if cut_low is None else min(cut_low, low)
+                cut_low = _least(cut_low, node.length + hn[0])
                 continue
             if incumbent is not None and pruned(node):
                 continue
@@ -360,10 +362,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                            optimal=priority in _ADMISSIBLE_ORDERS, rank=rank)
         hit = budget.hit()
         if hit is not None:
-            res = _result(budget, Status.LIMIT, hit, open_list, extra=node, rank=rank)
-            if not reopen:
-                res.bound = None  # without reopening the queue proves no bound
-            return res
+            return stopped(hit, node)
         budget.expanded += 1
         if progress is not None and (budget.expanded & 1023) == 0:
             progress(budget.expanded, budget.generated)
@@ -398,9 +397,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 if hn is None:  # the heuristic proved the goal unreachable from nxt
                     continue
                 if node.length + 1 + hn[0] > max_depth:
-                    depth_cut = True
-                    low = node.length + 1 + hn[0]
-                    cut_low = low if cut_low is None else min(cut_low, low)
+                    cut_low = _least(cut_low, node.length + 1 + hn[0])
                     continue
                 child = Node(nxt, node, key, step_changed, payload, hn)
             if helpful is not None:
@@ -411,13 +408,17 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
             budget.stored = max(budget.stored, len(best))
             counter += 1
             heapq.heappush(open_list, (priority(child), counter, child))
-    if depth_cut:
+    if cut_low is not None:
         res = _result(budget, Status.LIMIT, "max-depth", [], rank=rank)
         # every plan passes through a node the depth limit cut (with reopening: at its least
         # cost), so the least of their estimates is a proven bound
         res.bound = cut_low if reopen else None
         return res
     return _result(budget, Status.UNSOLVABLE, None, [], rank=rank)
+
+
+def _least(a: int | None, b: int) -> int:
+    return b if a is None else min(a, b)
 
 
 def _result(budget: _Budget, status: Status, limit: str | None, open_list: list, *,

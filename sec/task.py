@@ -132,10 +132,6 @@ class RelationStage:
         # beside: touching at the same level, neither a support
         return not (supports >> x & 1 or supports >> y & 1) and bool(an.beside(x) >> y & 1)
 
-    def unmet(self, state: State, an: Analysis, supports: int) -> list[tuple[str, tuple[int, ...], bool]]:
-        return [lit for lit in self.literals
-                if self.literal_holds(lit[0], lit[1], state, an, supports) != lit[2]]
-
     def all_hold(self, state: State, an: Analysis, supports: int) -> bool:
         """Do all literals hold in ``state``? It stops at the first that does not, trying
         first the one that failed last time: the states asked about in a row are mostly

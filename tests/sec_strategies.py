@@ -30,3 +30,18 @@ def scenes_with_goal(draw, actions=("put_on_top", "push_together", "push_apart",
     main = draw(st.integers(1, n))
     other = draw(st.integers(0 if action in ("put_on_top", "push_on_top") else 1, n).filter(lambda k: k != main))
     return data, f"{action}(o{main}, {data['objects'][other]})"
+
+
+def relation_literals(draw, objects: list[str], low: int, high: int) -> str:
+    """``low``..``high`` random relation literals over ``objects`` (the first is the table):
+    on, beside or touching, a quarter of them negated, joined as a goal string."""
+    lits = []
+    for _ in range(draw(st.integers(low, high))):
+        name = draw(st.sampled_from(["on", "beside", "touching"]))
+        x = draw(st.sampled_from(objects[1:]))
+        y = draw(st.sampled_from([o for o in objects if o != x]))
+        if name == "beside" and y == "table":
+            name = "on"
+        neg = "not " if draw(st.integers(0, 3)) == 0 else ""
+        lits.append(f"{neg}{name}({x}, {y})")
+    return ", ".join(lits)

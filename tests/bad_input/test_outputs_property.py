@@ -11,7 +11,6 @@ A writing command without a recipe below fails :func:`test_every_writing_command
 
 from __future__ import annotations
 
-import argparse
 import json
 import os
 import re
@@ -23,6 +22,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cli_commands import leaves
 from secplan.cli.main import build_parser, main
 from secplan.outputs import output_actions
 
@@ -31,16 +31,7 @@ BOARD = REPO / "examples" / "board_onto_plate.yaml"
 PARSER = build_parser()
 
 
-def _leaves(parser: argparse.ArgumentParser, prefix: tuple = ()):
-    subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
-    if not subs:
-        yield " ".join(prefix), parser
-    for a in subs:
-        for name, sp in a.choices.items():
-            yield from _leaves(sp, prefix + (name,))
-
-
-WRITING = {cmd: p for cmd, p in _leaves(PARSER) if output_actions(p)}
+WRITING = {cmd: p for cmd, p in leaves(PARSER) if output_actions(p)}
 
 
 # --- recipes: tiny inputs and an argv for each writing command ----------------------------

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import pytest
 
+from cli_commands import leaves
 from secplan.cli.main import build_parser, main
 
 EX = Path(__file__).resolve().parents[2] / "examples"
@@ -29,16 +30,7 @@ ONTOLOGY_COMMANDS = {
 }
 
 
-def _leaves(parser: argparse.ArgumentParser, prefix: tuple = ()):
-    subs = [a for a in parser._actions if isinstance(a, argparse._SubParsersAction)]
-    if not subs:
-        yield " ".join(prefix), parser
-    for a in subs:
-        for name, sp in a.choices.items():
-            yield from _leaves(sp, prefix + (name,))
-
-
-LEAVES = dict(_leaves(build_parser()))
+LEAVES = dict(leaves(build_parser()))
 
 
 def _help(capsys, *argv: str) -> str:

@@ -13,6 +13,7 @@ import dataclasses
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from sec_strategies import relation_literals
 from secplan.sec.generate import tray_towers
 from secplan.sec.goal import parse_goal_spec
 from secplan.sec.heuristic import UNBOUNDED, OntologyFacts, drop_of, lift_rows, pivot_roles
@@ -85,18 +86,7 @@ def target_problems(draw):
 @st.composite
 def relation_problems(draw):
     data = draw(kitchen_scenes(5))
-    objs = _objects(data)
-    k = draw(st.integers(1, 2))
-    lits = []
-    for _ in range(k):
-        name = draw(st.sampled_from(["on", "beside", "touching"]))
-        x = draw(st.sampled_from(objs[1:]))
-        y = draw(st.sampled_from([o for o in objs if o != x]))
-        if name == "beside" and y == "table":
-            name = "on"
-        neg = "not " if draw(st.integers(0, 3)) == 0 else ""
-        lits.append(f"{neg}{name}({x}, {y})")
-    return data, ", ".join(lits)
+    return data, relation_literals(draw, _objects(data), 1, 2)
 
 
 @st.composite

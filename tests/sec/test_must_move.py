@@ -13,6 +13,7 @@ import random
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from sec_strategies import relation_literals
 from secplan.sec import task as task_module
 from secplan.sec.goal import resolve_goal
 from secplan.sec.must_move import deadlocks
@@ -70,17 +71,7 @@ def blocks_problems(draw, max_blocks: int = 6):
 def kitchen_problems(draw):
     """A few objects in towers with relational goals of every kind the planner knows."""
     data, _ = draw(blocks_problems(5))
-    objs = data["objects"]
-    lits = []
-    for _ in range(draw(st.integers(1, 3))):
-        name = draw(st.sampled_from(["on", "beside", "touching"]))
-        x = draw(st.sampled_from(objs[1:]))
-        y = draw(st.sampled_from([o for o in objs if o != x]))
-        if name == "beside" and y == "table":
-            name = "on"
-        neg = "not " if draw(st.integers(0, 3)) == 0 else ""
-        lits.append(f"{neg}{name}({x}, {y})")
-    return data, ", ".join(lits)
+    return data, relation_literals(draw, data["objects"], 1, 3)
 
 
 def _bound_along(data, goal, depth=7):
