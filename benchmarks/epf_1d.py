@@ -100,6 +100,21 @@ def readings_table(trials: int, seed: int = 0) -> tuple[str, dict]:
     return Q.markdown_table(header, rows), {"rmse": raw, "beats_baselines": beats}
 
 
+
+def noisy_photos(quick: bool):
+    """``(name, image, noisy, EPF window)`` for the sample photographs (one with ``quick``),
+    each corrupted by the 2-D protocol's noise from one seeded generator, in a fixed order."""
+    from secplan.perception.epf import quality as Q
+
+    images = Q.sample_images()
+    names = ["astronaut"] if quick else [
+        "astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry"]
+    rng = np.random.default_rng(0)
+    for name in names:
+        image = images[name]
+        yield name, image, Q.corrupt_image(image, rng), Q.epf_window(image.shape)
+
+
 def two_d_readings(quick: bool) -> str:
     """Markdown: the Table 2.1 protocol (one draw per photograph, sigma 5 + 4 % salt and
     pepper, subwindow size/150) for the default and the literal reading, tau auto and the
@@ -108,15 +123,8 @@ def two_d_readings(quick: bool) -> str:
     from secplan.perception.epf import quality as Q
     from secplan.perception.epf.noise import estimate_noise
 
-    images = Q.sample_images()
-    names = ["astronaut"] if quick else [
-        "astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry"]
-    rng = np.random.default_rng(0)
     rows = []
-    for name in names:
-        image = images[name]
-        noisy = Q.corrupt_image(image, rng)
-        win = Q.epf_window(image.shape)
+    for name, image, noisy, win in noisy_photos(quick):
 
         def score(tau, reading="delta-m"):
             out = denoise(noisy, win, tau, channel_axis=-1, reading=reading)
@@ -257,15 +265,8 @@ def two_d_check(quick: bool) -> str:
     from secplan.perception.epf import quality as Q
     from secplan.perception.epf import denoise
 
-    images = Q.sample_images()
-    names = ["astronaut"] if quick else [
-        "astronaut", "chelsea", "coffee", "rocket", "immunohistochemistry"]
-    rng = np.random.default_rng(0)
     rows = []
-    for name in names:
-        image = images[name]
-        noisy = Q.corrupt_image(image, rng)
-        win = Q.epf_window(image.shape)
+    for name, image, noisy, win in noisy_photos(quick):
         for tau in (10.0, 30.0):
             out, w_all = denoise(noisy, win, tau, channel_axis=-1, return_weight=True)
             _, w_noise = denoise(noisy, win, tau, channel_axis=-1, update="noise",
