@@ -36,6 +36,7 @@ demo: setup
 
 test: setup
 	$(BIN)/ruff check .
+	$(BIN)/python tools/lint_imports.py
 	$(BIN)/python -m pytest -n 2
 	$(MAKE) bench-smoke
 
@@ -67,6 +68,7 @@ bench: setup
 
 lint: setup
 	$(BIN)/ruff check .
+	$(BIN)/python tools/lint_imports.py
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

@@ -81,11 +81,11 @@ def main() -> int:
     if a.quick:
         a.n, a.max_objects, a.symk_max_objects, a.timeout = 3, 4, 3, 30.0
         a.scheduler = "none"  # the smoke run checks the script, not a cluster start-up
-    from secplan.scaleout import Task, run_batch
+    from secplan.scaleout import WorkItem, run_batch
     from secplan.sec.generate import suite
 
     problems = suite(a.n, a.seed, a.max_objects)
-    tasks = [Task(name, measure, ((name, g, a.symk_max_objects, a.timeout),))
+    tasks = [WorkItem(name, measure, ((name, g, a.symk_max_objects, a.timeout),))
              for name, g in problems]
     order = {name: k for k, (name, _) in enumerate(problems)}
     recs = list(run_batch(tasks, scheduler=a.scheduler, jobs=a.jobs, results=a.results,

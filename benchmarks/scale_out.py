@@ -59,7 +59,7 @@ def speedup(refs, planners, timeout: float, repeats: int = 2) -> dict:
     are shared with the driver, the scheduler and the planners' own processes, and one run
     varies by 10-20 %: min over repeats is the usual estimate of the machine's speed)."""
     from secplan.pddl.batch import check_task
-    from secplan.scaleout import Task, executor
+    from secplan.scaleout import WorkItem, executor
 
     out: dict = {1: {"runs_s": []}, 2: {"runs_s": []}}
     answers = {}
@@ -68,7 +68,7 @@ def speedup(refs, planners, timeout: float, repeats: int = 2) -> dict:
             t0 = time.perf_counter()
             with executor("local", jobs, dashboard=False) as ex:
                 t_up = time.perf_counter() - t0
-                tasks = [Task(r.name, check_task, (r, tuple(planners), {"timeout": timeout}))
+                tasks = [WorkItem(r.name, check_task, (r, tuple(planners), {"timeout": timeout}))
                          for r in refs]
                 t1 = time.perf_counter()
                 recs = list(ex.run(tasks))
@@ -88,18 +88,18 @@ def speedup(refs, planners, timeout: float, repeats: int = 2) -> dict:
 def overhead(refs, n: int) -> dict:
     """Per-task overhead (ms): round trip minus the task's own time, one task at a time."""
     from secplan.pddl.batch import check_task
-    from secplan.scaleout import Task, executor
+    from secplan.scaleout import WorkItem, executor
 
     refs = refs[:n]
     res = {}
     for scheduler in ("none", "local"):
         with executor(scheduler, 1, dashboard=False) as ex:
             # a first task warms the worker's imports and caches (not counted)
-            list(ex.run([Task("warm", check_task, (refs[0], (), {}))]))
+            list(ex.run([WorkItem("warm", check_task, (refs[0], (), {}))]))
             over = []
             for r in refs:
                 t0 = time.perf_counter()
-                (rec,) = list(ex.run([Task(r.name, check_task, (r, (), {}))]))
+                (rec,) = list(ex.run([WorkItem(r.name, check_task, (r, (), {}))]))
                 trip = time.perf_counter() - t0
                 inside = rec["seconds"]["native"] + rec["seconds"].get("replay", 0.0)
                 over.append(1000 * (trip - inside))

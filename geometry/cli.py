@@ -288,7 +288,7 @@ def perceive_task(src: str, dst: str, radius: float, voxel: float, method: str) 
 
 def _perceive_folders(args, folders: list[Path]) -> int:
     from secplan.atomic import prepare_dir
-    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
+    from secplan.scaleout import Counts, WorkItem, batch_results, run_cli_batch
 
     if not args.output:
         raise InputError("-o: a folder of scene folders needs an output folder (-o OUT)")
@@ -297,7 +297,7 @@ def _perceive_folders(args, folders: list[Path]) -> int:
 
     claim("-o", [Path(args.output) / f"{f.name}.yaml" for f in folders])
     prepare_dir(args.output)
-    tasks = [Task(f.name, perceive_task, (str(f), str(Path(args.output) / f"{f.name}.yaml"),
+    tasks = [WorkItem(f.name, perceive_task, (str(f), str(Path(args.output) / f"{f.name}.yaml"),
                                           args.radius, args.voxel, args.method)) for f in folders]
     counts = Counts()
     for _ in run_cli_batch(tasks, args, results, label="perceive", counts=counts):

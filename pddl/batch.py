@@ -20,7 +20,7 @@ from typing import Any
 
 from secplan.errors import InputError
 from secplan.pddl.crosscheck import Case, CaseResult
-from secplan.scaleout import Task, read_results, run_batch
+from secplan.scaleout import WorkItem, read_results, run_batch
 
 
 @dataclass(frozen=True)
@@ -148,7 +148,7 @@ def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
     from secplan.scaleout import fit
 
     scheduler, jobs = fit(scheduler, jobs, todo)
-    tasks = (Task(k, check_task, (c, planners, kw),
+    tasks = (WorkItem(k, check_task, (c, planners, kw),
                   {"index": i, "name": c.name, "goal": c.goal, "knowledge": c.knowledge})
              for i, (k, c) in enumerate(zip(keys, cases)))
     for i, k in enumerate(keys):
@@ -161,13 +161,43 @@ def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
         r = to_result(rec)
         if progress is not None:
             progress(r)
-        yield rec["index"], r  # every record carries its task's index (Task meta)
+        yield rec["index"], r  # every record carries its task's index (WorkItem meta)
 
 
 # --- writing a suite: streaming, the scene files optionally on workers -------------------
 
 #: problems per scene-writing task (a task per file would cost more in scheduling than in work)
 SCENES_PER_TASK = 250
+
+
+def crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
+               progress: Callable[[CaseResult], None] | None = None,
+               scheduler: str | None = None, **kw: Any) -> list[CaseResult]:
+    """Check every case; results in the order of ``cases``.
+
+    Where the problems run is the scale-out layer's business (:mod:`secplan.scaleout`): ``scheduler`` ``none`` (in this process), ``local`` (a Dask
+    cluster of ``jobs`` processes) or a Dask scheduler's address; by default ``none`` for
+    ``jobs == 1`` and ``local`` otherwise. The other keywords (``results``, ``resume``,
+    ``bar``, planner options) go through to :func:`iter_cases`.
+    """
+    out: list[CaseResult | None] = [None] * len(cases)
+    for i, r in iter_crosscheck(cases, planners, jobs=jobs, progress=progress,
+                                scheduler=scheduler, **kw):
+        out[i] = r
+    return out  # type: ignore[return-value] - every index is filled
+
+
+def iter_crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
+                    progress: Callable[[CaseResult], None] | None = None,
+                    scheduler: str | None = None, **kw: Any) -> Iterator[tuple[int, CaseResult]]:
+    """:func:`crosscheck` one problem at a time: ``(index in cases, result)`` as each
+    finishes, for callers that keep a summary instead of every result (a suite of 100,000
+    problems)."""
+    if jobs is not None and jobs < 1:
+        raise InputError(f"jobs: expected a positive number, got {jobs}")
+    if scheduler is None:
+        scheduler = "none" if jobs == 1 else "local"
+    return iter_cases(cases, planners, scheduler=scheduler, jobs=jobs, progress=progress, **kw)
 
 
 def _dump(data) -> str:
@@ -177,8 +207,9 @@ def _dump(data) -> str:
 
 
 def write_scenes(folder: str, items: list[tuple[str, dict]]) -> dict:
-    """Task: write one scene file per ``(name, scene with goal)`` into ``folder`` (atomic
-    writes; on a cluster ``folder`` must be on a file system the workers share)."""
+    """A work item's function: write one scene file per ``(name, scene with goal)`` into
+    ``folder`` (atomic writes; on a cluster ``folder`` must be on a file system the workers
+    share)."""
     from secplan.atomic import write_text
 
     for name, scene in items:
@@ -231,15 +262,15 @@ def write_suite_streaming(n: int, seed: int, folder: str | Path, *, max_objects:
                 if advance is not None:
                     advance(1)
         else:
-            def chunks() -> Iterator[Task]:
+            def chunks() -> Iterator[WorkItem]:
                 batch: list = []
                 for item in scenes():
                     batch.append(item)
                     if len(batch) == SCENES_PER_TASK:
-                        yield Task(batch[0][0], write_scenes, (folder, batch))
+                        yield WorkItem(batch[0][0], write_scenes, (folder, batch))
                         batch = []
                 if batch:
-                    yield Task(batch[0][0], write_scenes, (folder, batch))
+                    yield WorkItem(batch[0][0], write_scenes, (folder, batch))
 
             for rec in run_batch(chunks(), scheduler=scheduler, jobs=jobs, progress=False,
                                  processes=processes, dashboard=dashboard):

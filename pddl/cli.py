@@ -358,7 +358,7 @@ def _first(item: tuple) -> int:
 
 def _crosscheck(args) -> int:
     from secplan.pddl import crosscheck as cc
-    from secplan.pddl.batch import CaseRef
+    from secplan.pddl.batch import CaseRef, iter_crosscheck
     from secplan.pddl.crosscheck import CaseResult
     from secplan.pddl.report import Summary
     from secplan.scaleout import batch_results
@@ -379,11 +379,11 @@ def _crosscheck(args) -> int:
     bad: list[tuple[int, CaseResult]] = []
     failed: list[tuple[int, str, str, str]] = []
     errors: list[tuple[int, CaseResult]] = []
-    for i, r in cc.iter_crosscheck(cases, planners, jobs=args.jobs, scheduler=args.scheduler,
-                                   results=results_file if args.resume is None else None,
-                                   resume=args.resume, bar=True, overlays=args.ontology or (),
-                                   knowledge_file=kfile, timeout=args.timeout,
-                                   **({"check_up": True} if args.up_check else {})):
+    for i, r in iter_crosscheck(cases, planners, jobs=args.jobs, scheduler=args.scheduler,
+                                results=results_file if args.resume is None else None,
+                                resume=args.resume, bar=True, overlays=args.ontology or (),
+                                knowledge_file=kfile, timeout=args.timeout,
+                                **({"check_up": True} if args.up_check else {})):
         summary.add(r, i)
         if args.json:
             kept.append((i, r))

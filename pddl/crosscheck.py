@@ -28,7 +28,7 @@ import json
 import sys
 import tempfile
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
@@ -275,39 +275,6 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     elif undecided:
         out.verdict = "undecided"
     return out
-
-
-def crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
-               progress: Callable[[CaseResult], None] | None = None,
-               scheduler: str | None = None, **kw: Any) -> list[CaseResult]:
-    """Check every case; results in the order of ``cases``.
-
-    Where the problems run is the scale-out layer's business (:mod:`secplan.pddl.batch`,
-    :mod:`secplan.scaleout`): ``scheduler`` ``none`` (in this process), ``local`` (a Dask
-    cluster of ``jobs`` processes) or a Dask scheduler's address; by default ``none`` for
-    ``jobs == 1`` and ``local`` otherwise. The other keywords (``results``, ``resume``,
-    ``bar``, planner options) go through to :func:`secplan.pddl.batch.iter_cases`.
-    """
-    out: list[CaseResult | None] = [None] * len(cases)
-    for i, r in iter_crosscheck(cases, planners, jobs=jobs, progress=progress,
-                                scheduler=scheduler, **kw):
-        out[i] = r
-    return out  # type: ignore[return-value] - every index is filled
-
-
-def iter_crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
-                    progress: Callable[[CaseResult], None] | None = None,
-                    scheduler: str | None = None, **kw: Any) -> Iterator[tuple[int, CaseResult]]:
-    """:func:`crosscheck` one problem at a time: ``(index in cases, result)`` as each
-    finishes, for callers that keep a summary instead of every result (a suite of 100,000
-    problems)."""
-    from secplan.pddl.batch import iter_cases
-
-    if jobs is not None and jobs < 1:
-        raise InputError(f"jobs: expected a positive number, got {jobs}")
-    if scheduler is None:
-        scheduler = "none" if jobs == 1 else "local"
-    return iter_cases(cases, planners, scheduler=scheduler, jobs=jobs, progress=progress, **kw)
 
 
 def write_reproduction(case: Case, result: CaseResult, folder: str | Path) -> Path:

@@ -5,7 +5,7 @@ The thesis keeps object knowledge out of the SEC planner: a symbolic planner exp
 planner, which fills in the rearrangements. Here:
 
 1. :func:`compile_task` turns knowledge rules (:mod:`secplan.sec.knowledge`) and a goal (a
-   target action, a sequence of stages, or a recipe expanded by :mod:`secplan.pddl.recipes`)
+   target action, a sequence of stages, or a recipe expanded by :mod:`secplan.sec.recipes`)
    into a :class:`SymbolicTask`: action schemas over objects, their kinds and two relations,
    ``on(x, y)`` (x rests on y) and ``holds(x, y)`` (y rests on or is hidden in x). No axioms:
    the SEC level's structures are left to the SEC planner.
@@ -51,7 +51,6 @@ from secplan.errors import InputError
 Atom = tuple[str, ...]  # (fluent, term, ...); a term starting with '?' is a parameter
 
 PLANNERS = ("fast-downward", "pyperplan", "native")
-LAYERS = ("merged", "symbolic")
 
 
 @dataclass(frozen=True)
@@ -552,6 +551,6 @@ def placements(steps: Sequence[SymStep]) -> list[tuple[str, str]]:
     return [(s.args[0], s.args[2]) for s in steps if s.schema.stage is None]
 
 
-__all__ = ["LAYERS", "PLANNERS", "SymbolicTask", "compile_task", "to_up", "solve", "solve_up",
+__all__ = ["PLANNERS", "SymbolicTask", "compile_task", "to_up", "solve", "solve_up",
            "solve_native", "to_sec_goal", "plan_symbolic", "check_plan", "placements",
            "SymbolicResult", "SymbolicPlan", "SymStep", "place_of"]

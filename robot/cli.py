@@ -99,7 +99,7 @@ def run_command(args: argparse.Namespace) -> int:
     if args.recipe is not None and args.goal is not None:
         raise InputError("--recipe: give either --goal or --recipe, not both")
     if args.recipe is not None:
-        from secplan.pddl.recipes import load_recipes, recipe_goal
+        from secplan.sec.recipes import load_recipes, recipe_goal
 
         goal = recipe_goal(load_recipes(ontology=onto), args.recipe, scene)
     else:

@@ -539,8 +539,7 @@ class Walk(NamedTuple):
 
 def _literals(world, state) -> dict[str, set]:
     """The relation literals that hold in ``state``, by kind, as name tuples."""
-    from secplan.sec.scene import derived_relations
-    from secplan.sec.state import bits
+    from secplan.sec.state import bits, derived_relations
 
     names = world.all_names(state)
     on, beside = derived_relations(world, state)

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from secplan.sec import yamlio
-from secplan.sec.state import Analysis, State, World, bits, make_state
+from secplan.sec.state import Analysis, State, World, bits, derived_relations, make_state
 
 from secplan.errors import InputError, suggest
 
@@ -78,22 +78,6 @@ class Scene:
     def relations(self) -> dict[str, list]:
         """``{"on": [[x, y], ...], "beside": [[x, y], ...], "absent": [...]}`` by name."""
         return describe(self.world, self.state)
-
-
-def derived_relations(world: World, state: State) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
-    """The one derivation of ``on`` and ``beside`` from touching relations and levels.
-
-    ``on`` holds ``(i, j)`` where ``i`` touches ``j`` one level lower (``i`` rests on ``j``);
-    ``beside`` holds ``(i, j)``, ``i < j``, where the two touch on the same level. The scene
-    file writer, :func:`describe` and the SEM graph (:func:`secplan.sec.sem.to_graph`) all read
-    their relations from here.
-    """
-    an = Analysis(state, world.supports)
-    on, beside = [], []
-    for i in range(len(state.adj)):
-        on.extend((i, j) for j in bits(an.rests_on(i)))
-        beside.extend((i, j) for j in bits(an.beside(i)) if i < j)
-    return on, beside
 
 
 def floating(names: Sequence[str], supports: Iterable[str], pairs: Iterable[tuple[str, str]]

@@ -1,6 +1,7 @@
-"""Search algorithms over a planning task; they know nothing about SECs.
+"""Search algorithms over a search problem; they know nothing about SECs.
 
-A task offers (pyperplan style):
+A :class:`SearchProblem` - what a search needs of a planning task such as
+:class:`secplan.sec.task.PlanningTask` - offers (pyperplan style):
 
 * ``initial`` - a hashable state,
 * ``is_goal(state)`` - has the plan ended (the target step was taken, the relations hold)?
@@ -66,7 +67,11 @@ LIMIT_NAMES = ("max-depth", "max-nodes", "timeout", "memory", "max-solutions")
 RANKS = ("length", "length,changes")
 
 
-class Task(Protocol):
+class SearchProblem(Protocol):
+    """What a search needs of a planning task (the module docstring lists the four); the
+    planning tasks (:class:`secplan.sec.task.PlanningTask`) implement it. Optional, where a
+    problem has them: ``preference(state)`` and ``preferred_successors`` (helpful steps)."""
+
     initial: Hashable
 
     def is_goal(self, state: Any) -> bool: ...
@@ -267,7 +272,7 @@ except (AttributeError, ValueError, OSError):  # pragma: no cover - not POSIX
     _PAGE = 4096
 
 
-def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority = astar_priority, *,
+def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority: Priority = astar_priority, *,
                reopen: bool = True, use_heuristic: bool = True,
                incumbent: tuple | None = None,
                progress: Callable[[int, int], None] | None = None,
@@ -289,7 +294,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     with eager evaluation, but most generated nodes (siblings of the path taken) are never
     evaluated.
 
-    ``heuristic`` replaces ``task.heuristic`` (greedy search may use a cheaper estimate).
+    ``heuristic`` replaces ``problem.heuristic`` (greedy search may use a cheaper estimate).
 
     ``rank`` (:data:`RANKS`) says which costs a state reached again must beat to be re-queued
     and whether nodes carry their step keys; ``priority`` should be one of that ranking's
@@ -297,17 +302,17 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     """
     budget = _budget or _Budget(limits)
     by_keys = PRIORITIES[rank].keys
-    # helpful actions (optional): ``task.preference(state)`` -> key -> 0 (try first) or 1
-    preference = getattr(task, "preference", None) if not by_keys else None
+    # helpful actions (optional): ``problem.preference(state)`` -> key -> 0 (try first) or 1
+    preference = getattr(problem, "preference", None) if not by_keys else None
     if use_heuristic:
-        heuristic = heuristic or task.heuristic
+        heuristic = heuristic or problem.heuristic
     else:
         def heuristic(state: Any) -> tuple[int, int]:
-            return (0, 0) if task.is_goal(state) else (1, 0)
-    h0 = heuristic(task.initial)
+            return (0, 0) if problem.is_goal(state) else (1, 0)
+    h0 = heuristic(problem.initial)
     if h0 is None:
         return _result(budget, Status.UNSOLVABLE, None, [], optimal=False)
-    root = Node(task.initial, None, None, 0, None, h0, keys=by_keys)
+    root = Node(problem.initial, None, None, 0, None, h0, keys=by_keys)
     best: dict[Hashable, Node] = {root.state: root}
     counter = 0
     open_list: list = [(priority(root), 0, root)]
@@ -326,9 +331,9 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
         if by_keys:
             return node.f() >= incumbent
         return (node.length + node.h[0],) >= incumbent
-    # greedy search expands a node's helpful steps first (``task.preferred_successors``) and
+    # greedy search expands a node's helpful steps first (``problem.preferred_successors``) and
     # queues the node again, behind them, to expand the rest only if the search comes back
-    defer = getattr(task, "preferred_successors", None) \
+    defer = getattr(problem, "preferred_successors", None) \
         if priority is greedy_length_priority and not reopen else None
     while open_list:
         entry = heapq.heappop(open_list)
@@ -357,7 +362,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 counter += 1
                 heapq.heappush(open_list, (new, counter, node))
                 continue
-        if not rest and task.is_goal(node.state):
+        if not rest and problem.is_goal(node.state):
             return _result(budget, Status.SOLVED, None, open_list, node=node,
                            optimal=priority in _ADMISSIBLE_ORDERS, rank=rank)
         hit = budget.hit()
@@ -374,7 +379,7 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
                 counter += 1
                 heapq.heappush(open_list, ((node.h[0], 4, -node.length), counter, node, True))
         if steps is None:
-            steps = task.successors(node.state)
+            steps = problem.successors(node.state)
         for key, step_changed, nxt, payload in steps:
             budget.generated += 1
             old = best.get(nxt)
@@ -448,7 +453,7 @@ WEIGHTS = (5.0, 3.0, 2.0, 1.5, 1.25, 1.0)
 ALL_PLANS_DEPTH = 10  # the plan length :func:`all_plans` enumerates to without a depth limit
 
 
-def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float] = WEIGHTS, *,
+def anytime(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float] = WEIGHTS, *,
             on_plan: Callable[[SearchResult], None] | None = None,
             progress: Callable[[int, int], None] | None = None,
             rank: str = "length,changes", first: Priority | None = None,
@@ -460,13 +465,13 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
     proven lower bound on its length), or the proven optimum. ``on_plan`` is called with
     every improving plan (for printing the first plan fast). ``first``: the priority of an
     extra first round without reopening (greedy best-first), for a first plan at once on
-    large problems, with ``first_heuristic`` in place of the task's where given.
+    large problems, with ``first_heuristic`` in place of the problem's where given.
     """
     prios = PRIORITIES[rank]
     budget = _Budget(limits)
     best: SearchResult | None = None
     incumbent: tuple | None = None
-    root = task.heuristic(task.initial)  # the root's admissible bound: proven whatever happens
+    root = problem.heuristic(problem.initial)  # the root's admissible bound: proven whatever happens
     bound = root[0] if root is not None else 0
     improvements: list[tuple[float, int]] = []
     weights = list(weights)
@@ -476,7 +481,7 @@ def anytime(task: Task, limits: Limits = DEFAULT_LIMITS, weights: Sequence[float
     rounds += [(prios.astar if w == 1.0 else prios.weighted(w), True) for w in weights]
     for prio, reopen in rounds:
         is_astar = prio is prios.astar
-        res = best_first(task, limits, prio, incumbent=incumbent, progress=progress,
+        res = best_first(problem, limits, prio, incumbent=incumbent, progress=progress,
                          rank=rank, reopen=reopen, _budget=budget,
                          heuristic=None if reopen else first_heuristic)
         if res.status is Status.SOLVED:
@@ -530,7 +535,7 @@ def _cost(path: list, rank: str = "length,changes") -> tuple:
     return len(path), sum(step[1] for step in path), tuple(step[0] for step in path)
 
 
-def all_plans(task: Task, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 50) -> SearchResult:
+def all_plans(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 50) -> SearchResult:
     """Every plan up to ``limits.max_depth`` actions, best first (thesis: "all solutions").
 
     Iterative deepening over the plan length: depth-first enumeration of the plans of exactly
@@ -544,14 +549,14 @@ def all_plans(task: Task, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 
     budget = _Budget(limits)
     found: list[tuple[tuple, list]] = []
     limit: str | None = None
-    on_branch: set = {task.initial}
+    on_branch: set = {problem.initial}
     cut = False  # did the current bound stop a branch that might go on?
 
     def dfs(state, path, changed, keys, bound):
         nonlocal limit, cut
         if limit is not None:
             return
-        if task.is_goal(state):
+        if problem.is_goal(state):
             if len(path) == bound:
                 found.append(((len(path), changed, keys), list(path)))
             return
@@ -562,7 +567,7 @@ def all_plans(task: Task, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 
         if len(path) >= bound:
             cut = True
             return
-        for key, c, nxt, payload in task.successors(state):
+        for key, c, nxt, payload in problem.successors(state):
             budget.generated += 1
             if nxt in on_branch:
                 continue
@@ -576,7 +581,7 @@ def all_plans(task: Task, limits: Limits = DEFAULT_LIMITS, max_solutions: int = 
 
     for bound in range(1, (limits.max_depth or ALL_PLANS_DEPTH) + 1):
         cut = False
-        dfs(task.initial, [], 0, (), bound)
+        dfs(problem.initial, [], 0, (), bound)
         if limit is not None or not cut:
             break
         if len(found) >= max_solutions:

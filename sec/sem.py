@@ -27,8 +27,7 @@ from collections.abc import Sequence
 from typing import Any
 
 import networkx as nx
-from secplan.sec.scene import derived_relations
-from secplan.sec.state import Analysis, State, World, bits, make_state
+from secplan.sec.state import Analysis, State, World, bits, derived_relations, make_state
 
 from secplan.errors import InputError
 

@@ -226,6 +226,22 @@ class Analysis:
         return -1
 
 
+def derived_relations(world: World, state: State) -> tuple[list[tuple[int, int]], list[tuple[int, int]]]:
+    """The one derivation of ``on`` and ``beside`` from touching relations and levels.
+
+    ``on`` holds ``(i, j)`` where ``i`` touches ``j`` one level lower (``i`` rests on ``j``);
+    ``beside`` holds ``(i, j)``, ``i < j``, where the two touch on the same level. The scene
+    file writer, :func:`secplan.sec.scene.describe` and the SEM graph
+    (:func:`secplan.sec.sem.to_graph`) all read their relations from here.
+    """
+    an = Analysis(state, world.supports)
+    on, beside = [], []
+    for i in range(len(state.adj)):
+        on.extend((i, j) for j in bits(an.rests_on(i)))
+        beside.extend((i, j) for j in bits(an.beside(i)) if i < j)
+    return on, beside
+
+
 def holders(state: State) -> dict[int, int]:
     """hidden object -> holder."""
     return dict(state.inside)

@@ -1,6 +1,6 @@
 """Plugins: the entry-point groups through which secplan finds code it does not ship.
 
-A distribution (secplan itself, or any third-party package) declares objects under three
+A distribution (secplan itself, or any third-party package) declares objects under four
 groups of ``importlib.metadata`` entry points, and secplan looks them up by name at run
 time - nothing is hard-coded, so installing a package is all it takes to add a backend:
 
@@ -14,7 +14,17 @@ time - nothing is hard-coded, so installing a package is all it takes to add a b
 ``secplan.perception``
     Perception plugins: an object (a function or a namespace of functions) such as
     ``evo`` (:data:`secplan.perception.evo.plugin`), ``epf`` (the denoising filter) and
-    ``geometry`` (:data:`secplan.geometry.plugin`).
+    ``geometry`` (:data:`secplan.geometry.plugin`); each satisfies the protocol
+    :class:`secplan.perception.plugin.PerceptionPlugin`.
+``secplan.layer``
+    Planning layers above the SEC search for ``secplan plan --layer NAME``: a callable
+    ``plan_layer(scene, goal, ontology, *, knowledge, planner, **limits)`` returning a result
+    with ``sec`` (the SEC planner's :class:`~secplan.sec.search.SearchResult`, ``None`` when
+    the layer found no plan), ``symbolic`` (the layer's own plan) and ``to_json()``. The pddl
+    plugin registers ``symbolic`` (:func:`secplan.pddl.symbolic.plan_symbolic`, thesis
+    Fig. 3.22); the core's own layer, ``merged``, needs no entry point. So the core CLI
+    reaches the pddl plugin only through this group, never by an import (docs/architecture.md,
+    the import contracts).
 
 A third-party package declares, in its ``pyproject.toml``::
 
@@ -38,7 +48,8 @@ if TYPE_CHECKING:
 CLI = "secplan.cli"
 ROBOT = "secplan.robot"
 PERCEPTION = "secplan.perception"
-GROUPS = (CLI, ROBOT, PERCEPTION)
+LAYER = "secplan.layer"
+GROUPS = (CLI, ROBOT, PERCEPTION, LAYER)
 
 
 def entry_points(group: str) -> dict[str, metadata.EntryPoint]:
@@ -85,3 +96,9 @@ def robot_backend(name: str, *, flag: str = "--backend"):
 def perception_plugin(name: str, *, flag: str = "perception"):
     """The object registered as ``name`` in ``secplan.perception``."""
     return load(PERCEPTION, name, what="perception plugin", flag=flag)
+
+
+def planning_layer(name: str, *, flag: str = "--layer"):
+    """The callable ``plan_layer(scene, goal, ontology, ...)`` registered as ``name`` in
+    ``secplan.layer`` (the group's entry in the module docstring)."""
+    return load(LAYER, name, what="planning layer", flag=flag)

@@ -1,8 +1,10 @@
 """Scale-out: run a batch of independent tasks in-process, on a local Dask cluster, or on a
 Dask scheduler elsewhere, with every result streamed to a JSON Lines file as it completes.
 
-A *task* is a whole unit of work - one planning problem, one image, one recording - given as
-a module-level function and its (picklable) arguments that returns a JSON-serialisable dict.
+A *task* (Dask's word, and the results file's key) is a whole unit of work - one planning
+problem, one image, one recording - given as a :class:`WorkItem`: a module-level function and
+its (picklable) arguments that returns a JSON-serialisable dict. (In code the class is not
+called ``Task``: that word names planning tasks, docs/architecture.md "Names".)
 Planners keep their own process groups and time-outs inside a task; this layer only decides
 *where* a task runs and makes sure its result is never lost:
 
@@ -76,7 +78,7 @@ SCHEDULER_HELP = ("where tasks run: 'local' (a Dask cluster of --jobs processes 
 
 
 @dataclass(frozen=True)
-class Task:
+class WorkItem:
     """One unit of work: ``fn(*args)`` returns a JSON-serialisable dict.
 
     ``key`` names the task in the results file (unique within a batch; what ``--resume``
@@ -251,7 +253,7 @@ def _call(fn: Callable[..., dict], args: tuple) -> dict:
     return {"status": "ok", **out} if "status" not in out else out
 
 
-def _record(task: Task, out: dict) -> dict:
+def _record(task: WorkItem, out: dict) -> dict:
     return {"task": task.key, **task.meta, **out}
 
 
@@ -261,7 +263,7 @@ class InProcess:
     name = "none"
     workers = 1
 
-    def run(self, tasks: Iterable[Task]) -> Iterator[dict]:
+    def run(self, tasks: Iterable[WorkItem]) -> Iterator[dict]:
         for task in tasks:
             yield _record(task, _call(task.fn, task.args))
 
@@ -332,17 +334,17 @@ class DaskExecutor:
         self.workers = max(1, len(self.client.scheduler_info().get("workers", {})) or (jobs or 1))
         self.window = 2 * self.workers + 2
 
-    def run(self, tasks: Iterable[Task]) -> Iterator[dict]:
+    def run(self, tasks: Iterable[WorkItem]) -> Iterator[dict]:
         from distributed import as_completed, wait
 
         batch = uuid.uuid4().hex[:8]
         it = iter(tasks)
-        pending: dict[Any, Task] = {}
+        pending: dict[Any, WorkItem] = {}
         done = as_completed()
         refetched: dict[str, int] = {}
-        suspects: list[Task] = []
+        suspects: list[WorkItem] = []
 
-        def submit(task: Task):
+        def submit(task: WorkItem):
             fut = self.client.submit(_call, task.fn, task.args, pure=False,
                                      key=f"secplan-{batch}-{uuid.uuid4().hex[:12]}")
             pending[fut] = task
@@ -510,7 +512,7 @@ def _default_outcome(rec: dict) -> str:
     return "failed" if rec.get("status") == "error" else "done"
 
 
-def run_batch(tasks: Iterable[Task], *, scheduler: str = "local", jobs: int | None = None,
+def run_batch(tasks: Iterable[WorkItem], *, scheduler: str = "local", jobs: int | None = None,
               results: str | os.PathLike[str] | None = None,
               resume: str | os.PathLike[str] | None = None,
               outcome: Callable[[dict], str] = _default_outcome, total: int | None = None,
@@ -531,7 +533,7 @@ def run_batch(tasks: Iterable[Task], *, scheduler: str = "local", jobs: int | No
         results = resume if results is None else results
     counts = counts if counts is not None else Counts()
 
-    def todo() -> Iterator[Task]:
+    def todo() -> Iterator[WorkItem]:
         seen: set[str] = set()
         for task in tasks:
             if task.key in seen:
@@ -583,7 +585,7 @@ def batch_results(args: argparse.Namespace) -> str | None:
     return results_path(args.results, args.resume)
 
 
-def run_cli_batch(tasks: list[Task], args: argparse.Namespace, results: str | None, *,
+def run_cli_batch(tasks: list[WorkItem], args: argparse.Namespace, results: str | None, *,
                   label: str, counts: Counts, progress: bool = True) -> Iterator[dict]:
     """Run a command's ``tasks`` as its scale-out options say (a local cluster no bigger than
     the batch) and yield every new record; a failed task's error and each warning a task

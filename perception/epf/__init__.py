@@ -6,9 +6,10 @@ point ``epf``::
     from secplan.perception.epf import denoise
     clean = denoise(noisy, 10, 10.0, channel_axis=-1)   # an H x W x 3 image, N = 10, tau = 10
 
-Modules behind it, one idea each: :mod:`.filter` (the front door's code: validation, layout,
-work plan), :mod:`.kernels` (the compiled loops), :mod:`.reference` (the slow window-by-window
-reading, the yardstick in tests), :mod:`.io` and :mod:`.cli` (``secplan epf``),
+Modules behind it, one idea each: :mod:`.filter` (the front door's code: layout, work plan),
+:mod:`.checks` (the argument checks of the filter and the noise estimate), :mod:`.kernels`
+(the compiled loops), :mod:`.reference` (the slow window-by-window reading, the yardstick in
+tests), :mod:`.io` and :mod:`.cli` (``secplan epf``),
 :mod:`.noise` (noise estimate, ``tau="auto"``, the no-op warning), :mod:`.quality`
 (the thesis's test protocols) and :mod:`.analysis` (the readings of the text).
 Importing this package is cheap: numpy and numba load on first use of :func:`denoise`, so
@@ -21,9 +22,10 @@ import lazy_loader
 
 __getattr__, __dir__, _ = lazy_loader.attach(
     __name__,
-    submodules={"analysis", "cli", "filter", "io", "kernels", "noise", "quality", "reference"},
+    submodules={"analysis", "checks", "cli", "filter", "io", "kernels", "noise", "quality", "reference"},
     submod_attrs={"filter": ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise",
-                             "gaussian_taps", "normalise_window"]},
+                             "gaussian_taps"],
+                  "checks": ["normalise_window"]},
 )
 
 __all__ = ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise", "gaussian_taps",

@@ -249,11 +249,11 @@ def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
 def _filter_folder(jobs, window, args, epf_io) -> int:
     import sys
 
-    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
+    from secplan.scaleout import Counts, WorkItem, batch_results, run_cli_batch
 
     results = batch_results(args)
     options = {k: getattr(args, k) for k in _TASK_OPTIONS}
-    tasks = [Task(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
+    tasks = [WorkItem(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
     counts = Counts()
     records = list(run_cli_batch(tasks, args, results, label="epf", counts=counts))
     done = counts.done + counts.skipped

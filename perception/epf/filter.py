@@ -32,8 +32,6 @@ that change numbers are:
 from __future__ import annotations
 
 import functools
-import math
-import numbers
 import threading
 from collections.abc import Sequence
 from typing import Literal
@@ -41,6 +39,13 @@ from typing import Literal
 import numpy as np
 
 from secplan.errors import InputError
+from secplan.perception.epf.checks import (
+    check_channel_axis,
+    check_data,
+    check_nonnegative,
+    check_smoothing_size,
+    normalise_window,
+)
 
 __all__ = ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise", "normalise_window"]
 
@@ -137,17 +142,17 @@ def denoise(
         Empty or non-numeric data, NaN or infinity, a window that does not fit, ``tau < 0``,
         a channel axis out of range, an unknown ``update`` or ``reading``.
     """
-    arr = _check_data(x)
-    channel = _check_channel_axis(channel_axis, arr.ndim)
+    arr = check_data(x)
+    channel = check_channel_axis(channel_axis, arr.ndim)
     spatial_axes = [ax for ax in range(arr.ndim) if ax != channel]
     sizes = normalise_window(window, [arr.shape[ax] for ax in spatial_axes], spatial_axes)
     if isinstance(tau, str) and tau == "auto":
         from secplan.perception.epf.noise import auto_tau
 
         tau = auto_tau(arr, window, channel_axis=channel_axis)
-    tau_f = _check_nonnegative(tau, "tau")
-    sigma = _check_nonnegative(smoothing_sigma, "smoothing_sigma")
-    size = _check_smoothing_size(smoothing_size)
+    tau_f = check_nonnegative(tau, "tau")
+    sigma = check_nonnegative(smoothing_sigma, "smoothing_sigma")
+    size = check_smoothing_size(smoothing_size)
     if update not in UPDATE_RULES:
         raise InputError(
             f"update: must be one of {', '.join(map(repr, UPDATE_RULES))}, got {update!r}"
@@ -187,108 +192,6 @@ def _after_channels(shape: Sequence[int], channel: int | None) -> int:
     the channel axis (1 when the channels are last or absent). The compiled load and store
     read and write the caller's layout, ``(before, channels, after)``, with it."""
     return 1 if channel is None else int(np.prod(shape[channel + 1 :]))
-
-
-# --------------------------------------------------------------------------- validation
-
-
-def _check_data(x) -> np.ndarray:
-    try:
-        arr = np.asarray(x)
-    except (TypeError, ValueError) as exc:
-        raise InputError(f"x: cannot be read as an array ({exc})") from None
-    if arr.dtype == bool or not (
-        np.issubdtype(arr.dtype, np.integer) or np.issubdtype(arr.dtype, np.floating)
-    ):
-        raise InputError(f"x: needs real numbers (integer or float), got dtype {arr.dtype}")
-    if arr.ndim == 0:
-        raise InputError("x: is a single number; the filter needs at least one axis")
-    if arr.size == 0:
-        raise InputError(f"x: is empty (shape {arr.shape})")
-    if np.issubdtype(arr.dtype, np.floating):
-        finite = np.isfinite(arr)
-        if not finite.all():
-            where = tuple(int(i) for i in np.argwhere(~finite)[0])
-            raise InputError(
-                f"x: holds NaN or infinity (first at index {where if arr.ndim > 1 else where[0]})"
-            )
-    return arr
-
-
-def _check_channel_axis(channel_axis, ndim: int) -> int | None:
-    if channel_axis is None:
-        return None
-    if isinstance(channel_axis, (bool, np.bool_)) or not isinstance(channel_axis, numbers.Integral):
-        raise InputError(f"channel_axis: must be an integer or None, got {channel_axis!r}")
-    if not -ndim <= channel_axis < ndim:
-        raise InputError(f"channel_axis: {channel_axis} is out of range for a {ndim}-D array")
-    if ndim == 1:
-        raise InputError(
-            "channel_axis: a 1-D array has no axis left for the samples once one holds channels"
-        )
-    return int(channel_axis) % ndim
-
-
-def normalise_window(
-    window, lengths: Sequence[int], axes: Sequence[int] | None = None
-) -> tuple[int, ...]:
-    """Return one subwindow size per data axis, checked against the data's ``lengths``.
-
-    ``window`` is one int for every axis or one per axis; ``axes`` only names the axes in
-    messages (the data's own numbering when a channel axis was taken out).
-
-    >>> normalise_window(10, [480, 640])
-    (10, 10)
-    >>> normalise_window([11, 1], [1000, 3])
-    (11, 1)
-    """
-    axes = list(range(len(lengths))) if axes is None else list(axes)
-    if isinstance(window, (bool, np.bool_)):
-        raise InputError(f"window: must be a positive integer or one per axis, got {window!r}")
-    if isinstance(window, numbers.Integral):
-        sizes = [int(window)] * len(lengths)
-    else:
-        try:
-            sizes_raw = list(window)
-        except TypeError:
-            raise InputError(
-                f"window: must be a positive integer or one per axis, got {window!r}"
-            ) from None
-        if len(sizes_raw) != len(lengths):
-            raise InputError(
-                f"window: has {len(sizes_raw)} sizes but the data has {len(lengths)} "
-                f"non-channel axes"
-            )
-        sizes = []
-        for value in sizes_raw:
-            if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-                raise InputError(f"window: sizes must be integers, got {value!r}")
-            sizes.append(int(value))
-    for size, length, ax in zip(sizes, lengths, axes):
-        if size < 1:
-            raise InputError(f"window: sizes must be at least 1, got {size}")
-        if size > length:
-            raise InputError(
-                f"window: {size} is larger than the data along axis {ax} ({length} samples)"
-            )
-    return tuple(sizes)
-
-
-def _check_nonnegative(value, name: str) -> float:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise InputError(f"{name}: must be a number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value) or value < 0:
-        raise InputError(f"{name}: must be a finite number >= 0, got {value}")
-    return value
-
-
-def _check_smoothing_size(value) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise InputError(f"smoothing_size: must be an odd positive integer, got {value!r}")
-    if value < 1 or value % 2 == 0:
-        raise InputError(f"smoothing_size: must be an odd positive integer, got {value}")
-    return int(value)
 
 
 def _needs_double(dtype: np.dtype) -> bool:

@@ -127,14 +127,10 @@ def estimate_noise(
     over the channels.
     """
     from scipy.ndimage import correlate1d, median_filter
-    from secplan.perception.epf.filter import (
-        _check_channel_axis,
-        _check_data,
-        normalise_window,
-    )
+    from secplan.perception.epf.checks import check_channel_axis, check_data, normalise_window
 
-    arr = _check_data(x)
-    channel = _check_channel_axis(channel_axis, arr.ndim)
+    arr = check_data(x)
+    channel = check_channel_axis(channel_axis, arr.ndim)
     spatial_axes = [ax for ax in range(arr.ndim) if ax != channel]
     sizes = normalise_window(window, [arr.shape[ax] for ax in spatial_axes], spatial_axes)
     data = np.asarray(arr, dtype=np.float64)

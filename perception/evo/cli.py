@@ -199,7 +199,7 @@ def _run_many(args, opts: dict) -> int:
 
     from secplan.atomic import prepare_dir
     from secplan.errors import InputError
-    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
+    from secplan.scaleout import Counts, WorkItem, batch_results, run_cli_batch
 
     from .odometry import EvoConfig
 
@@ -213,7 +213,7 @@ def _run_many(args, opts: dict) -> int:
     prepare_dir(args.output)
     if args.cloud:
         prepare_dir(args.cloud)
-    tasks = [Task(n, evo_task, (d, str(Path(args.output) / f"{n}.txt"),
+    tasks = [WorkItem(n, evo_task, (d, str(Path(args.output) / f"{n}.txt"),
                                 str(Path(args.cloud) / f"{n}.ply") if args.cloud else None,
                                 not args.no_imu, args.epf, opts, args.map_heading))
              for d, n in zip(args.dataset, names)]

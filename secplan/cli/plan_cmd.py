@@ -16,9 +16,10 @@ from secplan.outputs import add_output
 from secplan.sec.planner import RANK_HELP, SEARCH_HELP, SEARCHES
 from secplan.sec.search import ALL_PLANS_DEPTH, DEFAULT_LIMITS, RANKS
 
-#: the choices of --layer and --symbolic-planner: secplan.pddl.symbolic's LAYERS and PLANNERS
-#: (tests/cli/test_startup_imports.py pins that they agree), written out so that every plan
-#: does not import the pddl plugin (docs/architecture.md, "Start-up")
+#: the choices of --layer and --symbolic-planner, written out so that building the parser reads
+#: no entry points (docs/architecture.md, "Start-up"): 'merged' is the core's own search, every
+#: other layer an entry point of the group secplan.layer (the pddl plugin registers 'symbolic';
+#: tests/cli/test_startup_imports.py pins that the names and PLANNERS agree with it)
 LAYERS = ("merged", "symbolic")
 PLANNERS = ("fast-downward", "pyperplan", "native")
 
@@ -136,7 +137,7 @@ def run(args: argparse.Namespace) -> int:
     if args.recipes is not None and args.recipe is None:
         raise InputError("--recipes: names a recipe file for --recipe; give --recipe too")
     if args.recipe is not None:
-        from secplan.pddl.recipes import load_recipes, recipe_goal
+        from secplan.sec.recipes import load_recipes, recipe_goal
 
         goal = recipe_goal(load_recipes(args.recipes, ontology=onto), args.recipe, scene)
     else:
@@ -162,9 +163,11 @@ def run(args: argparse.Namespace) -> int:
                        max_mib=args.max_mib, rank=args.rank, search=args.search, weight=args.weight, all_solutions=args.all_solutions,
                        max_solutions=args.max_solutions, progress=progress if show else None,
                        on_plan=on_plan)
-        if args.layer == "symbolic":
-            from secplan.pddl.symbolic import plan_symbolic
+        if args.layer != "merged":
+            from secplan.plugins import planning_layer
             from secplan.sec.goal import resolve_goal
+
+            plan_symbolic = planning_layer(args.layer)
 
             field = "--goal" if args.goal is not None else ("--recipe" if args.recipe else "goal")
             parsed = resolve_goal(scene, goal, onto, field=field)

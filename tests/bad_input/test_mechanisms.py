@@ -69,6 +69,7 @@ def test_library_errors_name_the_argument_and_the_cli_maps_them():
 
 
 def test_crosscheck_exits_1_when_a_planner_fails(monkeypatch, capsys):
+    import secplan.pddl.batch as batch
     import secplan.pddl.crosscheck as cc
     from secplan.cli.main import main
 
@@ -80,7 +81,7 @@ def test_crosscheck_exits_1_when_a_planner_fails(monkeypatch, capsys):
                                         for p in planners}, verdict="undecided"))
                      for i, c in enumerate(cases)])
 
-    monkeypatch.setattr(cc, "iter_crosscheck", fake)
+    monkeypatch.setattr(batch, "iter_crosscheck", fake)
     assert main(["crosscheck", str(REPO / "examples" / "board_onto_plate.yaml")]) == 1
     assert "fast-downward-opt failed: translator crashed" in capsys.readouterr().err
 

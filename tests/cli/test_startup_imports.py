@@ -115,11 +115,15 @@ def test_help_lists_the_plugin_commands(capsys):
         assert all(name in text for name in ("plan", "run", "crosscheck", "evo", "epf"))
 
 
-def test_plan_names_the_symbolic_layers_the_pddl_plugin_knows():
+def test_plan_names_the_layers_registered_as_entry_points():
+    """``--layer``'s choices are the core's 'merged' and the ``secplan.layer`` entry points;
+    'symbolic' loads the pddl plugin's layer and ``--symbolic-planner`` names its planners."""
     from secplan.cli import plan_cmd
     from secplan.pddl import symbolic
+    from secplan.plugins import LAYER, names, planning_layer
 
-    assert plan_cmd.LAYERS == symbolic.LAYERS
+    assert plan_cmd.LAYERS == ("merged", *names(LAYER))
+    assert planning_layer("symbolic") is symbolic.plan_symbolic
     assert plan_cmd.PLANNERS == symbolic.PLANNERS
 
 

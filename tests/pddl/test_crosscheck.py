@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from secplan.pddl import batch
 from secplan.pddl import crosscheck as cc
 from secplan.pddl.planners import PlannerResult
 from secplan.sec.generate import generate_problem
@@ -22,7 +23,7 @@ def _case(example, name, knowledge=False):
 
 def test_thesis_scenarios_agree_with_fast_downward(example):
     cases = [_case(example, "board_onto_plate"), _case(example, "cut_cucumber", True)]
-    results = cc.crosscheck(cases, ["fast-downward-opt"], jobs=2, timeout=120)
+    results = batch.crosscheck(cases, ["fast-downward-opt"], jobs=2, timeout=120)
     for r in results:
         assert r.verdict == "agree", r.problems
         assert r.native_on_pddl == "valid"
@@ -33,7 +34,7 @@ def test_symbolic_layer_gives_the_native_knowledge_plan(example):
     """With the knowledge rules in the domain, Fast Downward plays the thesis's symbolic
     planner (Fig. 3.22) and returns the native cucumber plan step for step: action costs
     1000 + number break ties between equally long plans as the native planner does here."""
-    (r,) = cc.crosscheck([_case(example, "cut_cucumber", True)], ["fast-downward-opt"], jobs=1,
+    (r,) = batch.crosscheck([_case(example, "cut_cucumber", True)], ["fast-downward-opt"], jobs=1,
                          timeout=120)
     fd_plan = [step.split()[0].removeprefix("goal-") for step in r.planners["fast-downward-opt"]["plan"]]
     assert fd_plan == [step.split("(")[0] for step in r.native["plan"]]

@@ -7,6 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from secplan.pddl import batch
 from secplan.pddl import crosscheck as cc
 from secplan.pddl.compile import (
     PASS_STAGE,
@@ -49,7 +50,7 @@ def _case(name: str, goal: str, knowledge: bool) -> cc.Case:
 @pytest.fixture(scope="module")
 def results():
     pytest.importorskip("up_fast_downward")
-    return cc.crosscheck([_case(*c) for c in CASES], ["fast-downward-opt"], jobs=2, timeout=120)
+    return batch.crosscheck([_case(*c) for c in CASES], ["fast-downward-opt"], jobs=2, timeout=120)
 
 
 @pytest.mark.parametrize("k", range(len(CASES)), ids=[f"{c[0]}: {c[1]}" for c in CASES])

@@ -7,7 +7,7 @@ import json
 
 import pytest
 from conftest import EXAMPLES
-from secplan.pddl.recipes import load_recipes, recipe_goal
+from secplan.sec.recipes import load_recipes, recipe_goal
 from secplan.robot.faults import parse_fault
 from secplan.robot.kinematic import KinematicCell
 from secplan.robot.loop import Recorder, run_loop

@@ -6,7 +6,7 @@ import json
 
 import pytest
 from conftest import EXAMPLES
-from secplan.pddl.recipes import expand, load_recipes, recipe_goal
+from secplan.sec.recipes import expand, load_recipes, recipe_goal
 from secplan.sec.scene import load_scene
 
 from secplan.cli.main import main

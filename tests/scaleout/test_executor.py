@@ -15,7 +15,7 @@ from hypothesis import strategies as st
 import scaleout_tasks as tasks
 
 from secplan.errors import InputError
-from secplan.scaleout import ALLOWED_FAILURES, ResultsWriter, Task, iter_results, read_results, run_batch
+from secplan.scaleout import ALLOWED_FAILURES, ResultsWriter, WorkItem, iter_results, read_results, run_batch
 
 
 def _worker_pids() -> list[int]:
@@ -34,8 +34,8 @@ def _worker_pids() -> list[int]:
 
 def test_in_process_records_every_task_and_a_raising_task_is_an_error(tmp_path):
     out = tmp_path / "r.jsonl"
-    batch = [Task(f"t{i}", tasks.slow_square, (i,), {"i": i}) for i in range(4)]
-    batch.insert(2, Task("bad", tasks.raise_value_error))
+    batch = [WorkItem(f"t{i}", tasks.slow_square, (i,), {"i": i}) for i in range(4)]
+    batch.insert(2, WorkItem("bad", tasks.raise_value_error))
     recs = list(run_batch(batch, scheduler="none", results=out, progress=False))
     assert [r["task"] for r in recs] == ["t0", "t1", "bad", "t2", "t3"]
     got = read_results(out)
@@ -65,7 +65,7 @@ def test_resume_skips_done_tasks_and_retries_errors(tmp_path):
     out = tmp_path / "r.jsonl"
     out.write_text('{"task": "t0", "status": "ok", "value": 0}\n'
                    '{"task": "t1", "status": "error", "error": "x"}\n')
-    batch = [Task(f"t{i}", tasks.slow_square, (i,)) for i in range(3)]
+    batch = [WorkItem(f"t{i}", tasks.slow_square, (i,)) for i in range(3)]
     recs = list(run_batch(batch, scheduler="none", resume=out, progress=False))
     assert [r["task"] for r in recs] == ["t1", "t2"]
     got = read_results(out)
@@ -85,7 +85,7 @@ def test_dask_workers_killed_twice_lose_no_result(tmp_path):
             os.kill(pids[0], signal.SIGKILL)
             kills.append(pids[0])
 
-    batch = [Task(f"t{i}", tasks.slow_square, (i, 0.4)) for i in range(12)]
+    batch = [WorkItem(f"t{i}", tasks.slow_square, (i, 0.4)) for i in range(12)]
     recs = list(run_batch(batch, scheduler="local", jobs=2, results=out, progress=False,
                           dashboard=False, on_record=kill_one))
     assert len(kills) == 2
@@ -99,8 +99,8 @@ def test_a_task_that_kills_every_worker_is_an_error_and_the_run_finishes(tmp_pat
     """The innocent tasks take a while, so some sit on the worker the killer lands on while
     the other restarts: Dask gives them up too, and the retry alone at the end saves them."""
     out = tmp_path / "r.jsonl"
-    batch = [Task(f"t{i}", tasks.slow_square, (i, 0.5)) for i in range(4)]
-    batch.insert(1, Task("killer", tasks.kill_my_worker, (), {"name": "killer"}))
+    batch = [WorkItem(f"t{i}", tasks.slow_square, (i, 0.5)) for i in range(4)]
+    batch.insert(1, WorkItem("killer", tasks.kill_my_worker, (), {"name": "killer"}))
     recs = list(run_batch(batch, scheduler="local", jobs=2, results=out, progress=False,
                           dashboard=False))
     got = read_results(out)
