@@ -37,6 +37,7 @@ demo: setup
 test: setup
 	$(BIN)/ruff check .
 	$(BIN)/python tools/lint_imports.py
+	$(BIN)/vulture
 	$(BIN)/python -m pytest -n 2
 	$(MAKE) bench-smoke
 
@@ -69,6 +70,7 @@ bench: setup
 lint: setup
 	$(BIN)/ruff check .
 	$(BIN)/python tools/lint_imports.py
+	$(BIN)/vulture
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

@@ -57,9 +57,12 @@ def _perceive_dir(*args, **kwargs):
     return perceive_directory(*args, **kwargs)
 
 
-#: What the core finds under the ``secplan.perception`` entry point ``geometry``.
+#: What the core finds under the ``secplan.perception`` entry point ``geometry``
+#: (the protocol :class:`secplan.perception.plugin.PerceptionPlugin`).
 plugin = SimpleNamespace(
     name="geometry",
+    summary="labelled point clouds -> scene (on/beside relations, ESEC free directions)",
+    calls=("blocked_directions", "perceive", "perceive_directory"),
     blocked_directions=_blocked_directions,
     perceive=_perceive,
     perceive_directory=_perceive_dir,

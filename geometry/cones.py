@@ -152,10 +152,3 @@ def _rotate_z_to(target: np.ndarray) -> np.ndarray:
 
     rot, _ = Rotation.align_vectors(np.atleast_2d(target), [[0.0, 0.0, 1.0]])
     return rot.as_matrix()
-
-
-def angle_deg(a: np.ndarray, b: np.ndarray) -> float:
-    """Angle between two vectors in degrees."""
-    a = unit(a, name="a")
-    b = unit(b, name="b")
-    return float(np.degrees(np.arccos(np.clip(a @ b, -1.0, 1.0))))

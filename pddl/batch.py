@@ -221,8 +221,9 @@ def write_suite_streaming(n: int, seed: int, folder: str | Path, *, max_objects:
                           families=None, objects=None, scheduler: str = "none",
                           jobs: int | None = None, advance: Callable[[int], None] | None = None,
                           processes: bool = True, dashboard: bool = True) -> int:
-    """Write the suite :func:`secplan.sec.generate.write_suite` writes - the same bytes -
-    holding one problem (in-process) or a window of scene chunks (on Dask) in memory.
+    """Write the suite :func:`secplan.sec.generate.iter_suite` draws - one scene file per
+    problem plus the manifest ``suite.yaml`` - holding one problem (in-process) or a window of
+    scene chunks (on Dask) in memory.
 
     The problems are drawn here, in order (one random stream: the suite is its seed); the
     scene files are written in-process or by tasks of :data:`SCENES_PER_TASK` problems; the

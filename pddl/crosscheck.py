@@ -36,9 +36,6 @@ from typing import Any
 from secplan.atomic import write_text
 from secplan.errors import InputError
 
-DEFAULT_PLANNERS = ("fast-downward-opt",)
-
-
 @dataclass
 class Case:
     """One problem: a scene (dict, relations form) and a goal."""

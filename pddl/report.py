@@ -143,10 +143,6 @@ class Summary:
                              f"solved problems{rest}")
         return lines
 
-    def by_problem(self) -> bool:
-        """Whether the table has a row per problem (at most ``max_rows`` of them)."""
-        return self._rows is not None
-
     def head_and_rows(self) -> tuple[list[str], list[list[str]]]:
         """The table's column names and cells, for the terminal and the HTML page alike."""
         planners = self.planners

@@ -23,7 +23,6 @@ import numpy as np
 from secplan.sec.ontology import Action
 
 PUSHES = ("push_onto", "push_to", "push_over", "push_away", "push_off", "push_path")
-PLACES = ("place_on", "place", "cover")
 
 
 @dataclass(frozen=True)

@@ -60,7 +60,7 @@ from __future__ import annotations
 import itertools
 import random
 import re
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from typing import Any, NamedTuple
 
 FAMILIES = ("tower", "clutter", "container", "board", "unsolvable")
@@ -191,7 +191,7 @@ def generate_problem(rng_or_seed: Any, n_objects: int, family: str | None = None
         family = rng.choice(FAMILIES)
     if family not in ALL_FAMILIES:
         raise ValueError(f"family: unknown {family!r}; choose {', '.join(ALL_FAMILIES)}")
-    scene, goal, knowledge = globals()[f"_{family}"](rng, n_objects)
+    scene, goal, knowledge = _GENERATORS[family](rng, n_objects)
     count = len(scene["objects"]) + len(scene.get("contains", {}))
     scene["name"] = f"{family}-{count}"
     return Generated(scene, goal, knowledge)
@@ -648,7 +648,7 @@ def _ontology():
 
 def _kitchen_goals(rng: random.Random, n: int):
     base = rng.choice(SCALE_FAMILIES)
-    scene, _goal, _kn = globals()[f"_{base}"](rng, n)
+    scene, _goal, _kn = _GENERATORS[base](rng, n)
     return scene, relational_goal(rng, scene).goal, False
 
 
@@ -759,31 +759,10 @@ def _draw(n: int, seed: int, fams: tuple[str, ...], lo: int, hi: int) -> Iterato
         yield f"{k:04d}-{g.scene['name']}", g
 
 
-def write_suite(n: int, seed: int, folder, *, max_objects: int = MAX_OBJECTS, write, dump,
-                families: Sequence[str] | None = None, objects: tuple[int, int] | None = None,
-                progress: Callable[[], None] | None = None) -> list[dict]:
-    """Write ``suite(n, seed, ...)`` as one scene file per problem plus ``suite.yaml``.
-
-    ``write(path, text)`` and ``dump(data) -> str`` are passed in (atomic writes, YAML) to keep
-    this module free of I/O dependencies; ``progress()`` is called after each problem file.
-    ``suite.yaml`` records ``families`` and ``objects`` only when they were given, so a
-    default suite's files are byte for byte what they always were.
-    """
-    from pathlib import Path
-
-    entries = []
-    for name, g in suite(n, seed, max_objects, families=families, objects=objects):
-        scene = dict(g.scene)
-        scene["goal"] = g.goal
-        write(Path(folder) / f"{name}.yaml", dump(scene))
-        entries.append({"scene": f"{name}.yaml", "goal": g.goal, "knowledge": g.knowledge})
-        if progress is not None:
-            progress()
-    manifest: dict[str, Any] = {"seed": seed}
-    if families is not None:
-        manifest["families"] = list(families)
-    if objects is not None:
-        manifest["objects"] = list(objects)
-    manifest["problems"] = entries
-    write(Path(folder) / "suite.yaml", dump(manifest))
-    return entries
+#: each family's generator ``(rng, n_objects) -> (scene, goal, knowledge)``, by name
+_GENERATORS = {
+    "tower": _tower, "clutter": _clutter, "container": _container, "board": _board,
+    "unsolvable": _unsolvable, "tray_towers": _tray_towers, "board_towers": _board_towers,
+    "nested": _nested, "mixed": _mixed, "blocks": _blocks, "blocks_kitchen": _blocks_kitchen,
+    "kitchen_goals": _kitchen_goals,
+}

@@ -27,7 +27,6 @@ from secplan.sec import yamlio
 
 from secplan.errors import InputError, suggest
 
-SYMBOLS = ("T", "N", "A", "*")
 HAND = "hand"
 BINDING_KINDS = ("arg", "arg_or_support", "rests_on", "touching", "ground", "contents", "new")
 REQUIRED_FIELDS = (
@@ -245,9 +244,6 @@ _PATTERN_WORDS = {
 BINDING_WORDS = ("'arg', 'arg_or_support' or a one-key mapping {KIND: ROLE} with KIND one of "
                  "rests_on, touching, ground, contents, new (null deletes the role in an "
                  "overlay)")
-#: the largest action number: a PDDL step costs 1000 + number (secplan.pddl.compile), so a
-#: plan's cost divided by 1000 is its length only while numbers stay below 1000
-MAX_NUMBER = 999
 
 
 def _human(err: Any, marks: yamlio.Marks | None, source: str) -> list[tuple[str, str]]:

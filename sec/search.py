@@ -58,8 +58,6 @@ class Status(str, Enum):
         return self.value
 
 
-LIMIT_NAMES = ("max-depth", "max-nodes", "timeout", "memory", "max-solutions")
-
 #: What "best plan" means (docs/planner.md, "Rankings"): ``length`` - fewest actions, what
 #: every PDDL planner optimises (ties go towards fewer changed relations where the search
 #: meets them, without proof); ``length,changes`` - fewest actions, then fewest changed
@@ -220,7 +218,7 @@ class SearchResult:
 
     status: Status
     path: list[tuple[tuple, int, Any, Any]] = field(default_factory=list)
-    limit: str | None = None  # one of LIMIT_NAMES
+    limit: str | None = None  # "max-depth", "max-nodes", "timeout", "memory" or "max-solutions"
     expanded: int = 0
     generated: int = 0
     seconds: float = 0.0

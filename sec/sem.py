@@ -23,7 +23,6 @@ planner's compact state so that there is one implementation of the semantics.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Any
 
 import networkx as nx
@@ -173,22 +172,4 @@ def changed_relations(before: nx.Graph, after: nx.Graph) -> list[tuple[str, str,
             r0, r1 = rel(before, a, b), rel(after, a, b)
             if r0 != r1:
                 out.append((a, b, r0, r1))
-    return out
-
-
-def sec_rows(sems: Sequence[nx.Graph]) -> dict[tuple[str, str], str]:
-    """A SEC in the thesis's short form: only pairs that change, e.g. ``'N T N'``."""
-    names = sorted(set().union(*(set(G.nodes) for G in sems))) if sems else []
-    out = {}
-    for i, a in enumerate(names):
-        for b in names[i + 1:]:
-            row = []
-            for G in sems:
-                if a not in G or b not in G or not G.nodes[a].get("present", True) \
-                        or not G.nodes[b].get("present", True):
-                    row.append("A")
-                else:
-                    row.append("T" if G.has_edge(a, b) else "N")
-            if len(set(row)) > 1:
-                out[(a, b)] = " ".join(row)
     return out

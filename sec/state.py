@@ -247,15 +247,6 @@ def holders(state: State) -> dict[int, int]:
     return dict(state.inside)
 
 
-def contents(state: State, holder: int) -> int:
-    """Bitmask of objects hidden inside (or under) ``holder``."""
-    out = 0
-    for hidden, h in state.inside:
-        if h == holder:
-            out |= 1 << hidden
-    return out
-
-
 def touching_pairs(state: State) -> list[tuple[int, int]]:
     """All touching pairs (i < j)."""
     out = []

@@ -49,7 +49,6 @@ CLI = "secplan.cli"
 ROBOT = "secplan.robot"
 PERCEPTION = "secplan.perception"
 LAYER = "secplan.layer"
-GROUPS = (CLI, ROBOT, PERCEPTION, LAYER)
 
 
 def entry_points(group: str) -> dict[str, metadata.EntryPoint]:

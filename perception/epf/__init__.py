@@ -1,7 +1,7 @@
 """The Edge-Preserving Filter (EPF) for data of any dimension (thesis Sec. 2.2.2, App. A.1).
 
-The front door of the EPF plugin; :func:`denoise` is also the ``secplan.perception`` entry
-point ``epf``::
+The front door of the EPF plugin; :data:`plugin` offers :func:`denoise` as the
+``secplan.perception`` entry point ``epf`` (:class:`~secplan.perception.plugin.PerceptionPlugin`)::
 
     from secplan.perception.epf import denoise
     clean = denoise(noisy, 10, 10.0, channel_axis=-1)   # an H x W x 3 image, N = 10, tau = 10
@@ -18,6 +18,8 @@ Importing this package is cheap: numpy and numba load on first use of :func:`den
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import lazy_loader
 
 __getattr__, __dir__, _ = lazy_loader.attach(
@@ -29,4 +31,17 @@ __getattr__, __dir__, _ = lazy_loader.attach(
 )
 
 __all__ = ["DEFAULT_READING", "READINGS", "UPDATE_RULES", "denoise", "gaussian_taps",
-           "normalise_window"]
+           "normalise_window", "plugin"]
+
+
+def _denoise(*args, **kwargs):
+    """See :func:`secplan.perception.epf.filter.denoise` (numpy and numba load on first use)."""
+    from .filter import denoise
+
+    return denoise(*args, **kwargs)
+
+
+#: The ``secplan.perception`` entry point ``epf``.
+plugin = SimpleNamespace(name="epf", summary="data of any dimension (images, signals, "
+                         "tables) -> the same data denoised, edges kept (EPF)",
+                         calls=("denoise",), denoise=_denoise)

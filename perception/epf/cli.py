@@ -266,14 +266,8 @@ def _filter_folder(jobs, window, args, epf_io) -> int:
     return 2 if counts.failed else 0
 
 
-def _filter_file(src: Path, dst: Path, window, args, epf_io) -> tuple[tuple[int, ...], float]:
-    """Read, filter and write one file; returns the data shape and the filter's seconds."""
-    shape, seconds, _ = _filter_file_report(src, dst, window, args, epf_io)
-    return shape, seconds
-
-
 def _filter_file_report(src: Path, dst: Path, window, args, epf_io):
-    """:func:`_filter_file` and what the run did: the ``tau`` used, the noise estimate, the
+    """Read, filter and write one file: the data shape, the filter's seconds, and what the run did: the ``tau`` used, the noise estimate, the
     share of samples changed and the no-op warning (None when the run did its work)."""
     from secplan.perception.epf import denoise
     from secplan.perception.epf import noise as epf_noise

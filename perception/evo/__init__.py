@@ -65,8 +65,9 @@ def evaluate(estimate: str | Path, groundtruth: str | Path, **kwargs) -> dict:
 
 
 class _Plugin(SimpleNamespace):
-    """The ``secplan.perception`` entry point ``evo``: ``render``, ``run``, ``evaluate`` and
-    ``scenarios`` (the scenario names, loaded on first use)."""
+    """The ``secplan.perception`` entry point ``evo``
+    (:class:`~secplan.perception.plugin.PerceptionPlugin`): ``render``, ``run``, ``evaluate``
+    and ``scenarios`` (the scenario names, loaded on first use)."""
 
     @property
     def scenarios(self):
@@ -75,4 +76,6 @@ class _Plugin(SimpleNamespace):
         return SCENARIOS
 
 
-plugin = _Plugin(name="evo", render=render, run=run, evaluate=evaluate)
+plugin = _Plugin(name="evo", summary="omnidirectional images (+ IMU) -> camera trajectory "
+                 "and map cloud (EVO + EKF)", calls=("render", "run", "evaluate"),
+                 render=render, run=run, evaluate=evaluate)

@@ -234,9 +234,9 @@ def _run_many(args, opts: dict) -> int:
 
 def _epf_preprocess():
     """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed: the perception
-    plugin ``epf`` of the entry-point group ``secplan.perception`` (a ``denoise(image,
-    window, tau)`` function), looked up by name so that EVO does not import it directly."""
-    from secplan.plugins import PERCEPTION, load, names
+    plugin ``epf`` of the entry-point group ``secplan.perception``, whose call ``denoise(image,
+    window, tau)`` filters a frame; looked up by name so that EVO does not import it directly."""
+    from secplan.plugins import PERCEPTION, names, perception_plugin
 
     from secplan.errors import InputError
 
@@ -244,7 +244,7 @@ def _epf_preprocess():
         raise InputError("--epf: the EPF perception plugin (entry point 'epf' in group "
                          "secplan.perception) is not installed")
     try:
-        denoise = load(PERCEPTION, "epf")
+        denoise = perception_plugin("epf", flag="--epf").denoise
     except ImportError as exc:
         raise InputError(f"--epf: the EPF perception plugin cannot be loaded: {exc}") from None
     import numpy as np

@@ -138,7 +138,6 @@ class EmbeddedVisualOdometry:
         self._prev: np.ndarray | None = None
         self.R = np.eye(3)
         self.c = np.zeros(3)
-        self._ring = self.camera.valid_mask()
         m = self.cfg.ring_margin
         self._r_lo, self._r_hi = self.camera.r_min + m, self.camera.r_max - m
         self._mask = self._ring_mask()
@@ -189,10 +188,6 @@ class EmbeddedVisualOdometry:
         self.frames += 1
         res.timings = timings
         return res
-
-    def point_cloud(self) -> np.ndarray:
-        """Triangulated global points of the current tracks, (n, 3)."""
-        return self.points[self.point_ok].copy()
 
     # -- stages ------------------------------------------------------------------------------
     def _check_image(self, image) -> np.ndarray:

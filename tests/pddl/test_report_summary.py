@@ -92,7 +92,7 @@ def test_above_max_rows_a_summary_keeps_no_result():
         s.add(r, k)
     del r
     gc.collect()
-    assert not s.by_problem() and s.n == 50
+    assert s.head_and_rows()[0][0] == "objs" and s.n == 50
     assert all(ref() is None for ref in refs)
     assert s.counts()["agree"] == 50
     assert "(50 problems, by object count)" in s.table().title
@@ -104,5 +104,5 @@ def test_up_to_max_rows_the_table_has_one_row_per_problem_in_their_order():
     for i in (2, 0, 1):
         s.add(results[i], i)
     head, rows = s.head_and_rows()
-    assert s.by_problem() and head[0] == "problem"
+    assert head[0] == "problem"
     assert [r[0] for r in rows] == ["p0", "p1", "p2"]

@@ -58,7 +58,7 @@ def test_visual_motion_with_known_depths_is_millimetre_accurate(line_set):
             assert res.inliers >= 12 and np.all(np.linalg.eigvalsh(res.covariance) > 0)
     assert len(errs) > FRAMES // 2
     assert np.median(errs) < 0.005
-    assert len(vo.point_cloud()) > 50
+    assert len(vo.points[vo.point_ok]) > 50
 
 
 def test_evo_with_imu_follows_the_ground_truth(line_set, tmp_path):

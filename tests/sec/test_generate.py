@@ -266,3 +266,9 @@ def test_scale_families_exact_optimal_length_on_small_instances(case):
     r = plan(scene_from_dict(g.scene), g.goal, ONTO, max_depth=20, timeout=60)
     assert r.status == "solved", (case, g)
     assert len(r.plan) == expected_length(g.scene, g.goal), (case, g, [s.label() for s in r.plan])
+
+
+def test_every_family_has_one_generator():
+    from secplan.sec import generate
+
+    assert set(generate._GENERATORS) == set(generate.ALL_FAMILIES)

@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from sec_strategies import scenes  # type: ignore[import-not-found]
 from secplan.sec.scene import scene_from_dict
-from secplan.sec.sem import changed_relations, levels, rests_on, sec_rows, sem_matrix, subgraphs
+from secplan.sec.sem import changed_relations, levels, rests_on, sem_matrix, subgraphs
 from secplan.sec.state import Analysis, bits
 
 
@@ -41,8 +41,6 @@ def test_changed_relations_between_keyframes(example):
     G1.add_edge("red_apple", "table")
     assert changed_relations(G0, G1) == [("cutting_board", "red_apple", "T", "N"),
                                          ("red_apple", "table", "N", "T")]
-    assert sec_rows([G0, G1]) == {("cutting_board", "red_apple"): "T N",
-                                  ("red_apple", "table"): "N T"}
 
 
 def test_structures_of_supports_are_rejected(example):
