@@ -43,7 +43,7 @@ def _append(path: Path, code: str) -> None:
 def test_the_repository_keeps_every_contract():
     run = lint(ROOT)
     assert run.returncode == 0, run.stdout + run.stderr
-    assert "2 kept, 0 broken" in run.stdout
+    assert "3 kept, 0 broken" in run.stdout
 
 
 def test_the_unchanged_copy_keeps_them_too(tree):
@@ -75,6 +75,15 @@ def test_a_function_level_cycle_is_caught(tree):
     assert run.returncode == 1
     assert "no import cycles" in run.stdout and "BROKEN" in run.stdout
     assert "allowed in secplan.sec" in run.stdout and "- .state -> .scene" in run.stdout
+
+
+def test_the_search_importing_the_sec_model_is_caught(tree):
+    _append(tree / "sec" / "search.py",
+            "def _engine():\n    from secplan.sec import engine\n\n    return engine\n")
+    run = lint(tree)
+    assert run.returncode == 1
+    assert "the search knows nothing of SECs BROKEN" in run.stdout
+    assert "secplan.sec.search -> secplan.sec.engine" in run.stdout
 
 
 def test_a_new_package_must_be_placed_in_a_layer(tree):
