@@ -26,6 +26,7 @@ from secplan.sec.scene import Scene, scene_from_dict
 from secplan.sec.state import bits
 
 from secplan.errors import InputError
+from secplan.palette import Palette
 
 SHOULDER = np.array([0.0, 0.0, 0.34])  # LBR iiwa: joint 2 axis above the base
 REACH = 0.80  # metres from the shoulder to the flange, LBR iiwa 7 R800
@@ -57,6 +58,9 @@ class KinematicCell:
         self.merged: dict[str, str] = {}  # camera faults: object -> the object it is seen as
         self.path_length = 0.0
         self.log: list[str] = []
+        # one colour per object for the whole run (pictures, the sim cell's bodies)
+        self.palette = Palette(list(names) + list(self.hidden), supports=self.supports)
+        self.palette.fix(HAND, (0, 0, 0))
 
     # ------------------------------------------------------------------ camera
     def _visible(self) -> dict[str, list[Box]]:
@@ -451,32 +455,45 @@ class KinematicCell:
         self.pour_target = None
         self.dipped = None
 
-    def snapshot(self, width: int = 320, height: int = 200) -> np.ndarray:
-        """A front view (looking along +x) of the boxes as an RGB image, for --record."""
+    #: the front view's window: y from -0.6 to 0.6 m, z from -0.05 to 0.7 m
+    VIEW = (-0.6, 0.6, -0.05, 0.7)
+    SNAPSHOT = (320, 200)
+
+    def _pixel(self, y: float, z: float) -> tuple[float, float]:
+        y0, y1, z0, z1 = self.VIEW
+        width, height = self.SNAPSHOT
+        return (y - y0) / (y1 - y0) * width, (z1 - z) / (z1 - z0) * height
+
+    def snapshot(self) -> np.ndarray:
+        """A front view (looking along +x) of the boxes as an RGB image, for --record: each
+        object in its palette colour with a dark outline, far objects drawn first."""
+        width, height = self.SNAPSHOT
         img = np.full((height, width, 3), 255, np.uint8)
-        y0, y1, z0, z1 = -0.6, 0.6, -0.05, 0.7
         order = sorted(self._visible().items(), key=lambda kv: -max(b.centre[0] for b in kv[1]))
-        for k, (name, bs) in enumerate(order):
-            colour = np.array(_colour(name), np.uint8)
+        for name, bs in order:
+            colour = np.array(self.palette[name], np.uint8)
             for b in bs:
-                c0 = int((b.low[1] - y0) / (y1 - y0) * width)
-                c1 = int((b.high[1] - y0) / (y1 - y0) * width)
-                r0 = int((z1 - b.high[2]) / (z1 - z0) * height)
-                r1 = int((z1 - b.low[2]) / (z1 - z0) * height)
-                img[max(r0, 0):max(r1, 0), max(c0, 0):max(c1, 0)] = colour
-        c = int((self.tcp[1] - y0) / (y1 - y0) * width)
-        r = int((z1 - self.tcp[2]) / (z1 - z0) * height)
-        img[max(r - 3, 0):r + 3, max(c - 3, 0):c + 3] = (0, 0, 0)
+                c0, r0 = (int(v) for v in self._pixel(b.low[1], b.high[2]))
+                c1, r1 = (int(v) for v in self._pixel(b.high[1], b.low[2]))
+                c0, r0, c1, r1 = max(c0, 0), max(r0, 0), max(c1, 0), max(r1, 0)
+                img[r0:r1, c0:c1] = (60, 60, 60)
+                img[r0 + 1:max(r1 - 1, r0 + 1), c0 + 1:max(c1 - 1, c0 + 1)] = colour
+        c, r = (int(v) for v in self._pixel(self.tcp[1], self.tcp[2]))
+        img[max(r - 4, 0):r + 4, max(c - 4, 0):c + 4] = (0, 0, 0)
         return img
+
+    def snapshot_labels(self) -> dict[str, tuple[float, float]]:
+        """Where each visible object is in :meth:`snapshot`'s image (the top centre of its
+        highest box, in pixels), for the recording's name tags."""
+        out: dict[str, tuple[float, float]] = {}
+        for name, bs in self._visible().items():
+            top = max(bs, key=lambda b: b.high[2])
+            out[name] = self._pixel(float(top.centre[1]), float(top.high[2]))
+        out[HAND] = self._pixel(float(self.tcp[1]), float(self.tcp[2]) + 0.01)
+        return out
 
 
 def _size(kind: str):
     from secplan.robot.layout import size_for
 
     return size_for(kind)
-
-
-def _colour(name: str) -> tuple[int, int, int]:
-    h = sum(ord(ch) * 31 ** i for i, ch in enumerate(name)) % 360
-    rgb = np.array([np.cos(np.radians(h - a)) for a in (0, 120, 240)])
-    return tuple(int(x) for x in 128 + 100 * rgb)

@@ -18,15 +18,14 @@ scene equals the planner's predicted final scene.
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any
 
 from secplan.robot.backend import ExecutionError, Unreachable
 from secplan.robot.primitives import compile_step
+from secplan.robot.record import Recorder, relation_diff, relation_words
 from secplan.sec.matching import match, prefix_ok
 from secplan.sec.planner import plan as plan_goal
 from secplan.sec.scene import describe
@@ -58,46 +57,6 @@ class RunResult:
             out["symbolic_replans"] = self.symbolic_replans
         out["timings"] = {k: round(v, 4) for k, v in self.timings.items()}
         return out
-
-
-class Recorder:
-    """``--record DIR``: per-step camera images, observed SECs, plans and a log."""
-
-    def __init__(self, folder: str | Path | None) -> None:
-        self.dir = Path(folder) if folder else None
-        if self.dir is not None:  # a bad --record DIR fails now, before the run
-            from secplan.atomic import prepare_dir
-
-            prepare_dir(self.dir)
-        self.lines: list[str] = []
-        self.n = 0
-
-    def log(self, line: str) -> None:
-        self.lines.append(line)
-
-    def image(self, cell, tag: str) -> None:
-        if self.dir is None:
-            return
-        from secplan.robot.record import png_bytes
-
-        from secplan.atomic import write_bytes
-
-        self.n += 1
-        write_bytes(self.dir / f"{self.n:03d}_{tag}.png", png_bytes(cell.snapshot()))
-
-    def json(self, name: str, data: Any) -> None:
-        if self.dir is None:
-            return
-        from secplan.atomic import write_text
-
-        write_text(self.dir / name, json.dumps(data, indent=1) + "\n")
-
-    def close(self) -> None:
-        if self.dir is None:
-            return
-        from secplan.atomic import write_text
-
-        write_text(self.dir / "log.txt", "\n".join(self.lines) + "\n")
 
 
 def _tick(timings: dict, key: str, t0: float) -> float:
@@ -170,6 +129,7 @@ class _Pursuit:
         cell, res, rec, fault, tm = self.cell, self.res, self.rec, self.fault, self.res.timings
         from secplan.robot import faults as fl
 
+        why = ""  # the reason for the next plan (none for the first)
         while True:
             self.say(f"planning (attempt {len(res.plans) + 1})")
             t = time.perf_counter()
@@ -185,6 +145,7 @@ class _Pursuit:
             labels = [s.label() for s in result.plan]
             res.plans.append(labels)
             rec.log(f"plan {len(res.plans)}: " + " ; ".join(labels))
+            rec.plan(len(res.plans), labels, why)
             rec.json(f"plan_{len(res.plans)}.json", result.to_json())
             replan = False
             for k, step in enumerate(result.plan):
@@ -199,10 +160,12 @@ class _Pursuit:
                 t = _tick(tm, "perception", t)
                 expected = describe(result.world, step.before)
                 if scene.relations() != expected:
-                    rec.log(f"before {step.label()}: the perceived scene differs from the plan's "
-                            f"expectation; replanning")
+                    why = f"before {step.label()}: the perceived scene differs from the plan's expectation"
+                    rec.log(why + "; replanning")
+                    rec.failed(cell, why, *relation_diff(expected, scene.relations()))
                     replan = True
                     break
+                rec.step(k + 1, step.label())
                 self.say(f"executing {step.label()}")
                 ok, reason = _execute_step(cell, step, scene, fault, rec, tm)
                 res.executed.append({"action": step.label(), "ok": ok, **({"reason": reason} if reason else {})})
@@ -215,7 +178,8 @@ class _Pursuit:
                     return "escalated"
                 if not ok:
                     self.last_failure = reason
-                    rec.log(f"{step.label()} failed: {reason}; replanning")
+                    why = f"{step.label()} failed: {reason}"
+                    rec.log(why + "; replanning")
                     t = time.perf_counter()
                     cell.recover()
                     scene = cell.perceive()
@@ -232,7 +196,9 @@ class _Pursuit:
                 if final == predicted:
                     res.status = "done"
                     break
-                rec.log("the final scene differs from the plan's prediction; replanning")
+                why = "the final scene differs from the plan's prediction"
+                rec.log(why + "; replanning")
+                rec.failed(cell, why, *relation_diff(predicted, final))
             res.replans += 1
             if res.replans > self.max_replans:
                 res.status = "failed"
@@ -327,18 +293,27 @@ def _execute_step(cell, step, scene, fault, rec: Recorder, tm: dict) -> tuple[bo
         t = _tick(tm, "simulation", t)
         frames.append(cell.observe())
         labels.append(p.label)
-        rec.image(cell, f"{step.action.id}_{p.name}")
+        rec.image(cell, f"{step.action.id}_{p.name}", primitive=p.label)
         m = prefix_ok(frames, step.action, step.roles, labels=labels)
         _tick(tm, "matching", t)
         if not m.ok:
+            _mark_failure(rec, cell, m)
             _dump(rec, step, frames)
             return False, f"observed SEC does not match {step.action.id}: {m.reason}"
     m = match(frames, step.action, step.roles, labels=labels)
     _dump(rec, step, frames)
     if not m.ok:
+        _mark_failure(rec, cell, m)
         return False, f"observed SEC does not match {step.action.id}: {m.reason}"
     rec.log(f"{step.label()}: observed SEC matches the template")
     return True, ""
+
+
+def _mark_failure(rec: Recorder, cell, m) -> None:
+    """The recording's failed frame for a SEC that does not match its template."""
+    rec.failed(cell, f"observed SEC does not match {m.action}",
+               [relation_words(a, b, e) for a, b, e, _o in m.differences],
+               [relation_words(a, b, o) for a, b, _e, o in m.differences])
 
 
 def _dump(rec: Recorder, step, frames) -> None:

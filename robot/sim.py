@@ -39,7 +39,7 @@ import networkx as nx
 import numpy as np
 from secplan.robot.backend import ExecutionError
 from secplan.robot.ik import HOME_Q, KukaArm
-from secplan.robot.kinematic import KinematicCell, _colour
+from secplan.robot.kinematic import KinematicCell
 from secplan.robot.layout import Box
 from secplan.sec.ontology import HAND
 from secplan.sec.scene import Scene, scene_from_dict
@@ -122,7 +122,7 @@ class SimCell(KinematicCell):
         p, cid = self.p, self.cid
         half = (box.size / 2).tolist()
         col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=cid)
-        rgba = [c / 255 for c in _colour(name)] + [1.0]
+        rgba = [c / 255 for c in self.palette[name]] + [1.0]
         vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=rgba, physicsClientId=cid)
         mass = 0.0 if name in self.supports else 0.2
         body = p.createMultiBody(mass, col, vis, box.centre.tolist(), physicsClientId=cid)
@@ -363,10 +363,27 @@ class SimCell(KinematicCell):
         except InputError as exc:
             raise ExecutionError(f"the perceived scene is not a valid SEM: {exc}") from None
 
-    def snapshot(self, width: int = WIDTH, height: int = HEIGHT) -> np.ndarray:
+    def snapshot(self) -> np.ndarray:
         """RGB image of the front camera, for --record."""
         eye, target = self.cameras[0]
         return self._render(eye, target, rgb_only=True)[0]
+
+    def snapshot_labels(self) -> dict[str, tuple[float, float]]:
+        """Each visible object's pixel in :meth:`snapshot`: the top centre of its body,
+        projected through the front camera's view and projection matrices."""
+        eye, target = self.cameras[0]
+        view = self.p.computeViewMatrix(eye, target, [0, 0, 1])
+        proj = self.p.computeProjectionMatrixFOV(FOV, WIDTH / HEIGHT, NEAR, FAR)
+        M = (np.asarray(proj, float).reshape(4, 4, order="F")
+             @ np.asarray(view, float).reshape(4, 4, order="F"))
+        out: dict[str, tuple[float, float]] = {}
+        for name, bs in self._visible().items():
+            top = max(bs, key=lambda b: b.high[2])
+            x, y, _z, w = M @ np.array([*top.centre[:2], top.high[2], 1.0])
+            if w <= 0:
+                continue  # behind the camera
+            out[name] = ((x / w + 1) / 2 * WIDTH, (1 - y / w) / 2 * HEIGHT)
+        return out
 
 
 def _category(prim) -> str:

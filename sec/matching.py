@@ -107,6 +107,8 @@ class Match:
     positions: list[int] = field(default_factory=list)
     rows: int = 0  # expanded object-pair rows that were checked
     columns: int = 0  # template keyframes
+    #: on failure, the rows that differ: (object a, object b, expected, observed) symbols
+    differences: list[tuple[str, str, str, str]] = field(default_factory=list)
 
     @property
     def skipped(self) -> int:
@@ -151,10 +153,20 @@ def _fits(obs: Sequence[str], rows, pos: int) -> bool:
     return True
 
 
-def _explain(obs: Sequence[str], rows, col: int) -> str:
-    bad = [f"{label} ({a}-{b}) expected {sym[col]}, observed {o}"
-           for o, (label, a, b, sym) in zip(obs, rows) if sym[col] != "*" and o != sym[col]]
-    return "; ".join(bad) or "out of order"
+def _differences(obs: Sequence[str], rows, col: int) -> list[tuple[str, str, str, str, str]]:
+    """The rows whose observation differs from template column ``col``:
+    (row label, a, b, expected, observed)."""
+    return [(label, a, b, sym[col], o)
+            for o, (label, a, b, sym) in zip(obs, rows) if sym[col] != "*" and o != sym[col]]
+
+
+def _failed(i: int, name: str, obs: Sequence[str], rows, col: int, path: list[int], n: int,
+            K: int, action: Action, prefix: str = "") -> Match:
+    diff = _differences(obs, rows, col)
+    text = "; ".join(f"{label} ({a}-{b}) expected {e}, observed {o}"
+                     for label, a, b, e, o in diff) or "out of order"
+    return Match(False, action.id, i, f"{name}: {prefix}{text}", path, n, K,
+                 [(a, b, e, o) for _label, a, b, e, o in diff])
 
 
 def _walk(sec: Sequence[nx.Graph], action: Action, binding: Mapping[str, Sequence[str]],
@@ -207,15 +219,14 @@ def _walk(sec: Sequence[nx.Graph], action: Action, binding: Mapping[str, Sequenc
         if not nxt:
             path = min(best.values(), key=lambda v: (-v[0], v[1]))[2] if best else []
             col = 0 if i == 0 else min(path[-1] // 2 + 1, K - 1)
-            return Match(False, action.id, i, f"{name(i)}: {_explain(obs, rows, col)}", path, n, K)
+            return _failed(i, name(i), obs, rows, col, path, n, K, action)
         best = nxt
     if complete:
         if last not in best:
             obs = [relation(sec[-1], a, b) for _l, a, b, _s in rows]
             path = min(best.values(), key=lambda v: (-v[0], v[1]))[2]
-            return Match(False, action.id, len(sec) - 1,
-                         f"{name(len(sec) - 1)}: the effect is not reached: "
-                         f"{_explain(obs, rows, K - 1)}", path, n, K)
+            return _failed(len(sec) - 1, name(len(sec) - 1), obs, rows, K - 1, path, n, K,
+                           action, "the effect is not reached: ")
         return Match(True, action.id, None, "", best[last][2], n, K)
     path = min(best.values(), key=lambda v: (-v[0], v[1]))[2]
     return Match(True, action.id, None, "", path, n, K)

@@ -154,6 +154,10 @@ class Palette:
             self._colours[name] = c
         return c
 
+    def fix(self, name: str, colour: RGB) -> None:
+        """Give ``name`` a colour of the drawing's own (e.g. the robot's hand, drawn black)."""
+        self._colours[name] = colour
+
     def __contains__(self, name: str) -> bool:
         return name in self._colours
 
