@@ -20,6 +20,7 @@ Drawing uses Pillow (already needed by matplotlib) and imageio for the GIF.
 
 from __future__ import annotations
 
+import functools
 import io
 import shutil
 import subprocess
@@ -41,12 +42,6 @@ FAIL_RED = (220, 20, 30)
 BACKGROUND = (255, 255, 255)
 BAR = (40, 44, 52)
 EVENT = (255, 190, 70)
-
-
-def _font(size: int):
-    from PIL import ImageFont
-
-    return ImageFont.load_default(size=size)
 
 
 @dataclass
@@ -78,41 +73,69 @@ class Failure:
     observed: Sequence[str] = field(default_factory=list)
 
 
-def _legend(draw, names: Sequence[str], palette: Palette, x0: int, y0: int, width: int,
-            font) -> None:
-    x, y = x0, y0
-    for name in names:
+@functools.lru_cache(maxsize=8)
+def _font(size: int):
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size=size)
+
+
+@functools.lru_cache(maxsize=64)
+def _legend_image(entries: tuple[tuple[str, tuple[int, int, int]], ...], width: int):
+    """The legend block (swatch + name per object, wrapped to ``width``); cached, since it is
+    the same on every frame of a run."""
+    from PIL import Image, ImageDraw
+
+    font = _font(12)
+    img = Image.new("RGB", (width, FOOTER_H - 8), BACKGROUND)
+    draw = ImageDraw.Draw(img)
+    x, y = 0, 0
+    for name, colour in entries:
         w = int(draw.textlength(name, font=font)) + 22
-        if x + w > x0 + width and x > x0:
-            x, y = x0, y + 18
-        draw.rectangle([x, y + 2, x + 12, y + 14], fill=palette[name], outline=(60, 60, 60))
+        if x + w > width and x > 0:
+            x, y = 0, y + 18
+        draw.rectangle([x, y + 2, x + 12, y + 14], fill=colour, outline=(60, 60, 60))
         draw.text((x + 16, y), name, fill=(20, 20, 20), font=font)
         x += w + 8
+    return img
 
 
-def _tags(draw, labels: Mapping[str, tuple[float, float]], palette: Palette, top: int,
-          width: int, height: int, font) -> None:
+@functools.lru_cache(maxsize=256)
+def _tag_image(name: str, colour: tuple[int, int, int]):
+    """One name tag (the name on its colour, outlined); cached per name and colour."""
+    from PIL import Image, ImageDraw
+
+    font = _font(12)
+    tw = int(font.getlength(name)) + 8
+    img = Image.new("RGB", (tw + 1, 17), colour)
+    draw = ImageDraw.Draw(img)
+    draw.rectangle([0, 0, tw, 16], outline=(30, 30, 30))
+    draw.text((4, 1), name, fill=ink(colour), font=font)
+    return img
+
+
+def _tags(canvas, draw, labels: Mapping[str, tuple[float, float]], palette: Palette, top: int,
+          width: int, height: int) -> None:
     """Name tags at each object's pixel, pushed down where two would overlap."""
     placed: list[tuple[int, int, int, int]] = []
     for name, (px, py) in sorted(labels.items(), key=lambda kv: (kv[1][1], kv[1][0])):
         x, y = int(px * SCALE), int(py * SCALE) + top
-        tw = int(draw.textlength(name, font=font)) + 8
+        tag = _tag_image(name, palette[name])
+        tw = tag.width - 1
         bx = min(max(x - tw // 2, 2), width - tw - 2)
         by = max(y - 22, top + 2)
         while any(bx < r and bx + tw > lft and by < b and by + 16 > t for lft, t, r, b in placed):
             by += 17
         by = min(by, top + height - 18)
-        colour = palette[name]
         draw.line([x, y, bx + tw // 2, by + 16], fill=(40, 40, 40), width=1)
-        draw.rectangle([bx, by, bx + tw, by + 16], fill=colour, outline=(30, 30, 30))
-        draw.text((bx + 4, by + 1), name, fill=ink(colour), font=font)
+        canvas.paste(tag, (bx, by))
         placed.append((bx, by, bx + tw, by + 16))
 
 
 def frame(image: np.ndarray, palette: Palette, caption: Caption,
           labels: Mapping[str, tuple[float, float]] | None = None,
-          failure: Failure | None = None) -> np.ndarray:
-    """The annotated frame for one camera ``image`` (H x W x 3 uint8)."""
+          failure: Failure | None = None):
+    """The annotated frame (a Pillow RGB image) for one camera ``image`` (H x W x 3 uint8)."""
     from PIL import Image, ImageDraw
 
     h, w = image.shape[:2]
@@ -128,14 +151,14 @@ def frame(image: np.ndarray, palette: Palette, caption: Caption,
     draw.text((8, 25), tail, fill=(200, 210, 220), font=small)
     names = sorted(labels) if labels else []
     if labels:
-        _tags(draw, labels, palette, CAPTION_H, W, H, small)
+        _tags(canvas, draw, labels, palette, CAPTION_H, W, H)
     if caption.event:
         draw.rectangle([0, CAPTION_H, W, CAPTION_H + 20], fill=EVENT)
         draw.text((8, CAPTION_H + 3), _fit(draw, f"! {caption.event}", W - 16, small),
                   fill=(0, 0, 0), font=small)
     foot = CAPTION_H + H
     if failure is None:
-        _legend(draw, names, palette, 8, foot + 6, W - 16, small)
+        canvas.paste(_legend_image(tuple((n, palette[n]) for n in names), W - 16), (8, foot + 6))
     else:
         draw.text((8, foot + 4), _fit(draw, f"check failed: {failure.reason}", W - 16, small),
                   fill=FAIL_RED, font=small)
@@ -145,7 +168,7 @@ def frame(image: np.ndarray, palette: Palette, caption: Caption,
                                        small), fill=(20, 20, 20), font=small)
         for k in range(BORDER):
             draw.rectangle([k, k, canvas.width - 1 - k, canvas.height - 1 - k], outline=FAIL_RED)
-    return np.asarray(canvas)
+    return canvas
 
 
 def _fit(draw, text: str, width: int, font) -> str:
@@ -173,8 +196,9 @@ def _wrap(draw, text: str, width: int, font) -> list[str]:
 
 
 def title_card(size: tuple[int, int], title: str, lines: Sequence[str],
-               caption: Caption | None = None) -> np.ndarray:
-    """A full frame of text (``size`` = (height, width)): used when the plan changes."""
+               caption: Caption | None = None):
+    """A full frame of text (``size`` = (height, width), a Pillow image): used when the plan
+    changes."""
     from PIL import Image, ImageDraw
 
     h, w = size
@@ -193,16 +217,17 @@ def title_card(size: tuple[int, int], title: str, lines: Sequence[str],
         y += 4
     if caption is not None:
         draw.text((16, h - 26), f"t = {caption.time_s:.2f} s", fill=(80, 80, 80), font=_font(12))
-    return np.asarray(canvas)
+    return canvas
 
 
-def contact_sheet(frames: Sequence[np.ndarray], columns: int = 6, shrink: int = 3) -> np.ndarray:
-    """All frames as one grid of thumbnails (each ``1/shrink`` of its size), numbered."""
+def contact_sheet(frames: Sequence, columns: int = 6, shrink: int = 3):
+    """All frames (Pillow images) as one grid of thumbnails (each ``1/shrink`` of its size),
+    numbered."""
     from PIL import Image, ImageDraw
 
     if not frames:
         raise ValueError("contact_sheet: no frames")
-    h, w = frames[0].shape[:2]
+    w, h = frames[0].size
     th, tw = h // shrink, w // shrink
     rows = -(-len(frames) // columns)
     sheet = Image.new("RGB", (columns * (tw + 4) + 4, rows * (th + 4) + 4), (230, 230, 230))
@@ -211,34 +236,39 @@ def contact_sheet(frames: Sequence[np.ndarray], columns: int = 6, shrink: int = 
     for k, f in enumerate(frames):
         r, c = divmod(k, columns)
         x, y = 4 + c * (tw + 4), 4 + r * (th + 4)
-        sheet.paste(Image.fromarray(f).resize((tw, th), Image.Resampling.BOX), (x, y))
+        sheet.paste(f.convert("RGB").resize((tw, th), Image.Resampling.BOX), (x, y))
         draw.rectangle([x, y + th - 16, x + 26, y + th], fill=(0, 0, 0))
         draw.text((x + 3, y + th - 15), f"{k + 1}", fill=(255, 255, 255), font=font)
-    return np.asarray(sheet)
+    return sheet
 
 
-def gif_bytes(frames: Sequence[np.ndarray], seconds: Sequence[float]) -> bytes:
-    """An animated GIF (looping) showing frame ``k`` for ``seconds[k]``."""
+def indexed(image):
+    """``image`` with at most 64 colours (Pillow "P" mode): frames are flat colours plus
+    anti-aliased text, so nothing visible is lost, and the PNG and GIF encoders get a quarter
+    of the data."""
     from PIL import Image
 
-    images = [Image.fromarray(f).quantize(colors=64, method=Image.Quantize.FASTOCTREE)
-              for f in frames]
+    return image.quantize(colors=64, method=Image.Quantize.FASTOCTREE)
+
+
+def gif_bytes(frames: Sequence, seconds: Sequence[float]) -> bytes:
+    """An animated GIF (looping) of indexed frames (:func:`indexed`), frame ``k`` shown for
+    ``seconds[k]``."""
     buf = io.BytesIO()
-    images[0].save(buf, format="GIF", save_all=True, append_images=images[1:], loop=0,
+    frames[0].save(buf, format="GIF", save_all=True, append_images=list(frames[1:]), loop=0,
                    duration=[int(s * 1000) for s in seconds], optimize=False, disposal=1)
     return buf.getvalue()
 
 
-def png_bytes(image: np.ndarray) -> bytes:
-    """PNG encoding through Pillow (smaller than the zlib-only encoder for annotated frames)."""
-    from PIL import Image
-
+def png_bytes(image, level: int = 1) -> bytes:
+    """PNG encoding of a Pillow image (``level``: zlib effort; 1 is fast and, on flat indexed
+    frames, within a few per cent of the smallest)."""
     buf = io.BytesIO()
-    Image.fromarray(image).save(buf, format="PNG", compress_level=6)
+    image.save(buf, format="PNG", compress_level=level)
     return buf.getvalue()
 
 
-def mp4_via_ffmpeg(frames: Sequence[np.ndarray], seconds: Sequence[float], path: Path,
+def mp4_via_ffmpeg(frames: Sequence, seconds: Sequence[float], path: Path,
                    ffmpeg: str | None = None) -> bool:
     """Write an MP4 to ``path`` through the ``ffmpeg`` program if it is installed; returns
     whether it was written. The video goes to a temporary file in the same folder first and
@@ -246,17 +276,21 @@ def mp4_via_ffmpeg(frames: Sequence[np.ndarray], seconds: Sequence[float], path:
     exe = ffmpeg or shutil.which("ffmpeg")
     if exe is None or not frames:
         return False
-    h, w = frames[0].shape[:2]
+    w, h = frames[0].size
     fps = 10
     with tempfile.NamedTemporaryFile(dir=path.parent, suffix=".mp4", delete=False) as tmp:
         tmp_path = Path(tmp.name)
     try:
-        proc = subprocess.run(
-            [exe, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
-             "-s", f"{w}x{h}", "-r", str(fps), "-i", "-", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-             "-pix_fmt", "yuv420p", str(tmp_path)],
-            input=b"".join(f.tobytes() * max(1, round(s * fps)) for f, s in zip(frames, seconds)),
-            capture_output=True, timeout=120, check=False)
+        try:
+            proc = subprocess.run(
+                [exe, "-loglevel", "error", "-y", "-f", "rawvideo", "-pix_fmt", "rgb24",
+                 "-s", f"{w}x{h}", "-r", str(fps), "-i", "-",
+                 "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-pix_fmt", "yuv420p", str(tmp_path)],
+                input=b"".join(f.convert("RGB").tobytes() * max(1, round(s * fps))
+                               for f, s in zip(frames, seconds)),
+                capture_output=True, timeout=120, check=False)
+        except (OSError, subprocess.TimeoutExpired):
+            return False
         if proc.returncode != 0:
             return False
         tmp_path.replace(path)

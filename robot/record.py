@@ -24,7 +24,6 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 
 from secplan.palette import Palette
 
@@ -66,7 +65,7 @@ class Recorder:
             prepare_dir(self.dir)
         self.lines: list[str] = []
         self.n = 0
-        self.frames: list[np.ndarray] = []
+        self.frames: list = []  # indexed Pillow images, for the GIF and the contact sheet
         self.hold: list[float] = []
         self.caption = Caption()
         self.palette: Palette | None = None
@@ -139,7 +138,8 @@ class Recorder:
         t = time.perf_counter()
         if self.frames:
             write_bytes(self.dir / "run.gif", fr.gif_bytes(self.frames, self.hold))
-            write_bytes(self.dir / "contact_sheet.png", fr.png_bytes(fr.contact_sheet(self.frames)))
+            write_bytes(self.dir / "contact_sheet.png",
+                        fr.png_bytes(fr.contact_sheet(self.frames), level=6))
             if fr.mp4_via_ffmpeg(self.frames, self.hold, self.dir / "run.mp4"):
                 self.lines.append("wrote run.mp4")
         self.seconds += time.perf_counter() - t
@@ -150,7 +150,7 @@ class Recorder:
         from secplan.robot.frames import title_card
 
         t = time.perf_counter()
-        size = self.frames[-1].shape[:2]
+        size = self.frames[-1].size[::-1]
         title = "plan 1" if number == 1 else f"replan: plan {number}"
         lines = ([f"why: {why}"] if why else []) + [f"{k}. {s}" for k, s in enumerate(labels, 1)]
         self.caption.time_s = self._clock()
@@ -180,11 +180,13 @@ class Recorder:
         self.caption.time_s = self._clock()
         self._write(frame(image, self.palette, self.caption, labels, failure), tag, hold)
 
-    def _write(self, img: np.ndarray, tag: str, hold: float) -> None:
+    def _write(self, img, tag: str, hold: float) -> None:
         from secplan.atomic import write_bytes
-        from secplan.robot.frames import png_bytes
+        from secplan.robot.frames import indexed, png_bytes
 
         self.n += 1
+        img = indexed(img)
         self.frames.append(img)
         self.hold.append(hold)
-        write_bytes(self.dir / f"{self.n:03d}_{tag}.png", png_bytes(img))
+        # frames are many, small and made again by rerunning: no fsync each (atomic all the same)
+        write_bytes(self.dir / f"{self.n:03d}_{tag}.png", png_bytes(img), sync=False)

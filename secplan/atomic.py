@@ -122,8 +122,14 @@ def check_writable(path: str | os.PathLike[str]) -> None:
 
 
 @contextmanager
-def atomic_open(path: str | os.PathLike[str], mode: str = "w", **kwargs) -> Iterator[IO]:
+def atomic_open(path: str | os.PathLike[str], mode: str = "w", *, sync: bool = True,
+                **kwargs) -> Iterator[IO]:
     """Open a temporary file beside ``path``; on success it replaces ``path``.
+
+    ``sync=False`` skips the ``fsync`` before the rename: readers still never see a
+    half-written file, but after a power loss the file may be empty. For many small files
+    that are cheap to make again (the frames of a recording), where an fsync each costs more
+    than drawing them.
 
     An ``OSError`` while creating, writing or moving the file becomes an
     :class:`InputError` naming ``path``; the temporary file and the folders made for it
@@ -145,7 +151,8 @@ def atomic_open(path: str | os.PathLike[str], mode: str = "w", **kwargs) -> Iter
         with os.fdopen(fd, mode, **kwargs) as fh:
             yield fh
             fh.flush()
-            os.fsync(fh.fileno())
+            if sync:
+                os.fsync(fh.fileno())
         os.replace(tmp, target)
     except BaseException as exc:
         try:
@@ -164,7 +171,7 @@ def write_text(path: str | os.PathLike[str], text: str) -> None:
         fh.write(text)
 
 
-def write_bytes(path: str | os.PathLike[str], data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically."""
-    with atomic_open(path, "wb") as fh:
+def write_bytes(path: str | os.PathLike[str], data: bytes, *, sync: bool = True) -> None:
+    """Write ``data`` to ``path`` atomically (``sync``: see :func:`atomic_open`)."""
+    with atomic_open(path, "wb", sync=sync) as fh:
         fh.write(data)
