@@ -54,6 +54,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/geometry.py --quick > /dev/null
 	$(BIN)/python benchmarks/crosscheck.py --quick > /dev/null
 	$(BIN)/python benchmarks/robot.py --quick > /dev/null
+	$(BIN)/python benchmarks/recording.py --quick > /dev/null
 	$(BIN)/python benchmarks/recognition.py --quick > /dev/null
 	$(BIN)/python benchmarks/evo_odometry.py --quick > /dev/null
 	$(BIN)/python benchmarks/evo_tuning.py --quick --jobs 1 > /dev/null
