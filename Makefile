@@ -6,7 +6,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: setup system-deps demo test bench bench-smoke lint clean
+.PHONY: setup system-deps demo test bench bench-smoke lint clean gallery
 
 setup: $(STAMP)
 
@@ -33,6 +33,10 @@ $(STAMP): pyproject.toml
 
 demo: setup
 	$(BIN)/secplan demo
+
+# the pictures of docs/gallery/ (README), made by the commands they illustrate
+gallery: setup
+	$(BIN)/python docs/gallery.py
 
 test: setup
 	$(BIN)/ruff check .
