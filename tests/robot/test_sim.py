@@ -97,3 +97,27 @@ def test_unreachable_object_is_reported_by_the_ik(ontology):
         res = run_loop(cell, scene.goal, ontology, fault=parse_fault("unreachable:red_apple", scene.names))
         assert res.status == "unreachable"
         assert "the arm reaches 0.82 m" in res.reason and "red_apple" in res.reason
+
+
+def test_snapshot_labels_point_at_each_object_in_the_camera_image():
+    """The recording's name tags in the pybullet cell: each visible object's projected pixel
+    lies on that object in the front camera's image (the body there has the object's colour,
+    shaded, nearer to it than to any other object's)."""
+    import numpy as np
+
+    scene = load_scene(EXAMPLES / "board_onto_plate.yaml")
+    with SimCell(scene, dmp=False) as cell:
+        img = cell.snapshot().astype(int)
+        labels = cell.snapshot_labels()
+        assert set(labels) >= {"red_apple", "green_apple", "cutting_board", "plate"}
+        h, w = img.shape[:2]
+        for name in ("red_apple", "green_apple", "cutting_board", "plate"):
+            x, y = labels[name]
+            assert 0 <= x < w and 0 <= y < h, name
+            patch = img[int(y) + 1:int(y) + 4, int(x) - 1:int(x) + 2].reshape(-1, 3).mean(axis=0)
+            own = np.array(cell.palette[name])
+            others = [np.array(cell.palette[n]) for n in labels if n not in (name, "hand")]
+            # shading scales the colour: compare directions, not raw values
+            def cos(a, b):
+                return float(a @ b / (np.linalg.norm(a) * np.linalg.norm(b) + 1e-9))
+            assert all(cos(patch, own) >= cos(patch, o) - 1e-6 for o in others), (name, patch)
