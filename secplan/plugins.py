@@ -12,10 +12,10 @@ time - nothing is hard-coded, so installing a package is all it takes to add a b
     :mod:`secplan.robot.backend`). ``secplan run --backend NAME`` accepts every name
     registered here, and its help lists them. secplan registers ``kinematic`` and ``sim``.
 ``secplan.perception``
-    Perception plugins: an object (a function or a namespace of functions) such as
-    ``evo`` (:data:`secplan.perception.evo.plugin`), ``epf`` (the denoising filter) and
-    ``geometry`` (:data:`secplan.geometry.plugin`); each satisfies the protocol
-    :class:`secplan.perception.plugin.PerceptionPlugin`.
+    Perception plugins: an object with ``name``, ``summary`` and the callables it names in
+    ``calls`` (the protocol :class:`secplan.perception.plugin.PerceptionPlugin`), such as
+    ``evo`` (:data:`secplan.perception.evo.plugin`), ``epf`` (the denoising filter,
+    :data:`secplan.perception.epf.plugin`) and ``geometry`` (:data:`secplan.geometry.plugin`).
 ``secplan.layer``
     Planning layers above the SEC search for ``secplan plan --layer NAME``: a callable
     ``plan_layer(scene, goal, ontology, *, knowledge, planner, **limits)`` returning a result

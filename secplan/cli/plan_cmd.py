@@ -167,12 +167,11 @@ def run(args: argparse.Namespace) -> int:
             from secplan.plugins import planning_layer
             from secplan.sec.goal import resolve_goal
 
-            plan_symbolic = planning_layer(args.layer)
-
+            plan_layer = planning_layer(args.layer)  # the pddl plugin's, for 'symbolic'
             field = "--goal" if args.goal is not None else ("--recipe" if args.recipe else "goal")
             parsed = resolve_goal(scene, goal, onto, field=field)
-            symbolic = plan_symbolic(scene, parsed, onto, knowledge=kn,
-                                     planner=args.symbolic_planner, **options)
+            symbolic = plan_layer(scene, parsed, onto, knowledge=kn,
+                                  planner=args.symbolic_planner, **options)
             result = symbolic.sec
         else:
             result = plan(scene, goal, onto, knowledge=kn, **options)
