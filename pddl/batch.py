@@ -6,7 +6,9 @@ One task is one problem: :func:`check_task` runs :func:`secplan.pddl.crosscheck.
 
 A suite's problems travel as :class:`CaseRef` (a file name, not the scene): the worker reads
 the scene, so the driver never holds a whole suite's scenes, and a problem that cannot be
-read is that problem's error record, not the end of the run.
+read is that problem's error record, not the end of the run. :func:`crosscheck` and
+:func:`iter_crosscheck` are the entry points for a list of problems (:mod:`.crosscheck`
+checks one and knows nothing of batches, so the two modules import one way only).
 """
 
 from __future__ import annotations
@@ -164,21 +166,16 @@ def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
         yield rec["index"], r  # every record carries its task's index (WorkItem meta)
 
 
-# --- writing a suite: streaming, the scene files optionally on workers -------------------
-
-#: problems per scene-writing task (a task per file would cost more in scheduling than in work)
-SCENES_PER_TASK = 250
-
-
 def crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int = 1,
                progress: Callable[[CaseResult], None] | None = None,
                scheduler: str | None = None, **kw: Any) -> list[CaseResult]:
     """Check every case; results in the order of ``cases``.
 
-    Where the problems run is the scale-out layer's business (:mod:`secplan.scaleout`): ``scheduler`` ``none`` (in this process), ``local`` (a Dask
-    cluster of ``jobs`` processes) or a Dask scheduler's address; by default ``none`` for
-    ``jobs == 1`` and ``local`` otherwise. The other keywords (``results``, ``resume``,
-    ``bar``, planner options) go through to :func:`iter_cases`.
+    Where the problems run is the scale-out layer's business (:mod:`secplan.scaleout`):
+    ``scheduler`` ``none`` (in this process), ``local`` (a Dask cluster of ``jobs`` processes)
+    or a Dask scheduler's address; by default ``none`` for ``jobs == 1`` and ``local``
+    otherwise. The other keywords (``results``, ``resume``, ``bar``, planner options) go
+    through to :func:`iter_cases`.
     """
     out: list[CaseResult | None] = [None] * len(cases)
     for i, r in iter_crosscheck(cases, planners, jobs=jobs, progress=progress,
@@ -198,6 +195,12 @@ def iter_crosscheck(cases: Sequence[Case], planners: Sequence[str], *, jobs: int
     if scheduler is None:
         scheduler = "none" if jobs == 1 else "local"
     return iter_cases(cases, planners, scheduler=scheduler, jobs=jobs, progress=progress, **kw)
+
+
+# --- writing a suite: streaming, the scene files optionally on workers -------------------
+
+#: problems per scene-writing task (a task per file would cost more in scheduling than in work)
+SCENES_PER_TASK = 250
 
 
 def _dump(data) -> str:
