@@ -68,6 +68,9 @@ def register(subparsers, common) -> None:
                    help="stop after N replans (default 4)")
     p.add_argument("--json", action="store_true", help="machine-readable result")
     p.set_defaults(func=run_command)
+    from secplan.robot import play_cmd
+
+    play_cmd.register(subparsers, common)
 
 
 def make_cell(scene, backend: str):
@@ -91,7 +94,8 @@ def run_command(args: argparse.Namespace) -> int:
     if args.max_replans < 0:
         raise InputError("--max-replans: must be >= 0")
     check_name(ROBOT, args.backend, what="backend", flag="--backend")  # before any file is read
-    onto = load_ontology(getattr(args, "ontology", None) or [])
+    onto = load_ontology(getattr(args, "ontology", None) or [],
+                         base=getattr(args, "ontology_base", None))
     kn = None
     if args.knowledge is not None:
         kn = load_knowledge(None if args.knowledge == "default" else args.knowledge, ontology=onto)

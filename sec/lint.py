@@ -71,8 +71,10 @@ def lint_actions(actions: Sequence[Action]) -> list[dict[str, str]]:
     return problems
 
 
-def lint_files(files: Sequence[str], base_overlays: Sequence[str] = ()) -> dict[str, Any]:
-    """Lint each file (merged onto the built-in ontology); no files: the built-in itself.
+def lint_files(files: Sequence[str], base_overlays: Sequence[str] = (),
+               base: str | None = None) -> dict[str, Any]:
+    """Lint each file (merged onto the built-in ontology, or onto ``base`` - a complete
+    ontology used in place of it); no files: that ontology itself.
 
     A file that cannot be read (missing, a folder, binary, not UTF-8, empty, invalid YAML)
     is an :class:`InputError` (exit 2): there is nothing to lint. Everything else is a
@@ -80,13 +82,13 @@ def lint_files(files: Sequence[str], base_overlays: Sequence[str] = ()) -> dict[
     """
     report: dict[str, Any] = {"files": []}
     if not files:
-        onto = load_ontology(base_overlays, strict=False)
-        report["files"].append({"file": "ontology/actions.yaml", "actions": len(onto),
+        onto = load_ontology(base_overlays, strict=False, base=base)
+        report["files"].append({"file": base or "ontology/actions.yaml", "actions": len(onto),
                                 "problems": lint_actions(list(onto))})
         return report
-    base = load_ontology(base_overlays, strict=False)
+    under = load_ontology(base_overlays, strict=False, base=base)
     for f in files:
-        report["files"].append(lint_file(f, base))
+        report["files"].append(lint_file(f, under))
     return report
 
 

@@ -635,9 +635,11 @@ def merge_entry(base: Mapping[str, Any] | None, overlay: Mapping[str, Any]) -> d
     return out
 
 
-def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool = True) -> Ontology:
-    """Load the built-in ontology, then merge each overlay file by action id
-    (:func:`merge_entry`: field-deep, ``null`` deletes).
+def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool = True,
+                  base: str | Path | None = None) -> Ontology:
+    """Load the built-in ontology - or, with ``base``, that file *in place of* it (a complete
+    ontology such as ``secplan learn`` writes: nothing of the built-in one is kept) - then
+    merge each overlay file by action id (:func:`merge_entry`: field-deep, ``null`` deletes).
 
     >>> onto = load_ontology()
     >>> onto.get("pick and place").id
@@ -645,12 +647,18 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
     >>> len(onto)
     32
     """
-    base, base_src = _read_builtin()
     entries: dict[str, dict] = {}
     where: dict[str, str] = {}
-    for e in base["actions"]:
-        entries[e["id"]] = dict(e)
-        where[e["id"]] = _builtin_line(e["id"])
+    if base is not None:
+        data, base_src, marks = read_with_marks(base)
+        for i, e in enumerate(data["actions"]):
+            entries[e["id"]] = dict(e)
+            where[e["id"]] = marks.value(("actions", i, "id"))
+    else:
+        data, base_src = _read_builtin()
+        for e in data["actions"]:
+            entries[e["id"]] = dict(e)
+            where[e["id"]] = _builtin_line(e["id"])
     sources = [base_src]
     for path in overlays or []:
         data, src, marks = read_with_marks(path)

@@ -11,10 +11,12 @@ from secplan.atomic import write_text
 
 
 def ontology_from(args: argparse.Namespace):
-    """The built-in ontology with the ``--ontology`` overlays of the command line."""
+    """The built-in ontology (or ``--ontology-base FILE`` in its place) with the
+    ``--ontology`` overlays of the command line."""
     from secplan.sec.ontology import load_ontology
 
-    return load_ontology(getattr(args, "ontology", None) or [])
+    return load_ontology(getattr(args, "ontology", None) or [],
+                         base=getattr(args, "ontology_base", None))
 
 
 def knowledge_from(args: argparse.Namespace, ontology):

@@ -37,6 +37,7 @@ CORE_COMMANDS = (
     "secplan.cli.scene_cmd",
     "secplan.cli.ontology_cmd",
     "secplan.cli.demo_cmd",
+    "secplan.cli.learn_cmd",
 )
 
 # which optional dependency belongs to which extra, for the "install X" message
@@ -102,6 +103,13 @@ def _common_parser() -> argparse.ArgumentParser:
         help="overlay a YAML ontology file on the built-in one, by action id: a new id adds an "
         "action, an existing one changes the fields it writes (mappings key by key, null "
         "deletes; docs/ontology.md); may be given several times",
+    )
+    common.add_argument(
+        "--ontology-base",
+        metavar="FILE",
+        default=None,
+        help="a complete ontology file used in place of the built-in one (e.g. what "
+        "'secplan learn' wrote; docs/learning.md); --ontology overlays go on top of it",
     )
     return common
 

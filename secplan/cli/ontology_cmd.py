@@ -102,7 +102,8 @@ def register(sub, common) -> None:
 def _lint(args: argparse.Namespace) -> int:
     from secplan.sec.lint import lint_files
 
-    report = lint_files(args.files, base_overlays=args.ontology or [])
+    report = lint_files(args.files, base_overlays=args.ontology or [],
+                        base=getattr(args, "ontology_base", None))
     if args.json:
         emit_json(report)
     else:
