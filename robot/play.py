@@ -80,13 +80,27 @@ def _program(action: Action) -> list[str]:
     return [str(p) for p in action.primitives]
 
 
-def attempt(cell, scene: Scene, action: Action, args: dict[str, str]) -> dict[str, Any]:
-    """Run ``action``'s movement program on ``args`` in ``cell``; the attempt's record."""
+def attempt(cell, scene: Scene, action: Action, args: dict[str, str],
+            ontology: Ontology | None = None) -> dict[str, Any]:
+    """Run ``action``'s movement program on ``args`` in ``cell``; the attempt's record.
+
+    The world answers the motion, not the intention: when another action of ``ontology``
+    runs the same program on the same argument roles (take_down and uncover_pick_place,
+    push_down and uncover_push), the first of them that the world allows is what happens.
+    """
     world, st = scene.world, scene.state
     names = world.all_names(st)
     index = {n: i for i, n in enumerate(names)}
-    out = try_action(action, world, st, Analysis(st, world.supports),
-                     {r: index[o] for r, o in args.items()}, explain=False)
+    an = Analysis(st, world.supports)
+    same = [a for a in (ontology or []) if a.id != action.id and a.args == action.args
+            and _program(a) == _program(action)]
+    out = try_action(action, world, st, an, {r: index[o] for r, o in args.items()}, explain=False)
+    for other in same:
+        if out.ok:
+            break
+        alt = try_action(other, world, st, an, {r: index[o] for r, o in args.items()}, explain=False)
+        if alt.ok:
+            action, out = other, alt
     rec: dict[str, Any] = {"program": _program(action), "args": args,
                            "frames": [frame(cell.observe())], "primitives": [], "ok": True}
     if out.binding is not None:
@@ -175,7 +189,7 @@ def play_episode(seed: int, ontology: Ontology, *, steps: int = 6, tries: int = 
             args = _arg_choices(action, scene, rng)
             if args is None:
                 continue
-            rec = attempt(cell, scene, action, args)
+            rec = attempt(cell, scene, action, args, ontology)
             attempts.append(rec)
             if rec["ok"] or "broken" in rec:
                 break

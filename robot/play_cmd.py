@@ -80,12 +80,14 @@ def play_command(args: argparse.Namespace) -> int:
     for flag in ("episodes", "steps", "tries"):
         if getattr(args, flag) < 0 or (flag != "episodes" and getattr(args, flag) == 0):
             raise InputError(f"--{flag}: must be a positive whole number, got {getattr(args, flag)}")
+    if os.path.exists(args.output) and not os.path.isdir(args.output):
+        raise InputError("is a file; -o/--output takes a folder", where=args.output)
     path = os.path.join(args.output, TRACE_FILE)
     claim("--output", [path], append=args.resume)
-    seeds = episode_seeds(args.seed, args.episodes)
-    done = read_done(path, seeds) if args.resume and os.path.exists(path) else []
     onto = load_ontology(getattr(args, "ontology", None) or [],
                          base=getattr(args, "ontology_base", None))
+    seeds = episode_seeds(args.seed, args.episodes)
+    done = read_done(path, seeds) if args.resume and os.path.exists(path) else []
     lines = list(done)
     todo = seeds[len(done):]
     with counter("play", len(todo), enabled=None) as advance:

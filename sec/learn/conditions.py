@@ -7,7 +7,8 @@ before *every* successful instance):
   that held before every instance, ``*`` where instances saw different ones;
 * structures (thesis Fig. 3.9, Table 3.3) - for each argument role, the structures its
   object had before some successful instance (a support has none): a structure never seen
-  is not allowed;
+  is not allowed, and a role only ever seen holding a support allows none (it must be a
+  support);
 * ``same_support`` - every pair of roles whose objects rested on a common object before
   every instance.
 
@@ -90,6 +91,8 @@ def learn_conditions(t: Template) -> Conditions:
     pair_roles = [r for r in (t.action.roles if t.action is not None else args)
                   if t.action is None or t.action.roles[r].kind not in ("new", "contents")]
     ss: set[tuple[str, str]] | None = None
+    for r in args:  # a role never seen as a movable object allows no structure (a support)
+        c.structure_pre[r] = set()
     for inst, b in t.members:
         world, st, an = state_of(inst.frames[0])
         for r in args:

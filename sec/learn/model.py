@@ -6,8 +6,10 @@ number, name, roles and movement program (the vocabulary the name brings) and th
 ``changes_structure``. Nothing else of the shipped ontology is kept: an action that play
 never carried out is missing, so the planner cannot use it (``--ontology-base``). Templates
 that no ontology action matches (``learned_k``) have no roles to write and are listed in
-the report only. An entry that the ontology's own checks refuse is left out, with the
-reason in the report.
+the report only. An entry that the ontology's own checks refuse, or that does not apply in
+its canonical scene (``ontology lint``'s run: a condition learned from too few instances
+can be stricter than that scene), is left out, with the reason in the report - so the
+written file is always lint-clean.
 """
 
 from __future__ import annotations
@@ -78,6 +80,7 @@ class Learned:
 def learn(insts: Sequence[Instance], ontology: Ontology) -> Learned:
     """Learn templates, conditions and ontology entries from the instances of play;
     ``ontology`` only names templates (:mod:`secplan.sec.learn.templates`)."""
+    from secplan.sec.lint import canonical_check
     from secplan.sec.ontology import _parse_action, check_action
 
     templates = learn_templates(insts, ontology)
@@ -93,14 +96,21 @@ def learn(insts: Sequence[Instance], ontology: Ontology) -> Learned:
         if e is None:
             left[t.name] = "no ontology action matches: no roles to write"
             continue
+        if t.name != e["id"]:  # matched an action whose program is another one
+            left[t.name] = (f"matches {e['id']}, whose movement program differs: not "
+                            f"written in its place")
+            continue
         if e["id"] in seen:
-            left[t.name] = f"{e['id']} is already learned from its own program"
+            left[t.name] = f"{e['id']} is already learned"
             continue
         try:
             action = _parse_action(e, f"<learned {e['id']}>")
             problems = check_action(action)
         except Exception as exc:  # an entry the parser refuses
             action, problems = None, [str(exc)]
+        if not problems:  # lint's canonical run: too few instances can make it too strict
+            msg = canonical_check(action)
+            problems = [msg] if msg else []
         if problems:
             left[t.name] = problems[0]
             continue

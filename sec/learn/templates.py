@@ -1,12 +1,14 @@
 """Instances -> templates: name each successful instance with the SEC matcher, group the
 instances by name and program, and learn each group's SEC template from its keyframes.
 
-**Naming.** An instance's observed SEC is recognised (:func:`secplan.sec.matching.recognize`)
-among the ontology actions that run the same movement program (the motion the arm made:
-most hand-only actions have equal templates, ``hand-main N T N``, and differ only in it);
-the best reading names it and binds its roles to objects. When no action with that program
-matches, the best reading among all actions names it; with none, the group is
-``learned_k`` (k by first appearance).
+**Naming.** An instance's observed SEC is matched (:func:`secplan.sec.matching.match`)
+against the ontology actions that run the same movement program (the motion the arm made:
+most hand-only actions have equal templates, ``hand-main N T N``, and differ only in it),
+with the argument roles bound to the objects the arm aimed at (the robot knows what it
+reached for; derived roles are bound by the engine); the reading that leaves the fewest
+observed changes unexplained names it. When none matches, the best reading of
+:func:`~secplan.sec.matching.recognize` over all actions names it (a *variant*, reported but
+not written); with none, the group is ``learned_k`` (k by first appearance).
 
 **Rows.** Over the bound roles (the hand included) every pair of roles is a candidate row,
 kept by :func:`_keep`: the hand with what it touched; a pair whose relation changes (an
@@ -73,19 +75,53 @@ def _pair(r: str, s: str, frames: list[nx.Graph], roles: dict[str, list[str]]) -
     return (r, s)
 
 
+def _aimed(inst: Instance, action: Action) -> tuple[int, dict[str, list[str]]] | None:
+    """Match ``inst`` against ``action`` with its argument roles bound to the objects the arm
+    aimed at (derived roles by the engine, a new piece: the object that appears); the
+    number of observed changes its rows leave unexplained, and the binding, or None."""
+    from secplan.sec.engine import bind
+    from secplan.sec.learn.conditions import state_of
+    from secplan.sec.matching import changing_pairs, match
+
+    if set(inst.args) != set(action.args):
+        return None
+    world, state, an = state_of(inst.frames[0])
+    try:
+        b = bind(action, world, state, an, {r: world.index(o) for r, o in inst.args.items()})
+    except (KeyError, ValueError):
+        return None
+    if not isinstance(b, dict):
+        return None
+    appearing = iter(sorted({n for G in inst.frames[1:] for n in G.nodes
+                             if n not in world.names and n != HAND}))
+    names = {r: ([next(appearing, f"{r}_unseen")] if action.roles[r].kind == "new"
+                 else [world.names[i] for i in objs if i < world.n]) for r, objs in b.items()}
+    if not match(inst.frames, action, names).ok:
+        return None
+    covered = {frozenset((x, y)) for r in action.rows for x in ([HAND] if r.a == HAND else names.get(r.a, []))
+               for y in ([HAND] if r.b == HAND else names.get(r.b, []))}
+    return len(changing_pairs(inst.frames) - covered), names
+
+
 def name_instance(inst: Instance, ontology: Ontology) -> tuple[Action | None, dict[str, list[str]]]:
-    """The ontology action that best matches ``inst`` (same program first) and its binding."""
+    """The ontology action that best explains ``inst``: among the actions that run its
+    program, the one whose template matches with the arguments the arm aimed at and leaves
+    the fewest observed changes unexplained; failing that, the best reading of
+    :func:`~secplan.sec.matching.recognize` over the whole ontology (a variant)."""
     same = [a for a in ontology if tuple(str(p) for p in a.primitives) == inst.program]
-    for pool in (same, None):
-        onto = Ontology(same) if pool is not None else ontology
-        if pool is not None and not same:
-            continue
-        try:
-            found = recognize(inst.frames, onto, top=1)
-        except Exception:  # a keyframe the matcher cannot read: unnamed
-            found = []
-        if found:
-            return found[0].action, found[0].binding
+    best: tuple[int, int, Action, dict] | None = None
+    for a in same:
+        got = _aimed(inst, a)
+        if got is not None and (best is None or (got[0], a.number) < best[:2]):
+            best = (got[0], a.number, a, got[1])
+    if best is not None:
+        return best[2], best[3]
+    try:
+        found = recognize(inst.frames, ontology, top=1)
+    except Exception:  # a keyframe the matcher cannot read: unnamed
+        found = []
+    if found:
+        return found[0].action, found[0].binding
     return None, {}
 
 

@@ -61,8 +61,8 @@ def learn_command(args: argparse.Namespace) -> int:
     from secplan.sec.learn.model import learn
     from secplan.sec.learn.traces import instances, read_traces
 
+    reference = ontology_from(args)  # names the templates; a bad overlay stops here
     episodes = read_traces(args.traces)
-    reference = ontology_from(args)
     res = learn(list(instances(episodes)), reference)
     if args.output:
         write_text(args.output, res.yaml_text(", ".join(args.traces)))

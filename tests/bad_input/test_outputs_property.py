@@ -112,7 +112,19 @@ def _evo_render(d):
         "out/groundtruth.txt"]
 
 
+def _play(d):
+    (d / "out").mkdir()
+    (d / "out" / "episodes.jsonl").write_text("mine\n")
+    return ["play", "--episodes", "1"], ["out/episodes.jsonl"]
+
+
+def _learn(d):
+    (d / "t.jsonl").write_text(json.dumps({"supports": ["table"], "attempts": []}) + "\n")
+    return ["learn", "t.jsonl"], ["t.jsonl"]
+
+
 RECIPES = {
+    "play": _play, "learn": _learn,
     "plan": _plan, "pddl export": _export, "report": _report, "crosscheck": _crosscheck,
     "run": _run, "epf": _epf, "evo run": _evo_run, "perceive": _perceive,
     "suite generate": _suite, "geometry synth": _synth, "evo render": _evo_render,

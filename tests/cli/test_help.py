@@ -27,6 +27,8 @@ ONTOLOGY_COMMANDS = {
     "ontology table": ["ontology", "table"],
     "ontology list": ["ontology", "list"],
     "ontology diff": ["ontology", "diff", "{ok}"],
+    "learn": ["learn", "{ok}"],
+    "play": ["play", "--episodes", "1", "-o", "{out}"],
 }
 
 
