@@ -94,6 +94,13 @@ def table_3_1(shipped: Ontology, learned: Ontology, table: Sequence[Mapping[str,
     return {"rows": rows, "exact": n, "total": len(rows)}
 
 
+def _word(mark: Any) -> str:
+    """A Table 3.3 mark as written (YAML 1.1 reads a bare yes/no as a boolean)."""
+    if isinstance(mark, bool):
+        return "yes" if mark else "no"
+    return str(mark)
+
+
 def table_3_3(learned: Ontology, shipped: Ontology, table: Sequence[Sequence[Any]]) -> dict:
     """Table 3.3's cells (main and the second argument, structures 1-3) against the learned
     ontology: a cell is equal when the learned mark (``na`` where the role has no structure
@@ -105,7 +112,7 @@ def table_3_3(learned: Ontology, shipped: Ontology, table: Sequence[Sequence[Any
         a = by_number.get(int(nr))
         la = learned.actions.get(a.id) if a is not None else None
         got: list[str] = []
-        want = list(main) + list(second)
+        want = [_word(x) for x in list(main) + list(second)]
         if la is None:
             got = ["missing"] * 6
         else:

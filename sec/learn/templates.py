@@ -14,7 +14,8 @@ not written); with none, the group is ``learned_k`` (k by first appearance).
 kept by :func:`_keep`: the hand with what it touched; a pair whose relation changes (an
 object that appears or disappears: relative to main, or where it lands touching); two
 argument roles; an argument role resting on its ``rests_on`` role. Rows are chosen on the
-instances in which the two roles hold objects no other role holds. Each instance's keyframes, read on those rows, are
+instances in which the two roles hold objects no other role holds, and a pair is a row when
+it is one in most of them (an incidental contact in a few instances is not). Each instance's keyframes, read on those rows, are
 collapsed (consecutive equal columns are one keyframe); the template is the most common
 collapsed sequence. The learned rows come from observation only: the matcher's template
 decides the name and the binding, not the rows.
@@ -195,22 +196,31 @@ def _learn_rows(t: Template) -> None:
             if r not in role_names:
                 role_names.append(r)
     kept: dict[frozenset, tuple[str, str]] = {}
+    decided: set[frozenset] = set()
     for only_distinct in (True, False):
+        votes: dict[frozenset, list[bool]] = {}
         for inst, b in t.members:
             roles = _roles(b)
             for i, r in enumerate(role_names):
                 for s in role_names[i + 1:]:
-                    if r not in roles or s not in roles or frozenset((r, s)) in kept:
+                    pair = frozenset((r, s))
+                    if r not in roles or s not in roles or pair in decided:
                         continue
                     if only_distinct and not _distinct(roles, r, s):
                         continue
-                    if not only_distinct and any(
-                            _distinct(r2, r, s) for r2 in map(_roles, (b2 for _i, b2 in t.members))
-                            if r in r2 and s in r2):
-                        continue  # decided by the instances where they are distinct
                     seq = [_rel(G, roles[r], roles[s]) for G in inst.frames]
-                    if _keep(t.action, r, s, seq):
-                        kept.setdefault(frozenset((r, s)), _pair(r, s, inst.frames, roles))
+                    if "?" in seq:
+                        continue
+                    keep = _keep(t.action, r, s, seq)
+                    votes.setdefault(pair, []).append(keep)
+                    if keep:
+                        kept.setdefault(pair, _pair(r, s, inst.frames, roles))
+        # a row must be one in most instances that decide it: a contact that happens in a
+        # few of them (the knife lying against main's support) is incidental
+        for pair, v in votes.items():
+            decided.add(pair)
+            if 2 * sum(v) <= len(v):
+                kept.pop(pair, None)
     pairs = sorted(kept.values(), key=lambda p: (p[0] != HAND, role_names.index(p[0]),
                                                  role_names.index(p[1])))
     seqs: list[tuple[tuple[str, ...], ...]] = []

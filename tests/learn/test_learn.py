@@ -71,3 +71,15 @@ def test_plan_with_a_base_that_lacks_the_goal_is_refused(tmp_path, capsys):
     base.write_text(yaml.safe_dump({"version": 1, "actions": [dict(entry)]}))
     assert main(["plan", str(EX / "board_onto_plate.yaml"), "--ontology-base", str(base)]) == 2
     assert "unknown action" in capsys.readouterr().err
+
+
+def test_table_3_3_reads_yes_no_either_way(ontology):
+    from secplan.sec.learn.compare import table_3_3
+
+    row = [[30, "Grasp", [True, True, False], ["na", "na", "na"]]]
+    same = table_3_3(ontology, ontology, row)
+    assert same["equal"] == 6
+    words = table_3_3(ontology, ontology, [[30, "Grasp", ["yes", "yes", "no"], ["na"] * 3]])
+    assert words["equal"] == 6
+    wrong = table_3_3(ontology, ontology, [[30, "Grasp", ["no", "yes", "no"], ["na"] * 3]])
+    assert wrong["equal"] == 5
