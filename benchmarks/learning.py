@@ -13,7 +13,9 @@
 5. **plans**: the learned ontology alone (``--ontology-base``) against the shipped one on
    the four thesis scenarios and a generated suite (seed ``SUITE_SEED``): equal plans
    (same actions, same arguments) / both without a plan / different;
-6. **learning curve**: 2 and 3 on the first k episodes.
+6. **macq** (the peer, when installed: ``pip install -e '.[learn]'``): its Observer on the same
+   instances, scored on Table 3.3 the same way (``benchmarks/_macq_peer.py``);
+7. **learning curve**: 2, 3 and 6 on the first k episodes.
 
 Writes the ``learning`` section of docs/benchmarks.md and docs/results/learning.json (not
 with ``--quick``/``--no-write``).
@@ -59,6 +61,16 @@ def score(insts, shipped, tables):
     t31 = table_3_1(shipped, onto, tables["atomic_actions"])
     t33 = table_3_3(onto, shipped, tables["structure_preconditions"])
     return res, onto, t31, t33
+
+
+def macq_score(res, shipped, tables) -> dict | None:
+    """macq's Observer on the same instances, Table 3.3 (None without macq)."""
+    import _macq_peer
+
+    if not _macq_peer.available():
+        return None
+    pre = _macq_peer.observer_model(res.templates)
+    return _macq_peer.table_3_3(pre, shipped, tables["structure_preconditions"])
 
 
 def held_out(learned, shipped, n: int) -> dict:
@@ -155,6 +167,9 @@ def main(argv=None) -> int:
           f"{res.instances} successful instances, {res.failed} failed attempts")
     print(f"Table 3.1 templates exact: {t31['exact']}/{t31['total']}")
     print(f"Table 3.3 cells equal: {t33['equal']}/{t33['total']}")
+    mq = macq_score(res, shipped, tables)
+    print("macq Observer, Table 3.3 cells equal: "
+          + (f"{mq['equal']}/{mq['total']}" if mq else "not run (pip install -e '.[learn]')"))
     import tempfile
 
     with tempfile.TemporaryDirectory() as d:
@@ -173,18 +188,21 @@ def main(argv=None) -> int:
         by_episode.setdefault(inst.episode, []).append(inst)
     for k in [c for c in CURVE if c < args.episodes] + [args.episodes]:
         sub = [i for e in range(k) for i in by_episode.get(e, [])]
-        _r, _o, a, b = score(sub, shipped, tables)
+        r_k, _o, a, b = score(sub, shipped, tables)
+        m = macq_score(r_k, shipped, tables)
         curve.append({"episodes": k, "templates_exact": a["exact"], "templates": a["total"],
-                      "cells_equal": b["equal"], "cells": b["total"]})
+                      "cells_equal": b["equal"], "cells": b["total"],
+                      "macq_cells_equal": m["equal"] if m else None})
         print(f"  curve {k:>4} episodes: templates {a['exact']}/{a['total']}, "
-              f"cells {b['equal']}/{b['total']}")
+              f"cells {b['equal']}/{b['total']}"
+              + (f", macq cells {m['equal']}/{m['total']}" if m else ""))
     if args.quick or args.no_write:
         return 0
     cells = [vars(c) for c in diff(shipped, onto)]
     raw = {"episodes": args.episodes, "seed": args.seed, "steps": args.steps,
            "play_s": t_play, "learn_s": t_learn, "instances": res.instances,
            "failed": res.failed, "table_3_1": t31, "table_3_3": t33, "plans": pl,
-           "held_out": ho, "curve": curve, "differences": cells,
+           "held_out": ho, "curve": curve, "macq": mq, "differences": cells,
            "left_out": res.left_out,
            "templates": [{"template": t.name, "instances": t.size, "agree": t.agree,
                           "failed": res.conditions[t.name].failures,
@@ -219,12 +237,23 @@ def markdown(raw: dict, args) -> str:
           f"| plans equal, generated suite (seed {SUITE_SEED}) | {pl['suite_equal']}/"
           f"{len(pl['suite'])} ({pct(pl['suite_equal'], len(pl['suite']))}) | >= 95 % |",
           "| pybullet play, perceived keyframes | not run | >= 80 % |",
-          "| macq on the same traces | not run | secplan ahead |", "",
-          "### Learning curve", "", "| episodes | templates exact | Table 3.3 cells equal |",
-          "|---|---|---|"]
+          "| macq Observer on the same instances, Table 3.3 cells equal | "
+          + (f"{raw['macq']['equal']}/{raw['macq']['total']} "
+             f"({pct(raw['macq']['equal'], raw['macq']['total'])})" if raw["macq"] else "not run")
+          + f" (secplan: {t33['equal']}/{t33['total']}) | secplan ahead |", "",
+          "macq (0.3.11, `pip install -e '.[learn]'`): the same successful instances as one-step "
+          "state traces with role-relative fluents (structures of each argument role, touching "
+          "role pairs; `benchmarks/_macq_peer.py`); Observer learns a STRIPS precondition (a "
+          "conjunction of true fluents), scored on the same cells. ARMS, LOCM and SLAF need "
+          "inputs these traces do not have and were not run; macq learns no SEC templates, so "
+          "Table 3.1 has no macq column.", "",
+          "### Learning curve", "",
+          "| episodes | templates exact | Table 3.3 cells equal | macq Observer cells equal |",
+          "|---|---|---|---|"]
     for c in raw["curve"]:
         md.append(f"| {c['episodes']} | {c['templates_exact']}/{c['templates']} | "
-                  f"{c['cells_equal']}/{c['cells']} |")
+                  f"{c['cells_equal']}/{c['cells']} | "
+                  f"{c['macq_cells_equal'] if c['macq_cells_equal'] is not None else '-'} |")
     md += ["", "### Templates not recovered exactly", ""]
     for r in t31["rows"]:
         if not r["exact"]:
