@@ -101,9 +101,10 @@ def learn_conditions(t: Template) -> Conditions:
                 s = structures(world, st, an, o)
                 if s is not None:
                     c.structure_pre.setdefault(r, set()).update(s)
+        # as the engine reads it: every object of r and every object of s rest on a common
+        # object; a role without objects holds vacuously (so it is kept, never dropped)
         here = {(r, s) for r, s in itertools.combinations(pair_roles, 2)
-                if b.get(r) and b.get(s) and set(b[r]).isdisjoint(b[s])
-                and _common_support(world, an, b[r], b[s])}
+                if _common_support(world, an, b.get(r) or [], b.get(s) or [])}
         ss = here if ss is None else ss & here
         w2, s2, an2 = state_of(inst.frames[-1])
         for o in b.get("main", []):

@@ -83,3 +83,11 @@ def test_table_3_3_reads_yes_no_either_way(ontology):
     assert words["equal"] == 6
     wrong = table_3_3(ontology, ontology, [[30, "Grasp", ["no", "yes", "no"], ["na"] * 3]])
     assert wrong["equal"] == 5
+
+
+def test_a_bad_ontology_base_names_its_line(tmp_path, capsys):
+    bad = tmp_path / "base.yaml"
+    bad.write_text("version: 1\nactions:\n  - id: punch\n    number: 1\n")
+    assert main(["plan", str(EX / "board_onto_plate.yaml"), "--ontology-base", str(bad)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and f"{bad}:3" in err and "lacks field" in err
