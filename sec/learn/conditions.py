@@ -36,21 +36,10 @@ import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-import networkx as nx
 from secplan.sec.learn.templates import Template
-from secplan.sec.learn.traces import Instance
+from secplan.sec.learn.traces import Instance, state_of
 from secplan.sec.ontology import HAND
-from secplan.sec.sem import from_graph
-from secplan.sec.state import Analysis, structures_of_bits
-
-
-def state_of(G: nx.Graph):
-    """(world, state, analysis) of a keyframe without the hand."""
-    H = G.copy()
-    if HAND in H:
-        H.remove_node(HAND)
-    world, st = from_graph(H)
-    return world, st, Analysis(st, world.supports)
+from secplan.sec.state import structures_of_bits
 
 
 @dataclass

@@ -24,12 +24,8 @@ from secplan.sec.learn.templates import Template, learn_templates
 from secplan.sec.learn.traces import Instance
 from secplan.sec.ontology import Ontology
 
-MARKS = ("yes", "no")
-
-
 def _marks(allowed: set[int]) -> list[str]:
     return ["yes" if s in allowed else "no" for s in (1, 2, 3)]
-
 
 def entry(t: Template, c: Conditions) -> dict[str, Any] | None:
     """The ontology entry of a named template (None for ``learned_k``)."""
@@ -47,7 +43,6 @@ def entry(t: Template, c: Conditions) -> dict[str, Any] | None:
     if c.same_support:
         out["same_support"] = [list(p) for p in c.same_support]
     return out
-
 
 @dataclass
 class Learned:
@@ -75,7 +70,6 @@ class Learned:
                   f"and {self.failed} failed attempt(s)\n")
         return head + yaml.safe_dump({"version": 1, "actions": self.entries}, sort_keys=False,
                                      width=100)
-
 
 def learn(insts: Sequence[Instance], ontology: Ontology) -> Learned:
     """Learn templates, conditions and ontology entries from the instances of play;

@@ -28,7 +28,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import networkx as nx
-from secplan.sec.learn.traces import Instance
+from secplan.sec.learn.traces import Instance, state_of
 from secplan.sec.matching import recognize, relation
 from secplan.sec.ontology import HAND, Action, Ontology
 
@@ -81,7 +81,6 @@ def _aimed(inst: Instance, action: Action) -> tuple[int, dict[str, list[str]]] |
     aimed at (derived roles by the engine, a new piece: the object that appears); the
     number of observed changes its rows leave unexplained, and the binding, or None."""
     from secplan.sec.engine import bind
-    from secplan.sec.learn.conditions import state_of
     from secplan.sec.matching import changing_pairs, match
 
     if set(inst.args) != set(action.args):

@@ -17,6 +17,8 @@ from typing import Any
 
 import networkx as nx
 from secplan.sec.ontology import HAND
+from secplan.sec.sem import from_graph
+from secplan.sec.state import Analysis
 
 from secplan.errors import InputError
 
@@ -51,6 +53,15 @@ def graph(fr: dict[str, Any], supports: Sequence[str], kinds: dict[str, str]) ->
         G.add_edge(a, b, relation="T")
     G.graph["inside"] = dict(fr.get("inside", {}))
     return G
+
+
+def state_of(G: nx.Graph):
+    """(world, state, analysis) of a keyframe without the hand."""
+    H = G.copy()
+    if HAND in H:
+        H.remove_node(HAND)
+    world, st = from_graph(H)
+    return world, st, Analysis(st, world.supports)
 
 
 def hand_touches(G: nx.Graph) -> bool:

@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 
 from secplan.robot.play import play
 from secplan.sec.engine import try_action
-from secplan.sec.learn.conditions import state_of
+from secplan.sec.learn.traces import state_of
 from secplan.sec.learn.model import learn
 from secplan.sec.learn.traces import instances
 from secplan.sec.ontology import load_ontology
