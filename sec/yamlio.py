@@ -16,27 +16,36 @@ Three dangers are handled here, once, for all loaders:
 
 Errors are :class:`secplan.errors.InputError` naming ``file:line:column``.
 
-Speed: the files secplan ships (``shipped=True``: the ontology, the default knowledge rules
-and recipes) are parsed and composed by libyaml where PyYAML has it (``CSafeLoader``, ten
-times faster: the 700-line ontology in 8 ms instead of 70 ms; its nodes carry the same
-marks) and constructed by the same Python rules; ``tests/sec/test_yamlio_fast.py`` pins
-that both loaders read every shipped file alike. A user's file is read by the Python
-loader alone: libyaml accepts a few documents it refuses (a tab after ``key:``, ``|#``), and
-its messages are not the ones documented. A shipped file the fast path declines is read
-again by the Python loader, whose message is the one reported.
+Duplicate keys: a mapping that gives a key twice (``relations`` twice in a scene, one
+``contains`` holder twice, an overlay's ``roles: {main: ..., main: ...}``) is refused with
+both lines - ``f.yaml:9:3: duplicate key 'main' (first at line 7)`` - rather than letting
+the later value win silently (:func:`duplicate_key`, run on the composed node tree of both
+loaders, so every file loaded through here is held to it).
+
+Speed: every file is parsed and composed by libyaml where PyYAML has it (``CSafeLoader``,
+ten times faster: a 5 MiB scene in well under a second instead of 15 s; the 700-line
+ontology in 8 ms instead of 70 ms; its nodes carry the same marks) and constructed by the
+same Python rules. The Python loader stays the authority on what is valid YAML and on
+every message: libyaml accepts a few documents it refuses (a tab after ``key:``; a block
+scalar header ``|#``), so a text with a tab, a ``|#``/``>#`` header or a character the
+Python reader refuses is handed to the Python loader unread, and anything libyaml declines
+or refuses is read again by the Python loader, whose message is the one reported.
+``tests/sec/test_yamlio_fast.py`` pins that both loaders read every shipped file, every
+example and a set of awkward texts alike; the fuzz tests compare them on mutated scenes.
 """
 
 from __future__ import annotations
 
+import gc
 import os
-from pathlib import Path
+import re
 from typing import Any
 
 import yaml
 
+from secplan import readers
 from secplan.errors import InputError
 
-MAX_BYTES = 5 * 1024 * 1024
 MAX_NODES = 1_000_000
 MAX_DEPTH = 200  # nesting levels; the shipped files use fewer than 10
 
@@ -82,6 +91,58 @@ def expanded_size(root: yaml.Node, limit: int = MAX_NODES) -> int:
     return size[id(root)]
 
 
+def duplicate_key(root: yaml.Node) -> int:
+    """Raise ``ConstructorError`` at the second occurrence of a key given twice in one
+    mapping, naming the line of the first; return the nesting depth seen (exact for a tree,
+    a lower bound where aliases share nodes).
+
+    Keys compare as the scalars the user typed (tag and text: ``1`` and ``'1'`` differ, as
+    they construct differently; a YAML-1.1 bool key is its text, as :class:`_StrKeys` keeps
+    it); merge keys (``<<``) are left to the constructor. Iterative, each distinct node
+    once, so linear in the file.
+    """
+    seen: set[int] = set()
+    stack: list[tuple[yaml.Node, int]] = [(root, 1)]
+    deepest = 0
+    while stack:
+        node, depth = stack.pop()
+        if depth > deepest:
+            deepest = depth
+        if isinstance(node, yaml.ScalarNode) or id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, yaml.MappingNode):
+            first: dict[tuple[str, str], yaml.Node] = {}
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode) and key.tag != "tag:yaml.org,2002:merge":
+                    tag = "tag:yaml.org,2002:str" if key.tag == "tag:yaml.org,2002:bool" else key.tag
+                    k = (tag, key.value)
+                    if k in first:
+                        raise yaml.constructor.ConstructorError(
+                            None, None, f"duplicate key {key.value!r} (first at line "
+                            f"{first[k].start_mark.line + 1}); give each key once",
+                            key.start_mark)
+                    first[k] = key
+                else:
+                    stack.append((key, depth + 1))
+                stack.append((value, depth + 1))
+        else:
+            stack.extend((child, depth + 1) for child in node.value)
+    return deepest
+
+
+def check_tree(root: yaml.Node, text: str) -> int:
+    """The checks every composed document passes before it is built, for both loaders:
+    the expanded size (only where an alias can occur: ``*`` in the text; without one the
+    node count is bounded by the file size) and duplicate keys. Returns the nesting depth
+    (aliases followed) for the fast loader's depth bound."""
+    if "*" in text:
+        expanded_size(root)
+        duplicate_key(root)
+        return _height(root)
+    return duplicate_key(root)
+
+
 def _children(node: yaml.Node) -> list[yaml.Node]:
     """The direct child nodes of a sequence or mapping node (keys and values)."""
     if isinstance(node, yaml.SequenceNode):
@@ -107,6 +168,7 @@ class _Loader(_StrKeys, yaml.SafeLoader):
     strings."""
 
     _depth = 0
+    _text = ""  # the document's text (check_tree looks for aliases in it)
 
     def fetch_flow_collection_start(self, TokenClass):  # type: ignore[override]
         # the scanner reads ahead through '[[[[...' and its simple-key bookkeeping is
@@ -132,7 +194,7 @@ class _Loader(_StrKeys, yaml.SafeLoader):
     def get_single_node(self):  # type: ignore[override]
         node = super().get_single_node()
         if node is not None:
-            expanded_size(node)
+            check_tree(node, self._text)
         return node
 
 
@@ -164,25 +226,34 @@ if _CSafeLoader is not None:
         """libyaml's parser and composer with :class:`_Loader`'s constructor; a document
         :class:`_Loader` could refuse for size or depth raises :class:`_Refused`."""
 
+        _text = ""
+
         def get_single_node(self):  # type: ignore[override]
             node = super().get_single_node()
-            if node is not None:
-                expanded_size(node)
-                if _height(node) > MAX_DEPTH:
-                    raise _Refused
+            if node is not None and check_tree(node, self._text) > MAX_DEPTH:
+                raise _Refused
             return node
 else:  # pragma: no cover - PyYAML built without libyaml
     _CLoader = None
 
 
+#: a block scalar indicator with a comment glued to it: libyaml reads ``|#`` as ``|`` and a
+#: comment, PyYAML refuses it
+_BLOCK_COMMENT = re.compile(r"[|>][-+0-9]*#")
+
+
 def _parse_fast(text: str, marks: Marks | None) -> tuple[bool, Any]:
     """``(True, data)`` parsed by :class:`_CLoader`, or ``(False, None)`` where there is no
     libyaml or it declines or refuses the text (the Python loader then decides). A tab or a
-    character the Python reader refuses sends the text to the Python loader unread."""
-    if _CLoader is None or "\t" in text or yaml.reader.Reader.NON_PRINTABLE.search(text):
+    character the Python reader refuses sends the text to the Python loader unread, and so
+    does a block scalar header followed by ``#`` (``|#``, ``>-#``), which libyaml takes as a
+    comment and PyYAML refuses."""
+    if (_CLoader is None or "\t" in text or _BLOCK_COMMENT.search(text)
+            or yaml.reader.Reader.NON_PRINTABLE.search(text)):
         return False, None
     try:
         loader = _CLoader(text)
+        loader._text = text
         try:
             node = loader.get_single_node()
             if node is None:
@@ -210,8 +281,21 @@ class Marks:
 
     def __init__(self, source: str) -> None:
         self.source = source
-        self._value: dict[tuple, tuple[int, int]] = {}
-        self._key: dict[tuple, tuple[int, int]] = {}
+        self._values: dict[tuple, tuple[int, int]] = {}
+        self._keys: dict[tuple, tuple[int, int]] = {}
+        self._pending: list[yaml.Node] = []
+
+    # The marks are collected from the node tree when first asked for: a document that
+    # loads without a problem (most of them) never pays for the walk.
+    @property
+    def _value(self) -> dict[tuple, tuple[int, int]]:
+        self._collect()
+        return self._values
+
+    @property
+    def _key(self) -> dict[tuple, tuple[int, int]]:
+        self._collect()
+        return self._keys
 
     def _fmt(self, table: dict[tuple, tuple[int, int]], path: tuple) -> str:
         p = tuple(path)
@@ -239,20 +323,30 @@ class Marks:
 
     def clear(self) -> None:
         """Forget every recorded mark."""
-        self._value.clear()
-        self._key.clear()
+        self._pending.clear()
+        self._values.clear()
+        self._keys.clear()
 
     def has(self, path: tuple) -> bool:
         """Whether ``path`` was written in this document."""
         return tuple(path) in self._value
 
     def record(self, root: yaml.Node) -> None:
+        """Remember ``root``'s tree; its marks are collected on first use."""
+        self._pending.append(root)
+
+    def _collect(self) -> None:
+        while self._pending:
+            self._walk(self._pending.pop(0))
+
+    def _walk(self, root: yaml.Node) -> None:
         """Collect the marks of ``root``'s tree (a node reached twice through aliases once)."""
+        values, keys = self._values, self._keys
         seen: set[int] = set()
         stack: list[tuple[yaml.Node, tuple]] = [(root, ())]
         while stack:
             node, path = stack.pop()
-            self._value.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
+            values.setdefault(path, (node.start_mark.line + 1, node.start_mark.column + 1))
             if id(node) in seen:
                 continue
             seen.add(id(node))
@@ -263,19 +357,32 @@ class Marks:
                 for k, v in node.value:
                     if isinstance(k, yaml.ScalarNode):
                         kp = path + (k.value,)
-                        self._key.setdefault(kp, (k.start_mark.line + 1, k.start_mark.column + 1))
+                        keys.setdefault(kp, (k.start_mark.line + 1, k.start_mark.column + 1))
                         stack.append((v, kp))
 
 
 def _parse(text: str, source: str, marks: Marks | None, shipped: bool = False) -> Any:
-    if len(text.encode("utf-8", errors="replace")) > MAX_BYTES:
-        raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=source)
-    if shipped:
-        ok, data = _parse_fast(text, marks)
-        if ok:
-            return data
+    size = len(text.encode("utf-8", errors="replace"))
+    if size > readers.limit("yaml"):
+        raise readers.too_large("yaml", size, source)
+    # Composing builds millions of small objects that cannot form cycles; the cyclic
+    # collector would walk them again and again (a third of the time of a 5 MiB scene)
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        return _parse_text(text, source, marks)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _parse_text(text: str, source: str, marks: Marks | None) -> Any:
+    ok, data = _parse_fast(text, marks)
+    if ok:
+        return data
     try:
         loader = _Loader(text)
+        loader._text = text
     except yaml.reader.ReaderError as exc:  # a control character: say where it is
         line = text.count("\n", 0, exc.position) + 1
         col = exc.position - (text.rfind("\n", 0, exc.position) + 1) + 1
@@ -302,8 +409,9 @@ def _parse(text: str, source: str, marks: Marks | None, shipped: bool = False) -
 
 
 def loads(text: str, source: str = "<string>", *, shipped: bool = False) -> Any:
-    """Parse YAML text safely; errors name ``source:line:column``. ``shipped``: a file
-    secplan ships, parsed by libyaml where available (module docstring)."""
+    """Parse YAML text safely; errors name ``source:line:column``. ``shipped`` is kept for
+    callers that say a file is secplan's own; every text now takes libyaml's path where it
+    is safe (module docstring)."""
     return _parse(text, source, None, shipped)
 
 
@@ -315,28 +423,9 @@ def loads_with_marks(text: str, source: str = "<string>", *, shipped: bool = Fal
 
 
 def read_text(path: str | os.PathLike[str]) -> str:
-    """The UTF-8 text of a user's YAML file; every way it cannot be read is an InputError."""
-    p = Path(path)
-    try:
-        size = p.stat().st_size
-    except FileNotFoundError:
-        raise InputError("no such file", where=str(p)) from None
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", where=str(p)) from None
-    if p.is_dir():
-        raise InputError("is a folder, expected a YAML file", where=str(p))
-    if size > MAX_BYTES:
-        raise InputError(f"file is larger than {MAX_BYTES // (1024 * 1024)} MiB", where=str(p))
-    try:
-        data = p.read_bytes()
-    except OSError as exc:
-        raise InputError(f"cannot read: {(exc.strerror or str(exc)).lower()}", where=str(p)) from None
-    if b"\0" in data:
-        raise InputError("a binary file, expected YAML text", where=str(p))
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError:
-        raise InputError("not a UTF-8 text file", where=str(p)) from None
+    """The UTF-8 text of a user's YAML file, read through :mod:`secplan.readers` (a regular
+    file within the ``yaml`` limit); every way it cannot be read is an InputError."""
+    return readers.read_text(path, "yaml", what="a YAML file")
 
 
 def load_file(path: str | os.PathLike[str]) -> Any:
@@ -357,8 +446,6 @@ def load_data_file(path: str | os.PathLike[str] | None, default: str | os.PathLi
     path for the default) - the common opening of the knowledge and recipe loaders.
 
     ``what`` is the sentence's subject, e.g. ``"a knowledge file"``."""
-    from secplan.errors import InputError
-
     data, marks = (load_file_with_marks(path) if path is not None
                    else load_file_with_marks(default, shipped=True))
     marks.source = str(path) if path is not None else shown

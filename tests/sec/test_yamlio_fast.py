@@ -55,17 +55,48 @@ def test_both_loaders_read_every_shipped_file_alike(path):
     "a: &a [1, 2]\nb: [*a, *a]\n",           # aliases
     "a: 'é ü 😀'\nb: [ключ, {c: ß}]\n",      # marks count characters, not bytes
     "a: 1\r\nb:\r\n  - 2\r\n",
+    "a: |#\n  x\n",                        # libyaml reads '|#' as '|' and a comment
+    "a: >-#c\n  x\n",
+    "a: |2-\n   x\n",                      # an explicit indentation indicator
+    "a: 1\nb: 2\na: 3\n",                   # a duplicate key
+    "a: {x: 1, x: 2}\n",
+    "roles: {main: arg, main: arg}\n",
+    "a: 1\n'a': 2\n",                       # quoted or not, the same key
+    "1: x\n'1': y\n",                       # an int and a string key differ
+    "on: 1\n'on': 2\n",                     # a YAML-1.1 bool key is its text
+    "a: &m {x: 1}\nb:\n  <<: *m\n  y: 2\n",  # merge keys are no duplicates
     "",
 ])
 def test_what_the_fast_path_reads_or_declines_ends_as_the_python_loader_says(text):
     assert _read(text, shipped=True) == _read(text, shipped=False)
 
 
-def test_a_users_file_never_takes_the_fast_path():
-    """libyaml accepts ``|#`` (a comment right after the block indicator), PyYAML does not:
-    what a user's file means must not depend on how PyYAML was built."""
-    with pytest.raises(InputError, match=r"^f.yaml:1:5: invalid YAML: expected chomping"):
-        yamlio.loads("a: |#\n  x\n", "f.yaml")
+@pytest.mark.parametrize("text", ["a:\t1\n", "a: |#\n  x\n", "a: >+#\n  x\n"])
+def test_texts_libyaml_would_accept_wrongly_go_to_the_python_loader(text):
+    """libyaml accepts a tab after ``key:`` and ``|#`` (a comment right after the block
+    indicator), PyYAML does not: such a text never reaches libyaml, so what a user's file
+    means does not depend on how PyYAML was built."""
+    assert yamlio._parse_fast(text, None) == (False, None)
+    with pytest.raises(InputError, match=r"^f.yaml:1:\d+: invalid YAML"):
+        yamlio.loads(text, "f.yaml")
+
+
+@needs_libyaml
+def test_a_users_file_takes_the_fast_path(monkeypatch):
+    """Users' scenes are parsed by libyaml (a 5 MiB scene in under 2 s): the Python loader
+    is not even built for a valid file."""
+    def refuse(*_a, **_k):
+        raise AssertionError("the Python loader was used")
+
+    monkeypatch.setattr(yamlio, "_Loader", refuse)
+    data, marks = yamlio.load_file_with_marks(ROOT / "examples" / "kitchen_tray.yaml")
+    assert data["supports"] and marks.value(("supports",)).startswith(str(ROOT))
+
+
+def test_a_duplicate_key_names_both_lines():
+    with pytest.raises(InputError, match=r"^s.yaml:4:1: invalid YAML: duplicate key 'objects' "
+                       r"\(first at line 1\)"):
+        yamlio.loads("objects: [a]\nsupports: [a]\n# x\nobjects: [b]\n", "s.yaml")
 
 
 @needs_libyaml
