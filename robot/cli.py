@@ -112,7 +112,7 @@ def run_command(args: argparse.Namespace) -> int:
         resolve_goal(scene, goal, onto, field="--recipe" if args.recipe else "--goal")
     else:
         parse_goal(goal, onto, scene.names, support_names(scene))
-    fault = parse_fault(args.inject, scene.names) if args.inject else None
+    fault = parse_fault(args.inject, scene.names, support_names(scene)) if args.inject else None
     cell = make_cell(scene, args.backend)
     from secplan.progress import spinner
 

@@ -19,6 +19,7 @@ only (what a fault does to the boxes is the cell's business: :class:`KinematicCe
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from dataclasses import dataclass
 
 from secplan.robot.backend import FaultInjection
@@ -38,8 +39,11 @@ class Fault:
         return self.kind + (f":{self.obj}" if self.obj else "")
 
 
-def parse_fault(text: str, objects: list[str]) -> Fault:
-    """``miss-cut-piece``, ``drop:OBJECT``, ``push:OBJECT`` or ``unreachable:OBJECT``."""
+def parse_fault(text: str, objects: list[str], supports: Collection[str] = ()) -> Fault:
+    """``miss-cut-piece``, ``drop:OBJECT``, ``push:OBJECT`` or ``unreachable:OBJECT``.
+
+    A support (``supports``) is refused as OBJECT: it is never grasped, pushed or carried,
+    so the fault could not strike and the run would report a success it never tested."""
     kind, _, obj = text.partition(":")
     if kind not in KINDS:
         raise InputError(f"fault: unknown fault {kind!r}; choose miss-cut-piece, drop:OBJECT, "
@@ -52,6 +56,10 @@ def parse_fault(text: str, objects: list[str]) -> Fault:
         raise InputError(f"fault: {kind} needs an object, e.g. {kind}:red_apple")
     if obj not in objects:
         raise InputError(f"fault: unknown object {obj!r}; the scene has {', '.join(objects)}")
+    if obj in supports:
+        movable = [o for o in objects if o not in supports]
+        raise InputError(f"fault: {kind}:{obj}: {obj!r} is a support, which the arm never grasps "
+                         f"or moves, so the fault cannot happen; name one of {', '.join(movable)}")
     return Fault(kind, obj)
 
 

@@ -82,6 +82,13 @@ def affordance(scene: Scene, ontology: Ontology, main: str, *, primary: str | No
         raise InputError(f"main: {main!r} is absent from the scene")
     p = scene.index(primary, what="primary object") if primary else None
     s = scene.index(secondary, what="secondary object") if secondary else None
+    for role, i in (("primary", p), ("secondary", s)):
+        if i == m:
+            raise InputError(f"{role}: {main!r} is also main; one object cannot take two roles "
+                             "of an action")
+    if p is not None and p == s:
+        raise InputError(f"secondary: {secondary!r} is also primary; one object cannot take two "
+                         "roles of an action")
     an = Analysis(state, world.supports)
     names = scene.names
     out = []

@@ -9,6 +9,7 @@ rules that cover them.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass
 from importlib import resources
@@ -21,6 +22,8 @@ from secplan.sec.state import Analysis, State, World, bits
 from secplan.errors import InputError, suggest
 
 CONDITIONS = ("rests_on_kind", "kind", "contains_kind")
+#: a rule id: shown in denials and reports, so one printable word
+RULE_ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.\-]*")
 
 
 @dataclass(frozen=True)
@@ -80,6 +83,7 @@ def load_knowledge(path: str | Path | None = None, ontology=None) -> Knowledge:
     data, marks = yamlio.load_data_file(path, default_path(), "ontology/knowledge.yaml", "rules",
                                         list, "a knowledge file")
     rules = []
+    first: dict[str, str] = {}  # rule id -> where it was first given
     for i, entry in enumerate(data["rules"]):
         def at(field: str | None = None, i: int = i) -> str:
             if field is not None and marks.has(("rules", i, field)):
@@ -91,6 +95,13 @@ def load_knowledge(path: str | Path | None = None, ontology=None) -> Knowledge:
         rid = entry.get("id")
         if not isinstance(rid, str):
             raise InputError(f"rules[{i}].id must be a string", where=at("id"))
+        if not RULE_ID_RE.fullmatch(rid):
+            raise InputError(f"rules[{i}].id: invalid rule id {rid!r} (letters, digits, _, - and "
+                             ".; no spaces, newlines or control characters)", where=marks.value(("rules", i, "id")))
+        if rid in first:
+            raise InputError(f"rules[{i}].id: duplicate rule id {rid!r} (first at {first[rid]}); "
+                             "give each rule once", where=marks.value(("rules", i, "id")))
+        first[rid] = marks.value(("rules", i, "id"))
         unknown = sorted(set(map(str, entry)) - {"id", "actions", "role", "reason", *CONDITIONS})
         if unknown:
             known = ["id", "actions", "role", "reason", *CONDITIONS]
@@ -100,6 +111,11 @@ def load_knowledge(path: str | Path | None = None, ontology=None) -> Knowledge:
         if not isinstance(actions, list) or not actions or not all(isinstance(a, str) for a in actions):
             raise InputError(f"rule {rid}: 'actions' must be a non-empty list of action ids",
                              where=at("actions"))
+        for k, a in enumerate(actions):
+            if a != a.strip() or not a.isprintable():
+                raise InputError(f"rule {rid}: actions[{k}]: {a!r} has leading or trailing "
+                                 "space, a newline or a control character; write the action id",
+                                 where=marks.value(("rules", i, "actions", k)))
         conds = [c for c in CONDITIONS if c in entry]
         if len(conds) != 1:
             raise InputError(f"rule {rid}: give exactly one of {', '.join(CONDITIONS)}", where=at())

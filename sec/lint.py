@@ -24,6 +24,7 @@ from secplan.sec.ontology import (
     check_action_at,
     load_ontology,
     merge_entry,
+    name_clashes,
     new_action_message,
     schema_problems_at,
 )
@@ -118,6 +119,7 @@ def lint_file(path: str, base: Ontology) -> dict[str, Any]:
             bad.setdefault(p[1], set()).update([p[2]] if len(p) >= 3 else [])
     entries = data.get("actions") if isinstance(data.get("actions"), list) else []
     first: dict[str, str] = {}
+    parsed: dict[str, tuple[int, Action]] = {}  # id -> (entry index, the merged action)
     numbers = {a.number: a.id for a in base}
     count = 0
     for i, e in enumerate(entries):
@@ -155,6 +157,7 @@ def lint_file(path: str, base: Ontology) -> dict[str, Any]:
         except InputError as exc:
             add(exc.where or here, aid, str(exc).removeprefix(f"{exc.where}: "))
             continue
+        parsed[aid] = (i, action)
         found = check_action_at(action)
         for sub, message in found:
             add(_field_mark(marks, ("actions", i), sub, here), aid, message)
@@ -162,6 +165,13 @@ def lint_file(path: str, base: Ontology) -> dict[str, Any]:
             message = canonical_check(action)
             if message:
                 add(here, aid, message)
+    # names a goal could read two ways, across the file and the actions it leaves alone
+    untouched = [a for a in base if a.id not in parsed]
+    for action, sub, message in name_clashes(untouched + [a for _, a in parsed.values()],
+                                             [a.id for a in untouched]):
+        if action.id in parsed:
+            i = parsed[action.id][0]
+            add(_field_mark(marks, ("actions", i), sub, action.source), action.id, message)
     problems.sort(key=lambda d: _line_col(d["where"]))
     # the same place and message can come from two checks (a bad number and its reuse)
     problems = [d for k, d in enumerate(problems) if d not in problems[:k]]

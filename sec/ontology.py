@@ -279,6 +279,9 @@ def _human(err: Any, marks: yamlio.Marks | None, source: str) -> list[tuple[str,
         want = err.validator_value
         want = " or ".join(_TYPE_WORDS.get(t, t) for t in (want if isinstance(want, list) else [want]))
         return [(at(path), f"{field}: expected {want}, got {_kind_of(inst)}")]
+    if v == "enum" and path == ["version"]:
+        return [(at(path), f"version: {inst!r} is not supported; this secplan reads version 1 "
+                 "files (write 'version: 1' or leave it out)")]
     if v == "enum":
         choices = ", ".join(str(c).lower() if isinstance(c, bool) else str(c)
                             for c in err.validator_value if c is not None)
@@ -331,11 +334,10 @@ def schema_problems(data: Any, source: str, marks: yamlio.Marks | None = None) -
 def schema_problems_at(data: Any, source: str, marks: yamlio.Marks | None = None
                        ) -> list[tuple[tuple, str, str]]:
     """:func:`schema_problems` with the JSON path of each: ``(path, where, message)``."""
-    import jsonschema
+    from secplan.sec import schemas
 
-    validator = jsonschema.Draft202012Validator(_schema())
     out: list[tuple[tuple, str, str]] = []
-    for err in validator.iter_errors(data):
+    for err in schemas.validator("actions", _schema()).iter_errors(data):
         out += [(tuple(err.absolute_path), w, m) for w, m in _human(err, marks, source)]
     return sorted(out, key=lambda pwm: _order(pwm[1]))
 
@@ -432,7 +434,13 @@ def check_action_at(action: Action) -> list[tuple[tuple, str]]:
         elif not action.roles[arg].is_arg:
             problems.append((("roles", arg), f"{aid}: role {arg!r} is in args but bound as "
                              f"{action.roles[arg].kind}"))
+    if action.id in RELATION_WORDS:
+        problems.append((("id",), f"{aid}: the id is a relation name ({', '.join(RELATION_WORDS)}); "
+                         f"a goal '{aid}(x, y)' would be ambiguous: rename the action"))
     for role, b in action.roles.items():
+        if b.of == role:
+            problems.append((("roles", role), f"{aid}: role {role!r} is bound as "
+                             f"{{{b.kind}: {role}}}, to its own object; bind it to another role"))
         if b.is_arg and role not in action.args:
             problems.append((("roles", role), f"{aid}: role {role!r} is bound as arg but missing from args"))
         if b.of is not None and b.of not in action.roles:
@@ -488,6 +496,44 @@ def check_action_at(action: Action) -> list[tuple[tuple, str]]:
     if action.intermediate and not action.changes_structure:
         problems.append((("intermediate",), f"{aid}: intermediate actions must change structure (Sec. 3.2.6)"))
     return problems
+
+
+#: the relation words of goals (``on(a, b)``, sec/goal.py) and scenes (``a on b``): no
+#: action id or alias may be one, or a goal would name two things
+RELATION_WORDS = ("on", "beside", "inside", "touching", "touches", "next_to", "absent")
+
+
+def name_clashes(actions: Sequence[Action], first: Iterable[str] = ()) -> list[tuple[Action, tuple, str]]:
+    """``(action, field path, message)`` for every name by which a goal could mean two
+    actions: an alias (or thesis name) equal to another action's id, name or alias, or an
+    alias that is a relation word. ``first`` are the ids that keep their names (the
+    built-in actions an overlay did not touch): the clash is reported at the other one.
+
+    Why refused, not resolved: :class:`Ontology` looks names up by the first action that
+    has them, so an overlay alias ``put_on_top`` for a new action would silently never be
+    reached - or, for a lower number, silently take the name over."""
+    keep = set(first)
+    order = sorted(actions, key=lambda a: (a.id not in keep, a.number))
+    owner: dict[str, tuple[Action, str]] = {}
+    out: list[tuple[Action, tuple, str]] = []
+    for a in order:
+        owner.setdefault(_norm(a.id), (a, "id"))
+    for a in order:
+        names = [("name", a.name, ("name",))] + [("alias", al, ("aliases", k))
+                                                for k, al in enumerate(a.aliases)]
+        for what, text, path in names:
+            key = _norm(text)
+            if key in RELATION_WORDS and what == "alias":
+                out.append((a, path, f"{a.id}: alias {text!r} is a relation name; a goal "
+                            f"'{text}(x, y)' would be ambiguous"))
+                continue
+            if key in owner and owner[key][0].id != a.id:
+                other, kind = owner[key]
+                out.append((a, path, f"{a.id}: {what} {text!r} is already the {kind} of "
+                            f"{other.id!r}; a goal naming it would be ambiguous"))
+                continue
+            owner.setdefault(key, (a, what))
+    return out
 
 
 class Ontology:
@@ -682,6 +728,11 @@ def load_ontology(overlays: Sequence[str | Path] | None = None, *, strict: bool 
             problems = check_action(a)
             if problems:
                 raise InputError(problems[0], where=a.source)
+        untouched = [aid for aid, w in where.items() if w.startswith(BUILTIN_SOURCE + ":")]
+        clashes = name_clashes(actions, untouched)
+        if clashes:
+            a, _, message = clashes[0]
+            raise InputError(message, where=a.source)
     return onto
 
 

@@ -17,6 +17,7 @@ YAML parser knows it).
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -134,9 +135,10 @@ def _check_name(name: Any, where: str, field_name: str) -> str:
     if isinstance(name, bool) or not isinstance(name, (str, int)):
         raise InputError(f"{field_name}: object names must be strings, got {name!r}", where=where)
     name = str(name)
-    if not NAME_RE.match(name):
+    if not NAME_RE.fullmatch(name):  # fullmatch: '$' of match() lets a trailing newline in
         raise InputError(f"{field_name}: invalid object name {name!r} (letters, digits, _ and -, "
-                         "starting with a letter)", where=where)
+                         "starting with a letter; no spaces, newlines or control characters)",
+                         where=where)
     return name
 
 
@@ -239,12 +241,19 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     n = len(names)
     absent = 0
     inside: list[tuple[int, int]] = []
+    holder_of: dict[int, str] = {}
     for holder, content in contains.items():
         h = idx(holder, f"contains.{holder}")
         for c in content if isinstance(content, list) else [content]:
             ci = idx(c, f"contains.{holder}")
             if ci == h:
                 raise InputError(f"contains: {holder!r} cannot contain itself", where=source)
+            if ci in holder_of:
+                where_first = ("twice" if holder_of[ci] == str(holder)
+                               else f"in {holder_of[ci]!r} and in {holder!r}")
+                raise InputError(f"contains.{holder}: {names[ci]!r} is contained {where_first}; "
+                                 "an object is inside at most one holder, once", where=source)
+            holder_of[ci] = str(holder)
             absent |= 1 << ci
             inside.append((ci, h))
     for k, a in enumerate(_need_list(data, "absent", source)):
@@ -307,7 +316,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
         raise InputError("'goal' must be a string like 'put_on_top(a, b)' or 'on(a, b)', or a "
                          f"list of stages, got {type(goal).__name__}", where=source)
     positions = _vectors(data.get("positions"), "positions", index, source)
-    sizes = _vectors(data.get("sizes"), "sizes", index, source)
+    sizes = _vectors(data.get("sizes"), "sizes", index, source, positive=True)
     esec = [] if data.get("esec") is None else data["esec"]
     if not isinstance(esec, list):
         raise InputError("'esec' must be a list of {a:, b:, relation:, blocked:, free:}", where=source)
@@ -320,7 +329,14 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
                  positions, sizes, esec, str(data.get("description", "")))
 
 
-def _vectors(value: Any, fld: str, index: Mapping[str, int], source: str) -> dict[str, list[float]]:
+def _vectors(value: Any, fld: str, index: Mapping[str, int], source: str, *,
+             positive: bool = False) -> dict[str, list[float]]:
+    """``{name: [x, y, z]}`` of finite numbers (``positive``, for sizes: none negative and
+    not all zero - zero along one axis is the extent of a flat cloud, which perception
+    reports for a plate seen edge-on, so it is allowed).
+
+    NaN and infinity are refused here (YAML's ``.nan``/``.inf`` read as floats): they would
+    pass every comparison of the geometry as false and make on/beside silently wrong."""
     if value is None:
         return {}
     if not isinstance(value, dict):
@@ -333,7 +349,14 @@ def _vectors(value: Any, fld: str, index: Mapping[str, int], source: str) -> dic
         if (not isinstance(vec, list) or len(vec) != 3
                 or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in vec)):
             raise InputError(f"{fld}.{name}: expected three numbers [x, y, z]", where=source)
-        out[str(name)] = [float(v) for v in vec]
+        vec = [float(v) for v in vec]
+        if not all(math.isfinite(v) for v in vec):
+            raise InputError(f"{fld}.{name}: {vec} holds NaN or infinity; give finite numbers",
+                             where=source)
+        if positive and (min(vec) < 0 or max(vec) == 0):
+            raise InputError(f"{fld}.{name}: {vec}: a size is never negative, and not zero "
+                             "along every axis", where=source)
+        out[str(name)] = vec
     return out
 
 

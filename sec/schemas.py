@@ -12,6 +12,8 @@ and every structural refusal of the loaders is a schema error too
 from __future__ import annotations
 
 import json
+import re
+from collections.abc import Iterator
 from functools import cache
 from importlib import resources
 from pathlib import Path
@@ -37,12 +39,45 @@ def schema(kind: str = "actions") -> dict[str, Any]:
     return json.loads(schema_path(kind).read_text(encoding="utf-8"))
 
 
-def errors(data: Any, kind: str) -> list[str]:
-    """The schema errors of a loaded document, one line each (``path: message``)."""
+def _ecma_regex(pattern: str) -> re.Pattern[str]:
+    """``pattern`` as JSON Schema means it (ECMA-262): ``$`` matches only at the very end.
+    Python's ``$`` also matches before a final newline, so ``"put_on_top\\n"`` would pass
+    ``^[a-z_]+$`` - a name with a trailing newline accepted silently."""
+    if pattern.endswith("$") and not pattern.endswith("\\$"):
+        pattern = pattern[:-1] + r"\Z"
+    return _compiled(pattern)
+
+
+@cache
+def _compiled(pattern: str) -> re.Pattern[str]:
+    return re.compile(pattern)
+
+
+def _pattern(validator, pattern: str, instance: Any, _schema: dict) -> Iterator[Any]:
+    from jsonschema.exceptions import ValidationError
+
+    if validator.is_type(instance, "string") and not _ecma_regex(pattern).search(instance):
+        yield ValidationError(f"{instance!r} does not match {pattern!r}")
+
+
+@cache
+def _validator_class() -> Any:
     import jsonschema
 
+    return jsonschema.validators.extend(jsonschema.Draft202012Validator, {"pattern": _pattern})
+
+
+def validator(kind: str = "actions", document: dict[str, Any] | None = None) -> Any:
+    """A Draft 2020-12 validator of ``kind``'s schema (or ``document``) whose ``pattern``
+    has JSON Schema's meaning (:func:`_ecma_regex`); every check against a shipped schema
+    goes through it, so the loaders, ``ontology lint`` and the tests agree."""
+    return _validator_class()(schema(kind) if document is None else document)
+
+
+def errors(data: Any, kind: str) -> list[str]:
+    """The schema errors of a loaded document, one line each (``path: message``)."""
     out = []
-    for err in jsonschema.Draft202012Validator(schema(kind)).iter_errors(data):
+    for err in validator(kind).iter_errors(data):
         path = "".join(f"[{p}]" if isinstance(p, int) else f".{p}" for p in err.absolute_path)
         out.append(f"{path.lstrip('.') or 'document'}: {' '.join(err.message.split())[:200]}")
     return out

@@ -118,10 +118,12 @@ def duplicate_key(root: yaml.Node) -> int:
                     tag = "tag:yaml.org,2002:str" if key.tag == "tag:yaml.org,2002:bool" else key.tag
                     k = (tag, key.value)
                     if k in first:
+                        m0 = first[k].start_mark
+                        at = (f"line {m0.line + 1}" if m0.line != key.start_mark.line
+                              else f"line {m0.line + 1}, column {m0.column + 1}")
                         raise yaml.constructor.ConstructorError(
-                            None, None, f"duplicate key {key.value!r} (first at line "
-                            f"{first[k].start_mark.line + 1}); give each key once",
-                            key.start_mark)
+                            None, None, f"duplicate key {key.value!r} (first at {at}); give "
+                            "each key once", key.start_mark)
                     first[k] = key
                 else:
                     stack.append((key, depth + 1))
@@ -452,4 +454,14 @@ def load_data_file(path: str | os.PathLike[str] | None, default: str | os.PathLi
     if not isinstance(data, dict) or not isinstance(data.get(key), kind):
         noun = "list" if kind is list else "mapping"
         raise InputError(f"{what} must be a mapping with a {key!r} {noun}", where=marks.value((key,)))
+    check_version(data, marks)
     return data, marks
+
+
+def check_version(data: dict, marks: Marks) -> None:
+    """Refuse a file that declares a format ``version`` other than 1: a file written for a
+    later format would be half-understood (its new fields unknown), never right."""
+    if "version" in data and not (type(data["version"]) is int and data["version"] == 1):
+        raise InputError(f"version: {data['version']!r} is not supported; this secplan reads "
+                         "version 1 files (write 'version: 1' or leave it out)",
+                         where=marks.value(("version",)))

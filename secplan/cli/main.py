@@ -212,6 +212,8 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
 LIBRARY_ARGUMENTS = {
     "goal": ("goal", "--goal"),
     "main": ("main", "--main"),
+    "primary": ("primary", "--primary"),
+    "secondary": ("secondary", "--secondary"),
     "planner": ("planners", "--planners"),
     "jobs": ("jobs", "--jobs"),
     "frames": ("frames", "--frames"),

@@ -1,4 +1,4 @@
-"""``secplan scene show`` and ``secplan affordance``."""
+"""``secplan scene show``, ``secplan scene check`` and ``secplan affordance``."""
 
 from __future__ import annotations
 
@@ -17,6 +17,7 @@ examples:
   secplan scene show examples/board_onto_plate.yaml
   secplan scene show examples/board_onto_plate.yaml --object cutting_board
   secplan scene show examples/pour_into_bowl.yaml --json
+  secplan scene check examples/kitchen_tray.yaml
 """
 
 AFF_EXAMPLES = """\
@@ -41,6 +42,13 @@ def register(sub, common) -> None:
     show.add_argument("--object", metavar="X", help="also decompose the scene around X")
     show.add_argument("--json", action="store_true", help="machine-readable scene")
     show.set_defaults(func=_show)
+    check = ssub.add_parser("check", help="check a scene file (exit 0: it loads; 2: the problem)",
+                            description="Load a scene with every check the other commands make "
+                            "(the same loader, so the same message): duplicate keys, names, "
+                            "containers, relations, finite positions and positive sizes.",
+                            epilog=SCENE_EXAMPLES, formatter_class=formatter())
+    check.add_argument("scene", metavar="SCENE", help="scene file (YAML)")
+    check.set_defaults(func=_check)
 
     a = sub.add_parser("affordance", parents=[common], help="what can be done with an object",
                        description="Scene affordance (thesis Sec. 3.2.5): for every action, "
@@ -64,6 +72,15 @@ def register(sub, common) -> None:
                    help="machine-readable verdicts: per action allowed/denied/needs_knowledge, "
                    "the failing layer, reasons, bindings and layer-3 primitives")
     a.set_defaults(func=_affordance)
+
+
+def _check(args: argparse.Namespace) -> int:
+    from secplan.sec.scene import load_scene
+
+    scene = load_scene(args.scene)
+    supports = sum(1 for i in range(len(scene.names)) if scene.world.is_support(i))
+    print(f"{args.scene}: ok ({len(scene.names)} objects, {supports} support(s))")
+    return 0
 
 
 def _show(args: argparse.Namespace) -> int:
