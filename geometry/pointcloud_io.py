@@ -23,6 +23,7 @@ from typing import Literal
 
 import numpy as np
 
+from secplan import readers
 from secplan.atomic import write_bytes
 from secplan.errors import InputError
 
@@ -105,8 +106,7 @@ def read_cloud(path: str | os.PathLike[str]) -> np.ndarray:
             f"{', '.join(CLOUD_SUFFIXES)}",
             where=where,
         )
-    if not p.is_file():
-        raise InputError("no such file", where=where)
+    readers.regular(p, what="a point cloud file")
     if suffix == ".npy":
         try:
             with open(p, "rb") as fh:
@@ -151,12 +151,13 @@ def check_cloud_header(path: Path) -> int:
     file, a header that is not one, a count that the rest of the file cannot hold (binary:
     the exact byte size of fixed-size rows; ASCII: one line per row), and files cut short.
     """
+    size = readers.regular(path, what="a point cloud file").st_size
     with open(path, "rb") as fh:
         head = fh.read(MAX_HEADER)
-    size = path.stat().st_size
-    if path.suffix.lower() == ".ply":
-        return _check_ply(head, size, path)
-    return _check_pcd(head, size, path)
+    check = _check_ply if path.suffix.lower() == ".ply" else _check_pcd
+    points = check(head, size, path)
+    readers.check_count("cloud", points, str(path), noun=f"{points:,} points")
+    return points
 
 
 def _header_lines(head: bytes, end: bytes, where: str, kind: str) -> tuple[list[str], int]:
@@ -323,8 +324,7 @@ def read_labelled(path: str | os.PathLike[str]) -> dict[str, np.ndarray]:
     where = str(p)
     if p.suffix.lower() not in LABELLED_SUFFIXES:
         raise InputError(f"unknown labelled cloud type {p.suffix!r}; expected .npz", where=where)
-    if not p.is_file():
-        raise InputError("no such file", where=where)
+    readers.regular(p, what="a labelled cloud (.npz)")
     arrays = _read_npz(p, where, required=("points", "labels"), optional=("names",))
     points, labels, names = arrays["points"], arrays["labels"], arrays.get("names")
     if points.dtype.kind not in "biuf":
@@ -398,6 +398,8 @@ def _npy_array(fh, size: int, label: str, where: str) -> np.ndarray:
     if promised != holds:
         raise InputError(f"{label}the header promises {promised} bytes of data {tuple(shape)}, "
                          f"the file holds {holds} (a truncated or corrupt file)", where=where)
+    rows = int(shape[0]) if shape else 1
+    readers.check_count("cloud", rows, where, noun=f"{label}{rows:,} rows")
     data = fh.read(holds)
     if len(data) != holds:
         raise InputError(f"{label}truncated: {len(data)} of {holds} bytes", where=where)

@@ -287,7 +287,10 @@ def read_plan_file(path: str | Path) -> list[tuple[str, ...]]:
     """Steps of an IPC plan file (errors name the file and line)."""
     from secplan.pddl.planners import parse_plan_text
 
+    from secplan import readers
+
     p = Path(path)
-    if not p.is_file():
+    if not p.exists():
         raise InputError(f"PLAN: no such file {str(path)!r}")
-    return parse_plan_text(p.read_text(encoding="utf-8", errors="replace"), str(path))
+    data = readers.read_bytes(p, "text", what="a plan file")
+    return parse_plan_text(data.decode("utf-8", errors="replace"), str(path))

@@ -207,11 +207,9 @@ def parse_problem(text: str, source: str = "<problem>") -> BlocksProblem:
 
 def read_problem(path: str | Path) -> BlocksProblem:
     """:func:`parse_problem` of a file; an unreadable file is an :class:`InputError`."""
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read: {exc.__class__.__name__}: {exc}", where=str(path)) from None
-    return parse_problem(text, str(path))
+    from secplan import readers
+
+    return parse_problem(readers.read_text(path, "text", what="a PDDL problem file"), str(path))
 
 
 def towers_of(on: dict[str, str], blocks: Sequence[str] | None = None) -> list[list[str]]:

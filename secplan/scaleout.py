@@ -152,14 +152,12 @@ def iter_results(path: str | os.PathLike[str], *, where: str | None = None) -> I
     A last line without its newline (the run was killed while writing it) is skipped; any
     other line that is not a JSON object is an :class:`InputError` naming file and line.
     """
+    from secplan import readers
+
     try:
-        fh = open(path, encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {(exc.strerror or 'error').lower()}",
-                         where=where) from None
-    with fh:
-        for number, line in enumerate(fh, 1):
-            if not line.endswith("\n"):
+        for number, line, complete in readers.iter_lines(path, "results",
+                                                         what="a results file (JSON Lines)"):
+            if not complete:
                 return  # truncated by a crash: the task was not finished as far as we know
             if not line.strip():
                 continue
@@ -172,6 +170,10 @@ def iter_results(path: str | os.PathLike[str], *, where: str | None = None) -> I
                 raise InputError(f"{path}:{number}: expected an object with 'task' and 'status'",
                                  where=where)
             yield rec
+    except InputError as exc:
+        if where is None or exc.where == where:
+            raise
+        raise InputError(str(exc), where=where) from None
 
 
 def read_results(path: str | os.PathLike[str], *, where: str | None = None) -> dict[str, dict]:

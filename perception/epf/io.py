@@ -11,11 +11,13 @@ from __future__ import annotations
 import csv
 import io
 import math
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from secplan import readers
 from secplan.atomic import write_bytes, write_text
 from secplan.errors import InputError
 
@@ -80,10 +82,14 @@ def write(path: str | Path, data: np.ndarray, like: Loaded) -> None:
 
 
 def read_image(path: Path) -> np.ndarray:
-    """Read an image unchanged (8 or 16 bit, gray, colour or colour with alpha)."""
+    """Read an image unchanged (8 or 16 bit, gray, colour or colour with alpha).
+
+    Its width x height is read from the header and held to the ``image`` limit before
+    anything is decoded (:func:`secplan.readers.read_image_bytes`)."""
+    readers.quiet_opencv()
     import cv2
 
-    raw = np.fromfile(str(path), dtype=np.uint8)
+    raw = np.frombuffer(readers.read_image_bytes(path), dtype=np.uint8)
     image = cv2.imdecode(raw, cv2.IMREAD_UNCHANGED) if raw.size else None
     if image is None:
         raise InputError("cannot decode this file as an image", where=str(path))
@@ -91,6 +97,7 @@ def read_image(path: Path) -> np.ndarray:
 
 
 def write_image(path: Path, image: np.ndarray) -> None:
+    readers.quiet_opencv()
     import cv2
 
     try:
@@ -112,6 +119,30 @@ def _channels(image: np.ndarray) -> int:
 
 
 def read_npy(path: Path) -> np.ndarray:
+    """An ``.npy`` array whose header's promise (shape x item size) is the bytes the file
+    holds and within the ``text`` byte limit, checked before numpy allocates anything."""
+    from numpy.lib import format as npy
+
+    readers.regular(path, what="an .npy file")
+    try:
+        with open(path, "rb") as fh:
+            version = npy.read_magic(fh)
+            if version not in ((1, 0), (2, 0), (3, 0)):
+                raise ValueError(f"unknown .npy format version {version}")
+            shape, _, dtype = (npy.read_array_header_1_0(fh) if version == (1, 0)
+                               else npy.read_array_header_2_0(fh))
+            promised = int(np.prod(shape, dtype=np.int64)) * dtype.itemsize
+            holds = os.fstat(fh.fileno()).st_size - fh.tell()
+    except (ValueError, OSError, EOFError, SyntaxError, TypeError) as exc:
+        raise InputError(f"not a readable .npy array ({' '.join(str(exc).split())[:160]})",
+                         where=str(path)) from None
+    if dtype.hasobject:
+        raise InputError("an object array (pickled Python objects) is not loaded", where=str(path))
+    if promised != holds:
+        raise InputError(f"the header promises {promised} bytes of data {tuple(shape)}, the file "
+                         f"holds {holds} (a truncated or corrupt file)", where=str(path))
+    if promised > readers.limit("text"):
+        raise readers.too_large("text", promised, str(path))
     try:
         return np.load(path, allow_pickle=False)
     except (ValueError, OSError, EOFError) as exc:
@@ -130,10 +161,7 @@ def read_csv(path: Path) -> tuple[np.ndarray, list[str] | None]:
     A first row with any non-numeric cell is a header. Returns a float64 array of shape
     ``(rows, columns)`` and the header (or None).
     """
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"cannot read the file ({exc})", where=str(path)) from None
+    text = readers.read_text(path, "text", what="a CSV table", encoding="utf-8-sig")
     rows = [(n, row) for n, row in enumerate(csv.reader(io.StringIO(text)), 1) if row]
     if not rows:
         raise InputError("is empty (no rows)", where=str(path))

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from secplan import readers
 from secplan.errors import InputError
 
 from .camera import HyperbolicCamera
@@ -47,10 +48,7 @@ def read_table(path: Path, columns: int, name: str) -> np.ndarray:
     if not path.is_file():
         raise InputError(f"{path}: file not found")
     rows = []
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: cannot read {name}: {exc}") from None
+    text = readers.read_text(path, "text", what=f"a {name} table")
     for ln, line in enumerate(text.splitlines(), 1):
         line = line.split("#", 1)[0].strip()
         if not line:
@@ -98,7 +96,7 @@ def load_dataset(root: str | Path, *, need_imu: bool = True) -> Dataset:
     if not cam_file.is_file():
         raise InputError(f"{cam_file}: file not found (is {d} an 'evo render' folder?)")
     try:
-        meta = yaml.safe_load(cam_file.read_text(encoding="utf-8"))
+        meta = yaml.safe_load(readers.read_text(cam_file, "yaml", what="a camera YAML file"))
     except yaml.YAMLError as exc:
         raise InputError(f"{cam_file}: not valid YAML: {str(exc).splitlines()[0]}") from None
     if not isinstance(meta, dict):
@@ -139,7 +137,9 @@ def load_dataset(root: str | Path, *, need_imu: bool = True) -> Dataset:
 
 
 def iter_frames(ds: Dataset) -> Iterator[tuple[int, float, np.ndarray | None, str]]:
-    """``(k, t, image or None, problem)`` for every listed frame; never raises for a frame."""
+    """``(k, t, image or None, problem)`` for every listed frame; never raises for a frame
+    (an image above the ``image`` pixel limit, by its header, is a problem, not decoded)."""
+    readers.quiet_opencv()
     import cv2
 
     for k, t in enumerate(ds.frame_times):
@@ -147,7 +147,12 @@ def iter_frames(ds: Dataset) -> Iterator[tuple[int, float, np.ndarray | None, st
         if not path.is_file():
             yield k, float(t), None, f"missing frame {path.name}"
             continue
-        img = cv2.imread(str(path), cv2.IMREAD_GRAYSCALE)
+        try:
+            raw = np.frombuffer(readers.read_image_bytes(path), dtype=np.uint8)
+        except InputError as exc:
+            yield k, float(t), None, str(exc).removeprefix(f"{path}: ").split(" (set ")[0]
+            continue
+        img = cv2.imdecode(raw, cv2.IMREAD_GRAYSCALE) if raw.size else None
         if img is None:
             yield k, float(t), None, f"unreadable image {path.name}"
         elif img.shape != (ds.camera.height, ds.camera.width):
