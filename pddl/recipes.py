@@ -30,6 +30,10 @@ NAME_RE = re.compile(r"^[A-Za-z]\w*$")
 PIECE_RE = re.compile(r"^(.+)_piece(\d+)$")
 
 
+#: the most target actions one recipe may expand to: each is a stage of the plan's goal,
+#: and the planner searches stage by stage, so far fewer are ever useful
+MAX_STEPS = 1000
+
 @dataclass(frozen=True)
 class Call:
     """One step of a recipe: an action or a recipe, with its argument terms; ``where`` is the
@@ -71,10 +75,27 @@ class Recipes:
         return self.recipes[name]
 
     def depth(self, name: str) -> int:
-        """Nesting depth: 1 for a recipe of actions only, 1 + the deepest called recipe else."""
-        r = self.recipes[name]
-        inner = [self.depth(c.name) for c in r.steps if c.is_recipe]
-        return 1 + max(inner, default=0)
+        """Nesting depth: 1 for a recipe of actions only, 1 + the deepest called recipe else
+        (memoised: a recipe calling another twice at each level is linear, not 2^levels)."""
+        return self._measure(name)[0]
+
+    def size(self, name: str) -> int:
+        """How many target actions ``name`` expands to, counted without expanding
+        (memoised per recipe, so a recipe that doubles at every level costs its length)."""
+        return self._measure(name)[1]
+
+    def _measure(self, name: str) -> tuple[int, int]:
+        memo: dict[str, tuple[int, int]] = self.__dict__.setdefault("_memo", {})
+
+        def visit(n: str) -> tuple[int, int]:
+            if n not in memo:
+                inner = [visit(c.name) for c in self.recipes[n].steps if c.is_recipe]
+                actions = sum(1 for c in self.recipes[n].steps if not c.is_recipe)
+                memo[n] = (1 + max((d for d, _ in inner), default=0),
+                           actions + sum(s for _, s in inner))
+            return memo[n]
+
+        return visit(name)
 
 
 def default_path() -> Path:
@@ -215,6 +236,11 @@ def expand(recipes: Recipes, name: str, args: tuple[str, ...] = ()) -> list[tupl
     recipe = recipes.get(name)
     if len(args) != len(recipe.params):
         raise InputError(f"--recipe: {name} takes {len(recipe.params)} argument(s), got {len(args)}")
+    steps = recipes.size(name)
+    if steps > MAX_STEPS:
+        raise InputError(f"--recipe: {name} expands to {steps:,} target actions, more than "
+                         f"{MAX_STEPS:,} (a recipe that calls another several times at each "
+                         "level grows exponentially)", where=recipe.where)
     env = dict(zip(recipe.params, args))
     out: list[tuple[str, tuple[str, ...]]] = []
     for call in recipe.steps:

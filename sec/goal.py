@@ -231,6 +231,11 @@ def pieces_made(goal: Goal) -> list[str]:
     return [goal.args[spec.of] for spec in goal.action.roles.values() if spec.kind == "new"]
 
 
+#: the most stages a goal sequence may have (the same bound as a recipe's expansion,
+#: secplan.pddl.recipes.MAX_STEPS)
+MAX_STAGES = 1000
+
+
 def parse_goal_spec(spec: Any, ontology: Ontology, names: Sequence[str] | None = None,
                     supports: set[str] | None = None, *, field: str = "goal") -> AnyGoal:
     """Read any goal form (module docstring): a string, or a YAML list of stages.
@@ -247,6 +252,10 @@ def parse_goal_spec(spec: Any, ontology: Ontology, names: Sequence[str] | None =
     else:
         raise InputError(f"{field}: a goal is a string such as 'put_on_top(a, b)' or a list of "
                          f"stages, got {spec!r}")
+    if len(raw_stages) > MAX_STAGES:
+        raise InputError(f"{field}: {len(raw_stages):,} stages, more than {MAX_STAGES:,} (the "
+                         "planner searches stage by stage; an alias-expanded list or a generated "
+                         "goal this long is a mistake)")
     known = list(names) if names is not None else None
     made: dict[str, int] = {}
     stages: list[Stage] = []

@@ -111,6 +111,27 @@ def add_options(parser: argparse.ArgumentParser, *, default: str = "local",
                             "interrupted run) and append the rest to it")
 
 
+#: seconds to wait for a remote scheduler before giving up (Dask's own default is 30 s, and
+#: it retries a refused connection all that time: a mistyped address looked like a hang)
+CONNECT_TIMEOUT = 2.0
+CONNECT_TIMEOUT_ENV = "SECPLAN_CONNECT_TIMEOUT"
+
+
+def connect_timeout() -> float:
+    """The scheduler connect timeout in force: ``$SECPLAN_CONNECT_TIMEOUT`` (seconds) or
+    :data:`CONNECT_TIMEOUT`; a value that is not a positive number is an InputError."""
+    raw = os.environ.get(CONNECT_TIMEOUT_ENV, "").strip()
+    if not raw:
+        return CONNECT_TIMEOUT
+    try:
+        value = float(raw)
+    except ValueError:
+        value = float("nan")
+    if not value > 0 or value == float("inf"):
+        raise InputError(f"{CONNECT_TIMEOUT_ENV}: expected a positive number of seconds, got {raw!r}")
+    return value
+
+
 def check_scheduler(scheduler: str, jobs: int | None) -> None:
     """Raise :class:`InputError` for a ``--scheduler`` / ``--jobs`` that cannot work."""
     if jobs is not None and jobs < 1:
@@ -325,10 +346,15 @@ class DaskExecutor:
                 if log is not None and dashboard:
                     log(f"dask: local cluster of {n} workers, dashboard {self.client.dashboard_link}")
             else:
+                wait = connect_timeout()
                 try:
-                    self.client = distributed.Client(scheduler, timeout="15s")
+                    self.client = distributed.Client(scheduler, timeout=f"{wait}s")
                 except (OSError, TimeoutError) as exc:
-                    raise InputError(f"--scheduler: cannot reach {scheduler}: {exc}") from None
+                    reason = " ".join(str(exc).split())
+                    reason = reason if len(reason) < 200 else reason[:200] + "..."
+                    raise InputError(f"--scheduler: cannot reach {scheduler} within {wait:g} s "
+                                     f"({reason}; set {CONNECT_TIMEOUT_ENV} to wait longer)"
+                                     ) from None
                 if log is not None:
                     log(f"dask: scheduler {scheduler}, dashboard {self.client.dashboard_link}")
         self.workers = max(1, len(self.client.scheduler_info().get("workers", {})) or (jobs or 1))
