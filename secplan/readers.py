@@ -214,7 +214,8 @@ def iter_lines(path: str | os.PathLike[str], kind: str = "results", *,
             try:
                 text = raw.decode("utf-8")
             except UnicodeDecodeError:
-                raise InputError(f"not UTF-8 text, expected {what}", where=f"{where}:{number}") from None
+                raise InputError(f"not UTF-8 text (a binary file?), expected {what}",
+                                 where=f"{where}:{number}") from None
             yield number, text, text.endswith("\n")
 
 
