@@ -226,7 +226,7 @@ def _load(args, scene_path: str | None, goal: str | None):
         kn = load_knowledge(None if args.knowledge == "default" else args.knowledge, ontology=onto)
     if scene_path is None:
         return onto, kn, None, None
-    if not Path(scene_path).is_file():
+    if not Path(scene_path).exists():  # a folder or a device: load_scene says which
         raise InputError(f"SCENE: no such file {scene_path!r}")
     scene = load_scene(scene_path)
     goal = goal or scene.goal

@@ -215,6 +215,8 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     index = {n: i for i, n in enumerate(names)}
 
     def idx(name: Any, fld: str) -> int:
+        if type(name) is str and name in index:  # a listed name was checked when listed
+            return index[name]
         name = _check_name(name, source, fld)
         if name not in index:
             raise InputError(f"{fld}: unknown object {name!r}" + suggest(name, names),
@@ -266,7 +268,10 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
     if "sem" in data:
         pairs, absent = _parse_matrix(data["sem"], names[: len(raw_objects)], n, absent, source)
     else:
+        read: set[str] = set()  # a relation written twice says nothing new: checked once
         for k, text in enumerate(_need_list(data, "relations", source)):
+            if type(text) is str and text in read:
+                continue
             fld = f"relations[{k}]"
             if not isinstance(text, str):
                 raise InputError(f"{fld}: expected a string like 'cup on table', got {text!r}"
@@ -289,6 +294,7 @@ def scene_from_dict(data: Any, source: str = "<scene>") -> Scene:
                 raise InputError(f"{fld}: support {a!r} cannot rest on another object",
                                  where=source)
             pairs.append((ia, ib))
+            read.add(text)
             if word in ("on", "beside", "next_to"):
                 explicit.append(("on" if word == "on" else "beside", ia, ib, fld))
     state = make_state(n, sorted(set(tuple(sorted(p)) for p in pairs)), absent, inside)

@@ -162,12 +162,26 @@ def read_bytes(path: str | os.PathLike[str], kind: str, *, what: str = "a file",
         raise too_large(kind, st.st_size, where)
     try:
         with open(path, "rb") as fh:
-            data = fh.read(cap + 1)
+            data = _read_at_most(fh, cap + 1)
     except OSError as exc:
         raise InputError(f"cannot read: {(exc.strerror or str(exc)).lower()}", where=where) from None
     if len(data) > cap:
         raise too_large(kind, len(data), where, noun="more than the limit")
     return data
+
+
+def _read_at_most(fh, n: int, chunk: int = 1 << 20) -> bytes:
+    """Up to ``n`` bytes of ``fh``, read a chunk at a time: ``fh.read(n)`` allocates ``n``
+    bytes up front, which for a limit of a GiB is the allocation the limit exists to avoid."""
+    parts: list[bytes] = []
+    got = 0
+    while got < n:
+        part = fh.read(min(chunk, n - got))
+        if not part:
+            break
+        parts.append(part)
+        got += len(part)
+    return b"".join(parts)
 
 
 def read_text(path: str | os.PathLike[str], kind: str, *, what: str = "a text file",
@@ -307,7 +321,7 @@ def read_image_bytes(path: str | os.PathLike[str]) -> bytes:
     if st.st_size > cap:
         raise too_large("image", st.st_size, where, noun=f"a {st.st_size:,}-byte file")
     with open(path, "rb") as fh:
-        return fh.read(cap + 1)
+        return _read_at_most(fh, cap + 1)
 
 
 def quiet_opencv() -> None:

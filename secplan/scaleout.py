@@ -147,7 +147,7 @@ def results_path(results: str | None, resume: str | None) -> str | None:
     from secplan.atomic import check_writable
 
     if resume is not None:
-        if not Path(resume).is_file():
+        if not Path(resume).exists():  # a folder or a device: read_results says which
             raise InputError(f"--resume: no such file {resume!r}")
         if results is not None and Path(results).resolve() != Path(resume).resolve():
             raise InputError("--results: --resume appends to its own file; give one of them, "

@@ -10,6 +10,7 @@ garbled - and committed, so that the corpus is plain files a reader can run by h
 from __future__ import annotations
 
 import shutil
+import struct
 from pathlib import Path
 
 import numpy as np
@@ -31,10 +32,12 @@ PLAN = "(put_on_top red_apple table)\n(put_on_top green_apple table)\n(goal-put_
 ALL: list[tuple[str, dict]] = []
 
 
-def case(name: str, argv: list, message: str, exit: int = 2, files: dict | None = None) -> None:
-    """Register one case: its argv, expected exit code, message regex and input files."""
+def case(name: str, argv: list, message: str, exit: int = 2, files: dict | None = None,
+         env: dict | None = None) -> None:
+    """Register one case: its argv, expected exit code, message regex, input files and the
+    environment it runs with (read limits: ``SECPLAN_MAX_*``)."""
     ALL.append((name, {"argv": [str(a) for a in argv], "exit": exit, "message": message,
-                       "files": files or {}}))
+                       "files": files or {}, "env": env or {}}))
 
 
 def bomb(prefix: str = "", indent: str = "  ") -> str:
@@ -66,6 +69,42 @@ def pcd(n: int = 30, data: str = "ascii", seed: int = 0) -> bytes:
     if data == "ascii":
         return head + "".join(f"{x:.6f} {y:.6f} {z:.6f}\n" for x, y, z in pts).encode()
     return head + pts.astype("<f4").tobytes()
+
+
+def re_escape(text: str) -> str:
+    """``text`` as a regular expression that matches it literally."""
+    import re
+
+    return re.escape(text)
+
+
+def png_header(width: int, height: int) -> bytes:
+    """The signature and IHDR chunk of a PNG promising ``width`` x ``height`` (no pixels)."""
+    import zlib
+
+    chunk = b"IHDR" + struct.pack(">IIBBBBB", width, height, 8, 0, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + chunk
+            + struct.pack(">I", zlib.crc32(chunk)))
+
+
+def png(width: int, height: int) -> bytes:
+    """A real 8-bit grey PNG of ``width`` x ``height`` (a gradient)."""
+    import zlib
+
+    rows = b"".join(b"\x00" + bytes((x + y) % 256 for x in range(width)) for y in range(height))
+
+    def chunk(kind: bytes, data: bytes) -> bytes:
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data))
+
+    return (png_header(width, height) + chunk(b"IDAT", zlib.compress(rows))
+            + chunk(b"IEND", b""))
+
+
+def jpeg_header(width: int, height: int) -> bytes:
+    """SOI, an APP0 segment and a SOF0 frame header promising ``width`` x ``height``."""
+    app0 = b"\xff\xe0" + struct.pack(">H", 16) + b"JFIF\x00\x01\x01\x00\x00\x01\x00\x01\x00\x00"
+    return (b"\xff\xd8" + app0 + b"\xff\xc0" + struct.pack(">HBHHB", 11, 8, height, width, 1)
+            + b"\x01\x11\x00")
 
 
 def other_ply() -> bytes:
@@ -553,6 +592,263 @@ case("invalid_plan_shipped_without_knowledge_plan", ["validate", CUC, f"{EX}/cut
      r"invalid at step 1", exit=1)
 
 
+# ================================================================ issue 24: bounded reads, strict data
+# ---------------------------------------------------------------- devices instead of files
+# (/dev/zero never ends, /dev/null is empty: both are refused from their stat, unopened)
+DEVICE_READERS = {
+    "plan_scene": (["plan", "{dev}", "-q"], r"is a device|unknown"),
+    "scene_show": (["scene", "show", "{dev}"], r"is a device"),
+    "scene_check": (["scene", "check", "{dev}"], r"is a device"),
+    "affordance": (["affordance", "{dev}", "--main", "a"], r"is a device"),
+    "export": (["pddl", "export", "{dev}", "-o", "out"], r"is a device"),
+    "run": (["run", "{dev}"], r"is a device"),
+    "validate_scene": (["validate", "{dev}", "plan.txt"], r"is a device"),
+    "validate_plan": (["validate", BOARD, "{dev}"], r"is a device"),
+    "ontology": (["plan", BOARD, "--ontology", "{dev}", "-q"], r"is a device"),
+    "knowledge": (["plan", CUC, "--knowledge-file", "{dev}", "-q"], r"is a device"),
+    "recipes": (["plan", BOARD, "--recipes", "{dev}", "--recipe", "x", "-q"], r"is a device"),
+    "lint": (["ontology", "lint", "{dev}"], r"is a device"),
+    "diff": (["ontology", "diff", "{dev}"], r"is a device"),
+    "report": (["report", "{dev}"], r"is a device"),
+    "epf_resume": (["epf", "frames", "-o", "out", "--resume", "{dev}", "--scheduler", "none"], r"is a device"),
+    "crosscheck_resume": (["crosscheck", BOARD, "--resume", "{dev}", "--scheduler", "none"], r"is a device"),
+    "directions": (["geometry", "directions", "{dev}", "b.ply"], r"unknown point cloud type"),
+    "epf": (["epf", "{dev}"], r"unsupported file type"),
+}
+for dev in ("/dev/zero", "/dev/null"):
+    for kind, (argv, rx) in DEVICE_READERS.items():
+        files = {"plan.txt": PLAN, "b.ply": other_ply(), "frames/a.csv": "1,2,3\n4,5,6\n7,8,9\n",
+                 "clouds/a.ply": ply_binary(), "clouds/b.ply": other_ply()}
+        case(f"read_{dev.rsplit('/', 1)[1]}_{kind}", [a.replace("{dev}", dev) for a in argv],
+             re_escape(dev) + r".*(" + rx + ")", files=files)
+
+# ---------------------------------------------------------------- read limits (SECPLAN_MAX_*)
+LIMITED = {
+    "scene": (["plan", "scene.yaml", "-q"], {"scene.yaml": SCENE}, "SECPLAN_MAX_YAML_BYTES", "100"),
+    "ontology": (["plan", BOARD, "--ontology", "mine.yaml", "-q"],
+                 {"mine.yaml": "actions:\n  - id: push\n    name: " + "x" * 200 + "\n"}, "SECPLAN_MAX_YAML_BYTES", "100"),
+    "knowledge": (["plan", CUC, "--knowledge-file", "rules.yaml", "-q"],
+                  {"rules.yaml": "rules: []\n# " + "x" * 200 + "\n"}, "SECPLAN_MAX_YAML_BYTES", "100"),
+    "lint": (["ontology", "lint", "mine.yaml"],
+             {"mine.yaml": "actions:\n  - id: push\n    name: " + "x" * 200 + "\n"}, "SECPLAN_MAX_YAML_BYTES", "100"),
+    "plan_file": (["validate", BOARD, "plan.txt"], {"plan.txt": PLAN * 4}, "SECPLAN_MAX_TEXT_BYTES", "100"),
+    "epf_csv": (["epf", "img.csv"], {"img.csv": "1,2,3\n" * 40}, "SECPLAN_MAX_TEXT_BYTES", "100"),
+    "report": (["report", "r.jsonl"], {"r.jsonl": '{"task": "a", "status": "ok"}\n' * 10},
+               "SECPLAN_MAX_RESULTS_BYTES", "100"),
+    "report_line": (["report", "r.jsonl"], {"r.jsonl": '{"task": "' + "a" * 300 + '", "status": "ok"}\n'},
+                    "SECPLAN_MAX_LINE_BYTES", "100"),
+    "cloud_ply": (["geometry", "directions", "a.ply", "b.ply"], {"a.ply": ply_binary(), "b.ply": other_ply()},
+                  "SECPLAN_MAX_CLOUD_POINTS", "50"),
+    "cloud_npy": (["geometry", "directions", "a.npy", "b.ply"],
+                  {"a.npy": npy_bytes(np.random.default_rng(3).random((80, 3))), "b.ply": other_ply()},
+                  "SECPLAN_MAX_CLOUD_POINTS", "50"),
+    "cloud_npz": (["perceive", "scene.npz"], {"scene.npz": npz_plain}, "SECPLAN_MAX_CLOUD_POINTS", "20"),
+    "image": (["epf", "a.png"], {"a.png": png(64, 64)}, "SECPLAN_MAX_IMAGE_PIXELS", "1000"),
+}
+for kind, (argv, files, var, value) in LIMITED.items():
+    case(f"limit_{kind}", argv, r"larger than the limit .*set " + var + " to raise it",
+         files=files, env={var: value})
+case("limit_bad_value", ["plan", "scene.yaml", "-q"], r"SECPLAN_MAX_YAML_BYTES: expected a whole number",
+     files={"scene.yaml": SCENE}, env={"SECPLAN_MAX_YAML_BYTES": "lots"})
+
+# ---------------------------------------------------------------- images: size from the header
+IMAGES = {
+    "png_huge_header": ("a.png", png_header(20000, 20000) + bytes(64), r"20000x20000 = 400,000,000 pixels"),
+    "png_huge_width": ("a.png", png_header(2**31 - 1, 1) + bytes(64), r"pixels is larger than the limit"),
+    "png_zero_size": ("a.png", png_header(0, 10) + bytes(64), r"header says 0x10 pixels"),
+    "png_no_ihdr": ("a.png", b"\x89PNG\r\n\x1a\n\x00\x00\x00\x0dIHDX" + bytes(40), r"without its IHDR"),
+    "png_truncated": ("a.png", png(32, 32)[:60], r"cannot decode this file as an image"),
+    "jpeg_huge_header": ("a.jpg", jpeg_header(30000, 30000), r"30000x30000 = 900,000,000 pixels"),
+    "jpeg_garbled_markers": ("a.jpg", b"\xff\xd8\x00\x10garbage" + bytes(40), r"markers are corrupt"),
+    "jpeg_no_frame": ("a.jpg", b"\xff\xd8\xff\xe0\x00\x04ab" * 3, r"without a frame header"),
+    "bmp_huge_header": ("a.bmp", b"BM" + bytes(16) + struct.pack("<ii", 40000, -40000) + bytes(40),
+                        r"40000x40000"),
+    "not_an_image": ("a.png", b"just some text, not a picture\n" * 4, r"cannot decode this file as an image"),
+}
+for kind, (name, data, rx) in IMAGES.items():
+    case(f"image_epf_{kind}", ["epf", name], re_escape(name) + r": .*" + rx, files={name: data})
+for kind in ("png_huge_header", "jpeg_huge_header", "not_an_image"):
+    name, data, rx = IMAGES[kind]
+    case(f"image_epf_folder_{kind}", ["epf", "frames", "-o", "out", "--scheduler", "none"],
+         r"frames/" + re_escape(name) + r": .*" + rx, files={f"frames/{name}": data})
+
+# ---------------------------------------------------------------- results files that are not text
+RESULTS_BAD = {
+    "binary": (b"\x89PNG\r\n\x1a\n" + bytes(range(256)), r"r\.jsonl:1: not UTF-8 text"),
+    "nul_bytes": (b'{"task": "a", "status": "ok"}\n\x00\x00\x00\n', r"r\.jsonl:2: a binary file"),
+    "latin1": ('{"task": "caf\xe9", "status": "ok"}\n'.encode("latin-1"), r"r\.jsonl:1: not UTF-8"),
+    "not_json": (b"hello\n", r"r\.jsonl:1: not a JSON line"),
+    "folder": (None, r"r\.jsonl: is a folder"),
+}
+for kind, (data, rx) in RESULTS_BAD.items():
+    files = {"r.jsonl/keep.txt": "x"} if data is None else {"r.jsonl": data}
+    case(f"results_report_{kind}", ["report", "r.jsonl"], rx, files=files)
+    case(f"results_epf_resume_{kind}", ["epf", "frames", "-o", "out", "--resume", "r.jsonl",
+                                        "--scheduler", "none"], r"--resume: .*" + rx,
+         files={**files, "frames/a.csv": "1,2,3\n4,5,6\n7,8,9\n"})
+    case(f"results_crosscheck_resume_{kind}", ["crosscheck", BOARD, "--resume", "r.jsonl",
+                                               "--scheduler", "none"], r"--resume: .*" + rx, files=files)
+
+# ---------------------------------------------------------------- strict scenes, every command
+STRICT_BASE = ("objects: [table, bottle, jar, a]\nsupports: [table]\n"
+               "relations: ['bottle on table', 'jar on table', 'a on table']\n")
+STRICT_SCENES = {
+    "two_holders": (STRICT_BASE + "contains: {bottle: sauce, jar: sauce}\n",
+                    r"contains\.jar: 'sauce' is contained in 'bottle' and in 'jar'"),
+    "contained_twice": (STRICT_BASE + "contains: {bottle: [sauce, sauce]}\n", r"'sauce' is contained twice"),
+    "duplicate_relations": (STRICT_BASE + "relations: ['a on table']\n",
+                            r":4:1: invalid YAML: duplicate key 'relations' \(first at line 3\)"),
+    "duplicate_holder": (STRICT_BASE + "contains:\n  bottle: sauce\n  bottle: oil\n",
+                         r":6:3: invalid YAML: duplicate key 'bottle' \(first at line 5\)"),
+    "duplicate_position": (STRICT_BASE + "positions:\n  a: [0, 0, 0]\n  a: [1, 1, 1]\n",
+                           r":6:3: invalid YAML: duplicate key 'a'"),
+    "name_newline": ("objects: [table, \"a\\n\"]\nsupports: [table]\nrelations: ['a on table']\n",
+                     r"objects: invalid object name 'a\\n'"),
+    "name_trailing_space": ("objects: [table, \"a \"]\nsupports: [table]\n", r"invalid object name 'a '"),
+    "name_control": ("objects: [table, \"a\\x01\"]\nsupports: [table]\n", r"invalid object name"),
+    "support_newline": ("objects: [table, a]\nsupports: [\"table\\n\"]\nrelations: ['a on table']\n",
+                        r"supports\[0\]: invalid object name"),
+    "nan_position": (STRICT_BASE + "positions: {a: [.nan, 0, 0]}\n", r"positions\.a: .*NaN or infinity"),
+    "inf_position": (STRICT_BASE + "positions: {a: [0, .inf, 0]}\n", r"positions\.a: .*NaN or infinity"),
+    "overflow_position": (STRICT_BASE + "positions: {a: [0, 0, 1.0e+999]}\n", r"NaN or infinity"),
+    "nan_size": (STRICT_BASE + "sizes: {a: [.NaN, 1, 1]}\n", r"sizes\.a: .*NaN or infinity"),
+    "negative_size": (STRICT_BASE + "sizes: {a: [0.1, -0.2, 0.1]}\n", r"sizes\.a: .*never negative"),
+    "zero_size": (STRICT_BASE + "sizes: {a: [0, 0, 0]}\n", r"sizes\.a: .*not zero along every axis"),
+}
+
+
+def scene_rx(rx: str) -> str:
+    """The message of a scene case: the file, then ``rx`` (which may start at ``:line:col``)."""
+    return r"scene\.yaml" + (rx if rx.startswith(":") else r":.*" + rx)
+
+
+STRICT_COMMANDS = {
+    "plan": ["plan", "scene.yaml", "--goal", "on(a, jar)", "-q"],
+    "check": ["scene", "check", "scene.yaml"],
+    "show": ["scene", "show", "scene.yaml"],
+    "affordance": ["affordance", "scene.yaml", "--main", "a"],
+    "export": ["pddl", "export", "scene.yaml", "--goal", "on(a, jar)", "-o", "out"],
+}
+for kind, (text, rx) in STRICT_SCENES.items():
+    for cmd, argv in STRICT_COMMANDS.items():
+        case(f"strict_scene_{cmd}_{kind}", argv, scene_rx(rx), files={"scene.yaml": text})
+for kind in ("two_holders", "duplicate_relations", "nan_position", "negative_size", "name_newline"):
+    text, rx = STRICT_SCENES[kind]
+    case(f"strict_scene_run_{kind}", ["run", "scene.yaml", "--goal", "on(a, jar)"], scene_rx(rx),
+         files={"scene.yaml": text})
+    case(f"strict_scene_validate_{kind}", ["validate", "scene.yaml", "plan.txt", "--goal", "on(a, jar)"],
+         scene_rx(rx), files={"scene.yaml": text, "plan.txt": "(put_on_top a jar)\n"})
+    case(f"strict_scene_pddl_export_domain_{kind}", ["pddl", "export", "scene.yaml", "-o", "out",
+                                                    "--goal", "on(a, jar)", "--force"], scene_rx(rx),
+         files={"scene.yaml": text})
+
+# ---------------------------------------------------------------- strict overlays, lint and loaders
+STRICT_OVERLAYS = {
+    "version_2": ("version: 2\nactions: []\n", r"mine\.yaml:1:10: version: 2 is not supported"),
+    "version_text": ("version: one\nactions: []\n", r"mine\.yaml:1:10: version: 'one' is not supported"),
+    "alias_is_an_id": ("actions:\n  - id: put_on_top\n    aliases: [take_down]\n",
+                       r"alias 'take_down' is already the id of 'take_down'"),
+    "alias_of_another": ("actions:\n  - id: take_down\n    aliases: [pick_and_place]\n",
+                         r"alias 'pick_and_place' is already the (name|alias) of 'put_on_top'"),
+    "alias_is_a_relation": ("actions:\n  - id: take_down\n    aliases: [beside]\n",
+                            r"alias 'beside' is a relation name"),
+    "id_newline": ("actions:\n  - id: \"push\\n\"\n", r"mine\.yaml:2:9: .*'push\\n' is not a name"),
+    "role_newline": ("actions:\n  - id: push\n    args: [\"main\\n\"]\n", r"mine\.yaml:3:\d+: .*is not a name"),
+    "self_binding": ("actions:\n  - id: take_down\n    roles:\n      primary: {rests_on: primary}\n",
+                     r"role 'primary' is bound as \{rests_on: primary\}, to its own object"),
+}
+for kind, (text, rx) in STRICT_OVERLAYS.items():
+    case(f"strict_overlay_plan_{kind}", ["plan", BOARD, "--ontology", "mine.yaml", "-q"], rx,
+         files={"mine.yaml": text})
+    case(f"strict_overlay_lint_{kind}", ["ontology", "lint", "mine.yaml"], rx, exit=1,
+         files={"mine.yaml": text})
+    case(f"strict_overlay_export_{kind}", ["pddl", "export", BOARD, "--ontology", "mine.yaml", "-o", "out"],
+         rx, files={"mine.yaml": text})
+    case(f"strict_overlay_affordance_{kind}", ["affordance", BOARD, "--main", "red_apple", "--ontology",
+                                               "mine.yaml"], rx, files={"mine.yaml": text})
+ID_IS_RELATION = ("actions:\n  - id: \"on\"\n    number: 990\n    name: On relation\n    type: hand_only\n"
+                  "    args: [main]\n    roles: {main: arg}\n    sec: {hand-main: N T N}\n"
+                  "    structure_pre: {main: [yes, yes, yes]}\n    structure_post: [yes, yes, yes]\n"
+                  "    changes_structure: false\n")
+case("strict_overlay_plan_id_is_a_relation", ["plan", BOARD, "--ontology", "mine.yaml", "-q"],
+     r"mine\.yaml:2:9: on: the id is a relation name", files={"mine.yaml": ID_IS_RELATION})
+case("strict_overlay_lint_id_is_a_relation", ["ontology", "lint", "mine.yaml"],
+     r"mine\.yaml:2:\d+: on: the id is a relation name", exit=1, files={"mine.yaml": ID_IS_RELATION})
+DUP_KEYS = {
+    "ontology_roles": ("mine.yaml", "actions:\n  - id: put_on_top\n    roles: {main: arg, main: arg}\n",
+                       r"mine\.yaml:3:\d+: invalid YAML: duplicate key 'main' \(first at line 3, column \d+\)"),
+    "ontology_field": ("mine.yaml", "actions:\n  - id: push\n    name: A\n    name: B\n",
+                       r"mine\.yaml:4:5: invalid YAML: duplicate key 'name' \(first at line 3\)"),
+    "ontology_top": ("mine.yaml", "actions: []\nactions: []\n", r"mine\.yaml:2:1: invalid YAML: duplicate key 'actions'"),
+    "ontology_sec_row": ("mine.yaml", "actions:\n  - id: push\n    sec:\n      hand-main: N T N\n      hand-main: N N N\n",
+                         r"mine\.yaml:5:7: invalid YAML: duplicate key 'hand-main'"),
+}
+for kind, (name, text, rx) in DUP_KEYS.items():
+    case(f"dupkey_plan_{kind}", ["plan", BOARD, "--ontology", name, "-q"], rx, files={name: text})
+    case(f"dupkey_lint_{kind}", ["ontology", "lint", name], rx, files={name: text})
+    case(f"dupkey_diff_{kind}", ["ontology", "diff", name], rx, files={name: text})
+
+# ---------------------------------------------------------------- strict knowledge and recipes
+STRICT_KNOWLEDGE = {
+    "duplicate_rule_id": ("rules:\n  - {id: r, actions: [cut], kind: knife}\n  - {id: r, actions: [cut], kind: knife}\n",
+                          r"rules\.yaml:3:10: rules\[1\]\.id: duplicate rule id 'r' \(first at rules\.yaml:2:10\)"),
+    "rule_id_newline": ("rules:\n  - {id: \"r\\n\", actions: [cut], kind: knife}\n", r"invalid rule id 'r\\n'"),
+    "rule_id_space": ("rules:\n  - {id: \"my rule\", actions: [cut], kind: knife}\n", r"invalid rule id 'my rule'"),
+    "action_newline": ("rules:\n  - {id: r, actions: [\"cut\\n\"], kind: knife}\n",
+                       r"actions\[0\]: 'cut\\n' has leading or trailing space"),
+    "version_2": ("version: 2\nrules: []\n", r"rules\.yaml:1:10: version: 2 is not supported"),
+    "duplicate_field": ("rules:\n  - id: r\n    actions: [cut]\n    kind: knife\n    kind: fork\n",
+                        r"rules\.yaml:5:5: invalid YAML: duplicate key 'kind'"),
+    "duplicate_rules_key": ("rules: []\nrules: []\n", r"rules\.yaml:2:1: invalid YAML: duplicate key 'rules'"),
+}
+for kind, (text, rx) in STRICT_KNOWLEDGE.items():
+    case(f"strict_knowledge_plan_{kind}", ["plan", CUC, "--knowledge-file", "rules.yaml", "-q"], rx,
+         files={"rules.yaml": text})
+    case(f"strict_knowledge_validate_{kind}", ["validate", CUC, "plan.txt", "--knowledge-file", "rules.yaml"],
+         rx, files={"rules.yaml": text, "plan.txt": "(goal-cut cucumber knife cucumber_piece1)\n"})
+    case(f"strict_knowledge_export_{kind}", ["pddl", "export", CUC, "--knowledge-file", "rules.yaml", "-o", "out"],
+         rx, files={"rules.yaml": text})
+
+
+def doubling_recipes(levels: int) -> str:
+    """Recipes r0..r<levels>, each calling the one below twice: 2^levels target actions."""
+    lines = ["recipes:", "  r0:", "    steps:", "      - put_on_top(red_apple, table)"]
+    for i in range(1, levels + 1):
+        lines += [f"  r{i}:", "    steps:", f"      - r{i - 1}", f"      - r{i - 1}"]
+    return "\n".join(lines) + "\n"
+
+
+RECIPES_BAD = {
+    "exponential": (doubling_recipes(60), "r60", r"r60 expands to 1,152,921,504,606,846,976 target actions"),
+    "just_too_long": (doubling_recipes(10), "r10", r"r10 expands to 1,024 target actions, more than 1,000"),
+    "version_2": ("version: 2\nrecipes: {}\n", "x", r"recipes\.yaml:1:10: version: 2 is not supported"),
+    "duplicate_recipe": ("recipes:\n  a:\n    steps: [push(red_apple)]\n  a:\n    steps: [push(red_apple)]\n",
+                         "a", r"recipes\.yaml:4:3: invalid YAML: duplicate key 'a'"),
+}
+for kind, (text, name, rx) in RECIPES_BAD.items():
+    case(f"recipes_plan_{kind}", ["plan", BOARD, "--recipes", "recipes.yaml", "--recipe", name, "-q"], rx,
+         files={"recipes.yaml": text})
+    case(f"recipes_plan_json_{kind}", ["plan", BOARD, "--recipes", "recipes.yaml", "--recipe", name,
+                                       "--json"], rx, files={"recipes.yaml": text})
+case("goal_plan_too_many_stages", ["plan", BOARD, "--goal", "; ".join(["on(red_apple, table)"] * 1001), "-q"],
+     r"--goal: 1,001 stages, more than 1,000")
+case("goal_scene_too_many_stages", ["plan", "scene.yaml", "-q"], r"goal: 1,001 stages, more than 1,000",
+     files={"scene.yaml": SCENE.replace("goal: put_on_top(cutting_board, plate)\n", "")
+            + "goal: [" + ", ".join(["'on(red_apple, table)'"] * 1001) + "]\n"})
+
+# ---------------------------------------------------------------- impossible requests
+case("affordance_main_is_secondary", ["affordance", BOARD, "--main", "red_apple", "--secondary", "red_apple"],
+     r"--secondary: 'red_apple' is also main")
+case("affordance_main_is_primary", ["affordance", BOARD, "--main", "red_apple", "--primary", "red_apple"],
+     r"--primary: 'red_apple' is also main")
+case("affordance_primary_is_secondary", ["affordance", f"{EX}/push_apple_to_pedestal.yaml", "--main",
+                                         "green_apple", "--primary", "pedestal", "--secondary", "pedestal"],
+     r"--secondary: 'pedestal' is also primary")
+for fault in ("drop", "push", "unreachable"):
+    case(f"run_inject_{fault}_a_support", ["run", BOARD, "--inject", f"{fault}:table"],
+         rf"--inject: {fault}:table: 'table' is a support")
+
+
 def write_all() -> int:
     """Re-create ``cases/`` from :data:`ALL`; return the number of cases."""
     import io
@@ -581,6 +877,8 @@ def write_all() -> int:
             else:
                 p.write_bytes(data)
         doc = {"argv": spec["argv"], "exit": spec["exit"], "message": spec["message"]}
+        if spec["env"]:
+            doc["env"] = spec["env"]
         (d / "case.yaml").write_text(yaml.safe_dump(doc, sort_keys=False, width=1000), encoding="utf-8")
     names = [n for n, _ in ALL]
     assert len(names) == len(set(names)), "duplicate case names"

@@ -105,6 +105,9 @@ def run_case(case_dir: Path) -> dict:
 
     spec = yaml.safe_load((case_dir / "case.yaml").read_text(encoding="utf-8"))
     argv = [expand(str(a)) for a in spec["argv"]]
+    env = {str(k): str(v) for k, v in (spec.get("env") or {}).items()}
+    saved_env = {k: os.environ.get(k) for k in env}
+    os.environ.update(env)  # a case's read limits (SECPLAN_MAX_*), restored after it
     before = snapshot(case_dir)
     out_f = tempfile.TemporaryFile(mode="w+b")
     err_f = tempfile.TemporaryFile(mode="w+b")
@@ -136,6 +139,11 @@ def run_case(case_dir: Path) -> dict:
         os.close(saved[0])
         os.close(saved[1])
         os.chdir(cwd)
+        for k, v in saved_env.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
     seconds = time.perf_counter() - t0
     out_f.seek(0)
     err_f.seek(0)

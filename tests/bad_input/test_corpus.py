@@ -57,7 +57,7 @@ def results(tmp_path_factory) -> dict[str, dict]:
 
 
 def test_the_corpus_is_large():
-    assert len(NAMES) >= 150, len(NAMES)
+    assert len(NAMES) >= 500, len(NAMES)
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -1,0 +1,4 @@
+actions:
+  - id: push
+    name: A
+    name: B

@@ -1,0 +1,6 @@
+argv:
+- ontology
+- lint
+- mine.yaml
+exit: 2
+message: 'mine\.yaml:4:5: invalid YAML: duplicate key ''name'' \(first at line 3\)'

@@ -1,0 +1,6 @@
+argv:
+- ontology
+- lint
+- mine.yaml
+exit: 2
+message: 'mine\.yaml:5:7: invalid YAML: duplicate key ''hand-main'''

@@ -1,0 +1,5 @@
+actions:
+  - id: push
+    sec:
+      hand-main: N T N
+      hand-main: N N N

@@ -1,0 +1,5 @@
+argv:
+- epf
+- a.jpg
+exit: 2
+message: 'a\.jpg: .*markers are corrupt'

@@ -1,0 +1,7 @@
+argv:
+- epf
+- img.csv
+exit: 2
+message: larger than the limit .*set SECPLAN_MAX_TEXT_BYTES to raise it
+env:
+  SECPLAN_MAX_TEXT_BYTES: '100'

@@ -1,0 +1,8 @@
+argv:
+- plan
+- scene.yaml
+- -q
+exit: 2
+message: larger than the limit .*set SECPLAN_MAX_YAML_BYTES to raise it
+env:
+  SECPLAN_MAX_YAML_BYTES: '100'

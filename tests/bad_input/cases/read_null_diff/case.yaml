@@ -1,0 +1,6 @@
+argv:
+- ontology
+- diff
+- /dev/null
+exit: 2
+message: /dev/null.*(is a device)

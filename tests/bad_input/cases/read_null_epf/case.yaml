@@ -1,0 +1,5 @@
+argv:
+- epf
+- /dev/null
+exit: 2
+message: /dev/null.*(unsupported file type)

@@ -1,0 +1,11 @@
+argv:
+- epf
+- frames
+- -o
+- out
+- --resume
+- /dev/null
+- --scheduler
+- none
+exit: 2
+message: /dev/null.*(is a device)

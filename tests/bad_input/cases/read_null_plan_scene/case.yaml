@@ -1,0 +1,6 @@
+argv:
+- plan
+- /dev/null
+- -q
+exit: 2
+message: /dev/null.*(is a device|unknown)

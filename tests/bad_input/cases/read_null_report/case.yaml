@@ -1,0 +1,5 @@
+argv:
+- report
+- /dev/null
+exit: 2
+message: /dev/null.*(is a device)

@@ -1,0 +1,5 @@
+argv:
+- run
+- /dev/null
+exit: 2
+message: /dev/null.*(is a device)

@@ -1,0 +1,6 @@
+argv:
+- scene
+- check
+- /dev/null
+exit: 2
+message: /dev/null.*(is a device)

@@ -1,0 +1,6 @@
+argv:
+- validate
+- /dev/null
+- plan.txt
+exit: 2
+message: /dev/null.*(is a device)

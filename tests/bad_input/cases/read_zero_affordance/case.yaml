@@ -1,0 +1,7 @@
+argv:
+- affordance
+- /dev/zero
+- --main
+- a
+exit: 2
+message: /dev/zero.*(is a device)

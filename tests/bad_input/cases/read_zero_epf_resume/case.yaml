@@ -1,0 +1,11 @@
+argv:
+- epf
+- frames
+- -o
+- out
+- --resume
+- /dev/zero
+- --scheduler
+- none
+exit: 2
+message: /dev/zero.*(is a device)

@@ -1,0 +1,5 @@
+argv:
+- report
+- /dev/zero
+exit: 2
+message: /dev/zero.*(is a device)

@@ -1,0 +1,5 @@
+argv:
+- run
+- /dev/zero
+exit: 2
+message: /dev/zero.*(is a device)

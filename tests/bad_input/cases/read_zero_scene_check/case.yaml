@@ -1,0 +1,6 @@
+argv:
+- scene
+- check
+- /dev/zero
+exit: 2
+message: /dev/zero.*(is a device)

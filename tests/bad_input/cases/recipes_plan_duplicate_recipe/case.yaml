@@ -1,0 +1,10 @@
+argv:
+- plan
+- '{examples}/board_onto_plate.yaml'
+- --recipes
+- recipes.yaml
+- --recipe
+- a
+- -q
+exit: 2
+message: 'recipes\.yaml:4:3: invalid YAML: duplicate key ''a'''

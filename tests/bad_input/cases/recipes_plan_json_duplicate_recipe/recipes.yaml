@@ -1,0 +1,5 @@
+recipes:
+  a:
+    steps: [push(red_apple)]
+  a:
+    steps: [push(red_apple)]

@@ -1,0 +1,11 @@
+argv:
+- epf
+- frames
+- -o
+- out
+- --resume
+- r.jsonl
+- --scheduler
+- none
+exit: 2
+message: '--resume: .*r\.jsonl:1: not UTF-8 text'

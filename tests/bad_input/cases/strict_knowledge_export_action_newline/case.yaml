@@ -1,0 +1,10 @@
+argv:
+- pddl
+- export
+- '{examples}/cut_cucumber.yaml'
+- --knowledge-file
+- rules.yaml
+- -o
+- out
+exit: 2
+message: 'actions\[0\]: ''cut\\n'' has leading or trailing space'

@@ -1,0 +1,2 @@
+rules:
+  - {id: r, actions: ["cut\n"], kind: knife}

@@ -1,0 +1,3 @@
+rules:
+  - {id: r, actions: [cut], kind: knife}
+  - {id: r, actions: [cut], kind: knife}

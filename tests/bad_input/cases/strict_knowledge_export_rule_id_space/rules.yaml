@@ -1,0 +1,2 @@
+rules:
+  - {id: "my rule", actions: [cut], kind: knife}

@@ -1,0 +1,5 @@
+rules:
+  - id: r
+    actions: [cut]
+    kind: knife
+    kind: fork

@@ -1,0 +1,2 @@
+rules:
+  - {id: "r\n", actions: [cut], kind: knife}

@@ -1,0 +1,8 @@
+argv:
+- validate
+- '{examples}/cut_cucumber.yaml'
+- plan.txt
+- --knowledge-file
+- rules.yaml
+exit: 2
+message: 'rules\.yaml:3:10: rules\[1\]\.id: duplicate rule id ''r'' \(first at rules\.yaml:2:10\)'

@@ -1,0 +1,3 @@
+actions:
+  - id: put_on_top
+    aliases: [take_down]

@@ -1,0 +1,4 @@
+actions:
+  - id: take_down
+    roles:
+      primary: {rests_on: primary}

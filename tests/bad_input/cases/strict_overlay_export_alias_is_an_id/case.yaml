@@ -1,0 +1,10 @@
+argv:
+- pddl
+- export
+- '{examples}/board_onto_plate.yaml'
+- --ontology
+- mine.yaml
+- -o
+- out
+exit: 2
+message: alias 'take_down' is already the id of 'take_down'

@@ -1,0 +1,3 @@
+actions:
+  - id: push
+    args: ["main\n"]

@@ -1,0 +1,6 @@
+argv:
+- ontology
+- lint
+- mine.yaml
+exit: 1
+message: 'mine\.yaml:1:10: version: 2 is not supported'

@@ -1,0 +1,3 @@
+actions:
+  - id: take_down
+    aliases: [pick_and_place]

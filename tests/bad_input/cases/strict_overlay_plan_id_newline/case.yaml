@@ -1,0 +1,8 @@
+argv:
+- plan
+- '{examples}/board_onto_plate.yaml'
+- --ontology
+- mine.yaml
+- -q
+exit: 2
+message: 'mine\.yaml:2:9: .*''push\\n'' is not a name'

@@ -1,0 +1,8 @@
+argv:
+- plan
+- '{examples}/board_onto_plate.yaml'
+- --ontology
+- mine.yaml
+- -q
+exit: 2
+message: 'mine\.yaml:3:\d+: .*is not a name'

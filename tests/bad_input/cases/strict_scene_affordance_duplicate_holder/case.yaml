@@ -1,0 +1,7 @@
+argv:
+- affordance
+- scene.yaml
+- --main
+- a
+exit: 2
+message: 'scene\.yaml:6:3: invalid YAML: duplicate key ''bottle'' \(first at line 5\)'

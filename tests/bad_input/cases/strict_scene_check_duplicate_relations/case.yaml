@@ -1,0 +1,6 @@
+argv:
+- scene
+- check
+- scene.yaml
+exit: 2
+message: 'scene\.yaml:4:1: invalid YAML: duplicate key ''relations'' \(first at line 3\)'

@@ -1,0 +1,10 @@
+argv:
+- pddl
+- export
+- scene.yaml
+- --goal
+- on(a, jar)
+- -o
+- out
+exit: 2
+message: 'scene\.yaml:4:1: invalid YAML: duplicate key ''relations'' \(first at line 3\)'

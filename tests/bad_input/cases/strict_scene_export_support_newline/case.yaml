@@ -1,0 +1,10 @@
+argv:
+- pddl
+- export
+- scene.yaml
+- --goal
+- on(a, jar)
+- -o
+- out
+exit: 2
+message: 'scene\.yaml:.*supports\[0\]: invalid object name'

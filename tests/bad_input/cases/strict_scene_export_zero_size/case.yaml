@@ -1,0 +1,10 @@
+argv:
+- pddl
+- export
+- scene.yaml
+- --goal
+- on(a, jar)
+- -o
+- out
+exit: 2
+message: 'scene\.yaml:.*sizes\.a: .*not zero along every axis'

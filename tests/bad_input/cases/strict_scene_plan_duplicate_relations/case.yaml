@@ -1,0 +1,8 @@
+argv:
+- plan
+- scene.yaml
+- --goal
+- on(a, jar)
+- -q
+exit: 2
+message: 'scene\.yaml:4:1: invalid YAML: duplicate key ''relations'' \(first at line 3\)'

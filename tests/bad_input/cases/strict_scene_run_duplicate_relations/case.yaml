@@ -1,0 +1,7 @@
+argv:
+- run
+- scene.yaml
+- --goal
+- on(a, jar)
+exit: 2
+message: 'scene\.yaml:4:1: invalid YAML: duplicate key ''relations'' \(first at line 3\)'

@@ -1,0 +1,7 @@
+argv:
+- run
+- scene.yaml
+- --goal
+- on(a, jar)
+exit: 2
+message: 'scene\.yaml:.*contains\.jar: ''sauce'' is contained in ''bottle'' and in ''jar'''

@@ -1,0 +1,6 @@
+argv:
+- scene
+- show
+- scene.yaml
+exit: 2
+message: 'scene\.yaml:.*positions\.a: .*NaN or infinity'

@@ -1,0 +1,8 @@
+argv:
+- validate
+- scene.yaml
+- plan.txt
+- --goal
+- on(a, jar)
+exit: 2
+message: 'scene\.yaml:4:1: invalid YAML: duplicate key ''relations'' \(first at line 3\)'

@@ -1,0 +1,8 @@
+argv:
+- validate
+- scene.yaml
+- plan.txt
+- --goal
+- on(a, jar)
+exit: 2
+message: 'scene\.yaml:.*sizes\.a: .*never negative'
