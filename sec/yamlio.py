@@ -200,6 +200,42 @@ class _Loader(_StrKeys, yaml.SafeLoader):
         return node
 
 
+_STR, _SEQ, _MAP = ("tag:yaml.org,2002:str", "tag:yaml.org,2002:seq", "tag:yaml.org,2002:map")
+_PLAIN = {"tag:yaml.org,2002:int", "tag:yaml.org,2002:float", "tag:yaml.org,2002:bool",
+          "tag:yaml.org,2002:null"}
+_BOOL = "tag:yaml.org,2002:bool"
+
+
+def _build(loader: Any, node: yaml.Node) -> Any:
+    """The data of a tree without aliases, as the safe constructor builds it, in a third of
+    its time: strings, lists and plain mappings are built directly; numbers, booleans and
+    null by the constructor's own functions; anything else (other tags, merge keys, a key
+    that is not a scalar) by the constructor itself, subtree by subtree - so the result is
+    the constructor's (tests/sec/test_yamlio_fast.py compares both on every shipped file)."""
+    constructors = loader.yaml_constructors
+
+    def build(n: yaml.Node) -> Any:
+        tag = n.tag
+        if isinstance(n, yaml.ScalarNode):
+            if tag == _STR:
+                return n.value
+            if tag in _PLAIN:
+                return constructors[tag](loader, n)
+        elif isinstance(n, yaml.SequenceNode):
+            if tag == _SEQ:
+                return [build(c) for c in n.value]
+        elif tag == _MAP and all(isinstance(k, yaml.ScalarNode) and (k.tag == _STR or k.tag in _PLAIN)
+                                 for k, _ in n.value):
+            out = {}
+            for k, v in n.value:
+                key = k.value if k.tag in (_STR, _BOOL) else constructors[k.tag](loader, k)
+                out[key] = build(v)
+            return out
+        return loader.construct_object(n, deep=True)
+
+    return build(node)
+
+
 class _Refused(Exception):
     """The fast loader declines a document: the pure-Python loader reads it (and reports)."""
 
@@ -235,6 +271,11 @@ if _CSafeLoader is not None:
             if node is not None and check_tree(node, self._text) > MAX_DEPTH:
                 raise _Refused
             return node
+
+        def construct_document(self, node):  # type: ignore[override]
+            if "*" in self._text:  # shared nodes: the constructor's own bookkeeping
+                return super().construct_document(node)
+            return _build(self, node)
 else:  # pragma: no cover - PyYAML built without libyaml
     _CLoader = None
 

@@ -24,10 +24,17 @@ needs_libyaml = pytest.mark.skipif(not yaml.__with_libyaml__, reason="PyYAML wit
 
 
 def _read(text: str, shipped: bool):
+    """What loading ``text`` gives: ``shipped`` True the fast path where it applies, False
+    the Python loader alone (libyaml switched off), as ``(data, marks)`` or the error."""
+    saved = yamlio._CLoader
+    if not shipped:
+        yamlio._CLoader = None
     try:
         data, marks = yamlio.loads_with_marks(text, "f.yaml", shipped=shipped)
     except InputError as exc:
         return "error", str(exc)
+    finally:
+        yamlio._CLoader = saved
     return data, (marks._value, marks._key)
 
 
@@ -65,6 +72,12 @@ def test_both_loaders_read_every_shipped_file_alike(path):
     "1: x\n'1': y\n",                       # an int and a string key differ
     "on: 1\n'on': 2\n",                     # a YAML-1.1 bool key is its text
     "a: &m {x: 1}\nb:\n  <<: *m\n  y: 2\n",  # merge keys are no duplicates
+    "a: {x: 1}\nb:\n  <<: {x: 2}\n  y: 2\n",  # a merge key without an alias
+    "~: 1\n1: 2\n.nan: 3\nyes: 4\n2001-12-14: 5\n",  # keys of every plain type
+    "a: !!set {x, y}\nb: !!omap [x: 1]\nc: !!binary aGk=\nd: 2001-12-14t21:59:43.10-05:00\n",
+    "a: [1, 1.5, .inf, -.Inf, .NaN, 0x1f, 0o17, 1_000, true, no, null, ~, '', \"s\"]\n",
+    "a: [[[]], {}, {b: [{}]}]\n",
+    "? [a, b]\n: 1\n",                     # a key that is a list: refused alike
     "",
 ])
 def test_what_the_fast_path_reads_or_declines_ends_as_the_python_loader_says(text):
