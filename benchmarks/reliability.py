@@ -246,10 +246,12 @@ def loads(quick: bool, runs: int) -> list[dict]:
     return rows
 
 
-def report(ref: list[dict], groups: dict[str, dict], load: list[dict], runs: int) -> str:
+def report(ref: list[dict], groups: dict[str, dict], load: list[dict], runs: int,
+           loadavg: tuple[float, float]) -> str:
     base = ref[0]
     lines = [machine_line(), "", f"Command: `{command_line()}`. The machine was shared with other "
-             "work (2 cores, several jobs): wall times are upper bounds of a quiet machine's.", "",
+             f"work (2 cores; 1-minute load average {loadavg[0]:.1f} at the start, "
+             f"{loadavg[1]:.1f} at the end): wall times are upper bounds of a quiet machine's.", "",
              f"### Refusals by class (target: < {REFUSAL_S:g} s each, peak < {PEAK_MB:g} MB)", "",
              "One fresh `secplan` process per row; wall time includes the process start and "
              "imports, which the first row (a valid small scene, exit 0) shows alone.", "",
@@ -285,6 +287,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--runs", type=int, default=3, help="load_scene runs per size (median)")
     args = ap.parse_args(argv)
     runs = 1 if args.quick else args.runs
+    start_load = os.getloadavg()[0]
     print("refusals:", flush=True)
     ref = refusals(args.quick)
     print("corpus:", flush=True)
@@ -297,8 +300,10 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     if args.quick:
         return 0
-    write_results("reliability", {"refusals": ref, "corpus": groups, "loads": load})
-    write_section("reliability", report(ref, groups, load, runs))
+    loadavg = (start_load, os.getloadavg()[0])
+    write_results("reliability", {"refusals": ref, "corpus": groups, "loads": load,
+                                  "loadavg": loadavg})
+    write_section("reliability", report(ref, groups, load, runs, loadavg))
     return 0
 
 

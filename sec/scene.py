@@ -151,11 +151,14 @@ def load_scene(path: str | Path) -> Scene:
     document's :class:`~secplan.sec.yamlio.Marks`.
     """
     source = str(path)
-    data, marks = yamlio.load_file_with_marks(path)
-    try:
-        return scene_from_dict(data, source=source)
-    except InputError as exc:
-        raise _at_field(exc, source, marks) from None
+    with yamlio.collector_paused():  # the marks hold the node tree: yamlio.collector_paused
+        data, marks = yamlio.load_file_with_marks(path)
+        try:
+            return scene_from_dict(data, source=source)
+        except InputError as exc:
+            raise _at_field(exc, source, marks) from None
+        finally:
+            del marks, data  # freed by reference counting, before the collector runs again
 
 
 _FIELD_PATH = re.compile(r"^'?([a-z_]+)'?((?:\[\d+\])*)(?: row (\d+))?(?:\.([A-Za-z0-9_-]+))?[: ]")

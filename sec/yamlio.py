@@ -36,9 +36,11 @@ example and a set of awkward texts alike; the fuzz tests compare them on mutated
 
 from __future__ import annotations
 
+import contextlib
 import gc
 import os
 import re
+from collections.abc import Iterator
 from typing import Any
 
 import yaml
@@ -408,12 +410,23 @@ def _parse(text: str, source: str, marks: Marks | None, shipped: bool = False) -
     size = len(text.encode("utf-8", errors="replace"))
     if size > readers.limit("yaml"):
         raise readers.too_large("yaml", size, source)
-    # Composing builds millions of small objects that cannot form cycles; the cyclic
-    # collector would walk them again and again (a third of the time of a 5 MiB scene)
+    with collector_paused():
+        return _parse_text(text, source, marks)
+
+
+@contextlib.contextmanager
+def collector_paused() -> Iterator[None]:
+    """Pause Python's cyclic garbage collector for the block (re-entrant).
+
+    Composing builds millions of small objects (nodes, marks) that form no cycles and die
+    by reference counting; the collector, triggered by their very allocation, walks all of
+    them again and again - more than half the time of a 5 MiB scene. A caller that keeps
+    the node tree alive a while (the marks of a scene being checked) pauses it around that
+    too (:func:`secplan.sec.scene.load_scene`)."""
     enabled = gc.isenabled()
     gc.disable()
     try:
-        return _parse_text(text, source, marks)
+        yield
     finally:
         if enabled:
             gc.enable()
