@@ -10,6 +10,7 @@ import json
 import sys
 from pathlib import Path
 
+from secplan import readers
 from secplan.errors import InputError
 
 DIRECTIONS_EXAMPLES = """\
@@ -249,8 +250,9 @@ def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float
                 f"no point clouds (.ply, .pcd, .npy or one .npz) found; it holds {seen}", where=str(src)
             )
         sup = src / "supports.txt"
-        if sup.is_file():
-            supports = [ln.split("#")[0].strip() for ln in sup.read_text(encoding="utf-8").splitlines()]
+        if sup.exists():
+            text = readers.read_text(sup, "text", what="a list of supports, one name a line")
+            supports = [ln.split("#")[0].strip() for ln in text.splitlines()]
             supports = [s for s in supports if s]
     else:
         raise InputError("no such file or folder", where=str(src))

@@ -22,6 +22,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from secplan import readers
 from secplan.pddl import formula as F
 from secplan.pddl.compile import PASS_STAGE, Problem, domain_pddl, problem_pddl, problem_names
 from secplan.pddl.names import NameMap
@@ -286,8 +287,6 @@ def trace_problem(problem: Problem, steps: Sequence[Sequence[str]]) -> tuple[str
 def read_plan_file(path: str | Path) -> list[tuple[str, ...]]:
     """Steps of an IPC plan file (errors name the file and line)."""
     from secplan.pddl.planners import parse_plan_text
-
-    from secplan import readers
 
     p = Path(path)
     if not p.exists():

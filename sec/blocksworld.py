@@ -35,6 +35,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
+from secplan import readers
 from secplan.errors import InputError
 
 TABLE = "table"
@@ -207,8 +208,6 @@ def parse_problem(text: str, source: str = "<problem>") -> BlocksProblem:
 
 def read_problem(path: str | Path) -> BlocksProblem:
     """:func:`parse_problem` of a file; an unreadable file is an :class:`InputError`."""
-    from secplan import readers
-
     return parse_problem(readers.read_text(path, "text", what="a PDDL problem file"), str(path))
 
 

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from secplan import readers
 from secplan.errors import InputError
 from secplan.progress import counter
 
@@ -173,8 +174,6 @@ def iter_results(path: str | os.PathLike[str], *, where: str | None = None) -> I
     A last line without its newline (the run was killed while writing it) is skipped; any
     other line that is not a JSON object is an :class:`InputError` naming file and line.
     """
-    from secplan import readers
-
     try:
         for number, line, complete in readers.iter_lines(path, "results",
                                                          what="a results file (JSON Lines)"):

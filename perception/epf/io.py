@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from numpy.lib import format as npy
 
 from secplan import readers
 from secplan.atomic import write_bytes, write_text
@@ -121,8 +122,6 @@ def _channels(image: np.ndarray) -> int:
 def read_npy(path: Path) -> np.ndarray:
     """An ``.npy`` array whose header's promise (shape x item size) is the bytes the file
     holds and within the ``text`` byte limit, checked before numpy allocates anything."""
-    from numpy.lib import format as npy
-
     readers.regular(path, what="an .npy file")
     try:
         with open(path, "rb") as fh:
