@@ -268,6 +268,22 @@ if _CSafeLoader is not None:
 
         _text = ""
 
+        def __init__(self, stream: Any) -> None:
+            super().__init__(stream)
+            self._tags: dict[tuple[str, Any], str] = {}
+
+        def resolve(self, kind, value, implicit):  # type: ignore[override]
+            # A scalar's tag depends only on its text and quoting here (no path resolvers):
+            # a scene repeats the same names and words thousands of times, and the resolver's
+            # regex walk was a fifth of the parse. The memo lives as long as this loader.
+            if kind is not yaml.ScalarNode or self.yaml_path_resolvers:
+                return super().resolve(kind, value, implicit)
+            key = (value, implicit)
+            tag = self._tags.get(key)
+            if tag is None:
+                tag = self._tags[key] = super().resolve(kind, value, implicit)
+            return tag
+
         def get_single_node(self):  # type: ignore[override]
             node = super().get_single_node()
             if node is not None and check_tree(node, self._text) > MAX_DEPTH:
