@@ -150,5 +150,5 @@ def test_bad_problems_are_one_line_errors_naming_file_and_section(text, words):
 
 
 def test_an_unreadable_file_is_an_input_error(tmp_path):
-    with pytest.raises(InputError, match="missing.pddl: cannot read"):
+    with pytest.raises(InputError, match="missing.pddl: no such file"):
         read_problem(tmp_path / "missing.pddl")

@@ -34,7 +34,10 @@ CORPUS_RULES = sorted(CASES.glob("*/rules.yaml"))
 SEMANTIC = re.compile(r"unknown object|duplicate name|cannot contain itself|cannot rest on|"
                       r"is absent and cannot|not symmetric|the diagonal holds|rows for \d+ objects|"
                       r"sem row \d+: \d+ entries|touch\(es\) no support|contradicts the scene|"
-                      r"unknown action|has no role")
+                      r"unknown action|has no role|"
+                      # across fields or beyond JSON (NaN): the loaders say it, a schema cannot
+                      r"is contained (in|twice)|NaN or infinity|not zero along every axis|"
+                      r"never negative|duplicate rule id")
 
 
 def _fields(node, path=""):
