@@ -194,13 +194,20 @@ def refusals(quick: bool) -> list[dict]:
     return rows
 
 
+def group_of(name: str) -> str:
+    """A corpus case's group: its first word (``cloud``, ``flag``), or two for the families
+    that the docs table lists apart (``strict_scene``, ``read_zero``, ``yaml_ontology``)."""
+    two = ("strict_", "read_", "results_", "yaml_", "out_", "image_")
+    return "_".join(name.split("_")[:2]) if name.startswith(two) else name.split("_")[0]
+
+
 def corpus(quick: bool) -> dict[str, dict]:
-    """Slowest case of each corpus group (name up to its second ``_``), from the runner."""
+    """Slowest case of each corpus group (:func:`group_of`), from the runner."""
     cases = ROOT / "tests" / "bad_input" / "cases"
     names = sorted(p.name for p in cases.iterdir() if (p / "case.yaml").is_file())
     if quick:
         seen: set[str] = set()
-        names = [n for n in names if not (g := "_".join(n.split("_")[:2])) in seen and not seen.add(g)][:12]
+        names = [n for n in names if not (g := group_of(n)) in seen and not seen.add(g)][:12]
     with tempfile.TemporaryDirectory() as tmp:
         import shutil
 
@@ -212,7 +219,7 @@ def corpus(quick: bool) -> dict[str, dict]:
         results = [json.loads(line) for line in out.read_text().splitlines()]
     groups: dict[str, dict] = {}
     for r in results:
-        g = "_".join(r["name"].split("_")[:2])
+        g = group_of(r["name"])
         e = groups.setdefault(g, {"cases": 0, "max_s": 0.0, "slowest": ""})
         e["cases"] += 1
         if r["seconds"] > e["max_s"]:
@@ -270,6 +277,9 @@ def report(ref: list[dict], groups: dict[str, dict], load: list[dict], runs: int
               "| group | cases | slowest s | slowest case |", "|---|---:|---:|---|"]
     for g, e in sorted(groups.items()):
         lines.append(f"| {g} | {e['cases']} | {e['max_s']:.2f} | {e['slowest']} |")
+    top = max(groups.values(), key=lambda e: e["max_s"])
+    lines += ["", f"All {sum(e['cases'] for e in groups.values())} cases; the slowest, "
+              f"{top['slowest']}, took {top['max_s']:.2f} s."]
     lines += ["", f"### Scene load time by size (target: 5 MiB in < {LOAD_S:g} s)", "",
               f"`load_scene` in process, median of {runs}; `secplan scene check` as a fresh process "
               "on the largest.", "", "| shape | MiB | bytes | load_scene s | secplan scene check s | peak RSS MB |",
