@@ -22,6 +22,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from secplan import readers
 from secplan.pddl import formula as F
 from secplan.pddl.compile import PASS_STAGE, Problem, domain_pddl, problem_pddl, problem_names
 from secplan.pddl.names import NameMap
@@ -288,6 +289,7 @@ def read_plan_file(path: str | Path) -> list[tuple[str, ...]]:
     from secplan.pddl.planners import parse_plan_text
 
     p = Path(path)
-    if not p.is_file():
+    if not p.exists():
         raise InputError(f"PLAN: no such file {str(path)!r}")
-    return parse_plan_text(p.read_text(encoding="utf-8", errors="replace"), str(path))
+    data = readers.read_bytes(p, "text", what="a plan file")
+    return parse_plan_text(data.decode("utf-8", errors="replace"), str(path))

@@ -45,6 +45,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from secplan import readers
 from secplan.errors import InputError
 from secplan.progress import counter
 
@@ -113,6 +114,27 @@ def add_options(parser: argparse.ArgumentParser, *, default: str = "local",
                             "interrupted run) and append the rest to it")
 
 
+#: seconds to wait for a remote scheduler before giving up (Dask's own default is 30 s, and
+#: it retries a refused connection all that time: a mistyped address looked like a hang)
+CONNECT_TIMEOUT = 2.0
+CONNECT_TIMEOUT_ENV = "SECPLAN_CONNECT_TIMEOUT"
+
+
+def connect_timeout() -> float:
+    """The scheduler connect timeout in force: ``$SECPLAN_CONNECT_TIMEOUT`` (seconds) or
+    :data:`CONNECT_TIMEOUT`; a value that is not a positive number is an InputError."""
+    raw = os.environ.get(CONNECT_TIMEOUT_ENV, "").strip()
+    if not raw:
+        return CONNECT_TIMEOUT
+    try:
+        value = float(raw)
+    except ValueError:
+        value = float("nan")
+    if not value > 0 or value == float("inf"):
+        raise InputError(f"{CONNECT_TIMEOUT_ENV}: expected a positive number of seconds, got {raw!r}")
+    return value
+
+
 def check_scheduler(scheduler: str, jobs: int | None) -> None:
     """Raise :class:`InputError` for a ``--scheduler`` / ``--jobs`` that cannot work."""
     if jobs is not None and jobs < 1:
@@ -128,7 +150,7 @@ def results_path(results: str | None, resume: str | None) -> str | None:
     from secplan.atomic import check_writable
 
     if resume is not None:
-        if not Path(resume).is_file():
+        if not Path(resume).exists():  # a folder or a device: read_results says which
             raise InputError(f"--resume: no such file {resume!r}")
         if results is not None and Path(results).resolve() != Path(resume).resolve():
             raise InputError("--results: --resume appends to its own file; give one of them, "
@@ -155,13 +177,9 @@ def iter_results(path: str | os.PathLike[str], *, where: str | None = None) -> I
     other line that is not a JSON object is an :class:`InputError` naming file and line.
     """
     try:
-        fh = open(path, encoding="utf-8")
-    except OSError as exc:
-        raise InputError(f"cannot read {path}: {(exc.strerror or 'error').lower()}",
-                         where=where) from None
-    with fh:
-        for number, line in enumerate(fh, 1):
-            if not line.endswith("\n"):
+        for number, line, complete in readers.iter_lines(path, "results",
+                                                         what="a results file (JSON Lines)"):
+            if not complete:
                 return  # truncated by a crash: the task was not finished as far as we know
             if not line.strip():
                 continue
@@ -174,6 +192,10 @@ def iter_results(path: str | os.PathLike[str], *, where: str | None = None) -> I
                 raise InputError(f"{path}:{number}: expected an object with 'task' and 'status'",
                                  where=where)
             yield rec
+    except InputError as exc:
+        if where is None or exc.where == where:
+            raise
+        raise InputError(str(exc), where=where) from None
 
 
 def read_results(path: str | os.PathLike[str], *, where: str | None = None) -> dict[str, dict]:
@@ -325,10 +347,15 @@ class DaskExecutor:
                 if log is not None and dashboard:
                     log(f"dask: local cluster of {n} workers, dashboard {self.client.dashboard_link}")
             else:
+                wait = connect_timeout()
                 try:
-                    self.client = distributed.Client(scheduler, timeout="15s")
+                    self.client = distributed.Client(scheduler, timeout=f"{wait}s")
                 except (OSError, TimeoutError) as exc:
-                    raise InputError(f"--scheduler: cannot reach {scheduler}: {exc}") from None
+                    reason = " ".join(str(exc).split())
+                    reason = reason if len(reason) < 200 else reason[:200] + "..."
+                    raise InputError(f"--scheduler: cannot reach {scheduler} within {wait:g} s "
+                                     f"({reason}; set {CONNECT_TIMEOUT_ENV} to wait longer)"
+                                     ) from None
                 if log is not None:
                     log(f"dask: scheduler {scheduler}, dashboard {self.client.dashboard_link}")
         self.workers = max(1, len(self.client.scheduler_info().get("workers", {})) or (jobs or 1))

@@ -24,10 +24,17 @@ needs_libyaml = pytest.mark.skipif(not yaml.__with_libyaml__, reason="PyYAML wit
 
 
 def _read(text: str, shipped: bool):
+    """What loading ``text`` gives: ``shipped`` True the fast path where it applies, False
+    the Python loader alone (libyaml switched off), as ``(data, marks)`` or the error."""
+    saved = yamlio._CLoader
+    if not shipped:
+        yamlio._CLoader = None
     try:
         data, marks = yamlio.loads_with_marks(text, "f.yaml", shipped=shipped)
     except InputError as exc:
         return "error", str(exc)
+    finally:
+        yamlio._CLoader = saved
     return data, (marks._value, marks._key)
 
 
@@ -55,17 +62,54 @@ def test_both_loaders_read_every_shipped_file_alike(path):
     "a: &a [1, 2]\nb: [*a, *a]\n",           # aliases
     "a: 'é ü 😀'\nb: [ключ, {c: ß}]\n",      # marks count characters, not bytes
     "a: 1\r\nb:\r\n  - 2\r\n",
+    "a: |#\n  x\n",                        # libyaml reads '|#' as '|' and a comment
+    "a: >-#c\n  x\n",
+    "a: |2-\n   x\n",                      # an explicit indentation indicator
+    "a: 1\nb: 2\na: 3\n",                   # a duplicate key
+    "a: {x: 1, x: 2}\n",
+    "roles: {main: arg, main: arg}\n",
+    "a: 1\n'a': 2\n",                       # quoted or not, the same key
+    "1: x\n'1': y\n",                       # an int and a string key differ
+    "on: 1\n'on': 2\n",                     # a YAML-1.1 bool key is its text
+    "a: &m {x: 1}\nb:\n  <<: *m\n  y: 2\n",  # merge keys are no duplicates
+    "a: {x: 1}\nb:\n  <<: {x: 2}\n  y: 2\n",  # a merge key without an alias
+    "~: 1\n1: 2\n.nan: 3\nyes: 4\n2001-12-14: 5\n",  # keys of every plain type
+    "a: !!set {x, y}\nb: !!omap [x: 1]\nc: !!binary aGk=\nd: 2001-12-14t21:59:43.10-05:00\n",
+    "a: [1, 1.5, .inf, -.Inf, .NaN, 0x1f, 0o17, 1_000, true, no, null, ~, '', \"s\"]\n",
+    "a: [[[]], {}, {b: [{}]}]\n",
+    "? [a, b]\n: 1\n",                     # a key that is a list: refused alike
     "",
 ])
 def test_what_the_fast_path_reads_or_declines_ends_as_the_python_loader_says(text):
     assert _read(text, shipped=True) == _read(text, shipped=False)
 
 
-def test_a_users_file_never_takes_the_fast_path():
-    """libyaml accepts ``|#`` (a comment right after the block indicator), PyYAML does not:
-    what a user's file means must not depend on how PyYAML was built."""
-    with pytest.raises(InputError, match=r"^f.yaml:1:5: invalid YAML: expected chomping"):
-        yamlio.loads("a: |#\n  x\n", "f.yaml")
+@pytest.mark.parametrize("text", ["a:\t1\n", "a: |#\n  x\n", "a: >+#\n  x\n"])
+def test_texts_libyaml_would_accept_wrongly_go_to_the_python_loader(text):
+    """libyaml accepts a tab after ``key:`` and ``|#`` (a comment right after the block
+    indicator), PyYAML does not: such a text never reaches libyaml, so what a user's file
+    means does not depend on how PyYAML was built."""
+    assert yamlio._parse_fast(text, None) == (False, None)
+    with pytest.raises(InputError, match=r"^f.yaml:1:\d+: invalid YAML"):
+        yamlio.loads(text, "f.yaml")
+
+
+@needs_libyaml
+def test_a_users_file_takes_the_fast_path(monkeypatch):
+    """Users' scenes are parsed by libyaml (a 5 MiB scene in under 2 s): the Python loader
+    is not even built for a valid file."""
+    def refuse(*_a, **_k):
+        raise AssertionError("the Python loader was used")
+
+    monkeypatch.setattr(yamlio, "_Loader", refuse)
+    data, marks = yamlio.load_file_with_marks(ROOT / "examples" / "kitchen_tray.yaml")
+    assert data["supports"] and marks.value(("supports",)).startswith(str(ROOT))
+
+
+def test_a_duplicate_key_names_both_lines():
+    with pytest.raises(InputError, match=r"^s.yaml:4:1: invalid YAML: duplicate key 'objects' "
+                       r"\(first at line 1\)"):
+        yamlio.loads("objects: [a]\nsupports: [a]\n# x\nobjects: [b]\n", "s.yaml")
 
 
 @needs_libyaml
