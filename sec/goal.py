@@ -232,7 +232,7 @@ def pieces_made(goal: Goal) -> list[str]:
 
 
 #: the most stages a goal sequence may have (the same bound as a recipe's expansion,
-#: secplan.pddl.recipes.MAX_STEPS)
+#: secplan.sec.recipes.MAX_STEPS)
 MAX_STAGES = 1000
 
 
