@@ -121,6 +121,17 @@ def task_keys(cases: Sequence[Case | CaseRef]) -> list[str]:
     return keys
 
 
+def _meta(index: int, case: Case | CaseRef, kw: dict) -> dict:
+    """What a problem's record says besides the result: its place, name, goal and, for
+    ``report``, the problem file (suite problems) and the time limit it ran under."""
+    meta = {"index": index, "name": case.name, "goal": case.goal, "knowledge": case.knowledge}
+    if isinstance(case, CaseRef):
+        meta["path"] = case.path
+    if isinstance(kw.get("timeout"), (int, float)):
+        meta["timeout"] = kw["timeout"]
+    return meta
+
+
 def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
                scheduler: str = "none", jobs: int | None = None, results: str | None = None,
                resume: str | None = None, bar: bool = False, processes: bool = True,
@@ -148,8 +159,7 @@ def iter_cases(cases: Sequence[Case | CaseRef], planners: Sequence[str], *,
     from secplan.scaleout import fit
 
     scheduler, jobs = fit(scheduler, jobs, todo)
-    tasks = (Task(k, check_task, (c, planners, kw),
-                  {"index": i, "name": c.name, "goal": c.goal, "knowledge": c.knowledge})
+    tasks = (Task(k, check_task, (c, planners, kw), _meta(i, c, kw))
              for i, (k, c) in enumerate(zip(keys, cases)))
     for i, k in enumerate(keys):
         if k in done:

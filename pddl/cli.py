@@ -69,7 +69,8 @@ exit codes: 0 all agree (undecided problems are listed), 1 a disagreement or a p
 REPORT_EXAMPLES = """\
 examples:
   secplan crosscheck --suite suite/ --results run.jsonl && secplan report run.jsonl
-  secplan report run.jsonl --html run.html
+  secplan report run.jsonl --html run.html --csv run-tables/   # page + one CSV per table
+  secplan report run.jsonl --time-limit 60 --problems suite/     # limit and problem files
 """
 SUITE_EXAMPLES = """\
 examples:
@@ -147,14 +148,25 @@ def register(subparsers, common) -> None:
     c.set_defaults(func=_crosscheck)
 
     r = subparsers.add_parser("report", help="summarise a crosscheck results file",
-                              description="The summary table of 'crosscheck' from a --results "
-                              "file (of a run anywhere: a cluster, an interrupted run), and an "
-                              "HTML page with plots.",
+                              description="A crosscheck --results file (of a run anywhere: a "
+                              "cluster, an interrupted run) in the field's forms: the "
+                              "disagreements first, the crosscheck summary, coverage per solver "
+                              "and family, IPC quality and agile scores, time-outs, expansions; "
+                              "an HTML page with a cactus plot; CSV files of every table. "
+                              "Definitions: docs/pddl.md, 'Reports'.",
                               epilog=REPORT_EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
     r.add_argument("results", metavar="RESULTS.jsonl",
                    help="a results file written by 'crosscheck --results' (or --resume)")
-    add_output(r, "--html", metavar="FILE", help="also write an HTML page with plots (time per "
-                   "object count, agreement matrix)")
+    add_output(r, "--html", metavar="FILE", help="also write one self-contained HTML page "
+                   "(opens offline): the tables and the cactus plot")
+    add_output(r, "--csv", kind="dir", metavar="DIR", files=_csv_files,
+               help="also write every table as a CSV file in DIR (" + ", ".join(_CSV_FILES) + ")")
+    r.add_argument("--time-limit", type=_positive_seconds, default=None, metavar="S",
+                   help="the run's time limit in seconds, where time-outs are drawn and the "
+                   "agile score ends (default: the one the results record, else 120)")
+    r.add_argument("--problems", metavar="DIR", default=None,
+                   help="folder of the problem files (NAME.yaml), for links where the "
+                   "results name no file")
     r.add_argument("--json", action="store_true", help="print the problems' records as JSON")
     r.set_defaults(func=_report)
 
@@ -420,22 +432,48 @@ def _crosscheck(args) -> int:
     return 1 if bad or failed or errors else 0
 
 
+#: ``report --csv DIR``'s files (pddl/report.py CSV_FILES, spelled out here so that building
+#: the parser imports nothing of the report)
+_CSV_FILES = ("scores.csv", "coverage_by_family.csv", "expansions.csv", "disagreements.csv",
+              "problems.csv")
+
+
+def _csv_files(args, folder: str) -> list[str]:
+    return [str(Path(folder) / f) for f in _CSV_FILES]
+
+
+def _positive_seconds(text: str) -> float:
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
+    if not (0 < v < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a positive number of seconds, got {text!r}")
+    return v
+
+
 def _report(args) -> int:
-    from secplan.atomic import check_writable, write_text
+    from secplan.atomic import check_writable, prepare_dir, write_text
     from secplan.pddl.crosscheck import results_json
-    from secplan.pddl.report import html_report, load, planners_of, print_summary
+    from secplan.pddl.report import Report, load_records
 
     if args.html:
         check_writable(args.html)
-    results = load(args.results)
-    planners = planners_of(results)
+    if args.csv:
+        prepare_dir(args.csv)
+    if args.problems is not None and not Path(args.problems).is_dir():
+        raise InputError(f"--problems: no such folder {args.problems!r}")
+    report = Report(load_records(args.results), limit=args.time_limit, problems_dir=args.problems)
     if args.json:
-        print(results_json(results))
+        print(results_json(report.results))
     else:
-        print_summary(results, planners)
+        report.print()
     if args.html:
-        write_text(args.html, html_report(results, planners, args.results))
+        write_text(args.html, report.html(args.results, args.html))
         print(f"wrote {args.html}", file=sys.stderr)
+    if args.csv:
+        report.write_csv(args.csv)
+        print(f"wrote {len(_CSV_FILES)} CSV files to {args.csv}", file=sys.stderr)
     return 0
 
 

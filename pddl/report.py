@@ -1,16 +1,21 @@
-"""Read a cross-check anywhere: the summary of a results file, as a table and an HTML page.
+"""Read a cross-check anywhere: a results file in the forms planning researchers compare
+planners by, as text, one self-contained HTML page and CSV files.
 
-``secplan report RESULTS.jsonl`` prints what ``crosscheck`` prints at the end of a run
-(:func:`print_summary`, shared by both); ``--html FILE`` adds two plots - time per object
-count for each planner, and the agreement matrix of the planners - embedded in one
-self-contained page (written atomically).
+``secplan report RESULTS.jsonl`` prints the disagreements first (each with its problem file),
+then what ``crosscheck`` prints at the end of a run (:class:`Summary`, shared by both), then
+the field's tables (:class:`Report`): coverage, time-outs and IPC quality and agile scores per
+solver, coverage per family, expansions where the planner reports them. ``--html FILE``
+writes the same with the cactus plot (:mod:`secplan.pddl.cactus`, inline SVG) as one page
+that opens offline; ``--csv DIR`` writes every table as a CSV file (:data:`CSV_FILES`).
+The scores are defined in :mod:`secplan.pddl.scores` and docs/pddl.md, "Reports".
 """
 
 from __future__ import annotations
 
-import base64
+import csv
 import html
 import io
+import os
 import statistics
 import sys
 from collections import Counter
@@ -23,10 +28,9 @@ from secplan.pddl.crosscheck import CaseResult
 MAX_ROWS = 200
 
 
-def load(path: str) -> list[CaseResult]:
-    """The problems of a results file (last record of each), in the order they were given."""
+def load_records(path: str) -> list[dict]:
+    """The records of a results file (last one of each problem), in the order given."""
     from secplan.errors import InputError
-    from secplan.pddl.batch import to_result
     from secplan.scaleout import read_results
 
     recs = read_results(path)
@@ -36,8 +40,14 @@ def load(path: str) -> list[CaseResult]:
         if r["status"] == "ok" and not isinstance(r.get("native"), dict):
             raise InputError(f"task {r['task']!r} is not a crosscheck record (no 'native'); "
                              "report reads the --results of 'secplan crosscheck'", where=path)
-    ordered = sorted(recs.values(), key=lambda r: (r.get("index", 0), str(r["task"])))
-    return [to_result(r) for r in ordered]
+    return sorted(recs.values(), key=lambda r: (r.get("index", 0), str(r["task"])))
+
+
+def load(path: str) -> list[CaseResult]:
+    """The problems of a results file (last record of each), in the order they were given."""
+    from secplan.pddl.batch import to_result
+
+    return [to_result(r) for r in load_records(path)]
 
 
 def planners_of(results: Sequence[CaseResult]) -> list[str]:
@@ -190,13 +200,6 @@ def print_summary(results: Sequence[CaseResult], planners: Sequence[str]) -> Non
     Summary.of(results, planners).print()
 
 
-def _by_objects(results: Sequence[CaseResult]) -> dict[int, list[CaseResult]]:
-    groups: dict[int, list[CaseResult]] = {}
-    for r in results:
-        groups.setdefault(r.objects, []).append(r)
-    return groups
-
-
 def _median(xs) -> float:
     return statistics.median(xs) if xs else float("nan")
 
@@ -234,80 +237,227 @@ def agreement(results: Sequence[CaseResult], planners: Sequence[str]) -> tuple[l
     return names, m
 
 
-def _png(fig) -> str:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
-    return base64.b64encode(buf.getvalue()).decode("ascii")
+# --- the field's forms: coverage, IPC scores, cactus plot, expansions ---------------------
+
+#: the files ``--csv DIR`` writes, one per table
+CSV_FILES = ("scores.csv", "coverage_by_family.csv", "expansions.csv", "disagreements.csv",
+             "problems.csv")
+
+Table = tuple[list[str], list[list]]
 
 
-def plots(results: Sequence[CaseResult], planners: Sequence[str]) -> dict[str, str]:
-    """Two PNGs (base64): ``time`` - median seconds per object count for each solver (native
-    and every PDDL planner, with its PDDL compilation) - and ``agreement``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out = {}
-    groups = _by_objects(results)
-    fig, ax = plt.subplots(figsize=(6.4, 4.0))
-    for name in ["native", *planners]:
-        xs, ys = [], []
-        for n, rs in sorted(groups.items()):
-            secs = [(r.native if name == "native" else r.planners.get(name, {})).get("seconds")
-                    for r in rs]
-            secs = [s for s in secs if s is not None and s > 0]
-            if secs:
-                xs.append(n)
-                ys.append(_median(secs))
-        if xs:
-            ax.plot(xs, ys, marker="o", label=name)
-    ax.set_xlabel("objects in the scene")
-    ax.set_ylabel("seconds per problem (median)")
-    ax.set_yscale("log")
-    ax.grid(True, alpha=0.3)
-    ax.legend()
-    ax.set_title("time per object count")
-    out["time"] = _png(fig)
-    plt.close(fig)
-
-    names, m = agreement(results, planners)
-    fig, ax = plt.subplots(figsize=(1.4 + 1.1 * len(names), 1.0 + 1.0 * len(names)))
-    share = [[(s / n if n else float("nan")) for s, n in row] for row in m]
-    im = ax.imshow(share, vmin=0.0, vmax=1.0, cmap="RdYlGn")
-    ax.set_xticks(range(len(names)), names, rotation=30, ha="right")
-    ax.set_yticks(range(len(names)), names)
-    for i, row in enumerate(m):
-        for j, (s, n) in enumerate(row):
-            ax.text(j, i, f"{s}/{n}" if n else "-", ha="center", va="center", fontsize=9)
-    fig.colorbar(im, ax=ax, label="share of problems both decided with the same answer")
-    ax.set_title("agreement")
-    out["agreement"] = _png(fig)
-    plt.close(fig)
-    return out
+def _num(v: float | None, digits: int = 2) -> str:
+    if v is None:
+        return "-"
+    return f"{v:.{digits}f}" if isinstance(v, float) and not float(v).is_integer() else f"{v:g}"
 
 
-def html_report(results: Sequence[CaseResult], planners: Sequence[str], source: str) -> str:
-    """A self-contained HTML page: summary lines, the two plots and the table."""
-    imgs = plots(results, planners)
-    summary = Summary.of(results, planners)
-    head, rows = summary.head_and_rows()
-    esc = html.escape
-    table_html = ("<table><tr>" + "".join(f"<th>{esc(h)}</th>" for h in head) + "</tr>"
-                  + "".join("<tr>" + "".join(f"<td>{esc(c)}</td>" for c in row) + "</tr>"
-                            for row in rows) + "</table>")
-    bad = [r for r in results if r.verdict in ("disagree", "error")]
-    problems = "".join(f"<li><b>{esc(r.name)}</b>: {esc('; '.join(r.problems))}</li>" for r in bad)
-    return f"""<!DOCTYPE html>
-<html><head><meta charset="utf-8"><title>secplan cross-check: {esc(source)}</title>
-<style>body{{font-family:sans-serif;margin:2em}}table{{border-collapse:collapse}}
-td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%}}</style></head><body>
-<h1>Cross-check {esc(source)}</h1>
-<p>{'<br>'.join(esc(s) for s in summary.lines())}</p>
-<ul>{problems}</ul>
-<img alt="time per object count" src="data:image/png;base64,{imgs['time']}">
-<img alt="agreement matrix" src="data:image/png;base64,{imgs['agreement']}">
+class Report:
+    """The tables of a results file, each as ``(column names, rows)`` of plain values, so
+    the terminal, the HTML page and the CSV files show the same numbers.
+
+    ``limit`` is the time limit in seconds (time-outs are drawn there, agile scores use it);
+    ``problems_dir`` a folder holding ``NAME.yaml`` per problem, for the links where a
+    record names no ``path``.
+    """
+
+    def __init__(self, records: Sequence[dict], *, limit: float | None = None,
+                 problems_dir: str | None = None) -> None:
+        from secplan.pddl.batch import to_result
+        from secplan.pddl.scores import best_costs, problem_of, solvers_of, time_limit
+
+        self.results = [to_result(r) for r in records]
+        self.planners = planners_of(self.results)
+        self.limit, self.limit_source = time_limit(records, limit)
+        self.problems = []
+        for rec, r in zip(records, self.results):
+            meta = dict(rec)
+            if not meta.get("path") and problems_dir is not None:
+                meta["path"] = os.path.join(problems_dir, f"{r.name}.yaml")
+            self.problems.append(problem_of(r, self.planners, meta))
+        self.solvers = solvers_of(self.problems)
+        self._best = best_costs(self.problems)
+
+    # tables ---------------------------------------------------------------------------
+
+    def scores(self) -> Table:
+        """Per solver: coverage, time-outs, IPC quality and agile scores."""
+        from secplan.pddl.scores import agile_score, coverage, quality
+
+        head = ["solver", "problems", "solved", "proved unsolvable", "time-outs", "other",
+                "coverage", "IPC quality", "IPC agile"]
+        rows = []
+        for s in self.solvers:
+            c = coverage(self.problems, s)
+            rows.append([s, c.problems, c.solved, c.unsolvable, c.timeouts, c.other, c.decided,
+                         round(quality(self.problems, s, self._best), 2),
+                         round(agile_score(self.problems, s, self.limit), 2)])
+        return head, rows
+
+    def by_family(self) -> Table:
+        """Coverage (decided problems) and time-outs per family and solver."""
+        from secplan.pddl.scores import by_family, coverage
+
+        head = ["family", "problems"]
+        for s in self.solvers:
+            head += [f"{s} coverage", f"{s} time-outs"]
+        rows = []
+        for fam, probs in by_family(self.problems).items():
+            row: list = [fam, len(probs)]
+            for s in self.solvers:
+                c = coverage(probs, s)
+                row += [c.decided, c.timeouts]
+            rows.append(row)
+        return head, rows
+
+    def expansions(self) -> Table:
+        """States expanded, for the solvers that report them."""
+        from secplan.pddl.scores import expansions
+
+        ex = expansions(self.problems, self.solvers)
+        head = ["solver", "decided with a count", "median", "common problems", "median (common)",
+                "total (common)"]
+        return head, [[s, e.reported, e.median, e.common_problems, e.common_median,
+                       e.common_total] for s, e in ex.items()]
+
+    def disagreements(self) -> Table:
+        """The problems the solvers disagree on (and those whose task failed), first."""
+        head = ["problem", "family", "verdict", "file", "what differs"]
+        rows = [[p.name, p.family, p.verdict, p.path or "", "; ".join(p.notes)]
+                for p in self.problems if p.verdict in ("disagree", "error")]
+        rows.sort(key=lambda r: (r[2] != "disagree", r[0]))
+        return head, rows
+
+    def per_problem(self) -> Table:
+        """One row per problem and solver; a time-out has no time (``wall seconds`` keeps
+        what the record says the run took)."""
+        head = ["problem", "family", "objects", "verdict", "solver", "status", "seconds",
+                "timed out", "wall seconds", "cost", "expanded"]
+        rows = []
+        for p in self.problems:
+            for s, a in p.answers.items():
+                rows.append([p.name, p.family, p.objects, p.verdict, s, a.status,
+                             round(a.seconds, 4) if a.decided else None, int(a.timed_out),
+                             round(a.seconds, 4), a.cost, a.expanded])
+        return head, rows
+
+    def tables(self) -> dict[str, Table]:
+        """Every table by its CSV file name."""
+        return dict(zip(CSV_FILES, (self.scores(), self.by_family(), self.expansions(),
+                                    self.disagreements(), self.per_problem())))
+
+    def cactus(self) -> str:
+        """The cactus plot (inline SVG)."""
+        from secplan.pddl.cactus import cactus_svg
+        from secplan.pddl.scores import cactus, coverage
+
+        times = {s: cactus(self.problems, s) for s in self.solvers}
+        outs = {s: coverage(self.problems, s).timeouts for s in self.solvers}
+        return cactus_svg(times, outs, self.limit, len(self.problems))
+
+    # output ---------------------------------------------------------------------------
+
+    def limit_line(self) -> str:
+        return f"time limit {self.limit:g} s ({self.limit_source})"
+
+    def print(self) -> None:
+        """Disagreements, the crosscheck summary, then the field's tables (terminal)."""
+        from rich.console import Console
+        from rich.table import Table as RichTable
+
+        console = Console(width=None if sys.stdout.isatty() else 160)
+        head, rows = self.disagreements()
+        if rows:
+            print(f"{len(rows)} problem(s) to look at first:")
+            for name, _fam, verdict, path, what in rows:
+                print(f"  {name} [{verdict}]{' ' + path if path else ''}: {what}")
+        Summary.of(self.results, self.planners).print()
+
+        def show(title: str, table: Table) -> None:
+            t = RichTable(title=title)
+            for col in table[0]:
+                t.add_column(col)
+            for row in table[1]:
+                t.add_row(*(_num(v) if not isinstance(v, str) else v for v in row))
+            console.print(t)
+
+        show(f"coverage and IPC scores ({self.limit_line()})", self.scores())
+        show("coverage by family", self.by_family())
+        ex = self.expansions()
+        if ex[1]:
+            show("states expanded", ex)
+
+    def write_csv(self, folder: str | os.PathLike[str]) -> list[str]:
+        """Write every table as ``folder/NAME.csv`` (atomically); the paths written."""
+        from secplan.atomic import prepare_dir, write_text
+
+        prepare_dir(folder)
+        out = []
+        for name, (head, rows) in self.tables().items():
+            buf = io.StringIO()
+            w = csv.writer(buf, lineterminator="\n")
+            w.writerow(head)
+            w.writerows([["" if v is None else v for v in row] for row in rows])
+            path = os.path.join(folder, name)
+            write_text(path, buf.getvalue())
+            out.append(path)
+        return out
+
+    def html(self, source: str, page: str | None = None) -> str:
+        """One self-contained page (no external URL: inline CSS and SVG); ``page`` is where
+        it will be written, so that links to problem files are relative to it."""
+        esc = html.escape
+        start = os.path.dirname(os.path.abspath(page)) if page else os.getcwd()
+
+        def link(path: str) -> str:
+            if not path:
+                return ""
+            href = os.path.relpath(os.path.abspath(path), start)
+            return f'<a href="{esc(href)}">{esc(path)}</a>'
+
+        def table(t: Table, cls: str = "") -> str:
+            head, rows = t
+            return (f'<table class="{cls}"><tr>' + "".join(f"<th>{esc(h)}</th>" for h in head)
+                    + "</tr>" + "".join("<tr>" + "".join(
+                        f"<td>{esc(_num(c) if not isinstance(c, str) else c)}</td>" for c in row)
+                        + "</tr>" for row in rows) + "</table>")
+
+        _head, bad = self.disagreements()
+        if bad:
+            items = "".join(f"<li><b>{esc(n)}</b> [{esc(v)}] {link(p)}: {esc(w)}</li>"
+                            for n, _f, v, p, w in bad)
+            first = f'<h2 id="disagreements">Look at these first ({len(bad)})</h2><ul>{items}</ul>'
+        else:
+            first = '<h2 id="disagreements">Disagreements</h2><p>none</p>'
+        summary = Summary.of(self.results, self.planners)
+        names, m = agreement(self.results, self.planners)
+        agree_rows = [[a, *[(f"{s}/{n}" if n else "-") for s, n in row]] for a, row in zip(names, m)]
+        ex = self.expansions()
+        return f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>secplan report: {esc(source)}</title>
+<style>body{{font-family:sans-serif;margin:2em;max-width:1100px}}table{{border-collapse:collapse;margin:.5em 0 1.5em}}
+td,th{{border:1px solid #ccc;padding:2px 6px;font-size:90%;text-align:right}}td:first-child,th:first-child{{text-align:left}}
+li{{margin:.2em 0}}</style></head><body>
+<h1>Cross-check report: {esc(source)}</h1>
+<p>{len(self.problems)} problems; {esc(self.limit_line())}.<br>{'<br>'.join(esc(s) for s in summary.lines())}</p>
+{first}
+<h2>Coverage and IPC scores</h2>
+<p>Coverage: problems decided (a plan the native simulator accepts, or an unrefuted proof of
+unsolvability). IPC quality: sum of best known cost / the solver's cost. IPC agile: 1 within
+1 s, else 1 - log(t)/log({self.limit:g}), 0 past the limit or undecided. Time-outs count as
+undecided.</p>
+{table(self.scores(), "scores")}
+<h2>Cactus plot</h2>
+<p>Problems decided within time t; time-outs are the crosses at the time limit, not times.</p>
+{self.cactus()}
+<h2>Coverage by family</h2>
+{table(self.by_family(), "families")}
+<h2>States expanded</h2>
+{table(ex, "expansions") if ex[1] else "<p>no solver reports expansions</p>"}
+<h2>Agreement (same answer / both decided)</h2>
+{table((["", *names], agree_rows), "agreement")}
 <h2>Problems</h2>
-{table_html}
+{table(summary.head_and_rows(), "problems")}
 </body></html>
 """
+

@@ -128,7 +128,7 @@ def test_native_only_replays_every_plan(suite, in_process, native_in_process, tm
 def test_a_streamed_run_on_a_cluster_prints_what_report_prints_of_its_file(native_suite,
                                                                           tmp_path, capsys):
     """crosscheck keeps a summary, not its results (results arrive in completion order from
-    two workers): its table and lines equal those ``report`` makes from the results file,
+    two workers): its table and lines are those ``report`` makes from the results file,
     rows in the order of the suite; --json lists every result in that order too."""
     out = tmp_path / "r.jsonl"
     args = ["crosscheck", "--suite", str(native_suite), "--planners", "none",
@@ -136,7 +136,7 @@ def test_a_streamed_run_on_a_cluster_prints_what_report_prints_of_its_file(nativ
     assert main([*args, "--results", str(out)]) == 0
     printed = capsys.readouterr().out
     assert main(["report", str(out)]) == 0
-    assert capsys.readouterr().out == printed
+    assert printed in capsys.readouterr().out  # report adds the field's tables around it
     names = [r["name"] for r in sorted(read_results(out).values(), key=lambda r: r["index"])]
     assert len(names) == N_NATIVE
     at = [printed.index(f" {n} ") for n in names]
@@ -155,7 +155,7 @@ def test_report_prints_the_summary_and_writes_html(in_process, tmp_path, capsys)
     for k in answers:
         assert k in out
     text = page.read_text()
-    assert text.count("data:image/png;base64,") == 2 and "</html>" in text
+    assert '<svg class="cactus-plot"' in text and "</html>" in text and "http" not in text
 
 
 def test_report_agreement_counts_what_both_planners_decided(in_process):
