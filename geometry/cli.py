@@ -33,6 +33,8 @@ examples:
   secplan perceive scene.npz --radius 0.12 # one labelled cloud (points, labels[, names])
   secplan perceive scenes/ -o perceived/ --jobs 2 --results perceive.jsonl  # perceived/NAME.yaml
   secplan perceive clouds/ -o scene.yaml --force   # replace a scene.yaml written before
+  secplan perceive demo --render overlay.png --truth demo/truth.yaml   # picture + P/R/F1
+  secplan perceive demo --truth demo/truth.yaml --json -o demo/scene.yaml
 """
 
 
@@ -138,6 +140,15 @@ def register(subparsers, common) -> None:
     p.add_argument("--method", choices=("hybrid", "displacement", "normals"), default="hybrid",
                    help="direction source for the pose vectors, as in 'geometry directions' "
                    "(default hybrid)")
+    add_output(p, "--render", metavar="PNG",
+               help="also draw the segments (palette colours, names beside them), the decided "
+               "on/beside relations and the supports, seen from above and from the front; with "
+               "--truth the false and missed relations are marked")
+    p.add_argument("--truth", metavar="SCENE.yaml", default=None,
+                   help="a known scene (a scene file, or the truth.yaml of 'geometry synth'): "
+                   "print precision/recall/F1 of the perceived relations per kind and overall, "
+                   "with every false positive and negative (the scene then goes only to -o)")
+    p.add_argument("--json", action="store_true", help="with --truth: print the score as JSON")
     from secplan.scaleout import add_options
 
     add_options(p)  # a folder of scene folders: one task per scene (docs/scale-out.md)
@@ -217,8 +228,17 @@ def _cmd_synth(args) -> int:
 def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float = 0.003,
                        method: str = "hybrid", progress=None):
     """Read a folder of object clouds (or a labelled .npz) and run :func:`perceive` on it."""
-    from .pointcloud_io import CLOUD_SUFFIXES, read_cloud, read_labelled
     from .relations import perceive
+
+    groups, supports, background = read_scene_clouds(source)
+    return perceive(groups, supports=supports, background=background, radius=radius, voxel=voxel,
+                    method=method, progress=progress)
+
+
+def read_scene_clouds(source: str | Path):
+    """The clouds of one ``perceive`` source: ``(name -> points, supports or None,
+    background points or None)`` from a folder of object clouds or a labelled .npz."""
+    from .pointcloud_io import CLOUD_SUFFIXES, read_cloud, read_labelled
 
     src = Path(source)
     supports = None
@@ -256,8 +276,7 @@ def perceive_directory(source: str | Path, *, radius: float = 0.10, voxel: float
         raise InputError("no such file or folder", where=str(src))
     if not groups:
         raise InputError("no labelled objects (only background points)", where=str(src))
-    return perceive(groups, supports=supports, background=background, radius=radius, voxel=voxel,
-                    method=method, progress=progress)
+    return groups, supports, background
 
 
 def _scene_folders(src: Path) -> list[Path]:
@@ -309,26 +328,59 @@ def _perceive_folders(args, folders: list[Path]) -> int:
 def _cmd_perceive(args) -> int:
     from secplan.atomic import check_writable, write_text
 
+    from .relations import perceive
+
     folders = _scene_folders(Path(args.source))
     if folders:
+        for opt in ("render", "truth"):
+            if getattr(args, opt):
+                raise InputError(f"--{opt}: one scene at a time; {args.source} is a folder of "
+                                 "scene folders")
         return _perceive_folders(args, folders)
+    if args.json and not args.truth:
+        raise InputError("--json: prints the score against --truth; give --truth SCENE.yaml")
     if args.output:
         from secplan.outputs import claim
 
         claim("-o", [args.output])  # never onto an input cloud, never over a file without --force
         check_writable(args.output)  # a bad -o FILE fails before the clouds are read
-    result = _with_progress(lambda cb: perceive_directory(
-        args.source, radius=args.radius, voxel=args.voxel, method=args.method, progress=cb))
+    if args.render:
+        check_writable(args.render)
+    known = None
+    if args.truth:
+        from .score import load_known
+
+        known = load_known(args.truth)  # a bad known scene fails before the clouds are read
+    groups, supports, background = read_scene_clouds(args.source)
+    result = _with_progress(lambda cb: perceive(
+        groups, supports=supports, background=background, radius=args.radius, voxel=args.voxel,
+        method=args.method, progress=cb))
     for w in result.warnings:
         print(f"secplan: warning: {w}", file=sys.stderr)
+    score = None
+    if known is not None:
+        from .score import score_relations
+
+        score = score_relations(result.scene, known)
+    if args.render:
+        from .overlay import render_overlay
+
+        clouds = dict(groups)
+        for s in result.scene["supports"]:  # a table found in the unlabelled points
+            if s not in clouds and background is not None:
+                clouds[s] = background
+        render_overlay(clouds, result, args.render, score=score, title=Path(args.source).name)
+        print(f"wrote {args.render}", file=sys.stderr)
     text = result.to_yaml()
     if args.output:
         write_text(args.output, text)
         s = result.scene
         print(f"wrote {args.output}: {len(s['objects'])} objects, {len(s['relations'])} relations, "
               f"{len(s['esec'])} pose entries", file=sys.stderr)
-    else:
+    elif score is None:
         sys.stdout.write(text)
+    if score is not None:
+        print(json.dumps(score.as_dict(), indent=1) if args.json else "\n".join(score.lines()))
     return 0
 
 
