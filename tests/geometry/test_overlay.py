@@ -159,3 +159,35 @@ def test_render_never_replaces_a_file_without_force(clouds, tmp_path, capsys):
     png.write_bytes(b"mine")
     assert main(["perceive", str(clouds[0]), "--render", str(png)]) == 2
     assert png.read_bytes() == b"mine" and "--force" in capsys.readouterr().err
+
+
+def test_a_false_relation_is_drawn_red(clouds, tmp_path):
+    """A known scene that says the blue block lies beside the red one, not on it: the
+    perceived "on" is a false positive, drawn red, and the "beside" is missed."""
+    from secplan.geometry.cli import read_scene_clouds
+    from secplan.geometry.overlay import render_overlay
+    from secplan.geometry.relations import perceive
+    from secplan.geometry.score import load_known, score_relations
+
+    d, _ = clouds
+    truth = tmp_path / "truth.yaml"
+    truth.write_text(yaml.safe_dump({
+        "seed": 0, "objects": ["table", "red_block", "green_block", "blue_block"],
+        "relations": ["red_block on table", "green_block on table", "blue_block beside red_block"]}))
+    groups, supports, _ = read_scene_clouds(d)
+    p = perceive(groups, supports=supports)
+    score = score_relations(p.scene, load_known(truth))
+    assert score.kinds["on"].false_positives == ("blue_block on red_block",)
+    layout = render_overlay(groups, p, tmp_path / "o.png", score=score)
+    import matplotlib.image
+
+    img = (matplotlib.image.imread(tmp_path / "o.png")[:, :, :3] * 255).astype(int)
+    drawn = {rel: (outcome, a, b) for rel, outcome, a, b in layout.relations}
+    outcome, a, b = drawn["blue_block on red_block"]
+    assert outcome == "fp"
+    along = [_share_near(img, (a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])),
+                         (214, 39, 40), radius=1, tol=50) for t in np.linspace(0.1, 0.9, 30)]
+    # the arrow starts over the blue block, where nothing else is red: red there is the
+    # false positive's colour
+    assert sum(s > 0 for s in along[:10]) >= 5
+    assert drawn["blue_block beside red_block"][0] == "fn"
