@@ -65,6 +65,28 @@ def _fmt(v: float) -> str:
     return f"{v:.1f}"
 
 
+def step_points(ax: Axes, ts: Sequence[float]) -> list[str]:
+    """The vertices of a cactus line through sorted times ``ts``: up one problem at each time.
+
+    Steps that fall on the same pixel column (a tenth of a pixel) are one vertical segment:
+    a 10,000-problem line then has a vertex pair per column, not per problem, and looks the
+    same. The line still ends at ``len(ts)`` problems."""
+    if not ts:
+        return []
+    pts = [f"{_fmt(ax.x(ts[0]))},{_fmt(ax.y(0))}"]
+    j, n = 0, len(ts)
+    while j < n:
+        x = _fmt(ax.x(ts[j]))
+        k = j
+        while k + 1 < n and _fmt(ax.x(ts[k + 1])) == x:
+            k += 1
+        if j:
+            pts.append(f"{x},{_fmt(ax.y(j))}")
+        pts.append(f"{x},{_fmt(ax.y(k + 1))}")
+        j = k + 1
+    return pts
+
+
 def cactus_svg(times: Mapping[str, Sequence[float]], timeouts: Mapping[str, int], limit: float,
                n: int, *, title: str = "problems decided within time t") -> str:
     """The cactus plot of ``times`` (per solver, its sorted decision times), ``timeouts``
@@ -104,12 +126,7 @@ def cactus_svg(times: Mapping[str, Sequence[float]], timeouts: Mapping[str, int]
                f"time limit {limit:g} s</text>")
     for i, (solver, ts) in enumerate(times.items()):
         colour = hex_colour(pal[solver])
-        pts = [f"{_fmt(ax.x(ts[0] if ts else limit))},{_fmt(ax.y(0))}"] if ts else []
-        for j, t in enumerate(ts):
-            x = ax.x(t)
-            if j:
-                pts.append(f"{_fmt(x)},{_fmt(ax.y(j))}")
-            pts.append(f"{_fmt(x)},{_fmt(ax.y(j + 1))}")
+        pts = step_points(ax, ts)
         if pts:
             out.append(f'<polyline class="cactus" data-solver="{esc(solver)}" '
                        f'data-decided="{len(ts)}" fill="none" stroke="{colour}" stroke-width="1.8" '

@@ -13,6 +13,7 @@ The scores are defined in :mod:`secplan.pddl.scores` and docs/pddl.md, "Reports"
 from __future__ import annotations
 
 import csv
+import functools
 import html
 import io
 import os
@@ -246,6 +247,18 @@ CSV_FILES = ("scores.csv", "coverage_by_family.csv", "expansions.csv", "disagree
 Table = tuple[list[str], list[list]]
 
 
+def _once(method):
+    """Compute a :class:`Report` table once (the terminal and the page both show it)."""
+    name = method.__name__
+
+    @functools.wraps(method)
+    def wrapper(self):
+        if name not in self._memo:
+            self._memo[name] = method(self)
+        return self._memo[name]
+    return wrapper
+
+
 def _num(v: float | None, digits: int = 2) -> str:
     if v is None:
         return "-"
@@ -277,9 +290,16 @@ class Report:
             self.problems.append(problem_of(r, self.planners, meta))
         self.solvers = solvers_of(self.problems)
         self._best = best_costs(self.problems)
+        self._memo: dict[str, object] = {}
+
+    @_once
+    def summary(self) -> Summary:
+        """What ``crosscheck`` prints at the end of a run, of these results."""
+        return Summary.of(self.results, self.planners)
 
     # tables ---------------------------------------------------------------------------
 
+    @_once
     def scores(self) -> Table:
         """Per solver: coverage, time-outs, IPC quality and agile scores."""
         from secplan.pddl.scores import agile_score, coverage, quality
@@ -294,6 +314,7 @@ class Report:
                          round(agile_score(self.problems, s, self.limit), 2)])
         return head, rows
 
+    @_once
     def by_family(self) -> Table:
         """Coverage (decided problems) and time-outs per family and solver."""
         from secplan.pddl.scores import by_family, coverage
@@ -310,6 +331,7 @@ class Report:
             rows.append(row)
         return head, rows
 
+    @_once
     def expansions(self) -> Table:
         """States expanded, for the solvers that report them."""
         from secplan.pddl.scores import expansions
@@ -320,6 +342,7 @@ class Report:
         return head, [[s, e.reported, e.median, e.common_problems, e.common_median,
                        e.common_total] for s, e in ex.items()]
 
+    @_once
     def disagreements(self) -> Table:
         """The problems the solvers disagree on (and those whose task failed), first."""
         head = ["problem", "family", "verdict", "file", "what differs"]
@@ -328,6 +351,7 @@ class Report:
         rows.sort(key=lambda r: (r[2] != "disagree", r[0]))
         return head, rows
 
+    @_once
     def per_problem(self) -> Table:
         """One row per problem and solver; a time-out has no time (``wall seconds`` keeps
         what the record says the run took)."""
@@ -346,6 +370,7 @@ class Report:
         return dict(zip(CSV_FILES, (self.scores(), self.by_family(), self.expansions(),
                                     self.disagreements(), self.per_problem())))
 
+    @_once
     def cactus(self) -> str:
         """The cactus plot (inline SVG)."""
         from secplan.pddl.cactus import cactus_svg
@@ -371,7 +396,7 @@ class Report:
             print(f"{len(rows)} problem(s) to look at first:")
             for name, _fam, verdict, path, what in rows:
                 print(f"  {name} [{verdict}]{' ' + path if path else ''}: {what}")
-        Summary.of(self.results, self.planners).print()
+        self.summary().print()
 
         def show(title: str, table: Table) -> None:
             t = RichTable(title=title)
@@ -429,7 +454,7 @@ class Report:
             first = f'<h2 id="disagreements">Look at these first ({len(bad)})</h2><ul>{items}</ul>'
         else:
             first = '<h2 id="disagreements">Disagreements</h2><p>none</p>'
-        summary = Summary.of(self.results, self.planners)
+        summary = self.summary()
         names, m = agreement(self.results, self.planners)
         agree_rows = [[a, *[(f"{s}/{n}" if n else "-") for s, n in row]] for a, row in zip(names, m)]
         ex = self.expansions()
