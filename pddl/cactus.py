@@ -15,10 +15,10 @@ import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
-from secplan.palette import Palette, hex_colour
+from secplan.palette import Palette, hex_colour, line_colour
 
 WIDTH, HEIGHT = 720, 420
-LEFT, RIGHT, TOP, BOTTOM = 64, 170, 24, 48
+LEFT, RIGHT, TOP, BOTTOM = 64, 100, 24, 48
 
 
 @dataclass(frozen=True)
@@ -87,6 +87,17 @@ def step_points(ax: Axes, ts: Sequence[float]) -> list[str]:
     return pts
 
 
+def _spread(ys: dict[str, float], gap: float) -> dict[str, float]:
+    """Move label heights apart so that no two are closer than ``gap`` (pixels), keeping
+    their order: two solvers with about the same coverage get readable time-out labels."""
+    out: dict[str, float] = {}
+    last = None
+    for name, y in sorted(ys.items(), key=lambda kv: kv[1]):
+        y = y if last is None else max(y, last + gap)
+        out[name] = last = y
+    return out
+
+
 def cactus_svg(times: Mapping[str, Sequence[float]], timeouts: Mapping[str, int], limit: float,
                n: int, *, title: str = "problems decided within time t") -> str:
     """The cactus plot of ``times`` (per solver, its sorted decision times), ``timeouts``
@@ -124,8 +135,11 @@ def cactus_svg(times: Mapping[str, Sequence[float]], timeouts: Mapping[str, int]
                f'x2="{_fmt(xl)}" y2="{y1}" stroke="#555" stroke-dasharray="4 3"/>')
     out.append(f'<text x="{_fmt(xl)}" y="{y1 - 6}" text-anchor="middle" fill="#555">'
                f"time limit {limit:g} s</text>")
+    label_y = _spread({s: ax.y(len(ts)) - 6 for s, ts in times.items() if timeouts.get(s)}, 13)
+    out.append(f'<rect x="{x0 + 6}" y="{y1 + 4}" width="190" height="{18 * len(times) + 6}" '
+               'fill="white" fill-opacity="0.85" stroke="#ddd"/>')
     for i, (solver, ts) in enumerate(times.items()):
-        colour = hex_colour(pal[solver])
+        colour = hex_colour(line_colour(pal[solver]))
         pts = step_points(ax, ts)
         if pts:
             out.append(f'<polyline class="cactus" data-solver="{esc(solver)}" '
@@ -139,10 +153,10 @@ def cactus_svg(times: Mapping[str, Sequence[float]], timeouts: Mapping[str, int]
                        f'<path d="M{_fmt(xl - 5)},{_fmt(y - 5)} L{_fmt(xl + 5)},{_fmt(y + 5)} '
                        f'M{_fmt(xl - 5)},{_fmt(y + 5)} L{_fmt(xl + 5)},{_fmt(y - 5)}" '
                        f'stroke="{colour}" stroke-width="2.2"/>'
-                       f'<text x="{_fmt(xl + 8)}" y="{_fmt(y - 6)}" fill="{colour}">'
+                       f'<text x="{_fmt(xl + 8)}" y="{_fmt(label_y[solver])}" fill="{colour}">'
                        f"{k_out} time-out{'s' if k_out != 1 else ''}</text></g>")
-        ly = TOP + 10 + 18 * i
-        lx = WIDTH - RIGHT + 40
+        ly = y1 + 16 + 18 * i  # top left: the lines rise to the right, that corner is free
+        lx = x0 + 12
         out.append(f'<g class="legend" data-solver="{esc(solver)}">'
                    f'<line x1="{lx}" y1="{ly}" x2="{lx + 20}" y2="{ly}" stroke="{colour}" '
                    f'stroke-width="2.5"/><text x="{lx + 25}" y="{ly + 4}">{esc(solver)} '

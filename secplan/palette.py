@@ -18,7 +18,8 @@ Supports (tables, counters) are drawn in a neutral grey unless their name has a 
 they read as the background they are. Pieces made by cutting (``cucumber_piece2``,
 :func:`secplan.sec.state.piece_name`) take their parent's colour, slightly lighter.
 
-Colours are 8-bit RGB tuples; :func:`hex_colour` and :func:`ink` help drawing code.
+Colours are 8-bit RGB tuples; :func:`hex_colour`, :func:`ink` and :func:`line_colour` (a
+light colour as a line on white) help drawing code.
 """
 
 from __future__ import annotations
@@ -91,6 +92,21 @@ def _distance(a: RGB, b: RGB) -> float:
 def lighter(c: RGB, amount: float = 0.35) -> RGB:
     """``c`` moved ``amount`` of the way to white."""
     return tuple(int(round(v + (255 - v) * amount)) for v in c)  # type: ignore[return-value]
+
+
+def darker(c: RGB, amount: float = 0.35) -> RGB:
+    """``c`` moved ``amount`` of the way to black (a light colour drawn as a thin line on
+    white - sand, cyan - needs it to be seen)."""
+    return tuple(int(round(v * (1 - amount))) for v in c)  # type: ignore[return-value]
+
+
+def line_colour(c: RGB) -> RGB:
+    """``c`` as a line or text on a white background: light colours darkened, others as they are.
+
+    >>> line_colour((221, 204, 119)), line_colour((51, 34, 136))
+    ((144, 133, 77), (51, 34, 136))
+    """
+    return darker(c) if ink(c) == (0, 0, 0) else c
 
 
 def hex_colour(c: RGB) -> str:
