@@ -71,6 +71,7 @@ examples:
   secplan crosscheck --suite suite/ --results run.jsonl && secplan report run.jsonl
   secplan report run.jsonl --html run.html --csv run-tables/   # page + one CSV per table
   secplan report run.jsonl --time-limit 60 --problems suite/     # limit and problem files
+  secplan report run.jsonl --cactus cactus.svg                   # the cactus plot alone
 """
 SUITE_EXAMPLES = """\
 examples:
@@ -159,6 +160,8 @@ def register(subparsers, common) -> None:
                    help="a results file written by 'crosscheck --results' (or --resume)")
     add_output(r, "--html", metavar="FILE", help="also write one self-contained HTML page "
                    "(opens offline): the tables and the cactus plot")
+    add_output(r, "--cactus", metavar="SVG", help="also write the cactus plot alone as an SVG "
+               "file (for a README or a paper)")
     add_output(r, "--csv", kind="dir", metavar="DIR", files=_csv_files,
                help="also write every table as a CSV file in DIR (" + ", ".join(_CSV_FILES) + ")")
     r.add_argument("--time-limit", type=_positive_seconds, default=None, metavar="S",
@@ -459,6 +462,8 @@ def _report(args) -> int:
 
     if args.html:
         check_writable(args.html)
+    if args.cactus:
+        check_writable(args.cactus)
     if args.csv:
         prepare_dir(args.csv)
     if args.problems is not None and not Path(args.problems).is_dir():
@@ -471,6 +476,9 @@ def _report(args) -> int:
     if args.html:
         write_text(args.html, report.html(args.results, args.html))
         print(f"wrote {args.html}", file=sys.stderr)
+    if args.cactus:
+        write_text(args.cactus, report.cactus_file())
+        print(f"wrote {args.cactus}", file=sys.stderr)
     if args.csv:
         report.write_csv(args.csv)
         print(f"wrote {len(_CSV_FILES)} CSV files to {args.csv}", file=sys.stderr)

@@ -380,6 +380,12 @@ class Report:
         outs = {s: coverage(self.problems, s).timeouts for s in self.solvers}
         return cactus_svg(times, outs, self.limit, len(self.problems))
 
+    def cactus_file(self) -> str:
+        """The cactus plot as a stand-alone SVG file (an image viewer needs the namespace;
+        inline in the page it is not needed, so the page names no URL at all)."""
+        svg = self.cactus().replace("<svg ", '<svg xmlns="http://www.w3.org/2000/svg" ', 1)
+        return '<?xml version="1.0" encoding="UTF-8"?>\n' + svg + "\n"
+
     # output ---------------------------------------------------------------------------
 
     def limit_line(self) -> str:

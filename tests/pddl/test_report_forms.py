@@ -206,3 +206,12 @@ def test_crosscheck_records_the_problem_file_and_the_limit(tmp_path, capsys):
     assert rep.limit == 7.0
     assert all(Path(p.path).is_file() for p in rep.problems)
     capsys.readouterr()
+
+
+def test_cactus_writes_the_plot_alone(records, tmp_path):
+    out = tmp_path / "cactus.svg"
+    assert main(["report", str(write(tmp_path, records)), "--cactus", str(out)]) == 0
+    svg = ET.parse(out).getroot()
+    assert svg.tag == "{http://www.w3.org/2000/svg}svg"
+    lines = svg.findall(".//{http://www.w3.org/2000/svg}polyline")
+    assert {ln.get("data-solver"): ln.get("data-decided") for ln in lines} == {"native": "4", "fd": "3"}
