@@ -413,7 +413,11 @@ class Report:
             console.print(t)
 
         show(f"coverage and IPC scores ({self.limit_line()})", self.scores())
-        show("coverage by family", self.by_family())
+        head, rows = self.by_family()  # terminal: one column per solver, "coverage (time-outs)"
+        show("coverage by family (time-outs)",
+             (head[:2] + self.solvers,
+              [row[:2] + [f"{row[2 + 2 * k]} ({row[3 + 2 * k]})" for k in range(len(self.solvers))]
+               for row in rows]))
         ex = self.expansions()
         if ex[1]:
             show("states expanded", ex)

@@ -247,4 +247,4 @@ def time_limit(records: Sequence[dict], given: float | None) -> tuple[float, str
     found = [float(r["timeout"]) for r in records if isinstance(r.get("timeout"), (int, float))]
     if found:
         return max(found), "the results"
-    return DEFAULT_LIMIT, "crosscheck's default; the results name none (pass --time-limit)"
+    return DEFAULT_LIMIT, "crosscheck's default: the results name none, pass --time-limit"
