@@ -78,11 +78,19 @@ VERDICTS = ("agree", "disagree", "undecided", "error")
 
 @dataclass
 class _Bucket:
-    """The problems of one object count: their verdicts and solve times."""
+    """The problems of one object count: their verdicts, the times of the answers (solved
+    or unsolvable: a time-out's seconds are the limit, not a time) and the time-outs."""
 
     verdicts: Counter = field(default_factory=Counter)
     native: list[float] = field(default_factory=list)
     planners: dict[str, list[float]] = field(default_factory=dict)
+    timeouts: Counter = field(default_factory=Counter)  # solver -> time-outs
+
+
+#: statuses whose seconds are a time to an answer (the medians read only these)
+_ANSWERED = ("solved", "unsolvable")
+#: statuses that ran out of time (or of the native search limits)
+_TIMED_OUT = ("timeout", "limit")
 
 
 class Summary:
@@ -122,12 +130,19 @@ class Summary:
                 self._rows = None  # a table by object count from now on
         b = self._buckets.setdefault(r.objects, _Bucket())
         b.verdicts[r.verdict] += 1
-        b.native.append(r.native["seconds"])
+        if r.native.get("status") in _ANSWERED:
+            b.native.append(r.native["seconds"])
+        elif r.native.get("status") in _TIMED_OUT:
+            b.timeouts["native"] += 1
         for p in self.planners:
             info = r.planners.get(p)
             if info is None:
                 continue
-            b.planners.setdefault(p, []).append(info["seconds"])
+            times = b.planners.setdefault(p, [])
+            if info.get("status") in _ANSWERED:
+                times.append(info["seconds"])
+            elif info.get("status") in _TIMED_OUT:
+                b.timeouts[p] += 1
             if r.native.get("cost") is not None and info.get("cost") is not None:
                 c = self._costs[p]
                 c[0] += r.native["cost"] == info["cost"]
@@ -164,13 +179,15 @@ class Summary:
         if self._rows is not None:
             head = ["problem", "objs", "native", *planners, "native on PDDL", "verdict"]
             return head, [row_cells(r, planners) for _, r in sorted(self._rows, key=lambda t: t[0])]
+        # medians over the answered problems only; time-outs counted apart, never as times
         head = ["objs", "problems", "native s (median)", *[f"{p} s (median)" for p in planners],
-                *VERDICTS]
+                *VERDICTS, "time-outs (native" + "".join(f", {p}" for p in planners) + ")"]
         rows = []
         for n, b in sorted(self._buckets.items()):
             rows.append([str(n), str(sum(b.verdicts.values())), f"{_median(b.native):.3f}",
                          *[f"{_median(b.planners.get(p, [])):.2f}" for p in planners],
-                         *(str(b.verdicts[v]) for v in VERDICTS)])
+                         *(str(b.verdicts[v]) for v in VERDICTS),
+                         " / ".join(str(b.timeouts[s]) for s in ["native", *planners])])
         return head, rows
 
     def table(self):

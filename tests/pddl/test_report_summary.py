@@ -67,7 +67,9 @@ def test_the_table_by_object_count_is_computed_from_every_problem(specs):
         fd = [r.planners["fast-downward-opt"]["seconds"] for r in group if r.planners]
         assert row[3] == (f"{statistics.median(fd):.2f}" if fd else "nan")
         assert row[4] == "nan"  # symk-opt ran on none of them
-        assert [int(x) for x in row[5:]] == [sum(r.verdict == v for r in group) for v in VERDICTS]
+        assert [int(x) for x in row[5:5 + len(VERDICTS)]] == [sum(r.verdict == v for r in group)
+                                                              for v in VERDICTS]
+        assert row[-1] == "0 / 0 / 0"  # no time-outs among these
     c = s.counts()
     assert sum(c.values()) == len(results)
     pairs = [r for r in results if r.planners and r.native["cost"] is not None
@@ -106,3 +108,19 @@ def test_up_to_max_rows_the_table_has_one_row_per_problem_in_their_order():
     head, rows = s.head_and_rows()
     assert s.by_problem() and head[0] == "problem"
     assert [r[0] for r in rows] == ["p0", "p1", "p2"]
+
+
+def test_time_outs_are_counted_apart_not_taken_for_times():
+    """By object count, a median reads only answered problems: a planner's time-out (its
+    seconds are the limit) is counted in the time-outs column instead."""
+    done = _result(0, 5, "agree", 0.2, (1.0, None))
+    slow = _result(1, 5, "undecided", 0.4, (60.0, None))
+    slow.planners["fast-downward-opt"]["status"] = "timeout"
+    stuck = _result(2, 5, "undecided", 99.0, (2.0, None))
+    stuck.native["status"] = "limit"
+    head, rows = Summary.of([done, slow, stuck], PLANNERS, max_rows=0).head_and_rows()
+    assert head[-1] == "time-outs (native, fast-downward-opt, symk-opt)"
+    (row,) = rows
+    assert row[2] == f"{statistics.median([0.2, 0.4]):.3f}"  # not 99 s: the native limit
+    assert row[3] == f"{statistics.median([1.0, 2.0]):.2f}"  # not 60 s: the time-out
+    assert row[-1] == "1 / 1 / 0"
