@@ -449,7 +449,7 @@ class Report:
             buf = io.StringIO()
             w = csv.writer(buf, lineterminator="\n")
             w.writerow(head)
-            w.writerows([["" if v is None else v for v in row] for row in rows])
+            w.writerows(rows)  # the csv module writes None as an empty field
             path = os.path.join(folder, name)
             write_text(path, buf.getvalue())
             out.append(path)
