@@ -6,7 +6,7 @@ VENV   ?= .venv
 BIN     = $(VENV)/bin
 STAMP   = $(VENV)/.installed
 
-.PHONY: setup system-deps demo test bench bench-smoke lint clean
+.PHONY: setup system-deps demo test bench bench-smoke lint clean gallery
 
 setup: $(STAMP)
 
@@ -34,8 +34,14 @@ $(STAMP): pyproject.toml
 demo: setup
 	$(BIN)/secplan demo
 
+# the pictures of docs/gallery/ (README), made by the commands they illustrate
+gallery: setup
+	$(BIN)/python docs/gallery.py
+
 test: setup
 	$(BIN)/ruff check .
+	$(BIN)/python tools/lint_imports.py
+	$(BIN)/vulture
 	$(BIN)/python -m pytest -n 2
 	$(MAKE) bench-smoke
 
@@ -54,6 +60,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/geometry.py --quick > /dev/null
 	$(BIN)/python benchmarks/crosscheck.py --quick > /dev/null
 	$(BIN)/python benchmarks/robot.py --quick > /dev/null
+	$(BIN)/python benchmarks/recording.py --quick > /dev/null
 	$(BIN)/python benchmarks/recognition.py --quick > /dev/null
 	$(BIN)/python benchmarks/evo_odometry.py --quick > /dev/null
 	$(BIN)/python benchmarks/evo_tuning.py --quick --jobs 1 > /dev/null
@@ -68,6 +75,8 @@ bench: setup
 
 lint: setup
 	$(BIN)/ruff check .
+	$(BIN)/python tools/lint_imports.py
+	$(BIN)/vulture
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis

@@ -169,10 +169,6 @@ class Summary:
                              f"solved problems{rest}")
         return lines
 
-    def by_problem(self) -> bool:
-        """Whether the table has a row per problem (at most ``max_rows`` of them)."""
-        return self._rows is not None
-
     def head_and_rows(self) -> tuple[list[str], list[list[str]]]:
         """The table's column names and cells, for the terminal and the HTML page alike."""
         planners = self.planners
@@ -211,11 +207,6 @@ class Summary:
         Console(width=None if sys.stdout.isatty() else 160).print(self.table())
         for line in self.lines():
             print(line)
-
-
-def print_summary(results: Sequence[CaseResult], planners: Sequence[str]) -> None:
-    """What ``crosscheck`` and ``report`` print: the table and the summary lines."""
-    Summary.of(results, planners).print()
 
 
 def _median(xs) -> float:

@@ -249,11 +249,11 @@ def epf_task(src: str, dst: str, window: list[int], options: dict) -> dict:
 def _filter_folder(jobs, window, args, epf_io) -> int:
     import sys
 
-    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
+    from secplan.scaleout import Counts, WorkItem, batch_results, run_cli_batch
 
     results = batch_results(args)
     options = {k: getattr(args, k) for k in _TASK_OPTIONS}
-    tasks = [Task(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
+    tasks = [WorkItem(src.name, epf_task, (str(src), str(dst), window, options)) for src, dst in jobs]
     counts = Counts()
     records = list(run_cli_batch(tasks, args, results, label="epf", counts=counts))
     done = counts.done + counts.skipped
@@ -266,14 +266,8 @@ def _filter_folder(jobs, window, args, epf_io) -> int:
     return 2 if counts.failed else 0
 
 
-def _filter_file(src: Path, dst: Path, window, args, epf_io) -> tuple[tuple[int, ...], float]:
-    """Read, filter and write one file; returns the data shape and the filter's seconds."""
-    shape, seconds, _ = _filter_file_report(src, dst, window, args, epf_io)
-    return shape, seconds
-
-
 def _filter_file_report(src: Path, dst: Path, window, args, epf_io):
-    """:func:`_filter_file` and what the run did: the ``tau`` used, the noise estimate, the
+    """Read, filter and write one file: the data shape, the filter's seconds, and what the run did: the ``tau`` used, the noise estimate, the
     share of samples changed and the no-op warning (None when the run did its work)."""
     from secplan.perception.epf import denoise
     from secplan.perception.epf import noise as epf_noise

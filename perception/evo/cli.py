@@ -199,7 +199,7 @@ def _run_many(args, opts: dict) -> int:
 
     from secplan.atomic import prepare_dir
     from secplan.errors import InputError
-    from secplan.scaleout import Counts, Task, batch_results, run_cli_batch
+    from secplan.scaleout import Counts, WorkItem, batch_results, run_cli_batch
 
     from .odometry import EvoConfig
 
@@ -213,7 +213,7 @@ def _run_many(args, opts: dict) -> int:
     prepare_dir(args.output)
     if args.cloud:
         prepare_dir(args.cloud)
-    tasks = [Task(n, evo_task, (d, str(Path(args.output) / f"{n}.txt"),
+    tasks = [WorkItem(n, evo_task, (d, str(Path(args.output) / f"{n}.txt"),
                                 str(Path(args.cloud) / f"{n}.ply") if args.cloud else None,
                                 not args.no_imu, args.epf, opts, args.map_heading))
              for d, n in zip(args.dataset, names)]
@@ -234,9 +234,9 @@ def _run_many(args, opts: dict) -> int:
 
 def _epf_preprocess():
     """The EPF of Sec. 2.2.2 as a frame filter, if that plugin is installed: the perception
-    plugin ``epf`` of the entry-point group ``secplan.perception`` (a ``denoise(image,
-    window, tau)`` function), looked up by name so that EVO does not import it directly."""
-    from secplan.plugins import PERCEPTION, load, names
+    plugin ``epf`` of the entry-point group ``secplan.perception``, whose call ``denoise(image,
+    window, tau)`` filters a frame; looked up by name so that EVO does not import it directly."""
+    from secplan.plugins import PERCEPTION, names, perception_plugin
 
     from secplan.errors import InputError
 
@@ -244,7 +244,7 @@ def _epf_preprocess():
         raise InputError("--epf: the EPF perception plugin (entry point 'epf' in group "
                          "secplan.perception) is not installed")
     try:
-        denoise = load(PERCEPTION, "epf")
+        denoise = perception_plugin("epf", flag="--epf").denoise
     except ImportError as exc:
         raise InputError(f"--epf: the EPF perception plugin cannot be loaded: {exc}") from None
     import numpy as np
