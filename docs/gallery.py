@@ -6,7 +6,12 @@ commands produce on a fresh clone:
 
 * ``drop_run.gif``, ``drop_run_sheet.png``, ``drop_run_failed.png``, ``drop_run_replan.png`` -
   ``secplan run examples/board_onto_plate.yaml --inject drop:red_apple --record DIR``;
-* ``board_onto_plate.svg`` - ``secplan plan examples/board_onto_plate.yaml --render FILE``.
+* ``board_onto_plate.svg`` - ``secplan plan examples/board_onto_plate.yaml --render FILE``;
+* ``perception_overlay.png`` - ``secplan geometry synth DIR --seed 3 --groups plate,beside,tower``
+  then ``secplan perceive DIR --render FILE --truth DIR/truth.yaml``;
+* ``cactus.svg`` - ``secplan suite generate --n 8 --seed 1 --max-objects 6 -o SUITE``,
+  ``secplan crosscheck --suite SUITE --planners fast-downward-opt --results R.jsonl``, then
+  ``secplan report R.jsonl --cactus FILE``.
 
     .venv/bin/python docs/gallery.py              # into docs/gallery/
     .venv/bin/python docs/gallery.py --out /tmp/g # elsewhere (the tests do this)
@@ -50,6 +55,18 @@ def main() -> int:
         story = Path(tmp) / "board_onto_plate.svg"
         secplan("plan", "examples/board_onto_plate.yaml", "--render", str(story), "-q")
         shutil.copyfile(story, out / "board_onto_plate.svg")
+        clouds = Path(tmp) / "clouds"
+        secplan("geometry", "synth", str(clouds), "--seed", "3", "--groups", "plate,beside,tower")
+        overlay = Path(tmp) / "perception_overlay.png"
+        secplan("perceive", str(clouds), "--render", str(overlay), "--truth", str(clouds / "truth.yaml"))
+        shutil.copyfile(overlay, out / "perception_overlay.png")
+        suite, results = Path(tmp) / "suite", Path(tmp) / "run.jsonl"
+        secplan("suite", "generate", "--n", "8", "--seed", "1", "--max-objects", "6", "-o", str(suite))
+        secplan("crosscheck", "--suite", str(suite), "--planners", "fast-downward-opt", "--scheduler", "none",
+                "--results", str(results), "--repro", str(Path(tmp) / "repro"))
+        cactus = Path(tmp) / "cactus.svg"
+        secplan("report", str(results), "--cactus", str(cactus))
+        shutil.copyfile(cactus, out / "cactus.svg")
     print(f"wrote {len(list(out.iterdir()))} files to {out}")
     return 0
 
