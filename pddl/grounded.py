@@ -1,0 +1,943 @@
+"""The grounded, axiom-free PDDL encoding of one problem (``--encoding grounded``).
+
+The derived encoding (:mod:`secplan.pddl.compile`) recomputes every level in every state with
+axioms, which LM-cut, iPDB, merge-and-shrink and UP's engines refuse. Here the relations the
+engine reads off the levels are *state*: ``rests-on ?x ?y`` (``Analysis.rests_on``), ``beside ?x
+?y`` (same level, neither a support) and ``ground-of ?x ?g`` (``Analysis.ground``) are plain
+fluents next to ``touching``, ``absent`` and ``inside``, and every action instance writes them
+for the objects it moves. That is exact where :func:`secplan.pddl.up_model.locality` holds
+(nothing rests on main, no intermediate action hides anything: only main and the objects that
+appear change level) and where main's new relations follow from the roles: either main keeps
+what it rests on (its level is unchanged; an object it comes to touch shares its support, so
+it is beside), or main ends touching one object ``X`` (it rests on ``X`` and gets ``X``'s
+ground). An action outside these shapes is refused with a one-line reason (use
+``--encoding derived``).
+
+Per problem, each action is grounded over the problem's objects (arguments pairwise distinct,
+supports only for ``arg_or_support`` roles, the ground support of a non-support as a choice
+with its ``ground-of`` fact as precondition); static facts (supports, kinds, which container
+can hold what) are evaluated away. Every condition is built as a ground formula in DNF
+(:mod:`secplan.pddl.dnf`):
+
+* a check on an argument is a precondition: a conjunction of literals, or a short disjunction
+  (a common support, "structure 2 or 3") that the translator splits;
+* a check on every member of a state-dependent role (``rests_on``, ``touching``, ``contents``)
+  cannot be a conjunction of literals, so it is *deferred*: a conditional effect adds
+  ``(refused)`` where a member fails, and every action and the goal need ``(not (refused))``.
+  The step is then a dead end, as the engine's refusal; plan lengths stay the native ones.
+
+Which Fast Downward searches accept the result: all of them where no instance has a deferred
+check (STRIPS with negative and split disjunctive preconditions); with conditional effects
+(push_apart, push_together and pour in the shipped ontology) A* with LM-cut, blind search and
+SymK, not iPDB or merge-and-shrink (docs/pddl.md, "The grounded encoding").
+
+Goals: single targets (a ``goal-<id>`` instance with the goal's objects, adding ``done``) and
+relations (their literals over the fluents); stage sequences are refused (derived encoding).
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+
+from secplan.pddl import dnf as D
+from secplan.pddl.compile import action_cost, bind_order, problem_names
+from secplan.pddl.names import NameMap, sanitise
+from secplan.pddl.up_model import action_locality
+from secplan.sec.goal import AnyGoal, Goal, RelationGoal, resolve_goal
+from secplan.sec.ontology import Action, Ontology
+from secplan.sec.scene import Scene
+from secplan.sec.state import Analysis, State, World, bits
+
+from secplan.errors import InputError
+
+REFUSED = ("refused",)
+DONE = ("done",)
+WIDTH = 120
+
+
+class NotGroundable(InputError):
+    """The grounded encoding cannot express this problem exactly (the message says why)."""
+
+
+@dataclass
+class GroundAction:
+    """One ground action instance.
+
+    ``step`` is the same step in the derived encoding's words (``("put_on_top", "a", "b")``,
+    ``("goal-cut", "cucumber", "knife", "cucumber_piece1")``), so plans map onto
+    :func:`secplan.pddl.validate.simulate_plan`; ``pre`` is a conjunction of DNF parts;
+    ``effects`` are ``(condition term, (atom, add?))``.
+    """
+
+    name: str
+    action: Action
+    is_goal: bool
+    step: tuple[str, ...]
+    binding: dict[str, tuple[str, ...]]
+    pre: list = field(default_factory=list)
+    effects: list = field(default_factory=list)
+
+    @property
+    def cost(self) -> int:
+        return action_cost(self.action)
+
+
+@dataclass
+class GroundedProblem:
+    """Domain and problem of the grounded encoding, and the maps back to the native plan."""
+
+    name: str
+    objects: list[str]
+    init: set
+    goal: list  # conjunction of DNF parts
+    actions: list[GroundAction]
+    names: NameMap
+    goal_text: str
+    tracks_ground: bool
+
+    def action(self, name: str) -> GroundAction:
+        return self._by_name()[name.lower()]
+
+    def _by_name(self) -> dict[str, GroundAction]:
+        cache = getattr(self, "_cache", None)
+        if cache is None:
+            cache = {a.name: a for a in self.actions}
+            self._cache = cache
+        return cache
+
+    def steps(self, plan: Sequence[Sequence[str]]) -> list[tuple[str, ...]]:
+        """A planner's plan (``(ground-name,)`` steps) in the derived encoding's step form."""
+        out = []
+        for st in plan:
+            a = self._by_name().get(st[0].lower())
+            if a is None:
+                raise InputError(f"plan: unknown action {st[0]!r} of the grounded problem")
+            out.append(a.step)
+        return out
+
+    # -- a small simulator of the ground actions (VAL-style, for checks both ways) -----------------
+    def applicable(self, facts: set, a: GroundAction) -> bool:
+        return all(_holds(part, facts) for part in a.pre)
+
+    def apply(self, facts: set, a: GroundAction) -> set:
+        adds, dels = [], []
+        for cond, (atom, add) in a.effects:
+            if all((at in facts) == p for at, p in cond):
+                (adds if add else dels).append(atom)
+        return (facts - set(dels)) | set(adds)
+
+    def is_goal(self, facts: set) -> bool:
+        return all(_holds(part, facts) for part in self.goal)
+
+    def validate(self, steps: Sequence[Sequence[str]]) -> tuple[bool, str]:
+        """Is ``steps`` (derived-encoding step form) a plan of this problem? Where several
+        instances share a step (ground choices), the applicable one is taken."""
+        by_step: dict[tuple, list[GroundAction]] = {}
+        for a in self.actions:
+            by_step.setdefault(tuple(a.step), []).append(a)
+        facts = set(self.init)
+        for k, st in enumerate(steps, 1):
+            cands = [a for a in by_step.get(tuple(x.lower() for x in st), ())
+                     if self.applicable(facts, a)]
+            if not cands:
+                return False, f"step {k} {' '.join(st)}: no applicable instance"
+            facts = self.apply(facts, cands[0])
+        if not self.is_goal(facts):
+            return False, "the plan ends where the goal does not hold"
+        return True, f"valid plan of {len(steps)} action(s)"
+
+    # -- text ---------------------------------------------------------------------------------------
+    def domain_pddl(self) -> str:
+        cond = any(c for a in self.actions for c, _ in a.effects)
+        reqs = ":strips :negative-preconditions :disjunctive-preconditions" + \
+            (" :conditional-effects" if cond else "") + " :action-costs"
+        out = [f"; secplan, grounded encoding (no axioms) of {self.name}: goal {self.goal_text}",
+               "; one action per ground instance; docs/pddl.md, 'The grounded encoding'",
+               f"(define (domain secplan-grounded-{self.name})",
+               f"  (:requirements {reqs})",
+               "  (:predicates",
+               "    (touching ?x ?y)        ; stored once, objects in problem order",
+               "    (absent ?x)             ; hidden or not made yet",
+               "    (inside ?x ?holder)     ; x hidden inside (or under) holder",
+               "    (rests-on ?x ?y)        ; x touches y one level lower",
+               "    (beside ?x ?y)          ; touching at the same level, neither a support",
+               "    (ground-of ?x ?g)       ; the support at the bottom of x's tower",
+               "    (refused)               ; a step the engine refuses was taken: a dead end",
+               "    (done))                 ; the target step was taken",
+               "  (:functions (total-cost) - number)"]
+        for a in self.actions:
+            out.append("")
+            out.append(f"  ; {a.action.id} (action {a.action.number}, {a.action.name})"
+                       + (" - the target step" if a.is_goal else "") + ": "
+                       + ", ".join(f"{r}={' '.join(v) or '-'}" for r, v in a.binding.items()))
+            out.append(f"  (:action {a.name}")
+            out.append("    :parameters ()")
+            out += _wrap_conj(":precondition", a.pre, 4)
+            out += _effect_lines(a, 4)
+            out.append("  )")
+        out.append(")")
+        return "\n".join(_fit(line) for line in out) + "\n"
+
+    def problem_pddl(self) -> str:
+        out = [f"; secplan, grounded encoding: {self.name}, goal {self.goal_text}"]
+        for orig, ident in self.names.to_pddl.items():
+            out.append(f"; name {ident} {orig}")
+        out.append(f"(define (problem {self.name})")
+        out.append(f"  (:domain secplan-grounded-{self.name})")
+        out += _wrap_words("  (:objects", self.objects, ")")
+        out.append("  (:init")
+        for fact in sorted(self.init):
+            out.append(f"    ({' '.join(fact)})")
+        out.append("    (= (total-cost) 0))")
+        out += _wrap_conj("(:goal", self.goal, 2, close=")")
+        out.append("  (:metric minimize (total-cost))")
+        out.append(")")
+        return "\n".join(_fit(line) for line in out) + "\n"
+
+
+def _holds(part, facts: set) -> bool:
+    return any(all((a in facts) == p for a, p in t) for t in part)
+
+
+# -- writing ----------------------------------------------------------------------------------------
+def _lit_text(lit) -> str:
+    atom, positive = lit
+    s = f"({' '.join(atom)})"
+    return s if positive else f"(not {s})"
+
+
+def _term_text(lits) -> str:
+    if len(lits) == 1:
+        return _lit_text(lits[0])
+    return "(and " + " ".join(_lit_text(x) for x in lits) + ")"
+
+
+def _wrap_words(head: str, words: Sequence[str], tail: str) -> list[str]:
+    lines, cur = [], head
+    for w in words:
+        if len(cur) + 1 + len(w) > WIDTH - len(tail):
+            lines.append(cur)
+            cur = "   " + " " * (len(head) - len(head.lstrip())) + w
+        else:
+            cur += " " + w
+    lines.append(cur + tail)
+    return lines
+
+
+def _part_lines(part, indent: int) -> list[str]:
+    pad = " " * indent
+    ts = D.terms(part)
+    if not ts:
+        return [pad + "(or)"]
+    if len(ts) == 1:
+        return [pad + _lit_text(x) for x in ts[0]] if ts[0] else []
+    lines = [pad + "(or"]
+    for t in ts:
+        text = _term_text(t)
+        if len(text) + indent + 2 <= WIDTH:
+            lines.append(pad + "  " + text)
+        else:
+            lines += _wrap_words(pad + "  (and", [_lit_text(x) for x in t], ")")
+    lines[-1] += ")"
+    return lines
+
+
+def _wrap_conj(head: str, parts, indent: int, close: str = "") -> list[str]:
+    pad = " " * indent
+    body = []
+    for part in parts:
+        body += _part_lines(part, indent + 2)
+    if not body:
+        return [f"{pad}{head} (and){close}"]
+    body[-1] += ")" + close
+    return [f"{pad}{head} (and"] + body
+
+
+def _effect_lines(a: GroundAction, indent: int) -> list[str]:
+    pad = " " * (indent + 2)
+    lines = []
+    for cond, (atom, add) in a.effects:
+        eff = _lit_text((atom, add))
+        if not cond:
+            lines.append(pad + eff)
+            continue
+        lits = sorted(cond, key=lambda x: (x[0], not x[1]))
+        text = f"(when {_term_text(lits)} {eff})"
+        if len(text) + len(pad) <= WIDTH:
+            lines.append(pad + text)
+        else:
+            inner = _wrap_words(pad + "(when (and", [_lit_text(x) for x in lits], ")")
+            lines += inner[:-1] + [inner[-1] + f" {eff})"] if len(inner[-1]) + len(eff) < WIDTH - 2 \
+                else inner + [pad + f"  {eff})"]
+    lines.append(pad + f"(increase (total-cost) {a.cost})))")
+    return [" " * indent + ":effect (and"] + lines
+
+
+def _fit(line: str) -> str:
+    if len(line) > WIDTH:  # a single literal longer than the width (very long object names)
+        return line
+    return line
+
+
+# -- grounding ---------------------------------------------------------------------------------------
+class _Ctx:
+    """The problem's objects and static facts, and the atom builders (static parts evaluated)."""
+
+    def __init__(self, scene: Scene, goal: AnyGoal, tracks_ground: bool) -> None:
+        world, state = scene.world, scene.state
+        pn = problem_names(scene, goal)
+        self.names = pn.names
+        self.scene_objs = [pn.names.pddl(n) for n in pn.scene]
+        self.pieces = [(pn.names.pddl(p), pn.names.pddl(par)) for p, par in pn.pieces]
+        self.stage_pieces = [[pn.names.pddl(p) for p in ps] for ps in pn.stage_pieces]
+        self.objs = self.scene_objs + [p for p, _ in self.pieces]
+        self.index = {o: i for i, o in enumerate(self.objs)}
+        self.piece_set = {p for p, _ in self.pieces}
+        self.support = {self.scene_objs[i] for i in bits(world.supports)}
+        self.kind = {self.scene_objs[i]: world.kinds[i] for i in range(len(self.scene_objs))}
+        for p, parent in self.pieces:
+            self.kind[p] = self.kind[parent]
+        self.inside0 = {(self.scene_objs[h], self.scene_objs[k]) for h, k in state.inside}
+        self.tracks_ground = tracks_ground
+
+    def canon(self, x: str, y: str) -> tuple[str, str]:
+        return (x, y) if self.index[x] < self.index[y] else (y, x)
+
+    def T(self, x: str, y: str):
+        if x == y or x in self.piece_set or y in self.piece_set:
+            return D.FALSE  # pieces are made by the last step: before it they touch nothing
+        return D.and_(D.lit(("touching",) + self.canon(x, y)), D.lit(("absent", x), False),
+                      D.lit(("absent", y), False))
+
+    def ON(self, x: str, y: str):
+        """x rests on y (with the touching it implies, so the DNF reasoning sees it)."""
+        if x == y or x in self.support:
+            return D.FALSE
+        return D.and_(D.lit(("rests-on", x, y)), self.T(x, y))
+
+    def BES(self, x: str, y: str):
+        if x == y or x in self.support or y in self.support:
+            return D.FALSE
+        return D.and_(D.lit(("beside",) + self.canon(x, y)), self.T(x, y))
+
+    def on_bare(self, x: str, y: str):
+        """x rests on y as the single fluent literal (for formulas that get negated)."""
+        if x == y or x in self.support:
+            return D.FALSE
+        return D.lit(("rests-on", x, y))
+
+    def bes_bare(self, x: str, y: str):
+        if x == y or x in self.support or y in self.support:
+            return D.FALSE
+        return D.lit(("beside",) + self.canon(x, y))
+
+    def ABS(self, x: str):
+        if x in self.piece_set:
+            return D.TRUE
+        return D.lit(("absent", x))
+
+    def INS(self, x: str, h: str):
+        if (x, h) not in self.inside0:
+            return D.FALSE  # nothing an intermediate action does hides anything
+        return D.and_(D.lit(("inside", x, h)), self.ABS(x))
+
+    def GND(self, x: str, g: str):
+        if x in self.support:
+            return D.const(x == g)
+        return D.lit(("ground-of", x, g))
+
+    def present_facts(self, y: str) -> dict:
+        """What "y is present" implies: not absent, inside nothing."""
+        out = {("absent", y): False}
+        for h, k in self.inside0:
+            if h == y:
+                out[("inside", y, k)] = False
+        return out
+
+
+def state_facts(ctx: _Ctx, world: World, state: State) -> set:
+    """The grounded encoding's true atoms for an engine state (scene objects then pieces)."""
+    an = Analysis(state, world.supports)
+    names = ctx.objs
+    n = len(state.adj)
+    out = set()
+    for i in range(len(names)):
+        if i >= n or state.absent >> i & 1:
+            out.add(("absent", names[i]))
+    for i in range(n):
+        for j in bits(state.adj[i]):
+            if i < j:
+                out.add(("touching", names[i], names[j]))
+        for j in bits(an.rests_on(i)):
+            out.add(("rests-on", names[i], names[j]))
+        for j in bits(an.beside(i)):
+            if i < j and not (world.supports >> i & 1 or world.supports >> j & 1):
+                out.add(("beside", names[i], names[j]))
+        if ctx.tracks_ground and not (world.supports >> i & 1) and not state.absent >> i & 1:
+            g = an.ground(i)
+            if g >= 0:
+                out.add(("ground-of", names[i], names[g]))
+    for h, k in state.inside:
+        out.add(("inside", names[h], names[k]))
+    return out
+
+
+class _Instance:
+    """Grounds one action with its arguments (and ground choices) into :class:`GroundAction`s."""
+
+    def __init__(self, ctx: _Ctx, action: Action, knowledge, is_goal: bool) -> None:
+        self.ctx, self.action, self.knowledge, self.is_goal = ctx, action, knowledge, is_goal
+        self.order = bind_order(action)
+        self.rows = [r for r in action.rows if not r.involves_hand]
+
+    # roles -> {object: membership (DNF)}
+    def bind(self, args: Mapping[str, str], pieces: Sequence[str], choice: Mapping[str, str]):
+        ctx, a = self.ctx, self.action
+        M: dict[str, dict[str, object]] = {}
+        new_iter = iter(pieces)
+        for role in self.order:
+            spec = a.roles[role]
+            if spec.is_arg:
+                M[role] = {args[role]: D.TRUE}
+                continue
+            base = M.get(spec.of)
+            if base is None:
+                raise NotGroundable(f"action {a.id}: role {role} reads role {spec.of}, bound later")
+            if spec.kind != "new" and (len(base) != 1 or next(iter(base.values())) != D.TRUE):
+                raise NotGroundable(f"action {a.id}: role {role} is derived from the set role "
+                                    f"{spec.of}; the grounded encoding derives roles of one object")
+            x = next(iter(base))
+            if spec.kind == "rests_on":
+                M[role] = {y: ctx.ON(x, y) for y in ctx.scene_objs if ctx.ON(x, y)}
+            elif spec.kind == "ground":
+                M[role] = {(x if x in ctx.support else choice[x]): D.TRUE}
+            elif spec.kind == "contents":
+                M[role] = {v: ctx.INS(v, x) for v in ctx.scene_objs if ctx.INS(v, x)}
+            elif spec.kind == "new":
+                M[role] = {next(new_iter): D.TRUE}
+            else:  # touching: everything touching x that no role bound before holds
+                earlier = self.order[: self.order.index(role)]
+                out = {}
+                for y in ctx.scene_objs:
+                    m = ctx.T(x, y)
+                    for r in earlier:
+                        if a.roles[r].kind == "contents":
+                            continue  # hidden objects touch nothing
+                        my = M[r].get(y)
+                        if my is not None:
+                            m = D.and_(m, D.not_(my))
+                    if m:
+                        out[y] = m
+                M[role] = out
+        return M
+
+    def ground_needs(self, args: Mapping[str, str]) -> list[str]:
+        """Non-support objects whose ground support is a role (chosen per instance)."""
+        out = []
+        for role in self.order:
+            spec = self.action.roles[role]
+            if spec.kind == "ground" and spec.of in args and args[spec.of] not in self.ctx.support:
+                out.append(args[spec.of])
+        return out
+
+    def build(self, args: Mapping[str, str], pieces: Sequence[str], name: str,
+              step: tuple[str, ...]) -> list[GroundAction]:
+        ctx = self.ctx
+        needs = list(dict.fromkeys(self.ground_needs(args)))
+        out: list[GroundAction] = []
+        for gs in itertools.product(sorted(ctx.support), repeat=len(needs)):
+            choice = dict(zip(needs, gs))
+            out += self._build(args, pieces, choice, name, step)
+        return out
+
+    def _build(self, args, pieces, choice, name, step) -> list[GroundAction]:
+        ctx, a = self.ctx, self.action
+        M = self.bind(args, pieces, choice)
+        pre: list = [D.lit(REFUSED, False)]
+        if self.is_goal:
+            pre.append(D.lit(DONE, False))
+        deferred: list = []
+        if len(set(args.values())) != len(args):
+            return []
+        for r in a.args:
+            if a.roles[r].kind != "arg_or_support" and args[r] in ctx.support:
+                return []  # a support cannot be moved
+            pre.append(D.not_(ctx.ABS(args[r])))
+        for x, g in choice.items():
+            pre.append(ctx.GND(x, g))
+        for role in self.order:
+            kind = a.roles[role].kind
+            if kind in ("rests_on", "contents") and not M[role]:
+                return []  # binding fails: nothing to rest on / nothing inside
+            if kind == "contents":
+                pre.append(D.or_(*M[role].values()))
+        known = _known(pre)
+        if known is None:
+            return []
+
+        def present(role: str, x: str):
+            kind = a.roles[role].kind if role in a.roles else "arg"
+            if kind in ("contents", "new"):
+                return D.FALSE
+            return D.TRUE  # arguments (precondition), touching/rests_on/ground members
+
+        def check(cond, want) -> None:
+            viol = D.and_(cond, D.not_(want))
+            if not viol:
+                return
+            if cond == D.TRUE:
+                pre.append(want)
+            else:
+                deferred.append(viol)
+
+        for row in self.rows:  # layer 1
+            if row.first == "*":
+                continue
+            for x, mx in M.get(row.a, {}).items():
+                for y, my in M.get(row.b, {}).items():
+                    if x == y:
+                        continue
+                    both = D.and_(present(row.a, x), present(row.b, y))
+                    want = {"T": D.and_(both, ctx.T(x, y)), "N": D.and_(both, D.not_(ctx.T(x, y))),
+                            "A": D.not_(present(row.a, x))}[row.first]
+                    check(D.and_(mx, my), want)
+        for role, allowed in a.structure_pre.items():  # layer 2
+            for x, mx in M.get(role, {}).items():
+                if x in ctx.support or present(role, x) == D.FALSE:
+                    continue
+                check(mx, self.structure_ok(x, allowed))
+        known = _known(pre)
+        if known is None:
+            return []
+        for ra, rb in a.same_support:
+            for x, mx in M.get(ra, {}).items():
+                for y, my in M.get(rb, {}).items():
+                    if x == y:
+                        continue
+                    cond = D.and_(mx, my)
+                    common = D.or_(*[D.and_(ctx.ON(x, z), ctx.ON(y, z)) for z in ctx.scene_objs])
+                    if cond == D.TRUE:
+                        pre.append(common)
+                        continue
+                    # a member touching x shares a support with x only if it is beside x
+                    if D.and_(cond, D.not_(ctx.T(x, y))):
+                        raise NotGroundable(f"action {a.id}: same_support {ra}/{rb} over a set "
+                                            "role whose members need not touch")
+                    if D.assume(D.and_(cond, ctx.BES(x, y)), known):
+                        raise NotGroundable(f"action {a.id}: same_support {ra}/{rb} over a set "
+                                            "role that may hold objects beside")
+                    deferred.append(D.and_(cond, D.not_(ctx.BES(x, y))))
+        if self.knowledge is not None:
+            for rule in self.knowledge.by_action.get(a.id, ()):
+                for x, mx in M.get(rule.role, {}).items():
+                    check(mx, self.rule_holds(rule, x))
+        known = _known(pre)
+        if known is None:
+            return []
+        for ra, rb in a.same_support:  # both single: same level, so neither rests on the other
+            if len(M.get(ra, {})) == 1 and len(M.get(rb, {})) == 1:
+                (x, mx), = M[ra].items()
+                (y, my), = M[rb].items()
+                if mx == D.TRUE and my == D.TRUE and x != y:
+                    known[("rests-on", x, y)] = False
+                    known[("rests-on", y, x)] = False
+        try:
+            effects, post_pre, post_def = self.outcome(M, args, choice, known)
+        except D.TooBig as e:
+            raise NotGroundable(f"action {a.id}: a condition grows too large ({e} terms)") from e
+        pre += post_pre
+        deferred += post_def
+        pre = [p for p in (D.assume(p, {}) for p in pre) if p != D.TRUE]
+        if any(not p for p in pre):
+            return []
+        known = _known(pre)
+        if known is None:
+            return []
+        effs = []
+        for viol in deferred:
+            v = D.assume(viol, known)
+            for t in D.terms(v):
+                effs.append((frozenset(t), (REFUSED, True)))
+        if self.is_goal:
+            effs.append((frozenset(), (DONE, True)))
+        else:
+            for cond, lit in effects:
+                c = D.assume(cond, known)
+                for t in D.terms(c):
+                    effs.append((frozenset(t), lit))
+        gname = name + "".join(f"--{g}" for g in choice.values())
+        binding = {r: tuple(sorted(M[r], key=ctx.index.get)) if all(m == D.TRUE for m in M[r].values())
+                   else ("(" + a.roles[r].kind + " " + a.roles[r].of + ")",) for r in self.order}
+        return [GroundAction(gname, a, self.is_goal, step, binding, pre, _dedupe(effs))]
+
+    def structure_ok(self, x: str, allowed) -> object:
+        ctx = self.ctx
+        s3 = D.or_(*[ctx.on_bare(y, x) for y in ctx.objs])
+        s2 = D.or_(*[ctx.bes_bare(x, y) for y in ctx.objs])
+        bad = []
+        if 3 not in allowed:
+            bad.append(s3)
+        if 2 not in allowed:
+            bad.append(s2)
+        if 1 not in allowed:
+            bad.append(D.and_(D.not_(s2), D.not_(s3)))
+        return D.not_(D.or_(*bad))
+
+    def rule_holds(self, rule, x: str):
+        ctx = self.ctx
+        kinds = set(rule.kinds)
+        if rule.condition == "kind":
+            return D.const(ctx.kind.get(x) in kinds)
+        of_kind = [y for y in ctx.objs if ctx.kind.get(y) in kinds]
+        if rule.condition == "rests_on_kind":
+            return D.or_(*[ctx.on_bare(x, y) for y in of_kind])
+        return D.or_(*[D.or_(ctx.on_bare(y, x), _bare(ctx.INS(y, x))) for y in of_kind])
+
+    # -- the effect, and the engine's outcome check ------------------------------------------------
+    def pair_after(self, M, p: str, q: str, start):
+        """Whether p touches q after the rows (a later row overrides an earlier one)."""
+        v = start
+        for row in self.rows:
+            if row.last not in ("T", "N"):
+                raise NotGroundable(f"action {self.action.id}: row {row.a}-{row.b} ends in A")
+            ma, mb = M.get(row.a, {}), M.get(row.b, {})
+            hit = D.or_(D.and_(ma.get(p, D.FALSE), mb.get(q, D.FALSE)),
+                        D.and_(ma.get(q, D.FALSE), mb.get(p, D.FALSE)))
+            if not hit:
+                continue
+            v = D.or_(hit, v) if row.last == "T" else D.and_(D.not_(hit), v)
+        return v
+
+    def outcome(self, M, args, choice, known):
+        """(effects, preconditions, deferred checks) of the action's outcome (see module doc)."""
+        ctx, a = self.ctx, self.action
+        main = args.get("main")
+        if main is None:
+            raise NotGroundable(f"action {a.id} has no main role")
+        why = action_locality(a)
+        if why:
+            raise NotGroundable(f"the grounded encoding needs local actions: {why}")
+        effects: list = []
+        pre: list = []
+        deferred: list = []
+        appear_roles = [r for r, s in a.roles.items() if s.kind in ("contents", "new")]
+        others = [y for y in ctx.objs if y != main]
+        pt = {y: self.pair_after(M, main, y, ctx.T(main, y)) for y in others}
+        post = a.structure_post
+
+        def post_check(s2, s3) -> None:
+            s2, s3 = _slim(s2), _slim(s3)
+            bad = []
+            if 3 not in post:
+                bad.append(s3)
+            if 2 not in post:
+                bad.append(s2)
+            if 1 not in post:
+                bad.append(D.and_(D.not_(s2), D.not_(s3)))
+            ok = D.assume(D.not_(_slim(D.or_(*bad))), known)
+            if ok != D.TRUE:
+                pre.append(ok)
+
+        unchanged = not appear_roles and all(_equiv(pt[y], ctx.T(main, y), known) for y in others)
+        if unchanged:  # no relation changes: the outcome is the current state
+            s3 = D.or_(*[ctx.on_bare(y, main) for y in ctx.objs])
+            s2 = D.or_(*[ctx.bes_bare(main, y) for y in ctx.objs])
+            post_check(s2, s3)
+            return effects, pre, deferred
+        same = set()  # single roles that share a support with main (same level)
+        for ra, rb in a.same_support:
+            for r1, r2 in ((ra, rb), (rb, ra)):
+                if r1 == "main" and len(M.get(r2, {})) == 1:
+                    (y, m), = M[r2].items()
+                    if m == D.TRUE:
+                        same.add(y)
+
+        def scen(y: str, touching: bool, on: bool, bes: bool) -> dict:
+            k = dict(known)
+            k[("touching",) + ctx.canon(main, y)] = touching
+            k[("rests-on", main, y)] = on
+            k[("beside",) + ctx.canon(main, y)] = bes
+            if touching:
+                k.update(ctx.present_facts(y))
+            return k
+
+        keeps = all(D.assume(ctx.ON(main, y), known) == D.FALSE
+                    or D.assume(pt[y], scen(y, True, True, False)) == D.TRUE for y in others)
+        added = [y for y in others if D.assume(pt[y], scen(y, False, False, False)) != D.FALSE]
+        appearing = {p for r in appear_roles for p in M.get(r, {})}
+        if keeps and all(y in same or y in appearing for y in added):
+            # main keeps what it rests on: same level; new neighbours share its support
+            s2_terms = []
+            for y in others:
+                if y in appearing:  # an object that appears touching main is beside it
+                    s2_terms.append(D.assume(pt[y], {("absent", y): False}))
+                    continue
+                on2 = D.and_(pt[y], ctx.ON(main, y))
+                bes2 = D.and_(pt[y], D.or_(ctx.BES(main, y), D.const(y in same)
+                                            if y not in ctx.support else D.FALSE))
+                self.put(effects, ("touching",) + ctx.canon(main, y), pt[y], known)
+                self.put(effects, ("rests-on", main, y), on2, known, fluent=ctx.ON(main, y))
+                self.put(effects, ("beside",) + ctx.canon(main, y), bes2, known, fluent=ctx.BES(main, y))
+                if y not in ctx.support:
+                    s2_terms.append(bes2)
+                if ctx.tracks_ground and not _equiv(on2, ctx.ON(main, y), known):
+                    raise NotGroundable(f"action {a.id}: main keeps its level but changes what it "
+                                        "rests on, so its ground support may change")
+            post_check(D.or_(*s2_terms), D.FALSE)
+        else:
+            live = [y for y in others if D.assume(pt[y], known) != D.FALSE]
+            if len(live) != 1 or D.assume(pt[live[0]], known) != D.TRUE:
+                raise NotGroundable(f"action {a.id}: main's new level does not follow from its "
+                                    "roles (it neither keeps its support nor ends on one object)")
+            X = live[0]
+            if X in [p for r in appear_roles for p in M.get(r, {})]:
+                raise NotGroundable(f"action {a.id}: main ends on an object that appears")
+            for y in others:
+                self.put(effects, ("touching",) + ctx.canon(main, y), D.const(y == X), known)
+                self.put(effects, ("rests-on", main, y), D.const(y == X), known, fluent=ctx.ON(main, y))
+                self.put(effects, ("beside",) + ctx.canon(main, y), D.FALSE, known,
+                         fluent=ctx.BES(main, y))
+            if ctx.tracks_ground:
+                self.ground_effects(effects, main, X, choice, pre, known)
+            post_check(D.FALSE, D.FALSE)
+        for role in appear_roles:
+            for p, mp in M.get(role, {}).items():
+                self.appear(effects, M, role, p, mp, main, choice, pre, known)
+        return effects, pre, deferred
+
+    def ground_effects(self, effects, x: str, X: str, choice, pre, known) -> None:
+        """x now rests on X alone: x's ground is X's (a choice when X is not a support)."""
+        ctx = self.ctx
+        if X in ctx.support:
+            g = X
+        else:
+            g = choice.get(X)
+            if g is None:
+                raise _NeedChoice(X)
+        for s in sorted(ctx.support):
+            self.put(effects, ("ground-of", x, s), D.const(s == g), known, fluent=ctx.GND(x, s))
+
+    def appear(self, effects, M, role: str, p: str, mp, main: str, choice, pre, known) -> None:
+        ctx, a = self.ctx, self.action
+        appears = D.or_(*[D.or_(*[m for y, m in M.get(row.b, {}).items() if y != p])
+                          for row in self.rows if row.a == role and row.last in ("T", "N")])
+        cond = D.assume(D.and_(mp, appears), known)
+        if not cond:
+            return
+        hidden = {("absent", p): True}
+        if D.is_conj(mp):
+            hidden.update({atom: pos for atom, pos in D.literals(mp)})
+        for y in ctx.objs:
+            if y != p:
+                hidden[("touching",) + ctx.canon(p, y)] = False
+        ptp = {y: D.assume(self.pair_after(M, p, y, D.FALSE), hidden) for y in ctx.objs if y != p}
+        live = [y for y, v in ptp.items() if D.assume(v, known) != D.FALSE]
+        effects.append((cond, (("absent", p), False)))
+        for h, k in ctx.inside0:
+            if h == p:
+                effects.append((cond, (("inside", p, k), False)))
+        if main in live and D.assume(ptp[main], known) == D.TRUE and all(
+                y == main or _equiv(ptp[y], ctx.ON(main, y), known) for y in live):
+            # next to main and on what main rests on: p is at main's level, beside it
+            effects.append((cond, (("touching",) + ctx.canon(p, main), True)))
+            effects.append((cond, (("beside",) + ctx.canon(p, main), True)))
+            for y in live:
+                if y != main:
+                    c = D.and_(cond, ctx.ON(main, y))
+                    effects.append((c, (("touching",) + ctx.canon(p, y), True)))
+                    effects.append((c, (("rests-on", p, y), True)))
+            if ctx.tracks_ground:
+                for s in sorted(ctx.support):
+                    effects.append((D.and_(cond, ctx.GND(main, s)), (("ground-of", p, s), True)))
+            return
+        if len(live) != 1 or D.assume(ptp[live[0]], known) != D.TRUE or live[0] == main:
+            raise NotGroundable(f"action {a.id}: {role} appears next to more than one object "
+                                "or next to main")
+        X = live[0]
+        effects.append((cond, (("touching",) + ctx.canon(p, X), True)))
+        effects.append((cond, (("rests-on", p, X), True)))
+        if ctx.tracks_ground:
+            g = X if X in ctx.support else choice.get(X)
+            if g is None:
+                raise _NeedChoice(X)
+            effects.append((cond, (("ground-of", p, g), True)))
+
+    def put(self, effects, atom, new, known, fluent=None) -> None:
+        """``atom := new`` (``fluent``: the atom's formula with the literals it implies)."""
+        cur = fluent if fluent is not None else D.lit(atom)
+        new = D.assume(new, known)
+        if _equiv(new, cur, known):
+            return
+        if not D.assume(cur, known) and not new:
+            return
+        pos = D.assume(new, {})
+        if pos:
+            effects.append((pos, (atom, True)))
+        neg = D.and_(D.not_(new), D.lit(atom)) if D.assume(cur, known) else D.FALSE
+        if neg:
+            effects.append((neg, (atom, False)))
+
+
+class _NeedChoice(Exception):
+    """The outcome needs the ground support of a non-support object as a choice."""
+
+    def __init__(self, x: str) -> None:
+        super().__init__(x)
+        self.x = x
+
+
+def _bare(f):
+    """``inside`` without the ``absent`` it implies."""
+    return frozenset(frozenset(x for x in t if x[0][0] != "absent") for t in f)
+
+
+def _slim(f):
+    """Drop literals a term's other literals imply (``beside``/``rests-on`` imply touching),
+    so that negating the formula stays small."""
+    out = []
+    for t in f:
+        implied = {frozenset(atom[1:]) for atom, pos in t if pos and atom[0] in ("beside", "rests-on")}
+        present = {o for atom, pos in t if pos and atom[0] in ("beside", "rests-on", "touching")
+                   for o in atom[1:]}
+        out.append(frozenset(x for x in t if not (x[1] and x[0][0] == "touching"
+                                                  and frozenset(x[0][1:]) in implied)
+                             and not (not x[1] and x[0][0] == "absent" and x[0][1] in present)))
+    return D.or_(*[frozenset({t}) for t in out]) if out else D.FALSE
+
+
+def _equiv(a, b, known) -> bool:
+    """Are ``a`` and ``b`` the same formula wherever ``known`` holds?"""
+    return not D.assume(D.and_(a, D.not_(b)), known) and not D.assume(D.and_(b, D.not_(a)), known)
+
+
+def _known(pre) -> dict | None:
+    """The literals the precondition fixes; ``None`` when it contradicts itself."""
+    out: dict = {}
+    for part in pre:
+        if not part:
+            return None
+        if D.is_conj(part):
+            for atom, positive in D.literals(part):
+                if out.get(atom, positive) != positive:
+                    return None
+                out[atom] = positive
+    return out
+
+
+def _dedupe(effs):
+    seen, out = set(), []
+    for e in effs:
+        if e not in seen:
+            seen.add(e)
+            out.append(e)
+    return out
+
+
+def _ident(*parts: str) -> str:
+    return "--".join(parts)
+
+
+def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology,
+                     knowledge=None) -> GroundedProblem:
+    """The grounded encoding of ``scene`` and ``goal`` (see the module docstring); raises
+    :class:`NotGroundable` (an :class:`InputError`) where it cannot be exact."""
+    world, state = scene.world, scene.state
+    if state.origin:
+        raise InputError("scenes with pieces made during planning cannot be exported")
+    g = resolve_goal(scene, goal, ontology)
+    if not isinstance(g, (Goal, RelationGoal)):
+        raise NotGroundable("the grounded encoding covers single targets and relations; stage "
+                            "sequences use --encoding derived")
+    if not Analysis(state, world.supports).grounded():
+        raise NotGroundable("the grounded encoding needs every present object on a support")
+    inter = list(ontology.intermediate())
+    modelled = inter + ([g.action] if isinstance(g, Goal) else [])
+    tracks = any(s.kind == "ground" for act in modelled for s in act.roles.values())
+    ctx = _Ctx(scene, g, tracks)
+    actions: list[GroundAction] = []
+    for act in inter:
+        if any(s.kind == "new" for s in act.roles.values()):
+            raise NotGroundable(f"action {act.id}: intermediate actions cannot create pieces")
+        inst = _Instance(ctx, act, knowledge, False)
+        cands = {r: [o for o in ctx.scene_objs if act.roles[r].kind == "arg_or_support"
+                     or o not in ctx.support] for r in act.args}
+        for combo in itertools.product(*[cands[r] for r in act.args]):
+            if len(set(combo)) != len(combo):
+                continue
+            args = dict(zip(act.args, combo))
+            actions += _build_all(inst, args, (), _ident(act.id, *combo), (act.id,) + combo)
+    if isinstance(g, Goal):
+        act = g.action
+        inst = _Instance(ctx, act, knowledge, True)
+        combo = tuple(ctx.names.pddl(g.args[r]) for r in act.args)
+        pieces = tuple(ctx.stage_pieces[0])
+        args = dict(zip(act.args, combo))
+        actions += _build_all(inst, args, pieces, _ident("goal-" + act.id, *combo, *pieces),
+                              ("goal-" + act.id,) + combo + pieces)
+        goal_parts = [D.lit(DONE), D.lit(REFUSED, False)]
+    else:
+        goal_parts = [D.lit(REFUSED, False)] + [_literal(ctx, rel) for rel in g.relations]
+    init = state_facts(ctx, world, state)
+    for p, _ in ctx.pieces:
+        init.add(("absent", p))
+    name = sanitise(scene.name or "scene")
+    out = GroundedProblem(name, ctx.objs, init, goal_parts, actions, ctx.names, str(g), tracks)
+    out._ctx = ctx
+    return out
+
+
+def _build_all(inst: _Instance, args, pieces, name, step) -> list[GroundAction]:
+    """Instances of one argument tuple, with ground choices for the objects the outcome needs."""
+    extra: list[str] = []
+    while True:
+        try:
+            if not extra:
+                return inst.build(args, pieces, name, step)
+            out = []
+            for gs in itertools.product(sorted(inst.ctx.support), repeat=len(extra)):
+                inst_choice = dict(zip(extra, gs))
+                out += _with_choice(inst, args, pieces, name, step, inst_choice)
+            return out
+        except _NeedChoice as e:
+            if e.x in extra:
+                raise
+            extra.append(e.x)
+
+
+def _with_choice(inst: _Instance, args, pieces, name, step, fixed) -> list[GroundAction]:
+    needs = [x for x in dict.fromkeys(inst.ground_needs(args)) if x not in fixed]
+    out = []
+    for gs in itertools.product(sorted(inst.ctx.support), repeat=len(needs)):
+        choice = {**dict(zip(needs, gs)), **fixed}
+        out += inst._build(args, pieces, choice, name, step)
+    return out
+
+
+def _literal(ctx: _Ctx, rel):
+    names = ctx.names
+    objs = [names.pddl(x) for x in rel.args]
+    if rel.name == "on":
+        f = ctx.ON(*objs)
+    elif rel.name == "beside":
+        f = ctx.BES(*objs)
+    elif rel.name == "touching":
+        f = ctx.T(*objs)
+    elif rel.name == "inside":
+        f = ctx.INS(*objs)
+    elif rel.name == "absent":
+        f = ctx.ABS(*objs)
+    else:
+        raise InputError(f"goal: unknown relation {rel.name!r}")
+    return f if rel.positive else D.not_(f)
+
+
+def grounded_task(ontology: Ontology, knowledge, scene: Scene, goal) -> tuple[str, str]:
+    """(domain text, problem text) of the grounded encoding: the hook for differential tests."""
+    p = compile_grounded(scene, goal, ontology, knowledge)
+    return p.domain_pddl(), p.problem_pddl()
+
+
+def iter_actions(problem: GroundedProblem) -> Iterable[GroundAction]:
+    return iter(problem.actions)
