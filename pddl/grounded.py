@@ -167,6 +167,7 @@ class GroundedProblem:
                "    (refused)               ; a step the engine refuses was taken: a dead end",
                "    (done))                 ; the target step was taken",
                "  (:functions (total-cost) - number)"]
+        out[4:4] = _wrap_words("  (:constants", self.objects, ")")
         for a in self.actions:
             out.append("")
             out.append(f"  ; {a.action.id} (action {a.action.number}, {a.action.name})"
@@ -186,7 +187,7 @@ class GroundedProblem:
             out.append(f"; name {ident} {orig}")
         out.append(f"(define (problem {self.name})")
         out.append(f"  (:domain secplan-grounded-{self.name})")
-        out += _wrap_words("  (:objects", self.objects, ")")
+        out.append("  ; the objects are the domain's constants")
         out.append("  (:init")
         for fact in sorted(self.init):
             out.append(f"    ({' '.join(fact)})")
@@ -271,7 +272,7 @@ def _effect_lines(a: GroundAction, indent: int) -> list[str]:
             inner = _wrap_words(pad + "(when (and", [_lit_text(x) for x in lits], ")")
             lines += inner[:-1] + [inner[-1] + f" {eff})"] if len(inner[-1]) + len(eff) < WIDTH - 2 \
                 else inner + [pad + f"  {eff})"]
-    lines.append(pad + f"(increase (total-cost) {a.cost})))")
+    lines.append(pad + f"(increase (total-cost) {a.cost}))")
     return [" " * indent + ":effect (and"] + lines
 
 
@@ -549,11 +550,13 @@ class _Instance:
             raise NotGroundable(f"action {a.id}: a condition grows too large ({e} terms)") from e
         pre += post_pre
         deferred += post_def
-        pre = [p for p in (D.assume(p, {}) for p in pre) if p != D.TRUE]
-        if any(not p for p in pre):
-            return []
         known = _known(pre)
         if known is None:
+            return []
+        # disjunctions simplified by the literals the precondition fixes
+        pre = [p if D.is_conj(p) else D.assume(p, known) for p in pre]
+        pre = [p for p in pre if p != D.TRUE]
+        if any(not p for p in pre):
             return []
         effs = []
         for viol in deferred:
@@ -772,12 +775,14 @@ class _Instance:
             return
         if not D.assume(cur, known) and not new:
             return
-        pos = D.assume(new, {})
+        # an add where the atom holds and a delete where it does not change nothing
+        pos = frozenset(t for t in new if (atom, True) not in t)
         if pos:
             effects.append((pos, (atom, True)))
-        neg = D.and_(D.not_(new), D.lit(atom)) if D.assume(cur, known) else D.FALSE
-        if neg:
-            effects.append((neg, (atom, False)))
+        if D.assume(cur, known):
+            neg = frozenset(t for t in D.not_(new) if (atom, False) not in t)
+            if neg:
+                effects.append((neg, (atom, False)))
 
 
 class _NeedChoice(Exception):

@@ -31,6 +31,8 @@ from secplan.errors import InputError
 
 OPTIMAL = {"fast-downward-opt": True, "fast-downward": False, "symk-opt": True, "pyperplan": True}
 PLANNERS = tuple(OPTIMAL)
+#: the searches for the grounded encoding (no axioms): LM-cut for the optimal planner
+GROUNDED_SEARCH = {"fast-downward-opt": ["--search", "astar(hmax())"]}
 TRANSLATE = ["--translate-options", "--invariant-generation-max-candidates", "0"]
 
 
@@ -85,8 +87,10 @@ def parse_plan_text(text: str, source: str = "<plan>") -> list[tuple[str, ...]]:
 
 
 def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
-                timeout: float = 300.0) -> PlannerResult:
-    """Run ``planner`` on the files; wall time includes the planner's own translation."""
+                timeout: float = 300.0, search: list[str] | None = None) -> PlannerResult:
+    """Run ``planner`` on the files; wall time includes the planner's own translation.
+    ``search`` replaces the planner's search options (the grounded encoding, which has no
+    axioms, runs ``astar(hmax())``: :data:`GROUNDED_SEARCH`; LM-cut refuses its conditional effects)."""
     if planner not in OPTIMAL:
         raise InputError(f"planner: unknown planner {planner!r}; choose from {', '.join(PLANNERS)}")
     if planner == "pyperplan":
@@ -97,7 +101,7 @@ def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
         plan_file = Path(tmp) / "plan"
         cmd = [sys.executable, str(_driver(planner)), "--plan-file", str(plan_file),
                str(Path(domain_file).resolve()), str(Path(problem_file).resolve()),
-               *TRANSLATE, "--search-options", *_search(planner)]
+               *TRANSLATE, "--search-options", *(search or _search(planner))]
         t0 = time.perf_counter()
         code, out = _run_group(cmd, tmp, timeout)
         if code is None:
