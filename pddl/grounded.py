@@ -170,9 +170,10 @@ class GroundedProblem:
         out[4:4] = _wrap_words("  (:constants", self.objects, ")")
         for a in self.actions:
             out.append("")
-            out.append(f"  ; {a.action.id} (action {a.action.number}, {a.action.name})"
+            comment = (f"{a.action.id} (action {a.action.number}, {a.action.name})"
                        + (" - the target step" if a.is_goal else "") + ": "
                        + ", ".join(f"{r}={' '.join(v) or '-'}" for r, v in a.binding.items()))
+            out += _wrap_words("  ;", comment.split(" "), "")
             out.append(f"  (:action {a.name}")
             out.append("    :parameters ()")
             out += _wrap_conj(":precondition", a.pre, 4)
@@ -220,7 +221,7 @@ def _wrap_words(head: str, words: Sequence[str], tail: str) -> list[str]:
     for w in words:
         if len(cur) + 1 + len(w) > WIDTH - len(tail):
             lines.append(cur)
-            cur = "   " + " " * (len(head) - len(head.lstrip())) + w
+            cur = " " * (len(head) - len(head.lstrip())) + ("; " if head.lstrip() == ";" else "   ") + w
         else:
             cur += " " + w
     lines.append(cur + tail)

@@ -1,0 +1,127 @@
+"""The grounded encoding agrees with the engine: per ground action (applicability and
+successor) on random walks through generated scenes, and on plans both ways."""
+
+from __future__ import annotations
+
+import itertools
+import random
+import re
+import tempfile
+from pathlib import Path
+
+import pytest
+
+from secplan.pddl import grounded as G
+from secplan.pddl.compile import compile_problem
+from secplan.pddl.crosscheck import _plan_to_pddl
+from secplan.pddl.planners import GROUNDED_SEARCH, run_planner
+from secplan.pddl.validate import simulate_plan
+from secplan.sec.engine import try_action
+from secplan.sec.generate import generate_problem
+from secplan.sec.knowledge import load_knowledge
+from secplan.sec.ontology import load_ontology
+from secplan.sec.planner import plan
+from secplan.sec.scene import scene_from_dict
+from secplan.sec.state import Analysis
+
+ONTO = load_ontology()
+KN = load_knowledge(ontology=ONTO)
+
+
+def _problem(seed: int, family: str, n: int):
+    g = generate_problem(random.Random(seed), n, family)
+    scene = scene_from_dict(g.scene)
+    kn = KN if g.knowledge else None
+    return scene, g.goal, kn, G.compile_grounded(scene, g.goal, ONTO, kn)
+
+
+def _disagreements(prob: G.GroundedProblem, scene, kn, state) -> list[str]:
+    world = scene.world
+    facts = G.state_facts(prob._ctx, world, state)
+    by_step: dict[tuple, list[G.GroundAction]] = {}
+    for a in prob.actions:
+        by_step.setdefault(a.step, []).append(a)
+    an = Analysis(state, world.supports)
+    names = world.all_names(state)
+    out = []
+    for step, insts in by_step.items():
+        act = insts[0].action
+        objs = [prob.names.scene(x) for x in step[1:1 + len(act.args)]]
+        args = {r: names.index(o) for r, o in zip(act.args, objs)}
+        res = try_action(act, world, state, an, args, kn)
+        nexts = [prob.apply(facts, a) for a in insts if prob.applicable(facts, a)]
+        nexts = [f for f in nexts if G.REFUSED not in f]
+        if len(nexts) > 1:
+            out.append(f"{step}: {len(nexts)} instances apply")
+        if bool(nexts) != res.ok:
+            out.append(f"{step}: engine {res.denial or 'applies'}, grounded {bool(nexts)}")
+        elif res.ok and not insts[0].is_goal and nexts[0] != G.state_facts(prob._ctx, world, res.state):
+            out.append(f"{step}: successors differ")
+    return out
+
+
+CASES = [(s, f, n) for s in range(2) for f, n in (("tower", 5), ("clutter", 5), ("container", 5),
+                                                  ("board", 6), ("unsolvable", 4))]
+
+
+@pytest.mark.parametrize("seed,family,n", CASES)
+def test_every_ground_action_agrees_with_the_engine_on_a_random_walk(seed, family, n):
+    scene, _goal, kn, prob = _problem(seed, family, n)
+    rng = random.Random(seed)
+    state, world = scene.state, scene.world
+    for _ in range(4):
+        assert _disagreements(prob, scene, kn, state) == []
+        an = Analysis(state, world.supports)
+        succ = []
+        for act in ONTO.intermediate():
+            for combo in itertools.permutations(range(len(state.adj)), len(act.args)):
+                res = try_action(act, world, state, an, dict(zip(act.args, combo)), kn, explain=False)
+                if res.ok:
+                    succ.append(res.state)
+        if not succ:
+            break
+        state = rng.choice(succ)
+
+
+def test_a_relational_goal_agrees_with_the_engine():
+    scene, _goal, kn, prob = _problem(0, "kitchen_goals", 10)
+    assert _disagreements(prob, scene, kn, scene.state) == []
+
+
+@pytest.mark.parametrize("seed,family,n", [(1, "tower", 4), (0, "container", 5), (1, "board", 6),
+                                           (1, "unsolvable", 4)])
+def test_fast_downward_on_the_grounded_files_matches_the_native_planner(seed, family, n):
+    scene, goal, kn, prob = _problem(seed, family, n)
+    res = plan(scene, goal, ONTO, knowledge=kn, max_depth=30, timeout=60)
+    with tempfile.TemporaryDirectory() as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(prob.domain_pddl())
+        p.write_text(prob.problem_pddl())
+        r = run_planner("fast-downward-opt", d, p, timeout=120, search=GROUNDED_SEARCH["fast-downward-opt"])
+    if res.status == "unsolvable":
+        assert r.status == "unsolvable"
+        return
+    assert r.status == "solved" and len(r.plan) == len(res.plan)
+    assert simulate_plan(scene, goal, ONTO, prob.steps(r.plan), kn).valid
+    native = _plan_to_pddl(res, compile_problem(scene, goal, ONTO, kn), scene.state)
+    assert prob.validate(native)[0]
+    assert not prob.validate(native[1:])[0] or len(native) <= 1
+
+
+def test_the_grounded_files_read_like_pddl():
+    _scene, _goal, _kn, prob = _problem(0, "board", 6)
+    dom = prob.domain_pddl()
+    assert ":derived" not in dom
+    assert max(len(line) for line in dom.splitlines()) <= G.WIDTH
+    assert not re.search(r"-c\d+\b", dom)
+    lines = dom.splitlines()
+    heads = [k for k, line in enumerate(lines) if line.startswith("  (:action ")]
+    assert len(heads) == len(prob.actions)
+    assert all(lines[k - 1].startswith("  ; ") for k in heads)  # the action's ontology entry
+    assert all(re.search(r"\(action \d+, ", "\n".join(lines[k - 3:k])) for k in heads)
+
+
+def test_sequences_are_refused_with_a_reason():
+    scene, _goal, _kn, _prob = _problem(0, "tower", 4)
+    with pytest.raises(G.NotGroundable, match="stage sequences"):
+        G.compile_grounded(scene, "on(block1, table); on(block2, table)", ONTO)
