@@ -41,7 +41,12 @@ def _consistent(t: Term) -> bool:
 
 
 def _absorb(terms: Iterable[Term]) -> Dnf:
-    ts = sorted(set(terms), key=len)
+    ts = set(terms)
+    if len(ts) <= 1:
+        return frozenset(ts)
+    if all(len(t) == 1 for t in ts):
+        return frozenset(ts)
+    ts = sorted(ts, key=len)
     if len(ts) > MAX_TERMS:
         raise TooBig(len(ts))
     out: list[Term] = []
@@ -51,9 +56,33 @@ def _absorb(terms: Iterable[Term]) -> Dnf:
     return frozenset(out)
 
 
+def _and2_single(a: Term, b: Term) -> Dnf:
+    t = a | b
+    if len(t) < len(a) + len(b):
+        for at, p in b:
+            if (at, not p) in a:
+                return FALSE
+        return frozenset({t}) if _consistent(t) else FALSE
+    for at, p in b:
+        if (at, not p) in a:
+            return FALSE
+    return frozenset({t})
+
+
 def and_(*fs: Dnf) -> Dnf:
     out = TRUE
     for f in fs:
+        if len(f) == 1 and len(out) == 1:
+            if out == TRUE:
+                out = f
+                continue
+            if f == TRUE:
+                continue
+            (a,), (b,) = out, f
+            out = _and2_single(a, b)
+            if not out:
+                return FALSE
+            continue
         if not f:
             return FALSE
         if f == TRUE:
@@ -74,6 +103,8 @@ def or_(*fs: Dnf) -> Dnf:
         if f == TRUE:
             return TRUE
         terms.extend(f)
+    if len(terms) <= 1:
+        return frozenset(terms)
     return _absorb(terms)
 
 

@@ -284,6 +284,18 @@ def _fit(line: str) -> str:
 
 
 # -- grounding ---------------------------------------------------------------------------------------
+def _memo(fn):
+    """Cache an atom builder per context (the same atoms are asked for all the time)."""
+    def wrapper(self, *args):
+        key = (fn.__name__,) + args
+        v = self._memo.get(key)
+        if v is None:
+            v = self._memo[key] = fn(self, *args)
+        return v
+    wrapper.__name__, wrapper.__doc__ = fn.__name__, fn.__doc__
+    return wrapper
+
+
 class _Ctx:
     """The problem's objects and static facts, and the atom builders (static parts evaluated)."""
 
@@ -303,48 +315,57 @@ class _Ctx:
             self.kind[p] = self.kind[parent]
         self.inside0 = {(self.scene_objs[h], self.scene_objs[k]) for h, k in state.inside}
         self.tracks_ground = tracks_ground
+        self._memo: dict = {}
 
     def canon(self, x: str, y: str) -> tuple[str, str]:
         return (x, y) if self.index[x] < self.index[y] else (y, x)
 
+    @_memo
     def T(self, x: str, y: str):
         if x == y or x in self.piece_set or y in self.piece_set:
             return D.FALSE  # pieces are made by the last step: before it they touch nothing
         return D.and_(D.lit(("touching",) + self.canon(x, y)), D.lit(("absent", x), False),
                       D.lit(("absent", y), False))
 
+    @_memo
     def ON(self, x: str, y: str):
         """x rests on y (with the touching it implies, so the DNF reasoning sees it)."""
         if x == y or x in self.support:
             return D.FALSE
         return D.and_(D.lit(("rests-on", x, y)), self.T(x, y))
 
+    @_memo
     def BES(self, x: str, y: str):
         if x == y or x in self.support or y in self.support:
             return D.FALSE
         return D.and_(D.lit(("beside",) + self.canon(x, y)), self.T(x, y))
 
+    @_memo
     def on_bare(self, x: str, y: str):
         """x rests on y as the single fluent literal (for formulas that get negated)."""
         if x == y or x in self.support:
             return D.FALSE
         return D.lit(("rests-on", x, y))
 
+    @_memo
     def bes_bare(self, x: str, y: str):
         if x == y or x in self.support or y in self.support:
             return D.FALSE
         return D.lit(("beside",) + self.canon(x, y))
 
+    @_memo
     def ABS(self, x: str):
         if x in self.piece_set:
             return D.TRUE
         return D.lit(("absent", x))
 
+    @_memo
     def INS(self, x: str, h: str):
         if (x, h) not in self.inside0:
             return D.FALSE  # nothing an intermediate action does hides anything
         return D.and_(D.lit(("inside", x, h)), self.ABS(x))
 
+    @_memo
     def GND(self, x: str, g: str):
         if x in self.support:
             return D.const(x == g)
@@ -486,12 +507,14 @@ class _Instance:
             return D.TRUE  # arguments (precondition), touching/rests_on/ground members
 
         def check(cond, want) -> None:
-            viol = D.and_(cond, D.not_(want))
-            if not viol:
-                return
             if cond == D.TRUE:
-                pre.append(want)
-            else:
+                if want != D.TRUE:
+                    pre.append(want)
+                return
+            if not cond:
+                return
+            viol = _violation(cond, want)
+            if viol:
                 deferred.append(viol)
 
         for row in self.rows:  # layer 1
@@ -571,12 +594,33 @@ class _Instance:
                 c = D.assume(cond, known)
                 for t in D.terms(c):
                     effs.append((frozenset(t), lit))
-        gname = name + "".join(f"--{g}" for g in choice.values())
         binding = {r: tuple(sorted(M[r], key=ctx.index.get)) if all(m == D.TRUE for m in M[r].values())
                    else ("(" + a.roles[r].kind + " " + a.roles[r].of + ")",) for r in self.order}
-        return [GroundAction(gname, a, self.is_goal, step, binding, pre, _dedupe(effs))]
+        marks = [(c, lit[0]) for c, lit in effs if lit[0][0] == "@ground"]
+        effs = [e for e in effs if e[1][0][0] != "@ground"]
+        xs = sorted({atom[2] for _, atom in marks})
+        out = []
+        for gs in itertools.product(sorted(ctx.support), repeat=len(xs)):
+            # the ground of each object X the moved objects come to rest on alone: a choice,
+            # fixed by (ground-of X g) in the precondition
+            more = dict(zip(xs, gs))
+            pre2 = pre + [ctx.GND(x, g) for x, g in more.items()]
+            effs2 = list(effs)
+            for c, (_, x, X) in marks:
+                for sup in sorted(ctx.support):
+                    effs2.append((c, (("ground-of", x, sup), sup == more[X])))
+            full = {**choice, **more}
+            gname = name + "".join(f"--{g}" for g in full.values())
+            out.append(GroundAction(gname, a, self.is_goal, step, binding, pre2, _dedupe(effs2)))
+        return out
 
     def structure_ok(self, x: str, allowed) -> object:
+        key = ("structure_ok", x, frozenset(allowed))
+        if key not in self.ctx._memo:
+            self.ctx._memo[key] = self._structure_ok(x, allowed)
+        return self.ctx._memo[key]
+
+    def _structure_ok(self, x: str, allowed) -> object:
         ctx = self.ctx
         s3 = D.or_(*[ctx.on_bare(y, x) for y in ctx.objs])
         s2 = D.or_(*[ctx.bes_bare(x, y) for y in ctx.objs])
@@ -718,8 +762,9 @@ class _Instance:
             g = X
         else:
             g = choice.get(X)
-            if g is None:
-                raise _NeedChoice(X)
+            if g is None:  # one instance per ground of X (expanded in _build)
+                effects.append((D.TRUE, (("@ground", x, X), True)))
+                return
         for s in sorted(ctx.support):
             self.put(effects, ("ground-of", x, s), D.const(s == g), known, fluent=ctx.GND(x, s))
 
@@ -765,8 +810,9 @@ class _Instance:
         if ctx.tracks_ground:
             g = X if X in ctx.support else choice.get(X)
             if g is None:
-                raise _NeedChoice(X)
-            effects.append((cond, (("ground-of", p, g), True)))
+                effects.append((cond, (("@ground", p, X), True)))
+            else:
+                effects.append((cond, (("ground-of", p, g), True)))
 
     def put(self, effects, atom, new, known, fluent=None) -> None:
         """``atom := new`` (``fluent``: the atom's formula with the literals it implies)."""
@@ -786,14 +832,6 @@ class _Instance:
                 effects.append((neg, (atom, False)))
 
 
-class _NeedChoice(Exception):
-    """The outcome needs the ground support of a non-support object as a choice."""
-
-    def __init__(self, x: str) -> None:
-        super().__init__(x)
-        self.x = x
-
-
 def _bare(f):
     """``inside`` without the ``absent`` it implies."""
     return frozenset(frozenset(x for x in t if x[0][0] != "absent") for t in f)
@@ -811,6 +849,23 @@ def _slim(f):
                                                   and frozenset(x[0][1:]) in implied)
                              and not (not x[1] and x[0][0] == "absent" and x[0][1] in present)))
     return D.or_(*[frozenset({t}) for t in out]) if out else D.FALSE
+
+
+def _violation(cond, want):
+    """``cond and not want``, cheaply where ``want`` is a conjunction of literals."""
+    if len(want) != 1:
+        return D.and_(cond, D.not_(want))
+    (w,) = want
+    terms = []
+    for t in cond:
+        for atom, pos in w:
+            if (atom, pos) in t or (atom, not pos) in t:
+                if (atom, not pos) in t:
+                    terms.append(t)
+                    break
+                continue
+            terms.append(t | {(atom, not pos)})
+    return D.or_(*[frozenset({t}) for t in terms if D._consistent(t)]) if terms else D.FALSE
 
 
 def _equiv(a, b, known) -> bool:
@@ -895,30 +950,8 @@ def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontolog
 
 
 def _build_all(inst: _Instance, args, pieces, name, step) -> list[GroundAction]:
-    """Instances of one argument tuple, with ground choices for the objects the outcome needs."""
-    extra: list[str] = []
-    while True:
-        try:
-            if not extra:
-                return inst.build(args, pieces, name, step)
-            out = []
-            for gs in itertools.product(sorted(inst.ctx.support), repeat=len(extra)):
-                inst_choice = dict(zip(extra, gs))
-                out += _with_choice(inst, args, pieces, name, step, inst_choice)
-            return out
-        except _NeedChoice as e:
-            if e.x in extra:
-                raise
-            extra.append(e.x)
-
-
-def _with_choice(inst: _Instance, args, pieces, name, step, fixed) -> list[GroundAction]:
-    needs = [x for x in dict.fromkeys(inst.ground_needs(args)) if x not in fixed]
-    out = []
-    for gs in itertools.product(sorted(inst.ctx.support), repeat=len(needs)):
-        choice = {**dict(zip(needs, gs)), **fixed}
-        out += inst._build(args, pieces, choice, name, step)
-    return out
+    """The instances of one argument tuple (one per ground choice)."""
+    return inst.build(args, pieces, name, step)
 
 
 def _literal(ctx: _Ctx, rel):
