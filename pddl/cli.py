@@ -134,6 +134,10 @@ def register(subparsers, common) -> None:
     c.add_argument("--up-check", action="store_true",
                    help="also validate every native plan with UP's SequentialPlanValidator on the "
                    "UP model (where the locality check passes)")
+    c.add_argument("--encoding", choices=("grounded", "derived"), default="grounded",
+                   help="PDDL encoding the planners get: grounded (per problem, no axioms; "
+                   "Fast Downward runs astar(hmax()); problems it cannot express fall back to "
+                   "derived) or derived (derived predicates; blind A*); default %(default)s")
     c.add_argument("--top-k", type=int, metavar="K",
                    help="instead: compare the K best native plans (lengths, costs) with SymK's top-K")
     _knowledge_arg(c)
@@ -383,6 +387,7 @@ def _crosscheck(args) -> int:
                                    results=results_file if args.resume is None else None,
                                    resume=args.resume, bar=True, overlays=args.ontology or (),
                                    knowledge_file=kfile, timeout=args.timeout,
+                                   encoding=args.encoding,
                                    **({"check_up": True} if args.up_check else {})):
         summary.add(r, i)
         if args.json:

@@ -60,6 +60,7 @@ class CaseResult:
     native_on_pddl: str = "skipped"  # valid | invalid | skipped | undecided
     native_on_up: str = "skipped"  # valid | invalid | fallback | skipped (UP's plan validator)
     up_model: str = ""  # "local" when the UP model was built, else the fallback's reason
+    encoding: str = "derived"  # the PDDL encoding checked: derived | grounded | derived (fallback: ...)
     verdict: str = "agree"  # agree | disagree | undecided
     problems: list[str] = field(default_factory=list)
     seconds: dict[str, float] = field(default_factory=dict)  # compile, native
@@ -167,7 +168,7 @@ def native_result(case: Case, onto, kn, *, max_depth: int, timeout: float):
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
                max_depth: int = 30, trace_timeout: float | None = None,
-               check_up: bool = False) -> CaseResult:
+               check_up: bool = False, encoding: str = "derived") -> CaseResult:
     """Run the whole cross-check on one problem (see module docstring); ``trace_timeout``
     bounds the native plan's trace check (default: ``timeout``; on big scenes translating the
     domain takes longer than searching the one-plan problem); ``check_up`` validates the
@@ -182,6 +183,19 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     kn = load_knowledge(knowledge_file, ontology=onto) if case.knowledge else None
     scene, res, out = native_result(case, onto, kn, max_depth=max_depth, timeout=timeout)
     t_native = out.native["seconds"]
+    if encoding == "grounded" and not any(p.startswith("up:") for p in planners) and not check_up:
+        from secplan.pddl.grounded import NotGroundable, compile_grounded
+
+        t0 = time.perf_counter()
+        try:
+            gp = compile_grounded(scene, case.goal, onto, kn)
+        except NotGroundable as e:
+            out.encoding = f"derived (fallback: {e})"
+        else:
+            out.seconds["compile"] = time.perf_counter() - t0
+            return check_grounded(out, scene, case, res, gp, planners, onto, kn, timeout)
+    elif encoding not in ("derived", "grounded"):
+        raise InputError(f"encoding: expected derived or grounded, got {encoding!r}")
     t0 = time.perf_counter()
     prob = compile_problem(scene, case.goal, onto, kn)
     dom_text, prob_text = domain_pddl(prob.domain), problem_pddl(prob)
@@ -269,6 +283,82 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
                 out.native_on_pddl = "undecided"
                 undecided = True
     if any("failed:" in p for p in out.problems) and all("failed:" in p for p in out.problems):
+        out.verdict = "undecided"
+    elif out.problems:
+        out.verdict = "disagree"
+    elif undecided:
+        out.verdict = "undecided"
+    return out
+
+
+def native_steps(res, goal, gp) -> list[tuple[str, ...]]:
+    """A native plan of a single-target or relational goal as steps of the grounded problem
+    ``gp`` (PDDL names; the target as its ``goal-<id>`` step with the pieces it makes)."""
+    from secplan.sec.goal import Goal
+
+    steps = []
+    for i, st in enumerate(res.plan):
+        if isinstance(goal, Goal) and i == len(res.plan) - 1:
+            steps.append(next(a.step for a in gp.actions if a.is_goal))
+        else:
+            steps.append((st.action.id,) + tuple(gp.names.pddl(st.args[r]) for r in st.action.args))
+    return steps
+
+
+def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, kn,
+                   timeout: float) -> CaseResult:
+    """Checks 2-6 of the module docstring on the grounded files ``gp``
+    (:mod:`secplan.pddl.grounded`): Fast Downward's optimal search is ``astar(hmax())``
+    (:data:`secplan.pddl.planners.GROUNDED_SEARCH`); the native plan is checked on the
+    grounded semantics by its ground actions (``GroundedProblem.validate``)."""
+    from secplan.pddl.planners import GROUNDED_SEARCH, run_planner
+    from secplan.pddl.validate import simulate_plan
+    from secplan.sec.goal import resolve_goal
+
+    out.encoding = "grounded"
+    out.seconds["native"] = out.native["seconds"]
+    undecided = res.status == "limit"
+    goal = resolve_goal(scene, case.goal, onto)
+    with tempfile.TemporaryDirectory(prefix="secplan-g-") as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(gp.domain_pddl())
+        p.write_text(gp.problem_pddl())
+        for name in planners:
+            r = run_planner(name, d, p, timeout=timeout, search=GROUNDED_SEARCH.get(name))
+            steps = gp.steps(r.plan) if r.status == "solved" else []
+            info = {"status": r.status, "length": len(steps) if r.status == "solved" else None,
+                    "cost": sum(gp.action(st[0]).cost for st in r.plan) if r.status == "solved" else None,
+                    "seconds": r.seconds + out.seconds["compile"], "expanded": r.expanded,
+                    "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in steps], "message": r.message}
+            if r.status == "solved":
+                v = simulate_plan(scene, case.goal, onto, steps, kn)
+                info["native_check"] = v.message()
+                if not v.valid:
+                    out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
+                if res.status == "unsolvable":
+                    out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
+                elif res.solved and is_optimal(name) and info["length"] != len(res.plan):
+                    out.problems.append(f"{name} optimal length {info['length']} != native {len(res.plan)}")
+            elif r.status == "unsolvable":
+                if res.solved:
+                    out.problems.append(f"{name} says unsolvable; native found {len(res.plan)} steps")
+            elif r.status in ("timeout", "error"):
+                undecided = True
+                if r.status == "error":
+                    out.problems.append(f"{name} failed: {r.message}")
+            out.planners[name] = info
+    if res.solved:
+        steps = native_steps(res, goal, gp)
+        out.native["cost"] = sum(gp.cost_of(st) for st in steps)
+        ok, why = gp.validate(steps)
+        out.native_on_pddl = "valid" if ok else "invalid"
+        if not ok:
+            out.problems.append(f"the native plan is not a plan of the grounded problem: {why}")
+        for name, info in out.planners.items():
+            if is_optimal(name) and info["cost"] is not None and info["cost"] > out.native["cost"]:
+                out.problems.append(f"{name} optimal cost {info['cost']} > native plan's cost "
+                                    f"{out.native['cost']}")
+    if out.problems and all("failed:" in p for p in out.problems):
         out.verdict = "undecided"
     elif out.problems:
         out.verdict = "disagree"

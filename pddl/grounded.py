@@ -107,6 +107,13 @@ class GroundedProblem:
             self._cache = cache
         return cache
 
+    def cost_of(self, step: Sequence[str]) -> int:
+        """The cost of a step in the derived encoding's form (all its instances cost the same)."""
+        for a in self.actions:
+            if a.step == tuple(x.lower() for x in step):
+                return a.cost
+        raise InputError(f"plan: no instance of step {' '.join(step)!r} in the grounded problem")
+
     def steps(self, plan: Sequence[Sequence[str]]) -> list[tuple[str, ...]]:
         """A planner's plan (``(ground-name,)`` steps) in the derived encoding's step form."""
         out = []
