@@ -136,7 +136,7 @@ def register(subparsers, common) -> None:
                    "UP model (where the locality check passes)")
     c.add_argument("--encoding", choices=("grounded", "derived"), default="grounded",
                    help="PDDL encoding the planners get: grounded (per problem, no axioms; "
-                   "Fast Downward runs astar(hmax()); problems it cannot express fall back to "
+                   "Fast Downward runs astar(lmcut()); problems it cannot express fall back to "
                    "derived) or derived (derived predicates; blind A*); default %(default)s")
     c.add_argument("--top-k", type=int, metavar="K",
                    help="instead: compare the K best native plans (lengths, costs) with SymK's top-K")

@@ -308,14 +308,14 @@ def native_steps(res, goal, gp) -> list[tuple[str, ...]]:
 def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, kn,
                    timeout: float) -> CaseResult:
     """Checks 2-6 of the module docstring on the grounded files ``gp``
-    (:mod:`secplan.pddl.grounded`): Fast Downward's optimal search is ``astar(hmax())``
-    (:data:`secplan.pddl.planners.GROUNDED_SEARCH`); the native plan is checked on the
+    (:mod:`secplan.pddl.grounded`): Fast Downward's optimal search is ``astar(lmcut())``
+    (``astar(hmax())`` where an instance has conditional effects: ``GroundedProblem.search``); the native plan is checked on the
     grounded semantics by its ground actions (``GroundedProblem.validate``)."""
-    from secplan.pddl.planners import GROUNDED_SEARCH, run_planner
+    from secplan.pddl.planners import run_planner
     from secplan.pddl.validate import simulate_plan
     from secplan.sec.goal import resolve_goal
 
-    out.encoding = "grounded"
+    out.encoding = "grounded" + (" (conditional effects: astar(hmax()))" if gp.conditional else "")
     out.seconds["native"] = out.native["seconds"]
     undecided = res.status == "limit"
     goal = resolve_goal(scene, case.goal, onto)
@@ -324,7 +324,7 @@ def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, 
         d.write_text(gp.domain_pddl())
         p.write_text(gp.problem_pddl())
         for name in planners:
-            r = run_planner(name, d, p, timeout=timeout, search=GROUNDED_SEARCH.get(name))
+            r = run_planner(name, d, p, timeout=timeout, search=gp.search(name))
             steps = gp.steps(r.plan) if r.status == "solved" else []
             info = {"status": r.status, "length": len(steps) if r.status == "solved" else None,
                     "cost": sum(gp.action(st[0]).cost for st in r.plan) if r.status == "solved" else None,

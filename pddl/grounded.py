@@ -107,6 +107,18 @@ class GroundedProblem:
             self._cache = cache
         return cache
 
+    @property
+    def conditional(self) -> bool:
+        """Has some instance a conditional effect (a deferred check)?"""
+        return any(c for a in self.actions for c, _ in a.effects)
+
+    def search(self, planner: str) -> list[str] | None:
+        """The search options for ``planner`` on these files (LM-cut without conditional
+        effects, h^max with them; ``None``: the planner's own)."""
+        from secplan.pddl.planners import GROUNDED_SEARCH, GROUNDED_SEARCH_CONDITIONAL
+
+        return (GROUNDED_SEARCH_CONDITIONAL if self.conditional else GROUNDED_SEARCH).get(planner)
+
     def cost_of(self, step: Sequence[str]) -> int:
         """The cost of a step in the derived encoding's form (all its instances cost the same)."""
         for a in self.actions:
@@ -321,6 +333,12 @@ class _Ctx:
         for p, parent in self.pieces:
             self.kind[p] = self.kind[parent]
         self.inside0 = {(self.scene_objs[h], self.scene_objs[k]) for h, k in state.inside}
+        an = Analysis(state, world.supports)
+        #: objects that rest on at most one object at the start, and so in every state (an
+        #: action that moves main leaves it on one object or on what it rested on; objects
+        #: that appear rest on one object)
+        self.single = {self.scene_objs[i] for i in range(len(self.scene_objs))
+                       if an.rests_on(i).bit_count() <= 1}
         self.tracks_ground = tracks_ground
         self._memo: dict = {}
 
@@ -444,7 +462,10 @@ class _Instance:
             elif spec.kind == "ground":
                 M[role] = {(x if x in ctx.support else choice[x]): D.TRUE}
             elif spec.kind == "contents":
-                M[role] = {v: ctx.INS(v, x) for v in ctx.scene_objs if ctx.INS(v, x)}
+                # all or nothing: nothing an intermediate action does hides anything, and an
+                # action that frees an object's contents frees all of them, so an object holds
+                # either everything it held at the start or nothing
+                M[role] = {v: D.TRUE for v in ctx.scene_objs if ctx.INS(v, x)}
             elif spec.kind == "new":
                 M[role] = {next(new_iter): D.TRUE}
             else:  # touching: everything touching x that no role bound before holds
@@ -502,7 +523,8 @@ class _Instance:
             if kind in ("rests_on", "contents") and not M[role]:
                 return []  # binding fails: nothing to rest on / nothing inside
             if kind == "contents":
-                pre.append(D.or_(*M[role].values()))
+                x = next(iter(M[a.roles[role].of]))
+                pre += [ctx.INS(v, x) for v in M[role]]
         known = _known(pre)
         if known is None:
             return []
@@ -513,12 +535,24 @@ class _Instance:
                 return D.FALSE
             return D.TRUE  # arguments (precondition), touching/rests_on/ground members
 
-        def check(cond, want) -> None:
+        # rests_on roles of an object that rests on one object in every state (ctx.single):
+        # "for every member" is "for the one member", so their checks join one disjunction
+        # over the candidates instead of conditional effects
+        one = {r: next(iter(M[a.roles[r].of])) for r in self.order
+               if a.roles[r].kind == "rests_on" and next(iter(M[a.roles[r].of])) in ctx.single}
+        per_z: dict[str, dict[str, list]] = {r: {} for r in one}
+
+        def check(cond, want, roles=(), objs=()) -> None:
             if cond == D.TRUE:
                 if want != D.TRUE:
                     pre.append(want)
                 return
             if not cond:
+                return
+            loose = [(r, o) for r, o in zip(roles, objs) if M[r][o] != D.TRUE]
+            if len(loose) == 1 and loose[0][0] in one:
+                r, o = loose[0]
+                per_z[r].setdefault(o, []).append(want)
                 return
             viol = _violation(cond, want)
             if viol:
@@ -534,12 +568,12 @@ class _Instance:
                     both = D.and_(present(row.a, x), present(row.b, y))
                     want = {"T": D.and_(both, ctx.T(x, y)), "N": D.and_(both, D.not_(ctx.T(x, y))),
                             "A": D.not_(present(row.a, x))}[row.first]
-                    check(D.and_(mx, my), want)
+                    check(D.and_(mx, my), want, (row.a, row.b), (x, y))
         for role, allowed in a.structure_pre.items():  # layer 2
             for x, mx in M.get(role, {}).items():
                 if x in ctx.support or present(role, x) == D.FALSE:
                     continue
-                check(mx, self.structure_ok(x, allowed))
+                check(mx, self.structure_ok(x, allowed), (role,), (x,))
         known = _known(pre)
         if known is None:
             return []
@@ -551,7 +585,12 @@ class _Instance:
                     cond = D.and_(mx, my)
                     common = D.or_(*[D.and_(ctx.ON(x, z), ctx.ON(y, z)) for z in ctx.scene_objs])
                     if cond == D.TRUE:
-                        pre.append(common)
+                        on_x = [r for r, ox in one.items() if ox == x]
+                        if on_x:  # the common support is x's one support
+                            for z in M[on_x[0]]:
+                                per_z[on_x[0]].setdefault(z, []).append(ctx.ON(y, z))
+                        else:
+                            pre.append(common)
                         continue
                     # a member touching x shares a support with x only if it is beside x
                     if D.and_(cond, D.not_(ctx.T(x, y))):
@@ -564,7 +603,10 @@ class _Instance:
         if self.knowledge is not None:
             for rule in self.knowledge.by_action.get(a.id, ()):
                 for x, mx in M.get(rule.role, {}).items():
-                    check(mx, self.rule_holds(rule, x))
+                    check(mx, self.rule_holds(rule, x), (rule.role,), (x,))
+        for r, zs in per_z.items():
+            if zs:
+                pre.append(D.or_(*[D.and_(m, *zs.get(z, [])) for z, m in M[r].items()]))
         known = _known(pre)
         if known is None:
             return []
@@ -591,9 +633,14 @@ class _Instance:
             return []
         effs = []
         for viol in deferred:
-            v = D.assume(viol, known)
+            v = _slim(D.assume(viol, known))
             for t in D.terms(v):
+                if len(t) == 1:  # a one-literal violation: its negation is a precondition
+                    pre.append(D.lit(t[0][0], not t[0][1]))
+                    continue
                 effs.append((frozenset(t), (REFUSED, True)))
+        if _known(pre) is None:
+            return []
         if self.is_goal:
             effs.append((frozenset(), (DONE, True)))
         else:
@@ -732,7 +779,7 @@ class _Instance:
                 on2 = D.and_(pt[y], ctx.ON(main, y))
                 bes2 = D.and_(pt[y], D.or_(ctx.BES(main, y), D.const(y in same)
                                             if y not in ctx.support else D.FALSE))
-                self.put(effects, ("touching",) + ctx.canon(main, y), pt[y], known)
+                self.put(effects, ("touching",) + ctx.canon(main, y), pt[y], known, fluent=ctx.T(main, y))
                 self.put(effects, ("rests-on", main, y), on2, known, fluent=ctx.ON(main, y))
                 self.put(effects, ("beside",) + ctx.canon(main, y), bes2, known, fluent=ctx.BES(main, y))
                 if y not in ctx.support:
@@ -750,7 +797,8 @@ class _Instance:
             if X in [p for r in appear_roles for p in M.get(r, {})]:
                 raise NotGroundable(f"action {a.id}: main ends on an object that appears")
             for y in others:
-                self.put(effects, ("touching",) + ctx.canon(main, y), D.const(y == X), known)
+                self.put(effects, ("touching",) + ctx.canon(main, y), D.const(y == X), known,
+                         fluent=ctx.T(main, y))
                 self.put(effects, ("rests-on", main, y), D.const(y == X), known, fluent=ctx.ON(main, y))
                 self.put(effects, ("beside",) + ctx.canon(main, y), D.FALSE, known,
                          fluent=ctx.BES(main, y))
@@ -797,6 +845,9 @@ class _Instance:
         if main in live and D.assume(ptp[main], known) == D.TRUE and all(
                 y == main or _equiv(ptp[y], ctx.ON(main, y), known) for y in live):
             # next to main and on what main rests on: p is at main's level, beside it
+            if not self.is_goal and main not in ctx.single:
+                raise NotGroundable(f"action {a.id}: {role} appears on the several objects main "
+                                    "rests on")
             effects.append((cond, (("touching",) + ctx.canon(p, main), True)))
             effects.append((cond, (("beside",) + ctx.canon(p, main), True)))
             for y in live:

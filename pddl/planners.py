@@ -31,8 +31,10 @@ from secplan.errors import InputError
 
 OPTIMAL = {"fast-downward-opt": True, "fast-downward": False, "symk-opt": True, "pyperplan": True}
 PLANNERS = tuple(OPTIMAL)
-#: the searches for the grounded encoding (no axioms): LM-cut for the optimal planner
-GROUNDED_SEARCH = {"fast-downward-opt": ["--search", "astar(hmax())"]}
+#: the optimal search on the grounded encoding (no axioms): A* with LM-cut, or - where an
+#: instance has conditional effects, which this Fast Downward's LM-cut refuses - h^max
+GROUNDED_SEARCH = {"fast-downward-opt": ["--search", "astar(lmcut())"]}
+GROUNDED_SEARCH_CONDITIONAL = {"fast-downward-opt": ["--search", "astar(hmax())"]}
 TRANSLATE = ["--translate-options", "--invariant-generation-max-candidates", "0"]
 
 
@@ -90,7 +92,7 @@ def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
                 timeout: float = 300.0, search: list[str] | None = None) -> PlannerResult:
     """Run ``planner`` on the files; wall time includes the planner's own translation.
     ``search`` replaces the planner's search options (the grounded encoding, which has no
-    axioms, runs ``astar(hmax())``: :data:`GROUNDED_SEARCH`; LM-cut refuses its conditional effects)."""
+    axioms, runs ``astar(lmcut())``: :data:`GROUNDED_SEARCH`)."""
     if planner not in OPTIMAL:
         raise InputError(f"planner: unknown planner {planner!r}; choose from {', '.join(PLANNERS)}")
     if planner == "pyperplan":

@@ -14,7 +14,7 @@ import pytest
 from secplan.pddl import grounded as G
 from secplan.pddl.compile import compile_problem
 from secplan.pddl.crosscheck import _plan_to_pddl
-from secplan.pddl.planners import GROUNDED_SEARCH, run_planner
+from secplan.pddl.planners import run_planner
 from secplan.pddl.validate import simulate_plan
 from secplan.sec.engine import try_action
 from secplan.sec.generate import generate_problem
@@ -97,10 +97,11 @@ def test_fast_downward_on_the_grounded_files_matches_the_native_planner(seed, fa
         d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
         d.write_text(prob.domain_pddl())
         p.write_text(prob.problem_pddl())
-        r = run_planner("fast-downward-opt", d, p, timeout=120, search=GROUNDED_SEARCH["fast-downward-opt"])
+        r = run_planner("fast-downward-opt", d, p, timeout=120, search=prob.search("fast-downward-opt"))
     if res.status == "unsolvable":
         assert r.status == "unsolvable"
         return
+    assert not prob.conditional  # so A* with LM-cut ran
     assert r.status == "solved" and len(r.plan) == len(res.plan)
     assert simulate_plan(scene, goal, ONTO, prob.steps(r.plan), kn).valid
     native = _plan_to_pddl(res, compile_problem(scene, goal, ONTO, kn), scene.state)
