@@ -45,6 +45,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/planner.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/successor_rate.py --quick > /dev/null
 	$(BIN)/python benchmarks/startup.py --quick > /dev/null
+	$(BIN)/python benchmarks/grounded.py --quick > /dev/null
 	$(BIN)/python benchmarks/epf_1d.py --quick > /dev/null
 	$(BIN)/python benchmarks/scale_out.py --quick > /dev/null
 	$(BIN)/python benchmarks/push_support.py --quick > /dev/null

@@ -184,13 +184,22 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     scene, res, out = native_result(case, onto, kn, max_depth=max_depth, timeout=timeout)
     t_native = out.native["seconds"]
     if encoding == "grounded" and not any(p.startswith("up:") for p in planners) and not check_up:
-        from secplan.pddl.grounded import NotGroundable, compile_grounded
+        from secplan.pddl.grounded import CompileTimeout, NotGroundable, compile_grounded
 
         t0 = time.perf_counter()
         try:
-            gp = compile_grounded(scene, case.goal, onto, kn)
+            gp = compile_grounded(scene, case.goal, onto, kn, deadline=time.monotonic() + timeout)
         except NotGroundable as e:
             out.encoding = f"derived (fallback: {e})"
+        except CompileTimeout:  # the grounding counts against the planners' time
+            out.encoding = "grounded"
+            out.seconds["compile"] = time.perf_counter() - t0
+            for name in planners:
+                out.planners[name] = {"status": "timeout", "length": None, "cost": None,
+                                      "seconds": out.seconds["compile"], "plan": [],
+                                      "message": "grounding took longer than --timeout"}
+            out.verdict = "undecided"
+            return out
         else:
             out.seconds["compile"] = time.perf_counter() - t0
             return check_grounded(out, scene, case, res, gp, planners, onto, kn, timeout)
@@ -324,7 +333,8 @@ def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, 
         d.write_text(gp.domain_pddl())
         p.write_text(gp.problem_pddl())
         for name in planners:
-            r = run_planner(name, d, p, timeout=timeout, search=gp.search(name))
+            left = max(1.0, timeout - out.seconds["compile"])  # grounding counts against it
+            r = run_planner(name, d, p, timeout=left, search=gp.search(name))
             steps = gp.steps(r.plan) if r.status == "solved" else []
             info = {"status": r.status, "length": len(steps) if r.status == "solved" else None,
                     "cost": sum(gp.action(st[0]).cost for st in r.plan) if r.status == "solved" else None,

@@ -958,10 +958,16 @@ def _ident(*parts: str) -> str:
     return "--".join(parts)
 
 
+class CompileTimeout(Exception):
+    """Grounding took longer than the caller's ``deadline``."""
+
+
 def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology,
-                     knowledge=None) -> GroundedProblem:
+                     knowledge=None, *, deadline: float | None = None) -> GroundedProblem:
     """The grounded encoding of ``scene`` and ``goal`` (see the module docstring); raises
-    :class:`NotGroundable` (an :class:`InputError`) where it cannot be exact."""
+    :class:`NotGroundable` (an :class:`InputError`) where it cannot be exact, and
+    :class:`CompileTimeout` past ``deadline`` (a ``time.monotonic()`` value)."""
+    import time
     world, state = scene.world, scene.state
     if state.origin:
         raise InputError("scenes with pieces made during planning cannot be exported")
@@ -987,6 +993,8 @@ def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontolog
                 continue
             args = dict(zip(act.args, combo))
             actions += _build_all(inst, args, (), _ident(act.id, *combo), (act.id,) + combo)
+            if deadline is not None and time.monotonic() > deadline:
+                raise CompileTimeout(f"grounding {scene.name or 'the scene'} took too long")
     if isinstance(g, Goal):
         act = g.action
         inst = _Instance(ctx, act, knowledge, True)
