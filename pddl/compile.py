@@ -322,7 +322,7 @@ class _Roles:
         """(term, quantified vars, membership condition) to range over B[role]."""
         if role in self.params:
             return self.params[role], [], F.TRUE
-        v = self.fresh("o")
+        v = self.fresh(_p(role))
         return v, [(v, OBJ)], self.member(role, v)
 
 
@@ -332,14 +332,15 @@ def _binding_pre(action: Action, R: _Roles) -> tuple:
     for role in R.order:
         spec = action.roles[role]
         if spec.kind in ("rests_on", "contents"):
-            parts.append(R.nonempty(role))
+            parts.append(F.label(f"binds-{_p(role)}", R.nonempty(role)))
         elif spec.kind == "ground":
             if spec.of is None or not R._bound_before(role, spec.of):
                 return F.FALSE
             u, g = R.fresh(), R.fresh()
-            parts.append(R.nonempty(spec.of))
+            parts.append(F.label(f"binds-{_p(spec.of)}", R.nonempty(spec.of)))
             has = F.exists([(g, OBJ)], F.atom("ground-of", u, g))
-            parts.append(F.forall([(u, OBJ)], F.implies(R.member(spec.of, u), has)))
+            parts.append(F.label(f"binds-{_p(role)}",
+                                 F.forall([(u, OBJ)], F.implies(R.member(spec.of, u), has))))
     return F.conj(*parts)
 
 
@@ -354,7 +355,9 @@ def _layer1(action: Action, R: _Roles) -> tuple:
         touch = F.atom("touching", x, y)
         want = {"T": F.conj(px, py, touch), "N": F.conj(px, py, F.neg(touch)),
                 "A": F.atom("absent", x)}[row.first]
-        parts.append(F.forall(xv + yv, F.implies(F.conj(xc, yc, F.neg(R.eq(x, y))), want)))
+        word = {"T": "touches", "N": "apart-from", "A": "absent-in"}[row.first]
+        parts.append(F.label(f"start-{_p(row.a)}-{word}-{_p(row.b)}",
+                             F.forall(xv + yv, F.implies(F.conj(xc, yc, F.neg(R.eq(x, y))), want))))
     return F.conj(*parts)
 
 
@@ -367,7 +370,7 @@ def _layer2(action: Action, R: _Roles) -> tuple:
     for role, allowed in action.structure_pre.items():
         x, xv, xc = R.quantify(role)
         ok = F.disj(F.atom("support", x), F.atom("absent", x), _structure_ok(x, allowed))
-        parts.append(F.forall(xv, F.implies(xc, ok)))
+        parts.append(F.label(f"{_p(role)}-structure-allowed", F.forall(xv, F.implies(xc, ok))))
     return F.conj(*parts)
 
 
@@ -380,7 +383,8 @@ def _same_support(action: Action, R: _Roles) -> tuple:
         y, yv, yc = R.quantify(b)
         z = R.fresh("z")
         common = F.exists([(z, OBJ)], F.conj(F.atom("rests-on", x, z), F.atom("rests-on", y, z)))
-        parts.append(F.forall(xv + yv, F.implies(F.conj(xc, yc, F.neg(R.eq(x, y))), common)))
+        parts.append(F.label(f"{_p(a)}-{_p(b)}-same-support",
+                             F.forall(xv + yv, F.implies(F.conj(xc, yc, F.neg(R.eq(x, y))), common))))
     return F.conj(*parts)
 
 
@@ -403,7 +407,8 @@ def _knowledge_pre(action: Action, R: _Roles, knowledge, kinds) -> tuple:
         if rule.role not in action.roles:
             continue
         x, xv, xc = R.quantify(rule.role)
-        parts.append(F.forall(xv, F.implies(xc, _rule_holds(rule, x, kinds, R.fresh))))
+        parts.append(F.label(f"rule-{sanitise(rule.id)}",
+                             F.forall(xv, F.implies(xc, _rule_holds(rule, x, kinds, R.fresh)))))
     return F.conj(*parts)
 
 
@@ -515,11 +520,19 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds, staged: bool = Fals
     order = [params[r] for r in roles]
     ax = F.Axiomatizer(name)
     pre_f = ax.literalize(F.conj(*pre), order)
-    flat = [(vs, ax.literalize(c, order + [v for v, _ in vs]), lit)
+    flat = [(vs, ax.literalize(c, order + [v for v, _ in vs], _effect_label(lit)), lit)
             for vs, c, lit in F.flatten_effects(effects)]
     extra = [Derived(n, ps, body) for n, ps, body in ax.defs]
     return Schema(name, action, is_goal, tuple((params[r], OBJ) for r in roles) + stage_params,
                   roles, pre_f, flat, extra)
+
+
+def _effect_label(lit: tuple) -> str:
+    """The name of an effect's condition: ``when-del-touching-main-primary`` (the effect and
+    the roles its arguments range over)."""
+    kind, pred, args = lit
+    roles = ["".join(c for c in a.lstrip("?") if not c.isdigit()) or "x" for a in args]
+    return "-".join(["when", kind, pred, *roles])
 
 
 def compile_domain(ontology: Ontology, knowledge=None, *, goals: Sequence[str] | None = None,
@@ -746,6 +759,7 @@ def domain_pddl(domain: Domain) -> str:
     for name, types in domain.predicates.items():
         ps = " ".join(f"?a{k} - {t}" for k, t in enumerate(types))
         out.append(f"    ({name}{' ' + ps if ps else ''})")
+    out.append("    ; derived predicates")
     for d in domain.all_derived():
         ps = " ".join(f"{v} - {t}" for v, t in d.params)
         out.append(f"    ({d.name}{' ' + ps if ps else ''})")
@@ -753,18 +767,39 @@ def domain_pddl(domain: Domain) -> str:
     out.append("  (:functions (total-cost) - number)")
     for d in domain.all_derived():
         ps = " ".join(f"{v} - {t}" for v, t in d.params)
-        out.append(f"  (:derived ({d.name}{' ' + ps if ps else ''})\n    {F.pddl(d.body)})")
+        out.append(f"  (:derived ({d.name}{' ' + ps if ps else ''})")
+        body = F.pddl_wrapped(d.body, 4, close=1)
+        body[-1] += ")"
+        out += body
     for s in domain.actions:
         ps = " ".join(f"{v} - {t}" for v, t in s.params)
+        out.append("")
         if s.action is None:
             out.append(f"  ; {s.name}: bookkeeping, cost 0")
         else:
-            out.append(f"  ; {s.action.signature()}{' (target step)' if s.is_goal else ''}")
-        out.append(f"  (:action {s.name}\n    :parameters ({ps})\n    :precondition {F.pddl(s.pre)}")
-        eff = F.pddl_flat(s.effects)
-        out.append(f"    :effect (and {eff[len('(and '):-1]} (increase (total-cost) {schema_cost(s)})))")
+            a = s.action
+            out.append(f"  ; {a.id} (action {a.number}, {a.name}): {a.signature()}"
+                       + (" - the target step" if s.is_goal else ""))
+        out += [f"  (:action {s.name}", f"    :parameters ({ps})", "    :precondition"]
+        out += F.pddl_wrapped(s.pre, 6)
+        out.append("    :effect (and")
+        for vs, cond, lit in s.effects:
+            out += F.pddl_wrapped(_flat_formula(vs, cond, lit), 6)
+        out.append(f"      (increase (total-cost) {schema_cost(s)})))")
     out.append(")")
     return "\n".join(out) + "\n"
+
+
+def _flat_formula(vs, cond, lit) -> tuple:
+    """One flat effect as a tree :func:`secplan.pddl.formula.pddl_wrapped` can print: the
+    effect literal as an atom (a delete as its negation), under ``when`` and ``forall``."""
+    kind, pred, args = lit
+    e = F.atom(pred, *args) if kind == "add" else ("not", F.atom(pred, *args))
+    if cond != F.TRUE:
+        e = ("when", cond, e)
+    if vs:
+        e = ("forall", tuple(vs), e)
+    return e
 
 
 def problem_pddl(problem: Problem) -> str:
@@ -773,11 +808,26 @@ def problem_pddl(problem: Problem) -> str:
     for orig, ident in problem.names.to_pddl.items():
         out.append(f"; name {ident} {orig}")
     out += [f"(define (problem {problem.name})", f"  (:domain {problem.domain.name})",
-            f"  (:objects {' '.join(problem.objects)} - {OBJ} {' '.join(problem.levels)} - {LVL}"
-            + "".join(f" {' '.join(group)} - {t}" for t, group in problem.extra_objects) + ")",
-            "  (:init"]
+            "  (:objects"]
+    for group, t in [(problem.objects, OBJ), (problem.levels, LVL)] + \
+            [(g, t) for t, g in problem.extra_objects]:
+        line = "   "
+        for o in list(group) + [f"- {t}"]:
+            if len(line) + 1 + len(o) > 120:
+                out.append(line)
+                line = "   "
+            line += " " + o
+        out.append(line)
+    out[-1] += ")"
+    out.append("  (:init")
     for fact in sorted(problem.init):
         out.append(f"    ({' '.join(fact)})")
     out.append("    (= (total-cost) 0)")
-    out += ["  )", f"  (:goal {F.pddl(problem.goal)})", "  (:metric minimize (total-cost))", ")"]
+    goal = f"  (:goal {F.pddl(problem.goal)})"
+    if len(goal) <= 120:
+        out += ["  )", goal]
+    else:
+        out += ["  )", "  (:goal"] + F.pddl_wrapped(problem.goal, 4, close=1)
+        out[-1] += ")"
+    out += ["  (:metric minimize (total-cost))", ")"]
     return "\n".join(out) + "\n"

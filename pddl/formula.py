@@ -64,6 +64,15 @@ def disj(*fs: tuple) -> tuple:
     return out[0] if len(out) == 1 else ("or", tuple(out))
 
 
+def label(name: str, f: tuple) -> tuple:
+    """``f`` marked with a name for the derived predicate :class:`Axiomatizer` makes of it
+    (``("label", name, f)``, only at the top of a precondition); constants and literals stay
+    as they are."""
+    if f in (TRUE, FALSE) or is_literal(f):
+        return f
+    return ("label", name, f)
+
+
 def implies(a: tuple, b: tuple) -> tuple:
     return disj(neg(a), b)
 
@@ -123,7 +132,37 @@ def pddl(f: tuple) -> str:
         if not f[1]:
             return "(and)" if tag == "and" else "(or)"
         return f"({tag} {' '.join(pddl(g) for g in f[1])})"
+    if tag == "when":
+        return f"(when {pddl(f[1])} {pddl(f[2])})"
+    if tag == "label":
+        return pddl(f[2])
     return f"({tag} ({_vars(f[1])}) {pddl(f[2])})"
+
+
+def pddl_wrapped(f: tuple, indent: int, width: int = 120, close: int = 0) -> list[str]:
+    """``f`` as lines of at most ``width`` characters where possible: a formula that does not
+    fit on its line is split after its connective, one part per line, indented two more.
+    ``close`` counts the parentheses the caller will append to the last line."""
+    pad = " " * indent
+    text = pddl(f)
+    if len(text) + indent + close <= width or f[0] in ("atom", "=") or (f[0] == "not" and is_literal(f)):
+        return [pad + text]
+    tag = f[0]
+    if tag == "label":
+        return pddl_wrapped(f[2], indent, width, close)
+    if tag in ("and", "or"):
+        head, kids = f"({tag}", list(f[1])
+    elif tag == "not":
+        head, kids = "(not", [f[1]]
+    elif tag == "when":
+        head, kids = "(when", [f[1], f[2]]
+    else:  # exists / forall
+        head, kids = f"({tag} ({_vars(f[1])})", [f[2]]
+    lines = [pad + head]
+    for k, g in enumerate(kids):
+        lines += pddl_wrapped(g, indent + 2, width, close + 1 if k == len(kids) - 1 else 0)
+    lines[-1] += ")"
+    return lines
 
 
 def pddl_effect(e: tuple) -> str:
@@ -219,12 +258,23 @@ class Axiomatizer:
         self.prefix = prefix
         self.defs: list[tuple[str, tuple[tuple[str, str], ...], tuple]] = []
         self._seen: dict[tuple, tuple] = {}
+        self._names: set[str] = set()
 
-    def literalize(self, f: tuple, order: list[str]) -> tuple:
-        """``f`` as a conjunction of literals; ``order`` fixes parameter order (free vars)."""
+    def literalize(self, f: tuple, order: list[str], name: str = "condition") -> tuple:
+        """``f`` as a conjunction of literals; ``order`` fixes parameter order (free vars).
+
+        Each complex part becomes ``<prefix>-<label>``: the part's :func:`label` (what it
+        checks: ``put_on_top-start-main-apart-secondary``), else ``name``; a name used twice
+        gets ``-b``, ``-c``, ... (no counters: a reader sees what each predicate means)."""
         parts = f[1] if f[0] == "and" else (f,)
         out = []
         for g in parts:
+            lab = name
+            if g[0] == "label":
+                lab, g = g[1], g[2]
+                if g[0] == "and":  # a labelled conjunction: its literals stay literals
+                    out.append(self.literalize(("and", tuple(label(lab, x) for x in g[1])), order, lab))
+                    continue
             if is_literal(g):
                 out.append(g)
                 continue
@@ -232,8 +282,13 @@ class Axiomatizer:
             params = tuple(v for v in order if v in fv) + tuple(sorted(fv - set(order)))
             key = (params, g)
             if key not in self._seen:
-                name = f"{self.prefix}-c{len(self.defs) + 1}"
-                self.defs.append((name, tuple((v, "obj") for v in params), g))
-                self._seen[key] = ("atom", name, params)
+                base = f"{self.prefix}-{lab}"
+                pname, k = base, 0
+                while pname in self._names:
+                    k += 1
+                    pname = f"{base}-{chr(ord('a') + k)}" if k < 26 else f"{base}-{k}"
+                self._names.add(pname)
+                self.defs.append((pname, tuple((v, "obj") for v in params), g))
+                self._seen[key] = ("atom", pname, params)
             out.append(self._seen[key])
         return conj(*out)
