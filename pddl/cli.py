@@ -22,6 +22,8 @@ examples:
   secplan pddl export examples/cut_cucumber.yaml -o out/ \\
       --goal "cut(cucumber, knife); put_on_top(cucumber_piece1, cutting_board)"
   secplan pddl export --domain-only -o out/
+  secplan pddl export --suite suite300 -o ipc/      # domain.pddl + p01.pddl ... (the IPC layout)
+  secplan pddl export examples/board_onto_plate.yaml --encoding grounded -o out/   # no axioms
   secplan pddl export examples/board_onto_plate.yaml -o out/ --force   # replace an earlier export
 
 Then, with Fast Downward:
@@ -102,6 +104,12 @@ def register(subparsers, common) -> None:
                    "(default: the scene's goal)")
     _knowledge_arg(e)
     e.add_argument("--domain-only", action="store_true", help="write domain.pddl only (every target)")
+    e.add_argument("--suite", metavar="DIR", help="a folder written by 'secplan suite generate': "
+                   "one domain.pddl for the whole suite and p01.pddl, p02.pddl, ... (the IPC "
+                   "layout; index.txt names each problem's scene)")
+    e.add_argument("--encoding", choices=("derived", "grounded"), default="derived",
+                   help="derived (one domain with derived predicates; default) or grounded (per "
+                   "problem, no axioms: with --suite each problem gets pNN-domain.pddl)")
     add_output(e, "-o", "--out", kind="dir", files=_export_files, required=True, metavar="DIR",
                help="output folder: domain.pddl and problem.pddl")
     e.set_defaults(func=_export)
@@ -194,6 +202,8 @@ def register(subparsers, common) -> None:
 
 def _export_files(args, out: str) -> list[str]:
     """The files ``pddl export -o DIR`` writes."""
+    if getattr(args, "suite", None):
+        return [str(Path(out) / "domain.pddl")]
     names = ["domain.pddl"] if args.domain_only else ["domain.pddl", "problem.pddl"]
     return [str(Path(out) / n) for n in names]
 
@@ -255,6 +265,8 @@ def _export_into(args, write_text) -> int:
     """The body of ``pddl export`` once ``-o DIR`` is known to be a writable folder."""
     from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
 
+    if args.suite:
+        return _export_suite(args, write_text)
     if args.domain_only:
         onto, kn, _, _ = _load(args, None, None)
         out = Path(args.out) / "domain.pddl"
@@ -264,6 +276,15 @@ def _export_into(args, write_text) -> int:
     if not args.scene:
         raise InputError("SCENE: give a scene file (or --domain-only)")
     onto, kn, scene, goal = _load(args, args.scene, args.goal)
+    if args.encoding == "grounded":
+        from secplan.pddl.grounded import compile_grounded
+
+        gp = compile_grounded(scene, goal, onto, kn)
+        d, p = Path(args.out) / "domain.pddl", Path(args.out) / "problem.pddl"
+        write_text(d, gp.domain_pddl())
+        write_text(p, gp.problem_pddl())
+        print(f"wrote {d} and {p} (grounded: {len(gp.actions)} actions, goal {gp.goal_text})")
+        return 0
     prob = compile_problem(scene, goal, onto, kn)
     d, p = Path(args.out) / "domain.pddl", Path(args.out) / "problem.pddl"
     dom_text, prob_text = domain_pddl(prob.domain), problem_pddl(prob)
@@ -274,6 +295,85 @@ def _export_into(args, write_text) -> int:
     else:
         what = "goal " + "; ".join(str(st.goal) for st in prob.stages)
     print(f"wrote {d} and {p} ({what}, {len(prob.objects)} objects)")
+    return 0
+
+
+def suite_entries(folder: str) -> list[tuple[str, Path, str, bool]]:
+    """The problems of a suite folder (``suite.yaml``): (name, scene file, goal, knowledge)."""
+    from secplan.pddl.crosscheck import goal_text
+    from secplan.sec import yamlio
+
+    man = Path(folder) / "suite.yaml"
+    if not man.is_file():
+        raise InputError(f"--suite: {folder} has no suite.yaml (write one with 'secplan suite generate')")
+    manifest = yamlio.load_file(man)
+    entries = manifest.get("problems", []) if isinstance(manifest, dict) else None
+    if not isinstance(entries, list):
+        raise InputError("expected a mapping with a 'problems:' list", where=str(man))
+    out = []
+    for k, e in enumerate(entries):
+        if not isinstance(e, dict) or "scene" not in e or "goal" not in e:
+            raise InputError(f"problems[{k}]: needs scene: and goal:", where=str(man))
+        scene = Path(folder) / str(e["scene"])
+        if not scene.is_file():
+            raise InputError(f"problems[{k}].scene: no such file {str(scene)!r}", where=str(man))
+        out.append((Path(e["scene"]).stem, scene, goal_text(e["goal"], f"problems[{k}].goal"),
+                    bool(e.get("knowledge"))))
+    return out
+
+
+def _export_suite(args, write_text) -> int:
+    """``pddl export --suite DIR``: one domain for every problem, numbered problem files.
+
+    The domain has a ``goal-<id>`` step for every target action of the suite (each problem
+    names its target's objects in its ``target-`` fact), so it does not depend on any one
+    problem's goal. Problems with knowledge rules need the rules in the domain: a suite that
+    mixes both gets ``domain.pddl`` and ``domain-knowledge.pddl`` (index.txt says which)."""
+    from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
+    from secplan.sec.goal import Goal, GoalSequence, resolve_goal, stages_of
+    from secplan.sec.knowledge import load_knowledge
+    from secplan.sec.scene import load_scene
+
+    onto, kn, _, _ = _load(args, None, None)
+    entries = suite_entries(args.suite)
+    loaded = []
+    for name, path, goal, knowledge in entries:
+        scene = load_scene(path)
+        g = resolve_goal(scene, goal, onto)
+        if isinstance(g, GoalSequence):
+            raise InputError(f"--suite: {name} has a stage sequence; a suite domain takes single "
+                             "targets and relations (export it on its own)")
+        rules = kn if kn is not None else (load_knowledge(ontology=onto) if knowledge else None)
+        loaded.append((name, scene, g, rules))
+    width = max(2, len(str(len(loaded))))
+    out = Path(args.out)
+    index = []
+    if args.encoding == "grounded":
+        from secplan.pddl.grounded import compile_grounded
+
+        for k, (name, scene, g, rules) in enumerate(loaded, 1):
+            gp = compile_grounded(scene, g, onto, rules)
+            pid = f"p{k:0{width}d}"
+            write_text(out / f"{pid}-domain.pddl", gp.domain_pddl())
+            write_text(out / f"{pid}.pddl", gp.problem_pddl())
+            index.append(f"{pid} {pid}-domain.pddl {name}")
+    else:
+        ids = sorted({st.action.id for _, _, g, _ in loaded for st in stages_of(g) if isinstance(st, Goal)})
+        domains = {}
+        for with_rules in sorted({r is not None for *_, r in loaded}):
+            rules = next(r for *_, r in loaded if (r is not None) == with_rules)
+            fname = "domain-knowledge.pddl" if with_rules and len({r is not None for *_, r in loaded}) > 1 \
+                else "domain.pddl"
+            dom = compile_domain(onto, rules, goals=ids)
+            write_text(out / fname, domain_pddl(dom))
+            domains[with_rules] = (fname, dom)
+        for k, (name, scene, g, rules) in enumerate(loaded, 1):
+            fname, dom = domains[rules is not None]
+            pid = f"p{k:0{width}d}"
+            write_text(out / f"{pid}.pddl", problem_pddl(compile_problem(scene, g, onto, rules, domain=dom)))
+            index.append(f"{pid} {fname} {name}")
+    write_text(out / "index.txt", "# problem domain scene\n" + "\n".join(index) + "\n")
+    print(f"wrote {len(loaded)} problems to {out} ({args.encoding} encoding; index.txt)")
     return 0
 
 
