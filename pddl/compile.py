@@ -508,7 +508,7 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds, staged: bool = Fals
         if action.roles[r].kind != "arg_or_support":
             pre.append(F.neg(F.atom("support", p)))
         for r2 in action.args[:i]:
-            pre.append(F.neg(("=", p, params[r2])))
+            pre.append(F.neg(F.eq(p, params[r2])))
     pre += [_binding_pre(action, R), _layer1(action, R), _layer2(action, R),
             _same_support(action, R), _knowledge_pre(action, R, knowledge, kinds)]
     effects = _effects(action, R)

@@ -29,7 +29,7 @@ def eq(a: str, b: str) -> tuple:
         return TRUE
     if not a.startswith("?") and not b.startswith("?"):
         return FALSE  # distinct constants
-    return ("=", a, b)
+    return ("=", a, b) if a < b else ("=", b, a)  # one spelling, so duplicates are seen
 
 
 def neg(f: tuple) -> tuple:
@@ -50,6 +50,7 @@ def conj(*fs: tuple) -> tuple:
         if f == TRUE:
             continue
         out.extend(f[1] if f[0] == "and" else [f])
+    out = list(dict.fromkeys(out))  # a literal said twice is said once
     return out[0] if len(out) == 1 else ("and", tuple(out))
 
 
@@ -61,6 +62,7 @@ def disj(*fs: tuple) -> tuple:
         if f == FALSE:
             continue
         out.extend(f[1] if f[0] == "or" else [f])
+    out = list(dict.fromkeys(out))
     return out[0] if len(out) == 1 else ("or", tuple(out))
 
 
