@@ -183,7 +183,7 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     kn = load_knowledge(knowledge_file, ontology=onto) if case.knowledge else None
     scene, res, out = native_result(case, onto, kn, max_depth=max_depth, timeout=timeout)
     t_native = out.native["seconds"]
-    if encoding == "grounded" and not any(p.startswith("up:") for p in planners) and not check_up:
+    if encoding == "grounded" and not check_up:
         from secplan.pddl.grounded import CompileTimeout, NotGroundable, compile_grounded
 
         t0 = time.perf_counter()
@@ -332,9 +332,24 @@ def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, 
         d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
         d.write_text(gp.domain_pddl())
         p.write_text(gp.problem_pddl())
+        up_problem = None
         for name in planners:
             left = max(1.0, timeout - out.seconds["compile"])  # grounding counts against it
-            r = run_planner(name, d, p, timeout=left, search=gp.search(name))
+            if name.startswith("up:"):  # UP's reader on the grounded text, then the engine
+                from secplan.pddl.grounded import to_up
+                from secplan.pddl.planners import PlannerResult
+                from secplan.pddl.up_planners import run_up_planner
+
+                if up_problem is None:
+                    up_problem = to_up(gp)
+                    out.seconds["up_read"] = up_problem.read_seconds
+                search = gp.search("fast-downward-opt") if name == "up:fast-downward-opt" else None
+                u = run_up_planner(name, up_problem, timeout=max(1.0, left - up_problem.read_seconds),
+                                   search=search[1] if search else None)
+                r = PlannerResult(name, u.status, u.plan, u.seconds + up_problem.read_seconds,
+                                  message=u.message)
+            else:
+                r = run_planner(name, d, p, timeout=left, search=gp.search(name))
             steps = gp.steps(r.plan) if r.status == "solved" else []
             info = {"status": r.status, "length": len(steps) if r.status == "solved" else None,
                     "cost": sum(gp.action(st[0]).cost for st in r.plan) if r.status == "solved" else None,

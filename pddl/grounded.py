@@ -1038,6 +1038,33 @@ def _literal(ctx: _Ctx, rel):
     return f if rel.positive else D.not_(f)
 
 
+@dataclass
+class UPGrounded:
+    """The grounded files read by UP's ``PDDLReader`` (the UP route of ``--encoding grounded``:
+    no axioms, so the reader takes them as they are). ``problem`` is the UP problem; plans
+    come back as ground action names, which :meth:`GroundedProblem.steps` maps."""
+
+    problem: object
+    read_seconds: float
+
+
+def to_up(gp: GroundedProblem) -> UPGrounded:
+    """``gp`` as a unified-planning problem, through UP's PDDL reader on its text."""
+    import tempfile
+    import time
+    from pathlib import Path
+
+    from unified_planning.io import PDDLReader
+
+    t0 = time.perf_counter()
+    with tempfile.TemporaryDirectory(prefix="secplan-up-") as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(gp.domain_pddl())
+        p.write_text(gp.problem_pddl())
+        prob = PDDLReader().parse_problem(str(d), str(p))
+    return UPGrounded(prob, time.perf_counter() - t0)
+
+
 def grounded_task(ontology: Ontology, knowledge, scene: Scene, goal) -> tuple[str, str]:
     """(domain text, problem text) of the grounded encoding: the hook for differential tests."""
     p = compile_grounded(scene, goal, ontology, knowledge)

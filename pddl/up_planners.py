@@ -47,8 +47,10 @@ class UPResult:
     message: str = ""
 
 
-def run_up_planner(name: str, task, timeout: float = 120.0) -> UPResult:
-    """Run UP engine ``name`` (a key of :data:`UP_PLANNERS`) on a :class:`UPTask`."""
+def run_up_planner(name: str, task, timeout: float = 120.0, search: str | None = None) -> UPResult:
+    """Run UP engine ``name`` (a key of :data:`UP_PLANNERS`) on a :class:`UPTask` (or any
+    object with a UP ``problem``); ``search`` replaces Fast Downward's search configuration
+    (the grounded encoding, which has no axioms, takes ``astar(lmcut())``)."""
     if name not in UP_PLANNERS:
         raise InputError(f"planner: unknown planner {name!r}; choose from {', '.join(UP_PLANNERS)}")
     import unified_planning.shortcuts as up
@@ -57,6 +59,8 @@ def run_up_planner(name: str, task, timeout: float = 120.0) -> UPResult:
     from secplan.pddl.up_model import plan_from_up
 
     engine, params, _ = UP_PLANNERS[name]
+    if search is not None and "fast_downward_search_config" in params:
+        params = {**params, "fast_downward_search_config": search}
     env = up.get_environment()
     env.credits_stream = None
     if engine == "secplan":
