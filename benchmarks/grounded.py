@@ -39,11 +39,17 @@ RESULTS = ROOT / "docs" / "results" / "grounded_suite.jsonl"
 DATA = ROOT / "benchmarks" / "data" / "ipc-blocks"
 
 
+#: families whose scenes stay small whatever is asked (``board`` at most 9 objects,
+#: ``unsolvable`` at most 5: docs/generators.md), left out of suites of 10 or more objects
+SMALL = {"board": 9, "unsolvable": 5}
+
+
 def families_for(lo: int, hi: int) -> list[str]:
     """Every generator family whose object range meets ``lo..hi``."""
     from secplan.sec.generate import ALL_FAMILIES, object_range
 
-    return [f for f in ALL_FAMILIES if object_range(f)[0] <= hi and object_range(f)[1] >= lo]
+    return [f for f in ALL_FAMILIES if object_range(f)[0] <= hi and object_range(f)[1] >= lo
+            and SMALL.get(f, hi) >= lo]
 
 
 def suite_rows(n: int, seed: int, lo: int, hi: int, timeout: float, budget: float | None,
