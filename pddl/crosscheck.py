@@ -183,7 +183,9 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
     kn = load_knowledge(knowledge_file, ontology=onto) if case.knowledge else None
     scene, res, out = native_result(case, onto, kn, max_depth=max_depth, timeout=timeout)
     t_native = out.native["seconds"]
-    if encoding == "grounded" and not check_up:
+    # the UP model's own checks (--up-check, the secplan engine, which plans on the model's
+    # scene) stay on the UP model; everything else runs on the grounded files
+    if encoding == "grounded" and not check_up and "up:secplan" not in planners:
         from secplan.pddl.grounded import CompileTimeout, NotGroundable, compile_grounded
 
         t0 = time.perf_counter()
