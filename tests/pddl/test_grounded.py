@@ -126,3 +126,25 @@ def test_sequences_are_refused_with_a_reason():
     scene, _goal, _kn, _prob = _problem(0, "tower", 4)
     with pytest.raises(G.NotGroundable, match="stage sequences"):
         G.compile_grounded(scene, "on(block1, table); on(block2, table)", ONTO)
+
+
+def test_crosscheck_falls_back_to_the_derived_files_with_the_reason():
+    from secplan.pddl.crosscheck import Case, check_case
+    from secplan.sec import yamlio
+
+    data = yamlio.load_file("examples/board_onto_plate.yaml")
+    goal = "on(red_apple, plate); put_on_top(green_apple, red_apple)"
+    r = check_case(Case("seq", data, goal), ["fast-downward-opt"], timeout=120, encoding="grounded")
+    assert r.encoding.startswith("derived (fallback: the grounded encoding covers single targets")
+    assert r.verdict == "agree"
+
+
+def test_crosscheck_on_the_grounded_files_agrees_on_a_thesis_scene():
+    from secplan.pddl.crosscheck import Case, check_case
+    from secplan.sec import yamlio
+
+    data = yamlio.load_file("examples/board_onto_plate.yaml")
+    r = check_case(Case("plate", data, data["goal"]), ["fast-downward-opt"], timeout=120,
+                   encoding="grounded")
+    assert r.encoding == "grounded" and r.verdict == "agree"
+    assert r.native_on_pddl == "valid" and r.planners["fast-downward-opt"]["length"] == 3
