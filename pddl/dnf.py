@@ -119,6 +119,8 @@ def not_(f: Dnf) -> Dnf:
 
 def assume(f: Dnf, known: Mapping[Atom, bool]) -> Dnf:
     """``f`` with the atoms of ``known`` replaced by their values."""
+    if f == TRUE or not f:
+        return f
     out = []
     for t in f:
         keep = []

@@ -38,6 +38,7 @@ relations (their literals over the fluents); stage sequences are refused (derive
 from __future__ import annotations
 
 import itertools
+from collections import ChainMap
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 
@@ -756,14 +757,12 @@ class _Instance:
                     if m == D.TRUE:
                         same.add(y)
 
-        def scen(y: str, touching: bool, on: bool, bes: bool) -> dict:
-            k = dict(known)
-            k[("touching",) + ctx.canon(main, y)] = touching
-            k[("rests-on", main, y)] = on
-            k[("beside",) + ctx.canon(main, y)] = bes
+        def scen(y: str, touching: bool, on: bool, bes: bool):
+            k = {("touching",) + ctx.canon(main, y): touching, ("rests-on", main, y): on,
+                 ("beside",) + ctx.canon(main, y): bes}
             if touching:
                 k.update(ctx.present_facts(y))
-            return k
+            return ChainMap(k, known)
 
         keeps = all(D.assume(ctx.ON(main, y), known) == D.FALSE
                     or D.assume(pt[y], scen(y, True, True, False)) == D.TRUE for y in others)
@@ -876,7 +875,7 @@ class _Instance:
         """``atom := new`` (``fluent``: the atom's formula with the literals it implies)."""
         cur = fluent if fluent is not None else D.lit(atom)
         new = D.assume(new, known)
-        if _equiv(new, cur, known):
+        if new == cur or _equiv(new, cur, known):
             return
         if not D.assume(cur, known) and not new:
             return
