@@ -1020,20 +1020,26 @@ def _build_all(inst: _Instance, args, pieces, name, step) -> list[GroundAction]:
 
 
 def _literal(ctx: _Ctx, rel):
+    """A goal literal over the fluents, as one literal (the fluents already imply what the
+    relation needs: ``rests-on`` and ``beside`` only hold between touching present objects),
+    so that the goal stays a conjunction of literals: a disjunctive goal would make Fast
+    Downward's translator write an axiom, which LM-cut refuses."""
     names = ctx.names
-    objs = [names.pddl(x) for x in rel.args]
-    if rel.name == "on":
-        f = ctx.ON(*objs)
-    elif rel.name == "beside":
-        f = ctx.BES(*objs)
-    elif rel.name == "touching":
-        f = ctx.T(*objs)
-    elif rel.name == "inside":
-        f = ctx.INS(*objs)
-    elif rel.name == "absent":
-        f = ctx.ABS(*objs)
+    x, *rest = [names.pddl(a) for a in rel.args]
+    if rel.name == "absent":
+        f = ctx.ABS(x)
     else:
-        raise InputError(f"goal: unknown relation {rel.name!r}")
+        (y,) = rest
+        if rel.name == "on":
+            f = ctx.on_bare(x, y)
+        elif rel.name == "beside":
+            f = ctx.bes_bare(x, y)
+        elif rel.name == "touching":
+            f = D.FALSE if x == y or {x, y} & ctx.piece_set else D.lit(("touching",) + ctx.canon(x, y))
+        elif rel.name == "inside":
+            f = D.lit(("inside", x, y)) if (x, y) in ctx.inside0 else D.FALSE
+        else:
+            raise InputError(f"goal: unknown relation {rel.name!r}")
     return f if rel.positive else D.not_(f)
 
 
