@@ -148,3 +148,11 @@ def test_crosscheck_on_the_grounded_files_agrees_on_a_thesis_scene():
                    encoding="grounded")
     assert r.encoding == "grounded" and r.verdict == "agree"
     assert r.native_on_pddl == "valid" and r.planners["fast-downward-opt"]["length"] == 3
+
+
+def test_a_goal_with_negated_relations_is_a_conjunction_of_literals():
+    scene, _goal, kn, _prob = _problem(0, "tower", 5)
+    names = scene.world.names
+    goal = f"not on({names[1]}, {names[0]}), not touching({names[1]}, {names[2]}), on({names[2]}, {names[0]})"
+    prob = G.compile_grounded(scene, goal, ONTO, kn)
+    assert all(len(part) == 1 for part in prob.goal)  # no disjunction: no axiom in FD's translation
