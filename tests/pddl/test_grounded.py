@@ -156,3 +156,48 @@ def test_a_goal_with_negated_relations_is_a_conjunction_of_literals():
     goal = f"not on({names[1]}, {names[0]}), not touching({names[1]}, {names[2]}), on({names[2]}, {names[0]})"
     prob = G.compile_grounded(scene, goal, ONTO, kn)
     assert all(len(part) == 1 for part in prob.goal)  # no disjunction: no axiom in FD's translation
+
+
+#: a plank on two blocks, two cups on the plank side by side and a third beside them on one
+#: block: objects resting on several objects, where checks over "what main rests on" cannot
+#: be one literal and are deferred (conditional effects adding ``refused``)
+TWO_SUPPORTS = {
+    "name": "plank-on-two-blocks",
+    "objects": ["table", "a", "b", "plank", "c", "d", "e"],
+    "supports": ["table"],
+    "relations": ["a on table", "b on table", "plank on a", "plank on b", "c on plank",
+                  "d on plank", "c beside d", "e on table", "e beside a"],
+    "goal": "on(c, e)",
+}
+
+
+def test_objects_on_two_supports_use_deferred_checks_that_agree_with_the_engine():
+    scene = scene_from_dict(TWO_SUPPORTS)
+    prob = G.compile_grounded(scene, TWO_SUPPORTS["goal"], ONTO)
+    assert prob.conditional and prob.search("fast-downward-opt") == ["--search", "astar(hmax())"]
+    rng = random.Random(3)
+    state, world = scene.state, scene.world
+    for _ in range(5):
+        assert _disagreements(prob, scene, None, state) == []
+        an = Analysis(state, world.supports)
+        succ = [res.state for act in ONTO.intermediate()
+                for combo in itertools.permutations(range(len(state.adj)), len(act.args))
+                if (res := try_action(act, world, state, an, dict(zip(act.args, combo)),
+                                      explain=False)).ok]
+        if not succ:
+            break
+        state = rng.choice(succ)
+
+
+def test_fast_downward_with_deferred_checks_matches_the_native_planner():
+    scene = scene_from_dict(TWO_SUPPORTS)
+    goal = TWO_SUPPORTS["goal"]
+    prob = G.compile_grounded(scene, goal, ONTO)
+    res = plan(scene, goal, ONTO, max_depth=30, timeout=60)
+    with tempfile.TemporaryDirectory() as tmp:
+        d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+        d.write_text(prob.domain_pddl())
+        p.write_text(prob.problem_pddl())
+        r = run_planner("fast-downward-opt", d, p, timeout=120, search=prob.search("fast-downward-opt"))
+    assert res.solved and r.status == "solved" and len(r.plan) == len(res.plan)
+    assert simulate_plan(scene, goal, ONTO, prob.steps(r.plan), None).valid
