@@ -31,6 +31,10 @@ from secplan.errors import InputError
 
 OPTIMAL = {"fast-downward-opt": True, "fast-downward": False, "symk-opt": True, "pyperplan": True}
 PLANNERS = tuple(OPTIMAL)
+#: the optimal search on the grounded encoding (no axioms): A* with LM-cut, or - where an
+#: instance has conditional effects, which this Fast Downward's LM-cut refuses - h^max
+GROUNDED_SEARCH = {"fast-downward-opt": ["--search", "astar(lmcut())"]}
+GROUNDED_SEARCH_CONDITIONAL = {"fast-downward-opt": ["--search", "astar(hmax())"]}
 TRANSLATE = ["--translate-options", "--invariant-generation-max-candidates", "0"]
 
 
@@ -85,8 +89,10 @@ def parse_plan_text(text: str, source: str = "<plan>") -> list[tuple[str, ...]]:
 
 
 def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
-                timeout: float = 300.0) -> PlannerResult:
-    """Run ``planner`` on the files; wall time includes the planner's own translation."""
+                timeout: float = 300.0, search: list[str] | None = None) -> PlannerResult:
+    """Run ``planner`` on the files; wall time includes the planner's own translation.
+    ``search`` replaces the planner's search options (the grounded encoding, which has no
+    axioms, runs ``astar(lmcut())``: :data:`GROUNDED_SEARCH`)."""
     if planner not in OPTIMAL:
         raise InputError(f"planner: unknown planner {planner!r}; choose from {', '.join(PLANNERS)}")
     if planner == "pyperplan":
@@ -97,7 +103,7 @@ def run_planner(planner: str, domain_file: str | Path, problem_file: str | Path,
         plan_file = Path(tmp) / "plan"
         cmd = [sys.executable, str(_driver(planner)), "--plan-file", str(plan_file),
                str(Path(domain_file).resolve()), str(Path(problem_file).resolve()),
-               *TRANSLATE, "--search-options", *_search(planner)]
+               *TRANSLATE, "--search-options", *(search or _search(planner))]
         t0 = time.perf_counter()
         code, out = _run_group(cmd, tmp, timeout)
         if code is None:
