@@ -56,6 +56,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
+from secplan.sec import kinds
 from secplan.sec.ontology import Action
 from secplan.sec.state import Analysis, State, World, bits, structure_bits, structures_of_bits
 
@@ -158,49 +159,103 @@ def _names(world: World, state: State, objs: Sequence[int]) -> str:
 
 _FAIL = Denial("binding", "")  # returned by the fast path instead of a formatted reason
 
+#: the engine's implementations of the kinds (:mod:`secplan.sec.kinds`), looked up per call
+_E = kinds.table("engine")
+_BOTH = ("engine", "fastpath")  # the fast path's general route runs the engine's code
+_CHECKS = ("layer1", "structure_pre", "same_support")  # layers 1 and 2, in order
+_BIND_FAIL = {"rests_on": "{role}: {objs} rests on nothing",
+              "ground": "{role}: no support under {objs}",
+              "contents": "{role}: nothing is inside {objs}"}
+
+
+def _bind_nothing(base, b, state, an, n_new) -> tuple:
+    return ()
+
+
+@kinds.implement(_BOTH, "rests_on", removed=_bind_nothing)
+def _bind_rests_on(base: tuple, b: list, state: State, an: Analysis, n_new: int) -> tuple | None:
+    """What ``base``'s objects rest on (``None``: nothing)."""
+    m = 0
+    for x in base:
+        m |= an.rests_on(x)
+    return tuple(bits(m)) if m else None
+
+
+@kinds.implement(_BOTH, "ground", removed=_bind_nothing)
+def _bind_ground(base: tuple, b: list, state: State, an: Analysis, n_new: int) -> tuple | None:
+    """The support under each of ``base``'s towers (``None``: some object has none)."""
+    g = sorted({an.ground(x) for x in base})
+    return None if not g or g[0] < 0 else tuple(g)
+
+
+@kinds.implement(_BOTH, "contents", removed=_bind_nothing)
+def _bind_contents(base: tuple, b: list, state: State, an: Analysis, n_new: int) -> tuple | None:
+    """The objects hidden inside ``base``'s objects (``None``: nothing is)."""
+    hidden = tuple(sorted(h for h, holder in state.inside if holder in base))
+    return hidden or None
+
+
+@kinds.implement(_BOTH, "new", removed=_bind_nothing)
+def _bind_new(base: tuple, b: list, state: State, an: Analysis, n_new: int) -> tuple:
+    """The next object index: a new piece, appended after the state's objects."""
+    return (len(state.adj) + n_new,)
+
+
+@kinds.implement(_BOTH, "touching", removed=_bind_nothing)
+def _bind_touching(base: tuple, b: list, state: State, an: Analysis, n_new: int) -> tuple:
+    """Everything touching ``base``'s objects that no other role holds."""
+    taken = 0
+    for objs in b:
+        for x in objs:
+            taken |= 1 << x
+    m = 0
+    for x in base:
+        m |= state.adj[x]
+    return tuple(bits(m & ~taken))
+
 
 def _bind_list(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
-               explain: bool = False) -> list | Denial:
+               explain: bool = False, table: dict = _E) -> list | Denial:
     """Bind every role; ``args`` in the order of ``action.args``. A list indexed like roles."""
     b: list = [()] * len(c.roles)
     for i, x in zip(c.args, args):
         b[i] = (x,)
     n_new = 0
     for i, kind, of in c.derived:
-        base = b[of]
-        if kind == "rests_on":
-            m = 0
-            for x in base:
-                m |= an.rests_on(x)
-            if not m:
-                return Denial("binding", f"{c.roles[i]}: {_names(world, state, base)} rests on "
-                                         "nothing") if explain else _FAIL
-            b[i] = tuple(bits(m))
-        elif kind == "ground":
-            g = sorted({an.ground(x) for x in base})
-            if not g or g[0] < 0:
-                return Denial("binding", f"{c.roles[i]}: no support under "
-                                         f"{_names(world, state, base)}") if explain else _FAIL
-            b[i] = tuple(g)
-        elif kind == "contents":
-            hidden = tuple(sorted(h for h, holder in state.inside if holder in base))
-            if not hidden:
-                return Denial("binding", f"{c.roles[i]}: nothing is inside "
-                                         f"{_names(world, state, base)}") if explain else _FAIL
-            b[i] = hidden
-        elif kind == "new":
-            b[i] = (len(state.adj) + n_new,)
+        got = table[kind](b[of], b, state, an, n_new)
+        if got is None:
+            if not explain:
+                return _FAIL
+            return Denial("binding", _BIND_FAIL[kind].format(
+                role=c.roles[i], objs=_names(world, state, b[of])))
+        if kind == "new":
             n_new += 1
-        else:  # touching: everything touching `of` that no other role holds
-            taken = 0
-            for objs in b:
-                for x in objs:
-                    taken |= 1 << x
-            m = 0
-            for x in base:
-                m |= state.adj[x]
-            b[i] = tuple(bits(m & ~taken))
+        b[i] = got
     return b
+
+
+def _arguments_ok(c: Compiled, world: World, state: State, args: Sequence[int],
+                  explain: bool) -> Denial | None:
+    return None
+
+
+@kinds.implement("engine", "arguments", removed=_arguments_ok)
+def _arguments(c: Compiled, world: World, state: State, args: Sequence[int],
+               explain: bool) -> Denial | None:
+    """Every argument present and distinct; a support only for ``arg_or_support`` roles."""
+    n = len(state.adj)
+    for k, x in enumerate(args):
+        if x >= n or state.absent >> x & 1:
+            return Denial("binding", f"{c.action.args[k]} {world.name(state, x)} "
+                                     "is absent") if explain else _FAIL
+        if world.supports >> x & 1 and not c.support_ok[k]:
+            return Denial("binding", f"{c.action.args[k]} {world.name(state, x)} is "
+                                     "a support and cannot be moved") if explain else _FAIL
+        if x in args[:k]:
+            return Denial("binding", f"{c.action.args[k]} {world.name(state, x)} is also "
+                                     f"{c.action.args[args.index(x)]}: the roles name distinct "
+                                     "objects") if explain else _FAIL
+    return None
 
 
 def bind(action: Action, world: World, state: State, an: Analysis,
@@ -214,10 +269,18 @@ def bind(action: Action, world: World, state: State, an: Analysis,
     return b if isinstance(b, Denial) else dict(zip(c.roles, b))
 
 
-def _layer1(c: Compiled, world: World, state: State, b: list, explain: bool,
-            rows: tuple | None = None) -> Denial | None:
+def _holds(c: Compiled, world: World, state: State, an: Analysis, b: list, explain: bool,
+           fast: bool) -> Denial | None:
+    """The stand-in of a removed check: it always holds."""
+    return None
+
+
+@kinds.implement(_BOTH, "layer1", removed=_holds)
+def _layer1(c: Compiled, world: World, state: State, an: Analysis, b: list, explain: bool,
+            fast: bool = False) -> Denial | None:
+    """The first keyframe of every row (``fast``: the rows the caller has not decided)."""
     adj, absent, n = state.adj, state.absent, len(state.adj)
-    for ia, ib, want, _last, row in c.rows if rows is None else rows:
+    for ia, ib, want, _last, row in c.rows_fast if fast else c.rows:
         if want == "*":
             continue
         for x in b[ia]:
@@ -240,10 +303,12 @@ def _layer1(c: Compiled, world: World, state: State, b: list, explain: bool,
     return None
 
 
+@kinds.implement(_BOTH, "structure_pre", removed=_holds)
 def _layer2(c: Compiled, world: World, state: State, an: Analysis, b: list,
-            explain: bool, pre: tuple | None = None) -> Denial | None:
+            explain: bool, fast: bool = False) -> Denial | None:
+    """Allowed structures of the ``structure_pre`` roles (``fast``: derived roles only)."""
     supports = world.supports
-    for i, mask in c.pre if pre is None else pre:
+    for i, mask in c.pre_derived if fast else c.pre:
         for x in b[i]:
             if supports >> x & 1 or x >= len(state.adj) or state.absent >> x & 1:
                 continue
@@ -260,8 +325,9 @@ def _layer2(c: Compiled, world: World, state: State, an: Analysis, b: list,
     return None
 
 
+@kinds.implement(_BOTH, "same_support", removed=_holds)
 def _same_support(c: Compiled, world: World, state: State, an: Analysis, b: list,
-                  explain: bool) -> Denial | None:
+                  explain: bool, fast: bool = False) -> Denial | None:
     """The ``same_support`` pairs: every object of one role and every object of the other
     rest on a common object at the start."""
     for ia, ib in c.same:
@@ -285,7 +351,13 @@ def _structure_words(structs: Sequence[int]) -> str:
     return "; ".join(words[s] for s in structs)
 
 
+def _write_nothing(c: Compiled, state: State, b: list) -> tuple[State, int]:
+    return state, 0
+
+
+@kinds.implement(_BOTH, "effect", removed=_write_nothing)
 def _apply(c: Compiled, state: State, b: list) -> tuple[State, int]:
+    """Write every row's last keyframe, in template order; (new state, changed pairs)."""
     adj = list(state.adj)
     absent = state.absent
     inside = dict(state.inside) if state.inside else {}
@@ -335,20 +407,29 @@ def apply(action: Action, world: World, state: State, b: Binding) -> tuple[State
     ranking criterion (thesis: "the total number of changing touching relations").
     """
     c = compiled(action)
-    return _apply(c, state, [b.get(r, ()) for r in c.roles])
+    return _E["effect"](c, state, [b.get(r, ()) for r in c.roles])
 
 
-def check_effect(c: Compiled, world: World, new: State, b: list,
-                 explain: bool) -> tuple[Denial | None, Analysis]:
-    """The effect layer on the successor ``new`` (``b``: the binding as a list in compiled role
-    order): every object on a support, main in a structure Table 3.4 allows. Returns the
-    denial (``None`` when it passes) and the successor's :class:`Analysis`."""
-    an = Analysis(new, world.supports)
-    if not an.grounded():
-        if not explain:
-            return _FAIL, an
-        floating = [world.name(new, i) for i in bits(an.present) if an.level[i] < 0]
-        return Denial("effect", f"{', '.join(floating)} would rest on nothing"), an
+def _settled(*_args) -> Denial | None:
+    return None
+
+
+@kinds.implement(_BOTH, "effect_grounded", removed=_settled)
+def _effect_grounded(c: Compiled, world: World, new: State, an: Analysis, b: list,
+                     explain: bool) -> Denial | None:
+    """Every present object of the outcome rests on a support (directly or through others)."""
+    if an.grounded():
+        return None
+    if not explain:
+        return _FAIL
+    floating = [world.name(new, i) for i in bits(an.present) if an.level[i] < 0]
+    return Denial("effect", f"{', '.join(floating)} would rest on nothing")
+
+
+@kinds.implement(_BOTH, "effect_structure", removed=_settled)
+def _effect_structure(c: Compiled, world: World, new: State, an: Analysis, b: list,
+                      explain: bool) -> Denial | None:
+    """main's structures in the outcome are all allowed by its Table 3.4 row."""
     main = c.index.get("main")
     for x in b[main] if main is not None else ():
         if x >= len(new.adj) or new.absent >> x & 1:
@@ -356,12 +437,23 @@ def check_effect(c: Compiled, world: World, new: State, b: list,
         have = an.structures(x, world.supports)
         if have & ~c.post:
             if not explain:
-                return _FAIL, an
+                return _FAIL
             bad = structures_of_bits(have & ~c.post)
             return Denial("effect", f"main {world.name(new, x)} would end in structure "
                                     f"{', '.join(map(str, bad))}, which Table 3.4 does not allow "
-                                    f"for {c.action.id}"), an
-    return None, an
+                                    f"for {c.action.id}")
+    return None
+
+
+def check_effect(c: Compiled, world: World, new: State, b: list,
+                 explain: bool, table: dict = _E) -> tuple[Denial | None, Analysis]:
+    """The effect layer on the successor ``new`` (``b``: the binding as a list in compiled role
+    order): every object on a support, main in a structure Table 3.4 allows. Returns the
+    denial (``None`` when it passes) and the successor's :class:`Analysis`."""
+    an = Analysis(new, world.supports)
+    d = table["effect_grounded"](c, world, new, an, b, explain) \
+        or table["effect_structure"](c, world, new, an, b, explain)
+    return d, an
 
 
 @dataclass
@@ -380,55 +472,59 @@ class Outcome:
 
 
 def try_args(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
-             knowledge=None, *, simulate: bool = True, explain: bool = False) -> Outcome:
-    """All layers in order for arguments given in ``action.args`` order."""
-    n = len(state.adj)
-    for k, x in enumerate(args):
-        if x >= n or state.absent >> x & 1:
-            return Outcome(None, Denial("binding", f"{c.action.args[k]} {world.name(state, x)} "
-                                                   "is absent") if explain else _FAIL)
-        if world.supports >> x & 1 and not c.support_ok[k]:
-            return Outcome(None, Denial("binding", f"{c.action.args[k]} {world.name(state, x)} is "
-                                                   "a support and cannot be moved") if explain else _FAIL)
-    b = _bind_list(c, world, state, an, args, explain)
+             knowledge=None, *, simulate: bool = True, explain: bool = False,
+             table: dict = _E) -> Outcome:
+    """All layers in order for arguments given in ``action.args`` order (``table``: whose
+    implementations of the kinds, :mod:`secplan.sec.kinds`; the engine's unless the fast
+    path asks)."""
+    d = table["arguments"](c, world, state, args, explain)
+    if d is not None:
+        return Outcome(None, d)
+    b = _bind_list(c, world, state, an, args, explain, table)
     if isinstance(b, Denial):
         return Outcome(None, b)
-    d = _layer1(c, world, state, b, explain) or _layer2(c, world, state, an, b, explain)
-    if d is None and c.same:
-        d = _same_support(c, world, state, an, b, explain)
+    for kind in _CHECKS:
+        d = table[kind](c, world, state, an, b, explain, False)
+        if d is not None:
+            break
     if d is None and knowledge is not None:
-        d = knowledge.check(c.action, world, state, an, dict(zip(c.roles, b)))
+        d = knowledge.check(c.action, world, state, an, dict(zip(c.roles, b)), table)
     if d is not None:
         return Outcome(dict(zip(c.roles, b)) if explain else None, d)
     binding = dict(zip(c.roles, b))
     if not simulate:
         return Outcome(binding, None)
-    new, changed = _apply(c, state, b)
-    d, an2 = check_effect(c, world, new, b, explain)
+    new, changed = table["effect"](c, state, b)
+    d, an2 = check_effect(c, world, new, b, explain, table)
     return Outcome(binding, d, new, changed, an2)
 
 
 def successor(c: Compiled, world: World, state: State, an: Analysis, args: Sequence[int],
-              knowledge=None) -> tuple[State, int, Analysis, list] | None:
+              knowledge=None, table: dict = _E,
+              fast: bool = True) -> tuple[State, int, Analysis, list] | None:
     """The planner's fast path of :func:`try_args`: the successor or ``None``, no reasons.
 
-    The caller guarantees that the arguments are present, that supports are only given for
-    ``arg_or_support`` roles and that every argument passes its ``structure_pre``.
+    The caller guarantees that the arguments are present, distinct, that supports are only
+    given for ``arg_or_support`` roles and (``fast``) that every argument passes its
+    ``structure_pre`` and the rows between argument roles; ``fast=False`` checks every row
+    and structure (the fast path's general route with a swapped implementation).
     """
-    adj = state.adj
-    for ka, kb, touch in c.arg_rows:
-        if bool(adj[args[ka]] >> args[kb] & 1) != touch:
+    if fast:
+        adj = state.adj
+        for ka, kb, touch in c.arg_rows:
+            if bool(adj[args[ka]] >> args[kb] & 1) != touch:
+                return None
+    b = _bind_list(c, world, state, an, args, False, table)
+    if b is _FAIL:
+        return None
+    for kind in _CHECKS:
+        if table[kind](c, world, state, an, b, False, fast) is not None:
             return None
-    b = _bind_list(c, world, state, an, args)
-    if b is _FAIL or _layer1(c, world, state, b, False, c.rows_fast) is not None \
-            or _layer2(c, world, state, an, b, False, c.pre_derived) is not None \
-            or (c.same and _same_support(c, world, state, an, b, False) is not None):
-        return None
     if knowledge is not None and knowledge.check(c.action, world, state, an,
-                                                 dict(zip(c.roles, b))) is not None:
+                                                 dict(zip(c.roles, b)), table) is not None:
         return None
-    new, changed = _apply(c, state, b)
-    d, an2 = check_effect(c, world, new, b, False)
+    new, changed = table["effect"](c, state, b)
+    d, an2 = check_effect(c, world, new, b, False, table)
     if d is not None:
         return None
     return new, changed, an2, b

@@ -14,13 +14,40 @@ from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 
+from secplan.sec import kinds as kinds_registry
 from secplan.sec import yamlio
 from secplan.sec.engine import Binding, Denial
 from secplan.sec.state import Analysis, State, World, bits
 
 from secplan.errors import InputError, suggest
 
-CONDITIONS = ("rests_on_kind", "kind", "contains_kind")
+CONDITIONS = ("rests_on_kind", "kind", "contains_kind")  # kinds of secplan.sec.kinds
+
+
+def _always(world: World, state: State, an: Analysis, x: int, kinds: set[str]) -> bool:
+    return True
+
+
+@kinds_registry.implement(("engine", "fastpath"), "kind", removed=_always)
+def _is_kind(world: World, state: State, an: Analysis, x: int, kinds: set[str]) -> bool:
+    """``x`` is of one of ``kinds``."""
+    return world.kind(state, x) in kinds
+
+
+@kinds_registry.implement(("engine", "fastpath"), "rests_on_kind", removed=_always)
+def _rests_on_kind(world: World, state: State, an: Analysis, x: int, kinds: set[str]) -> bool:
+    """``x`` rests on an object of one of ``kinds``."""
+    return any(world.kind(state, y) in kinds for y in bits(an.rests_on(x)))
+
+
+@kinds_registry.implement(("engine", "fastpath"), "contains_kind", removed=_always)
+def _contains_kind(world: World, state: State, an: Analysis, x: int, kinds: set[str]) -> bool:
+    """An object of one of ``kinds`` rests on top of ``x`` or is hidden inside it."""
+    held = list(bits(an.on_top(x))) + [h for h, holder in state.inside if holder == x]
+    return any(world.kind(state, y) in kinds for y in held)
+
+
+_ENGINE = kinds_registry.table("engine")
 
 
 @dataclass(frozen=True)
@@ -34,15 +61,12 @@ class Rule:
     kinds: tuple[str, ...]
     reason: str
 
-    def holds(self, world: World, state: State, an: Analysis, x: int) -> bool:
-        kinds = set(self.kinds)
-        if self.condition == "kind":
-            return world.kind(state, x) in kinds
-        if self.condition == "rests_on_kind":
-            return any(world.kind(state, y) in kinds for y in bits(an.rests_on(x)))
-        # contains_kind: resting on top of x or hidden inside x
-        held = list(bits(an.on_top(x))) + [h for h, holder in state.inside if holder == x]
-        return any(world.kind(state, y) in kinds for y in held)
+    def holds(self, world: World, state: State, an: Analysis, x: int,
+              table: dict | None = None) -> bool:
+        """Does ``x`` satisfy the rule? The condition's implementation comes from ``table``
+        (:mod:`secplan.sec.kinds`; the engine's by default)."""
+        return (_ENGINE if table is None else table)[self.condition](world, state, an, x,
+                                                                     set(self.kinds))
 
 
 class Knowledge:
@@ -58,10 +82,12 @@ class Knowledge:
     def covers(self, action_id: str) -> bool:
         return action_id in self.by_action
 
-    def check(self, action, world: World, state: State, an: Analysis, b: Binding) -> Denial | None:
+    def check(self, action, world: World, state: State, an: Analysis, b: Binding,
+              table: dict | None = None) -> Denial | None:
+        """The first rule of ``action`` that an object of its role fails, as a denial."""
         for rule in self.by_action.get(action.id, ()):
             for x in b.get(rule.role, ()):
-                if not rule.holds(world, state, an, x):
+                if not rule.holds(world, state, an, x, table):
                     return Denial("knowledge", f"{rule.reason} (rule {rule.id}: "
                                                f"{rule.role} {world.name(state, x)} fails "
                                                f"{rule.condition} {list(rule.kinds)})")

@@ -26,10 +26,12 @@ from itertools import product
 from typing import Any, NamedTuple
 
 from secplan.errors import InputError
+from secplan.sec import kinds
 from secplan.sec.engine import (
     GROUND,
     RESTS_ON,
     Binding,
+    Denial,
     Pivot,
     bits_tuple,
     check_effect,
@@ -44,6 +46,44 @@ from secplan.sec.ontology import Action, Ontology
 from secplan.sec.state import S1, S2, S3, Analysis, State, World, bits, piece_name, structure_bits
 
 ALL_STRUCTURES = 7  # structure bits of 1, 2 and 3: no structure precondition
+
+#: the fast path's implementations of the kinds (:mod:`secplan.sec.kinds`). Its general route
+#: runs the engine's code (registered there for both), with this table; its own
+#: implementation is the ``arguments`` pools below. The prefilters of :meth:`PlanningTask.steps`
+#: and the pivot route are specialisations of the registered implementations: a task built
+#: while any entry is swapped (the sabotage check) runs the general route through the table.
+_FAST = kinds.table("fastpath")
+
+
+class _Arguments:
+    """The fast path's ``arguments`` kind: which objects an argument role may take (present
+    ones, supports only for ``arg_or_support`` roles; :meth:`pool`, as a mask) and the same
+    check on a target step's arguments (called like the engine's). Distinct arguments: the
+    combinations of :meth:`PlanningTask.steps`. ``removed``: the sabotage stand-in, which
+    lets every object through."""
+
+    def __init__(self, removed: bool = False) -> None:
+        self.removed = removed
+
+    def pool(self, present: int, movable: int, every: int, support_ok: bool) -> int:
+        if self.removed:
+            return every
+        return present if support_ok else movable
+
+    def __call__(self, c, world: World, state: State, args: Sequence[int],
+                 explain: bool) -> Denial | None:
+        if self.removed:
+            return None
+        every = (1 << len(state.adj)) - 1
+        present = every & ~state.absent
+        for k, x in enumerate(args):
+            allowed = self.pool(present, present & ~world.supports, every, c.support_ok[k])
+            if not allowed >> x & 1 or x in args[:k]:
+                return Denial("binding", f"argument {c.action.args[k]} cannot take object {x}")
+        return None
+
+
+kinds.implement("fastpath", "arguments", removed=_Arguments(removed=True))(_Arguments())
 
 
 @dataclass(frozen=True)
@@ -95,7 +135,8 @@ class TargetStage:
         n = len(state.adj)
         res = None
         if all(x < n for x in self.argv):
-            out = try_args(self.compiled, self.world, state, an, self.argv, self.knowledge)
+            out = try_args(self.compiled, self.world, state, an, self.argv, self.knowledge,
+                           table=_FAST)
             if out.ok:
                 res = (self.key, out.changed, StepInfo(self.action, out.binding), out.state)
         if len(cache) > 200_000:
@@ -237,7 +278,9 @@ class PlanningTask:
         """Per-task precomputation for :meth:`steps`: the :class:`~secplan.sec.engine.Pivot` of
         every intermediate action that has the pivot-main property (``None`` for the others,
         which take the general path), and which of them knowledge rules constrain."""
-        self._pivots: list[Pivot | None] = [pivot_of(a) for a in self.actions]
+        self._plain = not all(kinds.REGISTRY.is_default("fastpath", k) for k in kinds.KIND_NAMES)
+        self._pivots: list[Pivot | None] = [None if self._plain else pivot_of(a)
+                                            for a in self.actions]
         by_action = self.knowledge.by_action if self.knowledge is not None else {}
         self._ruled = [a.id in by_action for a in self.actions]
         # actions that bind ``contents: main``: main must hold something, or binding fails
@@ -361,6 +404,9 @@ class PlanningTask:
                 f = bad[m] = sum(1 << i for i in range(n) if struct[i] & ~m)
             return f
 
+        if self._plain:
+            yield from self._plain_steps(state, an, mains_in, others_in)
+            return
         grounds: dict[int, int] = {}
         holding = 0
         for _hidden, holder in state.inside:
@@ -383,14 +429,31 @@ class PlanningTask:
             yield from self._pivot_steps(action, pivot, ruled, state, an, mains, pools, bad,
                                          grounds)
 
+    def _plain_steps(self, state: State, an: Analysis, mains_in: int,
+                     others_in: int) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+        """:meth:`steps` without specialisations: argument pools from the table's
+        ``arguments``, every check through the table (a swapped implementation)."""
+        every = (1 << len(state.adj)) - 1
+        present = every & ~state.absent
+        movable = present & ~self.world.supports
+        pool = _FAST["arguments"].pool
+        for action, comp, _mask, others in self._plan_actions:
+            mains = list(bits(pool(present, movable, every, comp.support_ok[0]) & mains_in))
+            pools = [list(bits(pool(present, movable, every, ok) & others_in))
+                     for _role, _allowed, ok in others]
+            for main in mains:
+                yield from self._general(action, comp, state, an, main, pools, fast=False)
+
     def _general(self, action: Action, comp, state: State, an: Analysis, main: int,
-                 pools: list[list[int]]) -> Iterator[tuple[tuple, int, State, StepInfo]]:
+                 pools: list[list[int]],
+                 fast: bool = True) -> Iterator[tuple[tuple, int, State, StepInfo]]:
         """The steps with this main through :func:`~secplan.sec.engine.successor` (any
         action, any state)."""
         for combo in product(*pools) if pools else [()]:
             if main in combo or len(set(combo)) != len(combo):
                 continue
-            out = successor(comp, self.world, state, an, (main, *combo), self.knowledge)
+            out = successor(comp, self.world, state, an, (main, *combo), self.knowledge,
+                            _FAST, fast)
             if out is None:
                 continue
             new, changed, an2, b = out
@@ -501,7 +564,7 @@ class PlanningTask:
                     continue
                 if knowledge is not None and knowledge.check(
                         action, world, state, an,
-                        dict(zip(roles, map(bits_tuple, masks)))) is not None:
+                        dict(zip(roles, map(bits_tuple, masks))), _FAST) is not None:
                     continue
                 nb = am
                 for ri, touch in main_rows:
@@ -524,7 +587,8 @@ class PlanningTask:
                 new = State(tuple(lst), absent, inside, origin)
                 if nb & ~(lay[low] | lay[low + 1] | lay[low + 2]):
                     # main bridges levels: others may move, the engine decides
-                    denial, an2 = check_effect(p.c, world, new, list(map(bits_tuple, masks)), False)
+                    denial, an2 = check_effect(p.c, world, new, list(map(bits_tuple, masks)), False,
+                                               _FAST)
                     if denial is not None:
                         continue
                     pending: Analysis | tuple = an2
