@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 
 from secplan.pddl import formula as F
 from secplan.pddl.names import NameMap, sanitise
+from secplan.sec import kinds as K
 from secplan.sec.engine import ROLE_ORDER
 from secplan.sec.goal import (
     RELATIONS,
@@ -179,9 +180,7 @@ def _derived() -> list[Derived]:
     below = F.disj(a("rests-on", x, g), F.exists([(z, OBJ)], F.conj(a("rests-on", x, z), a("below", z, g))))
     base = F.conj(a("support", g), F.neg(a("absent", g)), F.disj(F.eq(x, g), a("below", x, g)))
     ground = F.conj(a("base", x, g), F.neg(F.exists([(h, OBJ)], F.conj(a("lower", h, g), a("base", x, h)))))
-    post = F.conj(*[F.implies(a(f"s{k}", x), a(f"post-s{k}")) for k in (1, 2, 3)])
-    settled = F.conj(a("grounded"), F.forall([(x, OBJ)], F.disj(
-        F.neg(a("last-main", x)), a("absent", x), post)))
+    settled = F.conj(_PDDL["effect_grounded"](), _PDDL["effect_structure"]())
     xo, yo = ((x, OBJ),), ((x, OBJ), (y, OBJ))
     return [
         Derived("reach", ((x, OBJ), (l, LVL)), reach),
@@ -294,17 +293,9 @@ class _Roles:
         of = spec.of
         if not self._bound_before(role, of):
             return F.FALSE
-        rel = {"rests_on": "rests-on", "ground": "ground-of", "touching": "touching"}.get(spec.kind)
-        if spec.kind == "contents":
-            base = self._over(of, lambda u: F.atom("inside", v, u))
-        elif rel is not None:
-            base = self._over(of, lambda u: F.atom(rel, u, v))
-        else:
+        if spec.kind not in ("rests_on", "ground", "contents", "touching"):
             raise InputError(f"action {self.action.id}: cannot compile role {role} ({spec.kind})")
-        if spec.kind == "touching":
-            taken = [r for r in self.order[: self.order.index(role)]]
-            base = F.conj(base, *[F.neg(self.member(r, v)) for r in taken])
-        return base
+        return _PDDL[spec.kind](self, role, of, v)
 
     def _over(self, of: str, f) -> tuple:
         if of in self.params:
@@ -384,15 +375,30 @@ def _same_support(action: Action, R: _Roles) -> tuple:
     return F.conj(*parts)
 
 
-def _rule_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
-    is_kind = lambda o: F.disj(*[F.atom(kinds[k], o) for k in rule.kinds])
-    if rule.condition == "kind":
-        return is_kind(x)
+def _is_kind(rule, o: str, kinds: Mapping[str, str]) -> tuple:
+    return F.disj(*[F.atom(kinds[k], o) for k in rule.kinds])
+
+
+def _kind_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
+    """Knowledge ``kind``: x is of a listed kind."""
+    return _is_kind(rule, x, kinds)
+
+
+def _rests_on_kind_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
+    """Knowledge ``rests_on_kind``: x rests on an object of a listed kind."""
     y = fresh()
-    if rule.condition == "rests_on_kind":
-        return F.exists([(y, OBJ)], F.conj(F.atom("rests-on", x, y), is_kind(y)))
+    return F.exists([(y, OBJ)], F.conj(F.atom("rests-on", x, y), _is_kind(rule, y, kinds)))
+
+
+def _contains_kind_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
+    """Knowledge ``contains_kind``: an object of a listed kind on top of x or inside it."""
+    y = fresh()
     return F.exists([(y, OBJ)], F.conj(
-        F.disj(F.atom("rests-on", y, x), F.atom("inside", y, x)), is_kind(y)))
+        F.disj(F.atom("rests-on", y, x), F.atom("inside", y, x)), _is_kind(rule, y, kinds)))
+
+
+def _rule_holds(rule, x: str, kinds: Mapping[str, str], fresh: _Fresh) -> tuple:
+    return _PDDL[rule.condition](rule, x, kinds, fresh)
 
 
 def _knowledge_pre(action: Action, R: _Roles, knowledge, kinds) -> tuple:
@@ -459,6 +465,12 @@ def _effects(action: Action, R: _Roles) -> list:
             effs += F.forall_eff(xv, F.when(F.conj(xc, has_other), clear))
             effs += F.forall_eff(xv, F.when(F.conj(xc, has_other, F.neg(later_event(i, x))),
                                             [("add", "absent", (x,))] + hold))
+    return effs
+
+
+def _record_main(action: Action, R: _Roles) -> list:
+    """Bookkeeping for the effect check in the next state: ``last-main`` and ``post-s1..3``."""
+    effs: list = []
     main = R.params["main"]
     z = R.fresh("z")
     effs += F.forall_eff([(z, OBJ)], F.when(F.neg(R.eq(z, main)), [("del", "last-main", (z,))]))
@@ -494,19 +506,12 @@ def _schema(action: Action, is_goal: bool, knowledge, kinds, staged: bool = Fals
                 F.atom(f"target-{action.id}", "?stg", *[params[r] for r in roles])]
     elif is_goal:
         pre.append(F.atom(f"target-{action.id}", *[params[r] for r in action.args]))
-        for k, r in enumerate(new_roles, 1):
-            pre.append(F.atom(f"fresh{k}", params[r]))
+        pre += _PDDL["new"](params, new_roles)
     pre += [F.atom("settled"), F.neg(F.atom("done"))]
-    for i, r in enumerate(action.args):
-        p = params[r]
-        pre.append(F.neg(F.atom("absent", p)))
-        if action.roles[r].kind != "arg_or_support":
-            pre.append(F.neg(F.atom("support", p)))
-        for r2 in action.args[:i]:
-            pre.append(F.neg(("=", p, params[r2])))
-    pre += [_binding_pre(action, R), _layer1(action, R), _layer2(action, R),
-            _same_support(action, R), _knowledge_pre(action, R, knowledge, kinds)]
-    effects = _effects(action, R)
+    pre += _PDDL["arguments"](action, params)
+    pre += [_binding_pre(action, R), _PDDL["layer1"](action, R), _PDDL["structure_pre"](action, R),
+            _PDDL["same_support"](action, R), _knowledge_pre(action, R, knowledge, kinds)]
+    effects = _PDDL["effect"](action, R) + _record_main(action, R)
     if is_goal and staged:
         effects += [("del", "cur-stage", ("?stg",)), ("add", "cur-stage", ("?stg-next",))]
     elif is_goal:
@@ -707,6 +712,89 @@ def compile_problem(scene: Scene, goal: str | list | AnyGoal, ontology: Ontology
     end = compiled_stages[-1]
     return Problem(pname, domain, objs, levels, init, F.conj(*parts), names, end.schema,
                    end.step_args, pieces, compiled_stages, [(STG, so)] if staged else [])
+
+
+# -- the kinds (secplan.sec.kinds): this translation's implementation of each -------------------
+def _argument_pre(action: Action, params: Mapping[str, str]) -> list:
+    """Arguments present, distinct, and no support unless the role is ``arg_or_support``."""
+    pre = []
+    for i, r in enumerate(action.args):
+        p = params[r]
+        pre.append(F.neg(F.atom("absent", p)))
+        if action.roles[r].kind != "arg_or_support":
+            pre.append(F.neg(F.atom("support", p)))
+        for r2 in action.args[:i]:
+            pre.append(F.neg(("=", p, params[r2])))
+    return pre
+
+
+def _fresh_pre(params: Mapping[str, str], new_roles: Sequence[str]) -> list:
+    """A target step's new pieces are the problem's next pieces (``fresh<k>`` facts)."""
+    return [F.atom(f"fresh{k}", params[r]) for k, r in enumerate(new_roles, 1)]
+
+
+def _member_via(rel: str):
+    def member(R: _Roles, role: str, of: str, v: str) -> tuple:
+        return R._over(of, lambda u: F.atom(rel, u, v))
+    member.__doc__ = f"``v`` in the role: ``({rel} u v)`` for some u of the base role."
+    return member
+
+
+def _member_contents(R: _Roles, role: str, of: str, v: str) -> tuple:
+    """``v`` in a ``contents`` role: hidden inside an object of the base role."""
+    return R._over(of, lambda u: F.atom("inside", v, u))
+
+
+def _member_touching(R: _Roles, role: str, of: str, v: str) -> tuple:
+    """``v`` in a ``touching`` role: touches the base role, held by no earlier role."""
+    taken = [r for r in R.order[: R.order.index(role)]]
+    return F.conj(R._over(of, lambda u: F.atom("touching", u, v)),
+                  *[F.neg(R.member(r, v)) for r in taken])
+
+
+def _settled_grounded() -> tuple:
+    """``settled``'s first part: every present object reaches a support (``grounded``)."""
+    return F.atom("grounded")
+
+
+def _settled_structure() -> tuple:
+    """``settled``'s second part: the last main is absent or in a structure its action allows
+    (``last-main``, ``post-s1..3``, written by :func:`_record_main`)."""
+    a, x = F.atom, "?x"
+    post = F.conj(*[F.implies(a(f"s{k}", x), a(f"post-s{k}")) for k in (1, 2, 3)])
+    return F.forall([(x, OBJ)], F.disj(F.neg(a("last-main", x)), a("absent", x), post))
+
+
+def _binds_nothing(R: _Roles, role: str, of: str, v: str) -> tuple:
+    return F.FALSE
+
+
+def _true(*_args) -> tuple:
+    return F.TRUE
+
+
+def _nothing(*_args) -> list:
+    return []
+
+
+_PDDL = K.table("pddl")
+for _kind, _impl, _removed in (
+        ("arguments", _argument_pre, _nothing),
+        ("rests_on", _member_via("rests-on"), _binds_nothing),
+        ("ground", _member_via("ground-of"), _binds_nothing),
+        ("contents", _member_contents, _binds_nothing),
+        ("new", _fresh_pre, _nothing),
+        ("touching", _member_touching, _binds_nothing),
+        ("layer1", _layer1, _true),
+        ("structure_pre", _layer2, _true),
+        ("same_support", _same_support, _true),
+        ("kind", _kind_holds, _true),
+        ("rests_on_kind", _rests_on_kind_holds, _true),
+        ("contains_kind", _contains_kind_holds, _true),
+        ("effect", _effects, _nothing),
+        ("effect_grounded", _settled_grounded, _true),
+        ("effect_structure", _settled_structure, _true)):
+    K.implement("pddl", _kind, removed=_removed)(_impl)
 
 
 # -- writing ----------------------------------------------------------------------------------------
