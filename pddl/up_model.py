@@ -24,10 +24,12 @@ from __future__ import annotations
 import itertools
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass, field
+from types import SimpleNamespace
 
 from secplan.pddl.compile import Problem as PddlProblem
 from secplan.pddl.compile import action_cost, bind_order, compile_problem, problem_names
 from secplan.pddl.names import sanitise
+from secplan.sec import kinds as K
 from secplan.sec.goal import Goal, resolve_goal
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
@@ -460,18 +462,9 @@ class _Builder:
             spec = action.roles.get(role)
             if spec is None or spec.of not in order or order.index(spec.of) >= order.index(role):
                 return self.F()
-            of = spec.of
-            if spec.kind == "contents":
-                return over(of, lambda u: fl["inside"](v, u))
-            if spec.kind == "rests_on":
-                return over(of, lambda u: self.rests(u, v))
-            if spec.kind == "ground":
-                return over(of, lambda u: fl["gnd"](u, v))
-            if spec.kind == "touching":
-                base = over(of, lambda u: fl["touching"](u, v))
-                taken = order[: order.index(role)]
-                return A(base, *[N(member(r, v)) for r in taken])
-            return self.F()
+            if spec.kind not in ("contents", "rests_on", "ground", "touching"):
+                return self.F()
+            return _UP[spec.kind](ctx, role, spec.of, v)
 
         def over(of: str, fn):
             if of in params:
@@ -483,56 +476,27 @@ class _Builder:
                 return fn(params[role])
             return self.fa(lambda x: O(N(member(role, x)), fn(x)))
 
+        # what the kinds' implementations (secplan.sec.kinds, registered below) work with
+        ctx = SimpleNamespace(b=self, action=action, params=params, order=order, member=member,
+                              over=over, forall_in=forall_in)
         pre = [N(fl["done"]())]
-        if is_goal:  # the goal's objects (and the pieces it makes) are fixed
-            pre += [eq(params[r], t) for r, t in zip(roles, self.target)]
-        for i, r in enumerate(action.args):
-            p = params[r]
-            pre.append(N(fl["absent"](p)))
-            if action.roles[r].kind != "arg_or_support":
-                pre.append(N(self.is_support(p)))
-            for r2 in action.args[:i]:
-                pre.append(N(eq(p, params[r2])))
+        if is_goal:  # the goal's objects are fixed (the pieces it makes: kind ``new``)
+            pre += [eq(params[r], t) for r, t in zip(action.args, self.target)]
+            pre += _UP["new"](ctx, new_roles, self.target[len(action.args):])
+        pre += _UP["arguments"](ctx)
         for role in order:  # binding: rests_on / contents / ground must bind something
             spec = action.roles[role]
             if spec.kind in ("rests_on", "contents", "ground") and role not in params:
                 pre.append(self.ex(lambda v, role=role: member(role, v)))
-        for row in action.rows:  # layer 1
-            if row.involves_hand or row.first == "*":
-                continue
-
-            def l1(x, row=row):
-                def inner(y):
-                    px, py = N(fl["absent"](x)), N(fl["absent"](y))
-                    t = fl["touching"](x, y)
-                    want = {"T": A(px, py, t), "N": A(px, py, N(t)), "A": fl["absent"](x)}[row.first]
-                    return O(eq(x, y), want)
-                return forall_in(row.b, inner)
-            pre.append(forall_in(row.a, l1))
-        for role, allowed in action.structure_pre.items():  # layer 2
-            def l2(x, allowed=allowed):
-                bad = []
-                if 3 not in allowed:
-                    bad.append(self.s3(x))
-                if 2 not in allowed:
-                    bad.append(self.s2(x))
-                if 1 not in allowed:
-                    bad.append(A(N(self.s2(x)), N(self.s3(x))))
-                return O(self.is_support(x), fl["absent"](x), N(O(*bad)))
-            pre.append(forall_in(role, l2))
+        for kind in ("layer1", "structure_pre", "same_support"):
+            pre += _UP[kind](ctx)
         if self.knowledge is not None:  # knowledge rules
             for rule in self.knowledge.by_action.get(action.id, ()):
                 if rule.role not in action.roles:
                     continue
 
                 def holds(x, rule=rule):
-                    kinds = set(rule.kinds)
-                    if rule.condition == "kind":
-                        return self.is_kind(x, kinds)
-                    if rule.condition == "rests_on_kind":
-                        return self.ex(lambda y: A(self.rests(x, y), self.is_kind(y, kinds)))
-                    return self.ex(lambda y: A(O(self.rests(y, x), fl["inside"](y, x)),
-                                               self.is_kind(y, kinds)))
+                    return _UP[rule.condition](ctx, x, set(rule.kinds))
                 pre.append(forall_in(rule.role, holds))
 
         # -- the outcome, as formulas of the current state (locality) --------------------------
@@ -546,17 +510,15 @@ class _Builder:
         def not_moved(y):
             return A(N(eq(y, main)), N(in_p(y)))
 
+        effect = _UP["effect"]
+        ctx.rows = rows
+
         def pt(x, y):
-            """x touches y after the action (rows in template order; a later row overrides)."""
+            """x touches y after the action (kind ``effect``)."""
             key = ("pt", x, y)
-            if key in memo:
-                return memo[key]
-            v = fl["touching"](x, y)
-            for row in rows:
-                hit = O(A(member(row.a, x), member(row.b, y)), A(member(row.b, x), member(row.a, y)))
-                v = O(hit, v) if row.last == "T" else A(N(hit), v)
-            memo[key] = out = A(N(eq(x, y)), v)
-            return out
+            if key not in memo:
+                memo[key] = effect(ctx, x, y)
+            return memo[key]
 
         def le_c(x, k):
             """x has an unmoved neighbour after the action below level k."""
@@ -600,20 +562,10 @@ class _Builder:
             return O(*[self.ex(lambda o, row=row: A(member(row.b, o), N(eq(o, p))))
                        for row in rows if row.a == P])
 
-        pre.append(le_m(L))  # main reaches a support
-        if P is not None:
-            pre.append(self.fa(lambda p: O(N(in_p(p)), N(appears(p)), le_p(p, L))))
-        post = action.structure_post
-        s2p = self.ex(lambda y: A(pt(main, y), N(self.is_support(y)), O(*[
-            A(eq_m(k), post_at(y, k)) for k in range(L)])))
-        s3p = self.ex(lambda y: A(pt(main, y), O(*[
-            A(eq_m(k), post_at(y, k + 1)) for k in range(L - 1)])))
-        if 2 not in post:
-            pre.append(N(s2p))
-        if 3 not in post:
-            pre.append(N(s3p))
-        if 1 not in post:
-            pre.append(O(s2p, s3p))
+        ctx.__dict__.update(main=main, L=L, P=P, pt=pt, in_p=in_p, appears=appears, le_m=le_m,
+                            le_p=le_p, eq_m=eq_m, post_at=post_at)
+        pre += _UP["effect_grounded"](ctx)
+        pre += _UP["effect_structure"](ctx)
         for c in pre:
             if not c.is_true():
                 ua.add_precondition(c)
@@ -699,6 +651,195 @@ class _Builder:
                         if not e.is_false():
                             ua.add_effect(fl["gnd"](p, g), True, e)
         return ua
+
+
+# -- the kinds (secplan.sec.kinds): this translation's implementation of each -------------------
+# Each takes ``ctx``, the action being built (``ctx.b`` the builder, ``ctx.params`` the
+# parameters, ``ctx.member(role, v)`` role membership, ``ctx.over``/``ctx.forall_in``
+# quantifiers; for the outcome ``ctx.pt`` touching after the action, ``ctx.le_m``/``eq_m``
+# main's new level, ...) and returns preconditions (a list) or a formula.
+def _arguments(ctx) -> list:
+    """Arguments present, distinct, and no support unless the role is ``arg_or_support``."""
+    b, action, params = ctx.b, ctx.action, ctx.params
+    pre = []
+    for i, r in enumerate(action.args):
+        p = params[r]
+        pre.append(b.N(b.fl["absent"](p)))
+        if action.roles[r].kind != "arg_or_support":
+            pre.append(b.N(b.is_support(p)))
+        for r2 in action.args[:i]:
+            pre.append(b.N(b.eq(p, params[r2])))
+    return pre
+
+
+def _new_pieces(ctx, new_roles: Sequence[str], pieces: Sequence) -> list:
+    """A target step's new pieces are the problem's next piece objects."""
+    return [ctx.b.eq(ctx.params[r], t) for r, t in zip(new_roles, pieces)]
+
+
+def _member_rests_on(ctx, role: str, of: str, v):
+    """``v`` in a ``rests_on`` role: an object of the base role rests on it."""
+    return ctx.over(of, lambda u: ctx.b.rests(u, v))
+
+
+def _member_ground(ctx, role: str, of: str, v):
+    """``v`` in a ``ground`` role: the ground fluent ``gnd`` of a base-role object."""
+    return ctx.over(of, lambda u: ctx.b.fl["gnd"](u, v))
+
+
+def _member_contents(ctx, role: str, of: str, v):
+    """``v`` in a ``contents`` role: hidden inside a base-role object."""
+    return ctx.over(of, lambda u: ctx.b.fl["inside"](v, u))
+
+
+def _member_touching(ctx, role: str, of: str, v):
+    """``v`` in a ``touching`` role: touches the base role, held by no earlier role."""
+    b = ctx.b
+    base = ctx.over(of, lambda u: b.fl["touching"](u, v))
+    taken = ctx.order[: ctx.order.index(role)]
+    return b.A(base, *[b.N(ctx.member(r, v)) for r in taken])
+
+
+def _layer1(ctx) -> list:
+    """Every row's first keyframe, for distinct objects of its two roles."""
+    b, pre = ctx.b, []
+    A, O, N, fl = b.A, b.O, b.N, b.fl
+    for row in ctx.action.rows:
+        if row.involves_hand or row.first == "*":
+            continue
+
+        def l1(x, row=row):
+            def inner(y):
+                px, py = N(fl["absent"](x)), N(fl["absent"](y))
+                t = fl["touching"](x, y)
+                want = {"T": A(px, py, t), "N": A(px, py, N(t)), "A": fl["absent"](x)}[row.first]
+                return O(b.eq(x, y), want)
+            return ctx.forall_in(row.b, inner)
+        pre.append(ctx.forall_in(row.a, l1))
+    return pre
+
+
+def _structure_pre(ctx) -> list:
+    """Layer 2: allowed structures of the ``structure_pre`` roles (supports pass)."""
+    b, pre = ctx.b, []
+    A, O, N = b.A, b.O, b.N
+    for role, allowed in ctx.action.structure_pre.items():
+        def l2(x, allowed=allowed):
+            bad = []
+            if 3 not in allowed:
+                bad.append(b.s3(x))
+            if 2 not in allowed:
+                bad.append(b.s2(x))
+            if 1 not in allowed:
+                bad.append(A(N(b.s2(x)), N(b.s3(x))))
+            return O(b.is_support(x), b.fl["absent"](x), N(O(*bad)))
+        pre.append(ctx.forall_in(role, l2))
+    return pre
+
+
+def _same_support(ctx) -> list:
+    """Each ``same_support`` pair [A, B]: every object of A and every other object of B rest
+    on a common object (the engine's layer-2 check; missing here until issue 25)."""
+    b, pre = ctx.b, []
+    for ra, rb in ctx.action.same_support:
+        def pair(x, rb=rb):
+            return ctx.forall_in(rb, lambda y: b.O(b.eq(x, y), b.ex(
+                lambda z: b.A(b.rests(x, z), b.rests(y, z)))))
+        pre.append(ctx.forall_in(ra, pair))
+    return pre
+
+
+def _kind(ctx, x, kinds: set[str]):
+    """Knowledge ``kind``: x is of a listed kind (decided at build time for a constant)."""
+    return ctx.b.is_kind(x, kinds)
+
+
+def _rests_on_kind(ctx, x, kinds: set[str]):
+    """Knowledge ``rests_on_kind``: x rests on an object of a listed kind."""
+    b = ctx.b
+    return b.ex(lambda y: b.A(b.rests(x, y), b.is_kind(y, kinds)))
+
+
+def _contains_kind(ctx, x, kinds: set[str]):
+    """Knowledge ``contains_kind``: an object of a listed kind on top of x or inside it."""
+    b = ctx.b
+    return b.ex(lambda y: b.A(b.O(b.rests(y, x), b.fl["inside"](y, x)), b.is_kind(y, kinds)))
+
+
+def _post_touching(ctx, x, y):
+    """Kind ``effect``: x touches y after the action (rows ending T/N in template order, a
+    later row overriding an earlier one; local actions hide nothing)."""
+    b, member = ctx.b, ctx.member
+    A, O, N = b.A, b.O, b.N
+    v = b.fl["touching"](x, y)
+    for row in ctx.rows:
+        hit = O(A(member(row.a, x), member(row.b, y)), A(member(row.b, x), member(row.a, y)))
+        v = O(hit, v) if row.last == "T" else A(N(hit), v)
+    return A(N(b.eq(x, y)), v)
+
+
+def _touching_unchanged(ctx, x, y):
+    return ctx.b.A(ctx.b.N(ctx.b.eq(x, y)), ctx.b.fl["touching"](x, y))
+
+
+def _grounded(ctx) -> list:
+    """The effect check: main, and every object that appears, reach a support afterwards."""
+    b = ctx.b
+    pre = [ctx.le_m(ctx.L)]
+    if ctx.P is not None:
+        pre.append(b.fa(lambda p: b.O(b.N(ctx.in_p(p)), b.N(ctx.appears(p)), ctx.le_p(p, ctx.L))))
+    return pre
+
+
+def _post_structure(ctx) -> list:
+    """The effect check: main ends in a structure its Table 3.4 row allows."""
+    b, main, L, pt, eq_m, post_at = ctx.b, ctx.main, ctx.L, ctx.pt, ctx.eq_m, ctx.post_at
+    A, O, N = b.A, b.O, b.N
+    post = ctx.action.structure_post
+    s2p = b.ex(lambda y: A(pt(main, y), N(b.is_support(y)), O(*[
+        A(eq_m(k), post_at(y, k)) for k in range(L)])))
+    s3p = b.ex(lambda y: A(pt(main, y), O(*[
+        A(eq_m(k), post_at(y, k + 1)) for k in range(L - 1)])))
+    pre = []
+    if 2 not in post:
+        pre.append(N(s2p))
+    if 3 not in post:
+        pre.append(N(s3p))
+    if 1 not in post:
+        pre.append(O(s2p, s3p))
+    return pre
+
+
+def _no_pre(*_args) -> list:
+    return []
+
+
+def _binds_nothing(ctx, role: str, of: str, v):
+    return ctx.b.F()
+
+
+def _holds(ctx, x, kinds: set[str]):
+    return ctx.b.T()
+
+
+_UP = K.table("up")
+for _kind_name, _impl, _removed in (
+        ("arguments", _arguments, _no_pre),
+        ("rests_on", _member_rests_on, _binds_nothing),
+        ("ground", _member_ground, _binds_nothing),
+        ("contents", _member_contents, _binds_nothing),
+        ("new", _new_pieces, _no_pre),
+        ("touching", _member_touching, _binds_nothing),
+        ("layer1", _layer1, _no_pre),
+        ("structure_pre", _structure_pre, _no_pre),
+        ("same_support", _same_support, _no_pre),
+        ("kind", _kind, _holds),
+        ("rests_on_kind", _rests_on_kind, _holds),
+        ("contains_kind", _contains_kind, _holds),
+        ("effect", _post_touching, _touching_unchanged),
+        ("effect_grounded", _grounded, _no_pre),
+        ("effect_structure", _post_structure, _no_pre)):
+    K.implement("up", _kind_name, removed=_removed)(_impl)
 
 
 # -- native plans on the UP model -----------------------------------------------------------------

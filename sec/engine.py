@@ -363,6 +363,8 @@ def _apply(c: Compiled, state: State, b: list) -> tuple[State, int]:
     inside = dict(state.inside) if state.inside else {}
     origin = state.origin
     for i, of in c.new:
+        if not b[i]:
+            continue  # no piece bound (a removed ``new`` kind: the sabotage check)
         (idx,) = b[i]
         while len(adj) <= idx:
             adj.append(0)
