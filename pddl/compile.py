@@ -335,6 +335,7 @@ def _binding_pre(action: Action, R: _Roles) -> tuple:
 
 
 def _layer1(action: Action, R: _Roles) -> tuple:
+    """Layer 1: every row's first keyframe, for distinct objects of its two roles."""
     parts = []
     for row in action.rows:
         if row.involves_hand or row.first == "*":
@@ -354,6 +355,7 @@ def _structure_ok(x: str, allowed: frozenset[int], post: bool = False) -> tuple:
 
 
 def _layer2(action: Action, R: _Roles) -> tuple:
+    """Layer 2: allowed structures of the ``structure_pre`` roles (supports, absent pass)."""
     parts = []
     for role, allowed in action.structure_pre.items():
         x, xv, xc = R.quantify(role)
@@ -414,6 +416,7 @@ def _knowledge_pre(action: Action, R: _Roles, knowledge, kinds) -> tuple:
 
 
 def _effects(action: Action, R: _Roles) -> list:
+    """The last keyframe as conditional effects; a later row overrides an earlier one."""
     rows = [r for r in action.rows if not r.involves_hand]
 
     def hides(row, x: str) -> tuple:

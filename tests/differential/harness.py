@@ -398,3 +398,90 @@ def _disagreements(case: Case, translations: Sequence[str]) -> list[str]:
             if d:
                 out.append(f"pddl {_show(case, a, args)}: {d}")
     return out
+
+
+# -- the UP model on UP's simulator ----------------------------------------------------------------
+def up_outcome(case: Case, a: Action, args: Sequence[int]) -> tuple[Answer, list[str]] | None:
+    """The UP model's answer on UP's ``SequentialSimulator`` (``None`` where the model does
+    not cover the case: :func:`~secplan.pddl.up_model.to_up` falls back). An intermediate
+    action is asked on the model of that action alone (with any target); a target step is the
+    model's ``goal_<id>`` action, whose precondition includes the effect check - and it must
+    refuse other objects as its new pieces."""
+    from secplan.pddl.up_model import UPTask, to_up
+    from unified_planning.engines.sequential_simulator import UPSequentialSimulator
+
+    names = case.scene.world.names
+    if a.intermediate:
+        goal = Goal(a, {r: names[x] for r, x in zip(a.args, args)}) if not any(
+            case.scene.world.supports >> x & 1 for x in args[:1]) else None
+        if goal is None:  # a support as main: any target will do, e.g. the action on others
+            movable = [i for i in range(len(names)) if not case.scene.world.supports >> i & 1]
+            if len(movable) < len(a.args):
+                return None
+            goal = Goal(a, {r: names[x] for r, x in zip(a.args, movable)})
+    else:
+        goal = Goal(a, {r: names[x] for r, x in zip(a.args, args)})
+    task = to_up(case.scene, goal, case.ontology, case.knowledge,
+                 actions=[a.id] if a.intermediate else [])
+    if not isinstance(task, UPTask):
+        return None
+    prob = task.problem
+    sim = UPSequentialSimulator(prob)
+    init = sim.get_initial_state()
+    objs = {o.name: o for o in prob.all_objects}
+    pname = task.names.pddl
+    notes: list[str] = []
+    if not a.intermediate:
+        ua = prob.action(task.target.replace("-", "_"))
+        targs = [objs[t] for t in task.target_args]
+        ok = sim.is_applicable(init, ua, targs)
+        for k in range(len(a.args), len(targs)):  # other objects as the new pieces
+            for o in prob.all_objects:
+                bad = targs[:k] + [o] + targs[k + 1:]
+                if o not in targs and sim.is_applicable(init, ua, bad):
+                    notes.append(f"up: {ua.name}{tuple(x.name for x in bad)} applies with "
+                                 f"{o.name} as a new piece")
+        return (ok, None), notes
+    if a.id in task.omitted:  # nothing is hidden: the model leaves the action out
+        return (False, None), notes
+    ua = prob.action(a.id)
+    params = [objs[pname(names[x])] for x in args]
+    if not sim.is_applicable(init, ua, params):
+        return (False, None), notes
+    new = sim.apply(init, ua, params)
+    fl = {f.name: f for f in prob.fluents}
+    scene_name = task.names.scene
+    facts = set()
+    for o in prob.all_objects:
+        if new.get_value(fl["absent"](o)).bool_constant_value():
+            facts.add(("absent", scene_name(o.name)))
+        for p in prob.all_objects:
+            for rel in ("touching", "inside"):
+                if new.get_value(fl[rel](o, p)).bool_constant_value():
+                    facts.add((rel, scene_name(o.name), scene_name(p.name)))
+    return (True, frozenset(facts)), notes
+
+
+def up_disagreements(case: Case) -> tuple[list[str], int]:
+    """Disagreements of the UP model with the engine on the case's sample, and how many
+    grounded actions the model covered. A target step is compared on applicability (the
+    model's goal action only adds ``done``)."""
+    out: list[str] = []
+    checked = 0
+    for a, args in case.grounded:
+        try:
+            got = up_outcome(case, a, args)
+        except Exception as exc:  # noqa: BLE001 - a translation that raises disagrees
+            out.append(f"up {_show(case, a, args)} raised {type(exc).__name__}: {exc}")
+            continue
+        if got is None:
+            continue
+        checked += 1
+        (ok, facts), notes = got
+        out += notes
+        want = engine_outcome(case, a, args)
+        d = _diff(want, (ok, facts)) if a.intermediate else (
+            "" if want[0] == ok else f"applies: engine {want[0]}, here {ok}")
+        if d:
+            out.append(f"up {_show(case, a, args)}: {d}")
+    return out, checked
