@@ -25,8 +25,10 @@ from __future__ import annotations
 import itertools
 import os
 import random
+import tempfile
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 from secplan.pddl.compile import compile_domain, compile_problem, domain_pddl, problem_pddl
@@ -60,7 +62,7 @@ def random_scene(rng: random.Random, lo: int = 3, hi: int = 12) -> dict[str, Any
         k += 1
         name = f"o{k}"
         count += 1
-        if placed and rng.random() < 0.15:
+        if placed and rng.random() < 0.2:
             hidden.setdefault(rng.choice(placed), []).append(name)
             continue
         stack = placed and rng.random() < 0.5
@@ -80,10 +82,49 @@ def _subset(rng: random.Random) -> frozenset[int]:
     return frozenset(s for s in (1, 2, 3) if rng.random() < 0.6)
 
 
+#: a new intermediate action whose outcome always leaves main on nothing: every translation
+#: must refuse it (the effect check); the UP model's locality argument accepts it
+LIFT_OFF = """\
+  - id: lift_off
+    number: 41
+    name: Lift off
+    type: release_determined
+    args: [main]
+    roles: {main: arg, primary: {touching: main}}
+    sec:
+      hand-main: N T N
+      main-primary: T N N
+    structure_pre: {main: [yes, yes, no]}
+    structure_post: [yes, yes, yes]
+    changes_structure: true
+    intermediate: true
+"""
+_EXTRA: list[Action] = []
+
+
+def extra_actions() -> list[Action]:
+    """New actions a random overlay may add: ``slide_under`` (tests/overlay_data.py) and
+    :data:`LIFT_OFF`, read through an overlay file as a user's would be."""
+    if not _EXTRA:
+        from overlay_data import SLIDE_UNDER
+
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "new_actions.yaml"
+            path.write_text("version: 1\nactions:\n" + SLIDE_UNDER + LIFT_OFF, encoding="utf-8")
+            onto = load_ontology([path])
+        _EXTRA.extend(onto.get(a) for a in ("slide_under", "lift_off"))
+    return _EXTRA
+
+
 def random_overlay(rng: random.Random, base: Ontology, changes: int = 3) -> tuple[Ontology, list[str]]:
-    """``base`` with up to ``changes`` random changes (an in-memory overlay) and their notes."""
+    """``base`` with up to ``changes`` random changes (an in-memory overlay) and their notes;
+    now and then with the :func:`extra_actions` added."""
     actions = {a.id: a for a in base}
     notes = []
+    for a in extra_actions():
+        if rng.random() < 0.3:
+            actions[a.id] = a
+            notes.append(f"+{a.id}")
     candidates = [a.id for a in base if a.changes_structure]
     inter = [a.id for a in base.intermediate()]
     for _ in range(rng.randint(0, changes)):
@@ -485,3 +526,12 @@ def up_disagreements(case: Case) -> tuple[list[str], int]:
         if d:
             out.append(f"up {_show(case, a, args)}: {d}")
     return out, checked
+
+
+def load_translations() -> None:
+    """Import every module that registers implementations (``kinds.IMPLEMENTERS``)."""
+    import importlib
+
+    for modules in kinds.IMPLEMENTERS.values():
+        for m in modules:
+            importlib.import_module(m)

@@ -20,7 +20,7 @@ from hypothesis import strategies as st
 from differential.harness import disagreements, random_case
 
 SAMPLE = 8
-EXAMPLES = 125
+EXAMPLES = int(os.environ.get("SECPLAN_DIFFERENTIAL_EXAMPLES", "125"))  # per test
 RUN = settings(max_examples=EXAMPLES, deadline=None, derandomize=bool(os.environ.get("CI")),
                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 
