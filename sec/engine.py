@@ -3,7 +3,8 @@
 This is the one place that gives the ontology's data meaning (thesis Secs. 3.2.5-3.2.6);
 affordance, the planner, the PDDL cross-check and lint all call it.
 
-* **Binding.** Roles in ``args`` come from the goal or the planner; derived roles are read off
+* **Binding.** Roles in ``args`` come from the goal or the planner (present, distinct objects;
+  a support only for an ``arg_or_support`` role); derived roles are read off
   the state: ``rests_on: R`` (what R rests on), ``ground: R`` (the support under R's tower),
   ``contents: R`` (objects hidden inside R), ``new: R`` (a new piece of R), and last
   ``touching: R`` (everything touching R that no other role holds).
@@ -18,6 +19,11 @@ affordance, the planner, the PDDL cross-check and lint all call it.
 * **Effect** - every row's last keyframe is written into the state (``A`` hides the row's
   first role inside its second; leaving ``A`` makes it appear). The outcome must keep every
   object on a support and give main a structure Table 3.4 allows.
+
+Each check above is a *kind* of :mod:`secplan.sec.kinds`, which lists them with their meaning:
+the engine registers its implementation of each (for itself and for the fast path's general
+route, which runs this code with its own table) and looks them up in its table when it runs
+them, so the differential test can remove any one (docs/differential.md).
 
 Each action is compiled once (:class:`Compiled`: role indices, rows and masks as tuples) so
 that the planner's inner loop does no dictionary work; reasons are only formatted when asked
