@@ -66,7 +66,7 @@ from secplan.sec import kinds
 from secplan.sec.ontology import Action
 from secplan.sec.state import Analysis, State, World, bits, structure_bits, structures_of_bits
 
-ROLE_ORDER = ("rests_on", "ground", "contents", "new", "touching")
+ROLE_ORDER = kinds.BINDING_KINDS  # the derived roles in binding order
 LAYERS = ("binding", "layer1", "layer2", "knowledge", "effect")
 
 

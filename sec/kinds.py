@@ -33,16 +33,6 @@ from typing import Any
 
 TRANSLATIONS = ("engine", "fastpath", "pddl", "up")
 
-#: the modules whose import registers each translation's implementations (names only: the
-#: core imports no plugin; ``tests/differential/test_registry.py`` imports them all)
-IMPLEMENTERS = {
-    "engine": ("secplan.sec.engine", "secplan.sec.knowledge"),
-    "fastpath": ("secplan.sec.engine", "secplan.sec.knowledge", "secplan.sec.task"),
-    "pddl": ("secplan.pddl.compile",),
-    "up": ("secplan.pddl.up_model",),
-}
-
-
 @dataclass(frozen=True)
 class Kind:
     """One precondition or effect kind: its name (as the YAML or the engine says it), the
@@ -105,8 +95,11 @@ KINDS: tuple[Kind, ...] = (
 )
 
 KIND_NAMES: tuple[str, ...] = tuple(k.name for k in KINDS)
+#: the derived role kinds, in the order the engine binds them (``touching`` last: it takes
+#: what no other role holds)
 BINDING_KINDS = ("rests_on", "ground", "contents", "new", "touching")
-KNOWLEDGE_KINDS = ("kind", "rests_on_kind", "contains_kind")
+#: the knowledge rule conditions (the fields of a rule in ``ontology/knowledge.yaml``)
+KNOWLEDGE_KINDS = ("rests_on_kind", "kind", "contains_kind")
 
 
 class Registry:
@@ -155,7 +148,8 @@ class Registry:
         return self._impl[translation].get(kind) is self._default[translation].get(kind)
 
     def missing(self) -> list[tuple[str, str]]:
-        """``(translation, kind)`` pairs without an implementation (after :func:`load_all`)."""
+        """``(translation, kind)`` pairs without an implementation (once every translation
+        has been imported: each registers when its module loads)."""
         return [(t, k) for t in self.translations for k in self.kinds if k not in self._impl[t]]
 
     @contextmanager

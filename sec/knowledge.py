@@ -21,7 +21,7 @@ from secplan.sec.state import Analysis, State, World, bits
 
 from secplan.errors import InputError, suggest
 
-CONDITIONS = ("rests_on_kind", "kind", "contains_kind")  # kinds of secplan.sec.kinds
+CONDITIONS = kinds_registry.KNOWLEDGE_KINDS  # a rule's condition is a kind
 
 
 def _always(world: World, state: State, an: Analysis, x: int, kinds: set[str]) -> bool:

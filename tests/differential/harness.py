@@ -528,10 +528,19 @@ def up_disagreements(case: Case) -> tuple[list[str], int]:
     return out, checked
 
 
+#: the modules whose import registers each translation's implementations
+IMPLEMENTERS = {
+    "engine": ("secplan.sec.engine", "secplan.sec.knowledge"),
+    "fastpath": ("secplan.sec.engine", "secplan.sec.knowledge", "secplan.sec.task"),
+    "pddl": ("secplan.pddl.compile",),
+    "up": ("secplan.pddl.up_model",),
+}
+
+
 def load_translations() -> None:
-    """Import every module that registers implementations (``kinds.IMPLEMENTERS``)."""
+    """Import every module that registers implementations (:data:`IMPLEMENTERS`)."""
     import importlib
 
-    for modules in kinds.IMPLEMENTERS.values():
+    for modules in IMPLEMENTERS.values():
         for m in modules:
             importlib.import_module(m)

@@ -3,8 +3,6 @@ every kind, and a kind without an implementation somewhere is reported."""
 
 from __future__ import annotations
 
-import importlib
-
 import pytest
 from secplan.sec import kinds
 from secplan.sec.engine import LAYERS
@@ -12,10 +10,7 @@ from secplan.sec.knowledge import CONDITIONS
 from secplan.sec.kinds import KIND_NAMES, KINDS, REGISTRY, TRANSLATIONS, Kind, Registry
 
 
-def _load_all() -> None:
-    for modules in kinds.IMPLEMENTERS.values():
-        for m in modules:
-            importlib.import_module(m)
+from differential.harness import load_translations as _load_all
 
 
 def test_every_kind_has_an_implementation_in_every_translation():
