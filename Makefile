@@ -61,7 +61,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/up_model.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/relational.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/ipc_blocks.py --quick --no-write > /dev/null
-	$(BIN)/python benchmarks/differential.py --quick > /dev/null
+	$(BIN)/python benchmarks/differential_cases.py --quick > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py

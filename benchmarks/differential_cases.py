@@ -6,8 +6,8 @@ path and the read-back PDDL) as CI does (``CI=1``: derandomized), and the UP mod
 sabotage tests the same way, and reports wall time and the CPU time of the test processes.
 Writes the ``differential`` section of docs/benchmarks.md and docs/results/differential.json.
 
-    .venv/bin/python benchmarks/differential.py           # the CI run, timed
-    .venv/bin/python benchmarks/differential.py --quick   # seconds: 5 cases per test, no report
+    .venv/bin/python benchmarks/differential_cases.py           # the CI run, timed
+    .venv/bin/python benchmarks/differential_cases.py --quick   # seconds: 5 cases per test, no report
 """
 
 from __future__ import annotations
