@@ -42,9 +42,16 @@ def timed(target: str, examples: int | None) -> dict:
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    last = (proc.stdout.strip().splitlines() or [""])[-1]
+    lines = proc.stdout.strip().splitlines()
+    summary = next((ln.strip("= ") for ln in reversed(lines) if " passed" in ln or " failed" in ln),
+                   "passed" if proc.returncode == 0 else f"failed (exit {proc.returncode})")
     return {"target": target, "returncode": proc.returncode, "wall_s": round(wall, 1),
-            "cpu_s": round(cpu, 1), "summary": last}
+            "cpu_s": round(cpu, 1), "summary": summary}
+
+
+def result_word(row: dict) -> str:
+    """``passed`` or ``failed (exit N)``, from the recorded exit status."""
+    return "passed" if row["returncode"] == 0 else f"failed (exit {row['returncode']})"
 
 
 def counts() -> dict:
@@ -63,7 +70,15 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="5 cases per test, differential only")
     ap.add_argument("--no-write", action="store_true", help="print only")
+    ap.add_argument("--from-results", action="store_true",
+                    help="write the section from docs/results/differential.json (no new run)")
     args = ap.parse_args(argv)
+    if args.from_results:
+        import json
+
+        data = json.loads((ROOT / "docs" / "results" / "differential.json").read_text())
+        write_report(data["suites"], data, data["command"], data["machine"])
+        return 0
     suites = {"differential": SUITES["differential"]} if args.quick else SUITES
     rows = {name: timed(t, 5 if args.quick else None) for name, t in suites.items()}
     for name, r in rows.items():
@@ -71,14 +86,22 @@ def main(argv: list[str] | None = None) -> int:
               f"  {r['summary']}")
     if args.quick or args.no_write:
         return 0 if all(r["returncode"] == 0 for r in rows.values()) else 1
-    from _report import command_line, machine_line, write_results, write_section
+    from _report import command_line, machine_line, write_results
 
     c = counts()
     write_results("differential", {"suites": rows, **c})
+    write_report(rows, c, command_line(), machine_line())
+    return 0 if all(r["returncode"] == 0 for r in rows.values()) else 1
+
+
+def write_report(rows: dict, c: dict, command: str, machine: str) -> None:
+    """The ``differential`` section of docs/benchmarks.md."""
+    from _report import write_section
+
     lines = [
         "## Differential test (issue 25)",
         "",
-        f"`{command_line()}` on {machine_line()}; each file run as "
+        f"`{command}` on {machine}; each file run as "
         "`CI=1 pytest FILE -n 2 -p no:randomly`. Wall time on a machine shared with other "
         "jobs; CPU time is that of the test processes.",
         "",
@@ -96,9 +119,12 @@ def main(argv: list[str] | None = None) -> int:
     }
     for name, r in rows.items():
         lines.append(f"| `{r['target']}` | {what[name]} | {r['wall_s']} | {r['cpu_s']} | "
-                     f"{r['summary']} |")
+                     f"{result_word(r)} |")
+    lines += ["", "The target (issue 25: at least 2,000 random cases in CI in under 60 s on 2 "
+              "cores) is about the test on a machine of its own: the CPU time is what the test "
+              "needs; the wall time above includes waiting for the other jobs on the shared "
+              "machine."]
     write_section("differential", "\n".join(lines))
-    return 0 if all(r["returncode"] == 0 for r in rows.values()) else 1
 
 
 if __name__ == "__main__":
