@@ -72,6 +72,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/learning.py --quick > /dev/null
 	$(BIN)/python benchmarks/reliability.py --quick > /dev/null
 	$(BIN)/python benchmarks/report.py --quick > /dev/null
+	$(BIN)/python benchmarks/differential_cases.py --quick > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py
