@@ -215,19 +215,6 @@ def flatten_effects(effs: list, vs: tuple = (), cond: tuple = TRUE) -> list[tupl
     return out
 
 
-def pddl_flat(flat: list[tuple]) -> str:
-    """PDDL text of a flattened effect list."""
-    parts = []
-    for vs, cond, lit in flat:
-        s = pddl_effect(lit)
-        if cond != TRUE:
-            s = f"(when {pddl(cond)} {s})"
-        if vs:
-            s = f"(forall ({_vars(vs)}) {s})"
-        parts.append(s)
-    return f"(and {' '.join(parts)})"
-
-
 def free_vars(f: tuple) -> set[str]:
     tag = f[0]
     if tag == "atom":

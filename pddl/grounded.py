@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import itertools
 from collections import ChainMap
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 
 from secplan.pddl import dnf as D
@@ -1068,13 +1068,3 @@ def to_up(gp: GroundedProblem) -> UPGrounded:
         p.write_text(gp.problem_pddl())
         prob = PDDLReader().parse_problem(str(d), str(p))
     return UPGrounded(prob, time.perf_counter() - t0)
-
-
-def grounded_task(ontology: Ontology, knowledge, scene: Scene, goal) -> tuple[str, str]:
-    """(domain text, problem text) of the grounded encoding: the hook for differential tests."""
-    p = compile_grounded(scene, goal, ontology, knowledge)
-    return p.domain_pddl(), p.problem_pddl()
-
-
-def iter_actions(problem: GroundedProblem) -> Iterable[GroundAction]:
-    return iter(problem.actions)

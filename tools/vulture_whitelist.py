@@ -70,3 +70,17 @@ _.pixel_to_ray
 # dead, in a file another branch changes now (sec/scene.py, Scene.with_state): delete it
 # once that branch is merged
 _.with_state
+
+# the kinds registry (sec/kinds.py): functions registered with @kinds.implement are called
+# through the registry's tables, which vulture cannot follow
+_._bind_rests_on
+_._bind_ground
+_._bind_contents
+_._bind_new
+_._bind_touching
+_._effect_grounded
+_._effect_structure
+# Kind.meaning: each kind's documented meaning (docs/differential.md lists them; test_registry reads it)
+_.meaning
+# GroundedProblem._ctx: the grounding context, read by tests/pddl/test_grounded.py to build state facts
+_._ctx
