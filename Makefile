@@ -11,10 +11,11 @@ STAMP   = $(VENV)/.installed
 setup: $(STAMP)
 
 # open3d needs libGL, libgomp and libusb at import time; Debian's slim images lack them,
-# and Debian's own python3 needs python3-venv for `python3 -m venv`.
+# and Debian's own python3 needs python3-venv for `python3 -m venv`. chromium: the studio's
+# browser tests drive Debian's chromium (tests/studio; never `playwright install`).
 system-deps:
 	@missing=""; \
-	for lib in libgl1 libgomp1 libglib2.0-0 libusb-1.0-0; do \
+	for lib in libgl1 libgomp1 libglib2.0-0 libusb-1.0-0 chromium; do \
 	  dpkg -s $$lib >/dev/null 2>&1 || missing="$$missing $$lib"; \
 	done; \
 	$(PYTHON) -c "import ensurepip, venv" >/dev/null 2>&1 || missing="$$missing python3-venv"; \
@@ -66,6 +67,7 @@ bench-smoke: setup
 	$(BIN)/python benchmarks/up_model.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/relational.py --quick --no-write > /dev/null
 	$(BIN)/python benchmarks/ipc_blocks.py --quick --no-write > /dev/null
+	$(BIN)/python benchmarks/studio.py --quick --no-write > /dev/null
 
 bench: setup
 	$(BIN)/python benchmarks/planner.py
