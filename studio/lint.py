@@ -78,12 +78,14 @@ def entries(lines: list[str]) -> tuple[int, list[tuple[int, int]]] | None:
     return starts[0], spans
 
 
-def _shift(p: Problem, by: int, shown: str) -> Problem:
-    """``p`` moved ``by`` lines (a problem of the whole file, line 0, stays)."""
+def _shift(p: Problem, by: int, shown: str, index: int | None = None) -> Problem:
+    """``p`` moved ``by`` lines (a problem of the whole file, line 0, stays), and its
+    ``actions[0]`` renamed ``actions[index]``."""
+    message = p.message if index is None else p.message.replace("actions[0]", f"actions[{index}]")
     if p.line == 0 or not p.where.startswith(shown + ":"):
-        return p
+        return Problem(p.line, p.column, message, p.where)
     line = p.line + by
-    return Problem(line, p.column, p.message, f"{shown}:{line}:{p.column}")
+    return Problem(line, p.column, message, f"{shown}:{line}:{p.column}")
 
 
 class Linter:
@@ -141,7 +143,7 @@ class Linter:
         header = "\n".join(lines[:first])
         blank_after = [""] * len(lines)
         out: list[Problem] = []
-        for start, end in items:
+        for k, (start, end) in enumerate(items):
             body = "\n".join(lines[start:end])
             key = (shown, header, body)  # an entry's problems do not depend on its place:
             hit = self._cache.get(key)  # they are kept relative to its first line
@@ -152,7 +154,8 @@ class Linter:
                 self._cache[key] = hit
                 while len(self._cache) > 4096:
                     self._cache.popitem(last=False)
-            out.extend(_shift(p, start, shown) for p in hit)
+            # the entry was linted as the list's only item: its messages say actions[0]
+            out.extend(_shift(p, start, shown, k) for p in hit)
         seen: set = set()
         unique = []
         for p in sorted(out, key=lambda p: (p.line, p.column)):

@@ -15,7 +15,7 @@ this order, each refusal a plain-text 4xx with one line saying why:
    server's own, or whose ``Sec-Fetch-Site`` says another site sent it, is refused (403) even
    with the cookie.
 4. **Bounded bodies**: a ``Content-Length`` above the limit is refused (413) before reading;
-   a body without one is counted while it arrives and cut at the limit (413).
+   a body without one is read (before the app sees it) and cut at the limit (413).
 
 Files are confined to the root by :func:`resolve_under`: relative paths only, no ``..``, and
 the resolved path (symlinks followed) must lie under the resolved root.
@@ -125,10 +125,6 @@ async def _refuse(send: Send, status: int, message: str) -> None:
     await send({"type": "http.response.body", "body": body})
 
 
-class BodyTooLarge(Exception):
-    """Raised from ``receive`` when a body without a length grows past the limit."""
-
-
 class Guard:
     """ASGI middleware applying the module's four rules before the app sees a request."""
 
@@ -173,27 +169,26 @@ class Guard:
         if refusal is not None:
             await _refuse(send, *refusal)
             return
+        # the body (bounded, so buffering it is cheap) is read here, before the app, so that
+        # one without a Content-Length is cut at the limit with a 413 and not a broken read
+        chunks: list[bytes] = []
         seen = 0
-        limit = self.max_body
-
-        async def bounded() -> dict:
-            nonlocal seen
+        while True:
             message = await receive()
-            if message["type"] == "http.request":
-                seen += len(message.get("body", b""))
-                if seen > limit:
-                    raise BodyTooLarge
-            return message
+            if message["type"] != "http.request":
+                return  # the client went away
+            chunk = message.get("body", b"")
+            seen += len(chunk)
+            if seen > self.max_body:
+                await _refuse(send, 413, f"refused: request body is over the {self.max_body} "
+                              "byte limit")
+                return
+            chunks.append(chunk)
+            if not message.get("more_body", False):
+                break
+        pending = [{"type": "http.request", "body": b"".join(chunks), "more_body": False}]
 
-        started = False
+        async def replay() -> dict:
+            return pending.pop() if pending else await receive()
 
-        async def tracked(message: dict) -> None:
-            nonlocal started
-            started = started or message["type"] == "http.response.start"
-            await send(message)
-
-        try:
-            await self.app(scope, bounded, tracked)
-        except BodyTooLarge:
-            if not started:
-                await _refuse(send, 413, f"refused: request body is over the {limit} byte limit")
+        await self.app(scope, replay, send)
