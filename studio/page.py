@@ -33,6 +33,7 @@ def render_page(root: Path, listing: list[tuple[str, str]], first: str | None) -
     return f"""<!doctype html>
 <html lang="en"><head><meta charset="utf-8">
 <title>secplan studio - {escape(root.name or str(root))}</title>
+<link rel="icon" href="data:,">
 <link rel="stylesheet" href="/static/codemirror/codemirror.css">
 <link rel="stylesheet" href="/static/codemirror/lint.css">
 <link rel="stylesheet" href="/static/studio.css">

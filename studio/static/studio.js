@@ -30,6 +30,7 @@ function studioShowProblems(data) {
 // quick pass on every change (entry by entry, cached); a full pass when typing pauses
 function studioLint(text, update) {
   var path = studio.path, kind = studio.kind;
+  if (!path) { update([]); return; }
   studioPost("/api/lint", {path: path, text: text, kind: kind, quick: true})
     .then(function (r) { return r.json(); })
     .then(function (data) {
@@ -99,17 +100,22 @@ function studioQuery() {
   return q;
 }
 
+// each view is its own htmx source, so that its requests do not queue behind the others'
+function studioLoad(url, target) {
+  return htmx.ajax("GET", url, {source: target, target: target, swap: "innerHTML"});
+}
+
 function studioRefresh() {
   if (!document.getElementById("scene-select").value) return;
   var q = studioQuery();
-  htmx.ajax("GET", "/view/scene?" + q, "#scene-view");
-  htmx.ajax("GET", "/view/affordance?" + q, "#affordance-view");
+  studioLoad("/view/scene?" + q, "#scene-view");
+  studioLoad("/view/affordance?" + q, "#affordance-view");
   studioPlan();
 }
 
 function studioPlan() {
   if (!document.getElementById("scene-select").value) return;
-  return htmx.ajax("GET", "/view/plan?" + studioQuery(), "#plan-view");
+  return studioLoad("/view/plan?" + studioQuery(), "#plan-view");
 }
 
 // the storyboard: one panel shown at a time when playing, each step highlighted in turn
@@ -165,7 +171,7 @@ function studioSearch() {
       show(ev);
       source.close();
       document.getElementById("search-stop").disabled = true;
-      htmx.ajax("GET", "/view/search/" + d.id, "#search-result");
+      studioLoad("/view/search/" + d.id, "#search-result");
     });
   });
 }

@@ -6,11 +6,14 @@ The copy also holds what the security tests try to reach: a symlink that leaves 
 
 from __future__ import annotations
 
+import random
 import shutil
 from pathlib import Path
 
 import httpx
 import pytest
+
+from secplan.sec.blocksworld import random_problem, scene_yaml
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
@@ -23,6 +26,11 @@ def make_root(base: Path) -> Path:
     secret = base / "secret.yaml"
     secret.write_text("objects: [secret]\n")
     (root / "escape.yaml").symlink_to(secret)
+    # Blocksworld scenes whose breadth-first search reports progress (every 1024 expansions):
+    # seed 9 with 5 blocks expands about 2500 states, 7 blocks runs for many seconds
+    for name, seed, n in (("blocks5.yaml", 9, 5), ("blocks7.yaml", 1, 7)):
+        scene, goal = random_problem(random.Random(seed), n)
+        (root / name).write_text(scene_yaml({**scene, "goal": goal}))
     (root / "my_actions.yaml").write_text(
         "actions:\n  - id: push_apart\n    name: Push apart (mine)\n")
     return root
