@@ -1,0 +1,297 @@
+"""``secplan studio`` (issue 27) against its targets, over real HTTP to a server in-process.
+
+1. **First page** < 1 s: a fresh server (root: ``examples/``), the page and every file it
+   loads (htmx, CodeMirror, the script and styles), fetched one after the other as a first
+   visit does; the first visit of each fresh server, ``--runs`` servers.
+2. **Lint round trip** < 100 ms on the shipped ontology (root: ``ontology/``, file
+   ``actions.yaml``): POST ``/api/lint`` of the whole buffer with one field of one action
+   misspelt, a different action each time (so its entry is not cached), as typing does (the
+   quick pass); the full pass (``quick: false``, what the page asks for when typing pauses)
+   is reported beside it.
+3. **A thesis scene's plan shown** < 0.5 s: GET ``/view/plan`` of the four thesis scenes
+   (plan + storyboard HTML); the first request of a fresh server (the ontology not loaded
+   yet) and the warm median.
+4. **Search stream overhead** <= 10 %: the studio's progress callback
+   (:class:`secplan.studio.runs.Run`) with a reader polling it as the stream does (10 Hz),
+   against no callback: (a) a synthetic task whose states cost nothing, so the search runs as
+   fast as :func:`secplan.sec.search.best_first` can; (b) a real breadth-first search
+   (Blocksworld, 5 blocks) run by the server with an SSE client attached against the same
+   search run directly. Runs alternate; medians.
+
+    .venv/bin/python benchmarks/studio.py            # writes the studio section + docs/results/studio.json
+    .venv/bin/python benchmarks/studio.py --quick    # seconds, nothing written (make bench-smoke)
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import random
+import statistics
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from _report import command_line, machine_line, write_results, write_section  # noqa: E402
+
+THESIS = ["push_apple_to_pedestal", "board_onto_plate", "pour_into_bowl", "cut_cucumber"]
+ASSETS = ["/static/codemirror/codemirror.css", "/static/codemirror/lint.css",
+          "/static/studio.css", "/static/htmx/htmx.min.js", "/static/codemirror/codemirror.js",
+          "/static/codemirror/yaml.js", "/static/codemirror/lint.js", "/static/studio.js"]
+TARGETS = {"first_page_s": 1.0, "lint_s": 0.1, "plan_s": 0.5, "overhead": 0.10}
+
+
+def _client(handle):
+    import httpx
+
+    return httpx.Client(base_url=handle.base, headers={"X-Studio-Token": handle.token},
+                        timeout=60)
+
+
+def first_page(runs: int) -> list[float]:
+    """Seconds for page + assets on the first visit of each of ``runs`` fresh servers."""
+    import httpx
+
+    from secplan.studio.server import start_in_thread
+
+    out = []
+    for _ in range(runs):
+        h = start_in_thread(str(ROOT / "examples"), port=0)
+        try:
+            with httpx.Client(base_url=h.base, timeout=60) as c:
+                t0 = time.perf_counter()
+                r = c.get("/?token=" + h.token)
+                assert r.status_code == 200 and all(a in r.text for a in ASSETS)
+                for a in ASSETS:
+                    assert c.get(a).status_code == 200
+                out.append(time.perf_counter() - t0)
+        finally:
+            h.stop()
+    return out
+
+
+def _misspelt(text: str, k: int) -> str:
+    """``text`` with the ``name:`` field of the k-th action entry misspelt ``nmae:``."""
+    starts = [i for i in range(len(text)) if text.startswith("\n  - id: ", i)]
+    start = starts[k % len(starts)]
+    j = text.index("\n    name:", start)
+    return text[:j] + "\n    nmae:" + text[j + len("\n    name:"):]
+
+
+def lint_round_trips(runs: int) -> tuple[list[float], list[float]]:
+    """(quick pass seconds, full pass seconds) of POST /api/lint on the shipped ontology."""
+    from secplan.studio.server import start_in_thread
+
+    h = start_in_thread(str(ROOT / "ontology"), port=0)
+    quick, full = [], []
+    try:
+        with _client(h) as c:
+            text = c.get("/api/file", params={"path": "actions.yaml"}).json()["text"]
+            body = {"path": "actions.yaml", "text": text, "kind": "ontology"}
+            r = c.post("/api/lint", json={**body, "quick": True})  # fills the entry cache
+            assert r.status_code == 200 and r.json()["problems"] == [], r.text
+            for k in range(runs):
+                bad = _misspelt(text, k)
+                t0 = time.perf_counter()
+                r = c.post("/api/lint", json={**body, "text": bad, "quick": True})
+                quick.append(time.perf_counter() - t0)
+                assert any("nmae" in p["message"] for p in r.json()["problems"]), r.text
+            for k in range(max(1, runs // 5)):
+                t0 = time.perf_counter()
+                r = c.post("/api/lint", json={**body, "text": _misspelt(text, k), "quick": False})
+                full.append(time.perf_counter() - t0)
+                assert any("nmae" in p["message"] for p in r.json()["problems"]), r.text
+    finally:
+        h.stop()
+    return quick, full
+
+
+def plans_shown(runs: int, scenes: list[str]) -> dict[str, dict[str, float]]:
+    """Per thesis scene: the first /view/plan of a fresh server and the warm median."""
+    from secplan.studio.server import start_in_thread
+
+    out = {}
+    h = start_in_thread(str(ROOT / "examples"), port=0)
+    try:
+        with _client(h) as c:
+            for s in scenes:
+                times = []
+                for _ in range(runs + 1):
+                    t0 = time.perf_counter()
+                    r = c.get("/view/plan", params={"path": f"{s}.yaml"})
+                    times.append(time.perf_counter() - t0)
+                    assert r.status_code == 200 and "plan of" in r.text, r.text[:300]
+                out[s] = {"first_s": times[0], "warm_median_s": statistics.median(times[1:])}
+    finally:
+        h.stop()
+    return out
+
+
+class _Free:
+    """A task whose states cost nothing: the search loop's own speed."""
+
+    initial = 0
+
+    def is_goal(self, s: int) -> bool:
+        return False
+
+    def successors(self, s: int):
+        b = 2 * s
+        return (((1,), 0, b + 1, None), ((2,), 0, b + 2, None))
+
+    def heuristic(self, s: int) -> tuple[int, int]:
+        return (1, 0)
+
+
+def _poll(run, stop: threading.Event) -> None:
+    """What the stream does with a run: read its snapshot 10 times a second."""
+    while not stop.is_set():
+        json.dumps(run.snapshot())
+        stop.wait(0.1)
+
+
+def synthetic_overhead(nodes: int, reps: int) -> dict[str, float]:
+    """Median seconds of best_first on :class:`_Free` without and with the studio's callback."""
+    from secplan.sec.search import Limits, astar_priority, best_first
+    from secplan.studio.runs import Run
+
+    limits = Limits(max_nodes=nodes, timeout=None, max_mib=None)
+    plain, streamed = [], []
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        best_first(_Free(), limits, astar_priority, progress=None, rank="length")
+        plain.append(time.perf_counter() - t0)
+        run, stop = Run("bench"), threading.Event()
+        reader = threading.Thread(target=_poll, args=(run, stop), daemon=True)
+        reader.start()
+        t0 = time.perf_counter()
+        best_first(_Free(), limits, astar_priority, progress=run.progress, rank="length")
+        streamed.append(time.perf_counter() - t0)
+        stop.set()
+        reader.join()
+    p, s = statistics.median(plain), statistics.median(streamed)
+    return {"nodes": nodes, "plain_s": p, "streamed_s": s, "rate_per_s": nodes / p,
+            "overhead": s / p - 1.0, "plain_all_s": plain, "streamed_all_s": streamed}
+
+
+def server_overhead(n_blocks: int, seed: int, reps: int) -> dict[str, float]:
+    """Median search seconds of a BFS run directly and run by the server with an SSE client
+    reading its stream."""
+    import httpx
+
+    from secplan.sec.blocksworld import random_problem, scene_yaml
+    from secplan.sec.ontology import load_ontology
+    from secplan.sec.planner import plan
+    from secplan.sec.scene import scene_from_dict
+    from secplan.studio.server import start_in_thread
+
+    scene_data, goal = random_problem(random.Random(seed), n_blocks)
+    onto = load_ontology()
+    direct, served, events = [], [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        (Path(tmp) / "blocks.yaml").write_text(scene_yaml({**scene_data, "goal": goal}))
+        scene = scene_from_dict(scene_data)
+        h = start_in_thread(tmp, port=0)
+        try:
+            with _client(h) as c:
+                for _ in range(reps):
+                    res = plan(scene, goal, onto, search="bfs", timeout=120)
+                    direct.append(res.seconds)
+                    rid = c.post("/api/search", json={"path": "blocks.yaml", "search": "bfs",
+                                                      "timeout": 120}).json()["id"]
+                    n = 0
+                    with httpx.stream("GET", f"{h.base}/api/search/{rid}/events", timeout=120,
+                                      headers={"X-Studio-Token": h.token}) as stream:
+                        for line in stream.iter_lines():
+                            if line.startswith("event: progress"):
+                                n += 1
+                            if line.startswith("event: done"):
+                                break
+                    run = h.studio.runs.get(rid)
+                    assert run.done and run.result is not None and run.result.solved
+                    served.append(run.result.seconds)
+                    events.append(n)
+        finally:
+            h.stop()
+    d, s = statistics.median(direct), statistics.median(served)
+    return {"blocks": n_blocks, "seed": seed, "expanded": res.expanded, "direct_s": d,
+            "served_s": s, "overhead": s / d - 1.0, "progress_events": events,
+            "direct_all_s": direct, "served_all_s": served}
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--quick", action="store_true", help="a few runs each, nothing written")
+    ap.add_argument("--no-write", action="store_true", help="print only")
+    args = ap.parse_args(argv)
+    quick = args.quick
+    started = time.perf_counter()
+    pages = first_page(1 if quick else 5)
+    print(f"first page (page + {len(ASSETS)} files, fresh server): median "
+          f"{statistics.median(pages):.3f} s, max {max(pages):.3f} s")
+    quick_lint, full_lint = lint_round_trips(3 if quick else 30)
+    print(f"lint round trip, shipped ontology: quick pass median "
+          f"{statistics.median(quick_lint) * 1000:.1f} ms, max {max(quick_lint) * 1000:.1f} ms; "
+          f"full pass median {statistics.median(full_lint) * 1000:.0f} ms")
+    shown = plans_shown(2 if quick else 10, THESIS[:1] if quick else THESIS)
+    for s, t in shown.items():
+        print(f"plan shown, {s}: first {t['first_s'] * 1000:.0f} ms, warm median "
+              f"{t['warm_median_s'] * 1000:.1f} ms")
+    synth = synthetic_overhead(20_000 if quick else 200_000, 1 if quick else 5)
+    print(f"stream overhead, synthetic task ({synth['rate_per_s']:.0f} expansions/s): "
+          f"{synth['overhead'] * 100:+.1f} %")
+    served = server_overhead(5, 9, 1 if quick else 5)
+    print(f"stream overhead, BFS {served['blocks']} blocks via the server with an SSE client "
+          f"({served['expanded']} expanded): {served['overhead'] * 100:+.1f} %")
+    verdicts = {
+        "first page": (statistics.median(pages), TARGETS["first_page_s"], "s"),
+        "lint round trip (quick pass)": (statistics.median(quick_lint), TARGETS["lint_s"], "s"),
+        "plan shown (worst warm median)": (max(t["warm_median_s"] for t in shown.values()),
+                                           TARGETS["plan_s"], "s"),
+        "plan shown (worst first request)": (max(t["first_s"] for t in shown.values()),
+                                             TARGETS["plan_s"], "s"),
+        "stream overhead, synthetic": (synth["overhead"], TARGETS["overhead"], ""),
+        "stream overhead, server + SSE": (served["overhead"], TARGETS["overhead"], ""),
+    }
+    for name, (value, target, _u) in verdicts.items():
+        print(f"{name}: {'met' if value < target else 'NOT met'}")
+    if quick or args.no_write:
+        return 0
+    md = ["## Studio (`benchmarks/studio.py`)", "",
+          f"Machine: {machine_line()} (shared with other work while it ran).",
+          f"Command: `{command_line()}` ({time.perf_counter() - started:.0f} s). Raw figures: "
+          "`docs/results/studio.json`. Over real HTTP to a server in the same process "
+          "(what a browser adds - parsing, drawing - is not in these figures).", "",
+          "| what | measured | target | verdict |", "|---|---|---|---|"]
+    for name, (value, target, unit) in verdicts.items():
+        shown_v = f"{value * 1000:.1f} ms" if unit == "s" else f"{value * 100:+.1f} %"
+        shown_t = f"< {target * 1000:.0f} ms" if unit == "s" else f"<= {target * 100:.0f} %"
+        md.append(f"| {name} | {shown_v} | {shown_t} | {'met' if value < target else 'not met'} |")
+    md += ["", "Plan shown per thesis scene (GET `/view/plan`: plan + storyboard HTML):", "",
+           "| scene | first request ms | warm median ms |", "|---|---|---|"]
+    md += [f"| {s} | {t['first_s'] * 1000:.0f} | {t['warm_median_s'] * 1000:.1f} |"
+           for s, t in shown.items()]
+    md += ["", f"Lint: quick pass (one action re-linted, the others from the cache) median "
+           f"{statistics.median(quick_lint) * 1000:.1f} ms, max {max(quick_lint) * 1000:.1f} ms "
+           f"over {len(quick_lint)} edits; the full pass (every action, what `secplan ontology "
+           f"lint` does) median {statistics.median(full_lint) * 1000:.0f} ms.",
+           "", f"Stream: the synthetic search ran at {synth['rate_per_s']:.0f} expansions/s "
+           f"({synth['nodes']} expansions; the search reports every 1024, so the callback runs "
+           f"about {synth['rate_per_s'] / 1024:.0f} times a second); the server's BFS "
+           f"({served['expanded']} expanded) sent {served['progress_events']} progress events."]
+    write_section("studio", "\n".join(md) + "\n")
+    write_results("studio", {"first_page_s": pages, "lint_quick_s": quick_lint,
+                             "lint_full_s": full_lint, "plans": shown, "synthetic": synth,
+                             "server": served, "targets": TARGETS})
+    print("wrote the studio section of docs/benchmarks.md and docs/results/studio.json")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
