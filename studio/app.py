@@ -16,6 +16,7 @@ Routes (all behind :class:`secplan.studio.security.Guard`):
 ``/api/search/ID/events``  GET    its progress as server-sent events, then ``done``
 ``/api/search/ID/stop``    POST   stop it
 ``/view/search/ID``        GET    the finished search's plan
+``/view/tree/ID?node=``    GET    a node of its search tree (:mod:`secplan.studio.tree`)
 =========================  =====  ==========================================================
 
 Bad input (a path outside the root, YAML that does not parse, an unknown goal) is a 400 with
@@ -57,7 +58,8 @@ class Studio:
     first: str | None = None
     linter: Linter = field(default_factory=Linter)
     runs: Runs = field(default_factory=Runs)
-    scenes: dict = field(default_factory=dict)  # run id -> the scene it searched
+    scenes: dict = field(default_factory=dict)  # run id -> (scene, goal, ontology) searched
+    trees: dict = field(default_factory=dict)  # run id -> its Explorer, made on first use
     _ontologies: dict = field(default_factory=dict)
 
     def path(self, relative: str | None) -> Path:
@@ -224,7 +226,10 @@ def build_app(studio: Studio, *, hosts: frozenset[str], max_body: int = MAX_BODY
             return _bad(exc if isinstance(exc, InputError) else InputError(f"timeout: {exc}"))
         run = studio.runs.start(lambda progress: plan(scene, goal, onto, search=search,
                                                        timeout=timeout, progress=progress))
-        studio.scenes[run.id] = scene
+        studio.scenes[run.id] = (scene, goal, onto)
+        for old in [k for k in studio.scenes if studio.runs.get(k) is None]:  # runs dropped
+            studio.scenes.pop(old, None)
+            studio.trees.pop(old, None)
         return JSONResponse({"id": run.id})
 
     async def search_events(request: Request) -> Response:
@@ -266,8 +271,27 @@ def build_app(studio: Studio, *, hosts: frozenset[str], max_body: int = MAX_BODY
             return _fragment(f"<p id='plan-status'>stopped after {run.expanded} expanded</p>")
         if run.error:
             return _fragment(f"<p class='error' role='alert'>{escape(run.error)}</p>")
-        scene = studio.scenes.get(run.id)
-        return _fragment(views.plan_view(scene, run.result))
+        scene = studio.scenes[run.id][0]
+        explore = (f"<p><button type='button' id='tree-open' onclick='studioTree(\"{run.id}\", \"\")'>"
+                   "explore the search tree</button></p><div id='tree-view'></div>")
+        return _fragment(views.plan_view(scene, run.result) + explore)
+
+    async def view_tree(request: Request) -> Response:
+        from secplan.studio.tree import Explorer
+
+        run = studio.runs.get(request.path_params["run"])
+        if run is None or not run.done or run.result is None:
+            return _fragment("<p class='error'>no finished search of that id</p>", 404)
+        try:
+            if run.id not in studio.trees:
+                scene, goal, onto = studio.scenes[run.id]
+                labels = [s.label() for s in run.result.plan]
+                studio.trees[run.id] = await asyncio.to_thread(Explorer, scene, goal, onto, labels)
+            tree = studio.trees[run.id]
+            html = await asyncio.to_thread(tree.html, run.id, request.query_params.get("node", ""))
+        except InputError as exc:
+            return _error_fragment(exc)
+        return _fragment(html)
 
     routes = [
         Route("/", page),
@@ -282,6 +306,7 @@ def build_app(studio: Studio, *, hosts: frozenset[str], max_body: int = MAX_BODY
         Route("/api/search/{run}/events", search_events),
         Route("/api/search/{run}/stop", stop_search, methods=["POST"]),
         Route("/view/search/{run}", view_search),
+        Route("/view/tree/{run}", view_tree),
         Mount("/static", StaticFiles(directory=STATIC, follow_symlink=False), name="static"),
     ]
     app = Starlette(routes=routes)

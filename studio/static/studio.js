@@ -176,6 +176,10 @@ function studioSearch() {
   });
 }
 
+function studioTree(run, node) {
+  return studioLoad("/view/tree/" + run + "?node=" + encodeURIComponent(node), "#tree-view");
+}
+
 function studioStop() {
   if (studio.run) studioPost("/api/search/" + studio.run + "/stop", {});
 }

@@ -124,6 +124,12 @@ def test_run_a_search_and_see_progress_arrive(studio_page, server):
     assert running, log
     assert re.search(r"expanded \d+, generated \d+", log[-1])
     page.locator("#search-result #plan-status", has_text="plan of").wait_for()
+    # explore the tree: the root's children, one of them the plan's first step
+    page.click("#tree-open")
+    page.locator("#tree-node td.verdict", has_text="on the plan").first.wait_for()
+    page.locator("#tree-node td.verdict", has_text="on the plan").first.locator(
+        "xpath=..").locator("a").click()
+    page.locator("#tree-node p", has_text="g = 1").wait_for()
 
 
 def test_stop_a_search_from_the_page(studio_page, server):
