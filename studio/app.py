@@ -12,6 +12,7 @@ Routes (all behind :class:`secplan.studio.security.Guard`):
 ``/view/scene?path=``      GET    SEM matrix and SEM graph of a scene file
 ``/view/affordance``       GET    the affordance table (``path``, ``overlay``)
 ``/view/plan``             GET    the plan of the scene's goal and its storyboard
+``/view/crosscheck``       GET    native vs Fast Downward (:mod:`secplan.studio.crosscheck`)
 ``/api/search``            POST   start a search (``path``, ``overlay``, ``search``) -> id
 ``/api/search/ID/events``  GET    its progress as server-sent events, then ``done``
 ``/api/search/ID/stop``    POST   stop it
@@ -208,6 +209,25 @@ def build_app(studio: Studio, *, hosts: frozenset[str], max_body: int = MAX_BODY
             return _error_fragment(exc)
         return _fragment(views.plan_view(scene, result))
 
+    async def view_crosscheck(request: Request) -> Response:
+        from secplan.sec import yamlio
+        from secplan.studio.crosscheck import crosscheck_html
+
+        q = request.query_params
+        try:
+            rel = q.get("path") or ""
+            data = yamlio.load_file(studio.path(rel))
+            if not isinstance(data, dict):
+                raise InputError("a scene file must be a mapping", where=rel)
+            goal = q.get("goal") or data.get("goal")
+            if not goal:
+                raise InputError("goal: the scene has no goal: field; give one in the box")
+            overlays = [str(studio.path(q["overlay"]))] if q.get("overlay") else []
+            html = await asyncio.to_thread(crosscheck_html, data, Path(rel).stem, goal, overlays)
+        except InputError as exc:
+            return _error_fragment(exc)
+        return _fragment(html)
+
     async def start_search(request: Request) -> Response:
         from secplan.sec.planner import SEARCHES, plan
 
@@ -302,6 +322,7 @@ def build_app(studio: Studio, *, hosts: frozenset[str], max_body: int = MAX_BODY
         Route("/view/scene", view_scene),
         Route("/view/affordance", view_affordance),
         Route("/view/plan", view_plan),
+        Route("/view/crosscheck", view_crosscheck),
         Route("/api/search", start_search, methods=["POST"]),
         Route("/api/search/{run}/events", search_events),
         Route("/api/search/{run}/stop", stop_search, methods=["POST"]),

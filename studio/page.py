@@ -76,5 +76,9 @@ def render_page(root: Path, listing: list[tuple[str, str]], first: str | None) -
     <button type="button" id="search-stop" onclick="studioStop()" disabled>stop</button></p>
   <p id="search-progress" role="status"></p>
   <div id="search-result" class="view"></div>
+  <h3>cross-check</h3>
+  <p><button type="button" id="xcheck-start" onclick="studioCrosscheck()">cross-check with
+    Fast Downward</button> <small>(needs secplan[pddl]; seconds)</small></p>
+  <div id="xcheck-view" class="view"></div>
 </section>
 </main></body></html>"""

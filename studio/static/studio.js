@@ -180,6 +180,11 @@ function studioTree(run, node) {
   return studioLoad("/view/tree/" + run + "?node=" + encodeURIComponent(node), "#tree-view");
 }
 
+function studioCrosscheck() {
+  document.getElementById("xcheck-view").innerHTML = "<p>running the native planner and Fast Downward...</p>";
+  return studioLoad("/view/crosscheck?" + studioQuery(), "#xcheck-view");
+}
+
 function studioStop() {
   if (studio.run) studioPost("/api/search/" + studio.run + "/stop", {});
 }

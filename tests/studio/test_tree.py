@@ -57,3 +57,23 @@ def test_verdicts_agree_with_the_heuristic(studio_root):
             assert 1 + h[0] > len(result.plan)
         elif c.verdict.startswith("open"):
             assert 1 + h[0] <= len(result.plan)
+
+
+def test_the_cross_check_view_shows_both_plans_and_highlights_their_actions(client,
+                                                                          studio_root):
+    from secplan.sec.planner import plan
+
+    onto = load_ontology()
+    scene = load_scene(studio_root / "board_onto_plate.yaml")
+    native = [s.label() for s in plan(scene, scene.goal, onto).plan]
+    html = client.get("/view/crosscheck", params={"path": "board_onto_plate.yaml"}).text
+    assert "verdict: <b>agree</b>" in html, html[:500]
+    for step in native:
+        assert f"<code>{step}</code>" in html
+    assert "in PDDL semantics: a plan of the PDDL problem" in html
+    # Fast Downward's plan, each step checked in the native simulator
+    fd = re.findall(r"<code>(put_on_top [^<]+|goal-put_on_top [^<]+)</code>", html)
+    assert len(fd) == len(native)
+    assert f"in native semantics: valid plan of {len(native)} action(s)" in html
+    assert "<span class='hl'>  (:action put_on_top</span>" in html
+    assert "<span class='hl'>  (:action push_apart</span>" not in html
