@@ -170,7 +170,7 @@ def synthetic_overhead(nodes: int, reps: int) -> dict[str, float]:
         reader = threading.Thread(target=_poll, args=(run, stop), daemon=True)
         reader.start()
         t0 = time.perf_counter()
-        best_first(_Free(), limits, astar_priority, progress=run.progress, rank="length")
+        best_first(_Free(), limits, astar_priority, progress=run, rank="length")
         streamed.append(time.perf_counter() - t0)
         stop.set()
         reader.join()

@@ -330,6 +330,10 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
     # queues the node again, behind them, to expand the rest only if the search comes back
     defer = getattr(task, "preferred_successors", None) \
         if priority is greedy_length_priority and not reopen else None
+    # a progress callback may also want the search's bounds: ``progress.bounds(f, best_h)``
+    # with the f (actions) of the node being expanded and the least h expanded so far
+    bounds = getattr(progress, "bounds", None)
+    best_h = h0[0]
     while open_list:
         entry = heapq.heappop(open_list)
         prio, node = entry[0], entry[2]
@@ -364,7 +368,11 @@ def best_first(task: Task, limits: Limits = DEFAULT_LIMITS, priority: Priority =
         if hit is not None:
             return stopped(hit, node)
         budget.expanded += 1
+        if bounds is not None and node.h[0] < best_h:
+            best_h = node.h[0]
         if progress is not None and (budget.expanded & 1023) == 0:
+            if bounds is not None:
+                bounds(node.length + node.h[0], best_h)
             progress(budget.expanded, budget.generated)
         helpful = preference(node.state) if preference is not None else None
         steps = None

@@ -2,8 +2,9 @@
 
 The search reports progress through the callback every front end uses
 (:func:`secplan.sec.planner.plan`'s ``progress(expanded, generated)``, called by
-:func:`secplan.sec.search.best_first` every 1024 expansions). The studio's callback only
-stores the two numbers and the time (:meth:`Run.progress`): the stream (:mod:`secplan.studio.app`)
+:func:`secplan.sec.search.best_first` every 1024 expansions, with ``progress.bounds(f,
+best_h)`` just before where the callback has that attribute). The studio's callback, the
+:class:`Run` itself, only stores the numbers and the time: the stream (:mod:`secplan.studio.app`)
 reads them on its own clock, a few times a second, so a fast search is not slowed by the page
 (``benchmarks/studio.py`` measures it). Stopping sets a flag the callback checks; it then
 raises :class:`Stopped` inside the search, which unwinds it.
@@ -30,6 +31,8 @@ class Run:
     started: float = field(default_factory=time.perf_counter)
     expanded: int = 0
     generated: int = 0
+    f: int | None = None
+    best_h: int | None = None
     updated: float = 0.0
     done: bool = False
     stopped: bool = False
@@ -44,6 +47,13 @@ class Run:
         if self._stop:
             raise Stopped
 
+    __call__ = progress  # the Run itself is the search's progress callback
+
+    def bounds(self, f: int, best_h: int) -> None:
+        """The search's bounds at a report (``best_first`` calls it before :meth:`progress`):
+        the f (actions) of the node being expanded, the least h expanded so far."""
+        self.f, self.best_h = f, best_h
+
     def stop(self) -> None:
         """Ask the search to stop at its next progress call."""
         self._stop = True
@@ -52,8 +62,8 @@ class Run:
         """What the stream sends: counters, seconds, expansions per second, state."""
         now = (self.updated if self.done else time.perf_counter()) - self.started
         rate = self.expanded / now if now > 0 else 0.0
-        return {"expanded": self.expanded, "generated": self.generated,
-                "seconds": round(now, 3), "rate": round(rate), "done": self.done,
+        return {"expanded": self.expanded, "generated": self.generated, "f": self.f,
+                "best_h": self.best_h, "seconds": round(now, 3), "rate": round(rate), "done": self.done,
                 "stopped": self.stopped, "error": self.error}
 
 
@@ -65,8 +75,9 @@ class Runs:
         self._ids = itertools.count(1)
         self._lock = threading.Lock()
 
-    def start(self, work: Callable[[Callable[[int, int], None]], Any]) -> Run:
-        """Run ``work(progress)`` in a thread; returns the :class:`Run` at once."""
+    def start(self, work: Callable[[Run], Any]) -> Run:
+        """Run ``work(run)`` in a thread (``run`` is the search's progress callback);
+        returns the :class:`Run` at once."""
         with self._lock:
             run = Run(str(next(self._ids)))
             self._runs[run.id] = run
@@ -75,7 +86,7 @@ class Runs:
 
         def body() -> None:
             try:
-                run.result = work(run.progress)
+                run.result = work(run)
                 if run.result is not None:
                     run.expanded = getattr(run.result, "expanded", run.expanded)
                     run.generated = getattr(run.result, "generated", run.generated)

@@ -162,6 +162,7 @@ function studioSearch() {
     var show = function (ev) {
       var s = JSON.parse(ev.data);
       line.textContent = "expanded " + s.expanded + ", generated " + s.generated + ", " +
+        (s.f === null ? "" : "f " + s.f + ", best h " + s.best_h + ", ") +
         s.seconds + " s, " + s.rate + " expanded/s" + (s.done ? " - done" : "") +
         (s.stopped ? " (stopped)" : "") + (s.error ? " - " + s.error : "");
       line.dataset.expanded = s.expanded;
