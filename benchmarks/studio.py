@@ -11,12 +11,15 @@
 3. **A thesis scene's plan shown** < 0.5 s: GET ``/view/plan`` of the four thesis scenes
    (plan + storyboard HTML); the first request of a fresh server (the ontology not loaded
    yet) and the warm median.
-4. **Search stream overhead** <= 10 %: the studio's progress callback
+4. **In the browser** (Debian's chromium through playwright): the first page until the
+   editor holds the shipped ontology, a typo typed into an action until its message is
+   listed (target 0.5 s, the issue's), and a click on "plan" until the storyboard is drawn.
+5. **Search stream overhead** <= 10 %: the studio's progress callback
    (:class:`secplan.studio.runs.Run`) with a reader polling it as the stream does (10 Hz),
    against no callback: (a) a synthetic task whose states cost nothing, so the search runs as
    fast as :func:`secplan.sec.search.best_first` can; (b) a real breadth-first search
    (Blocksworld, 5 blocks) run by the server with an SSE client attached against the same
-   search run directly. Runs alternate; medians.
+   search run directly. Runs alternate; best of the runs (min), medians beside.
 
     .venv/bin/python benchmarks/studio.py            # writes the studio section + docs/results/studio.json
     .venv/bin/python benchmarks/studio.py --quick    # seconds, nothing written (make bench-smoke)
@@ -26,6 +29,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import random
 import statistics
 import sys
@@ -174,9 +178,11 @@ def synthetic_overhead(nodes: int, reps: int) -> dict[str, float]:
         streamed.append(time.perf_counter() - t0)
         stop.set()
         reader.join()
-    p, s = statistics.median(plain), statistics.median(streamed)
+    p, s = min(plain), min(streamed)
     return {"nodes": nodes, "plain_s": p, "streamed_s": s, "rate_per_s": nodes / p,
-            "overhead": s / p - 1.0, "plain_all_s": plain, "streamed_all_s": streamed}
+            "overhead": s / p - 1.0,
+            "overhead_median": statistics.median(streamed) / statistics.median(plain) - 1.0,
+            "plain_all_s": plain, "streamed_all_s": streamed}
 
 
 def server_overhead(n_blocks: int, seed: int, reps: int) -> dict[str, float]:
@@ -218,10 +224,83 @@ def server_overhead(n_blocks: int, seed: int, reps: int) -> dict[str, float]:
                     events.append(n)
         finally:
             h.stop()
-    d, s = statistics.median(direct), statistics.median(served)
-    return {"blocks": n_blocks, "seed": seed, "expanded": res.expanded, "direct_s": d,
+    d, s = min(direct), min(served)
+    return {"overhead_median": statistics.median(served) / statistics.median(direct) - 1.0,
+            "blocks": n_blocks, "seed": seed, "expanded": res.expanded, "direct_s": d,
             "served_s": s, "overhead": s / d - 1.0, "progress_events": events,
             "direct_all_s": direct, "served_all_s": served}
+
+
+CHROMIUM = "/usr/bin/chromium"
+_TYPE_AND_WAIT = """([line, text, needle]) => new Promise(resolve => {
+  const box = document.getElementById('problems-box');
+  const t0 = performance.now();
+  const obs = new MutationObserver(() => {
+    if (box.textContent.includes(needle)) { obs.disconnect(); resolve(performance.now() - t0); }
+  });
+  obs.observe(box, {childList: true, subtree: true, characterData: true});
+  window.studioEditor.replaceRange(text, {line: line, ch: 0});
+})"""
+_CLICK_AND_WAIT = """() => new Promise(resolve => {
+  const view = document.getElementById('plan-view');
+  view.innerHTML = '';
+  const t0 = performance.now();
+  const obs = new MutationObserver(() => {
+    if (view.querySelector('svg.panel')) { obs.disconnect(); resolve(performance.now() - t0); }
+  });
+  obs.observe(view, {childList: true, subtree: true});
+  document.getElementById('plan-button').click();
+})"""
+
+
+def in_browser(runs: int) -> dict[str, list[float]]:
+    """In Debian's chromium (playwright): the first page until the editor holds the file, a
+    typed typo until its message is listed, and a click on "plan" until the storyboard is
+    drawn - what a user waits for, drawing included (seconds)."""
+    from playwright.sync_api import sync_playwright
+
+    from secplan.studio.server import start_in_thread
+
+    if not Path(CHROMIUM).exists():
+        raise SystemExit("benchmarks/studio.py: Debian's chromium is missing; run `make setup`")
+    out: dict[str, list[float]] = {"first_page_s": [], "lint_s": [], "plan_click_s": []}
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM,
+                                    args=["--no-sandbox", "--disable-gpu"])
+        try:
+            h = start_in_thread(str(ROOT / "ontology"), port=0)
+            try:
+                for k in range(runs):
+                    page = browser.new_page()
+                    t0 = time.perf_counter()
+                    page.goto(h.url + "&file=actions.yaml")
+                    page.wait_for_function("window.studioEditor && "
+                                           "window.studioEditor.getValue().length > 1000")
+                    out["first_page_s"].append(time.perf_counter() - t0)
+                    page.wait_for_function("document.getElementById('problems')"
+                                           ".textContent == 'no problems'", timeout=30000)
+                    text = page.evaluate("window.studioEditor.getValue()")
+                    starts = [i for i, ln in enumerate(text.split("\n"))
+                              if ln.startswith("  - id: ")]
+                    line = starts[(3 * k + 5) % len(starts)] + 1
+                    ms = page.evaluate(_TYPE_AND_WAIT, [line, "    nmae: typo\n", "nmae"])
+                    out["lint_s"].append(ms / 1000)
+                    page.close()
+            finally:
+                h.stop()
+            h = start_in_thread(str(ROOT / "examples"), port=0)
+            try:
+                page = browser.new_page()
+                page.goto(h.url + "&file=board_onto_plate.yaml")
+                page.locator("#plan-view svg.panel").first.wait_for()
+                for _ in range(runs):
+                    out["plan_click_s"].append(page.evaluate(_CLICK_AND_WAIT) / 1000)
+                page.close()
+            finally:
+                h.stop()
+        finally:
+            browser.close()
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -232,6 +311,7 @@ def main(argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     quick = args.quick
     started = time.perf_counter()
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     pages = first_page(1 if quick else 5)
     print(f"first page (page + {len(ASSETS)} files, fresh server): median "
           f"{statistics.median(pages):.3f} s, max {max(pages):.3f} s")
@@ -243,10 +323,14 @@ def main(argv: list[str] | None = None) -> int:
     for s, t in shown.items():
         print(f"plan shown, {s}: first {t['first_s'] * 1000:.0f} ms, warm median "
               f"{t['warm_median_s'] * 1000:.1f} ms")
-    synth = synthetic_overhead(20_000 if quick else 200_000, 1 if quick else 5)
+    browser = in_browser(2 if quick else 10)
+    print(f"in chromium: first page {statistics.median(browser['first_page_s']):.3f} s, typo "
+          f"to its message {statistics.median(browser['lint_s']) * 1000:.0f} ms, plan click to "
+          f"storyboard {statistics.median(browser['plan_click_s']) * 1000:.0f} ms (medians)")
+    synth = synthetic_overhead(20_000 if quick else 100_000, 2 if quick else 7)
     print(f"stream overhead, synthetic task ({synth['rate_per_s']:.0f} expansions/s): "
           f"{synth['overhead'] * 100:+.1f} %")
-    served = server_overhead(5, 9, 1 if quick else 5)
+    served = server_overhead(5, 9, 1 if quick else 7)
     print(f"stream overhead, BFS {served['blocks']} blocks via the server with an SSE client "
           f"({served['expanded']} expanded): {served['overhead'] * 100:+.1f} %")
     verdicts = {
@@ -256,6 +340,12 @@ def main(argv: list[str] | None = None) -> int:
                                            TARGETS["plan_s"], "s"),
         "plan shown (worst first request)": (max(t["first_s"] for t in shown.values()),
                                              TARGETS["plan_s"], "s"),
+        "in chromium: first page until the editor holds the file":
+            (statistics.median(browser["first_page_s"]), TARGETS["first_page_s"], "s"),
+        "in chromium: typo typed until its message shows":
+            (statistics.median(browser["lint_s"]), 0.5, "s"),
+        "in chromium: plan click until the storyboard is drawn (board_onto_plate)":
+            (statistics.median(browser["plan_click_s"]), TARGETS["plan_s"], "s"),
         "stream overhead, synthetic": (synth["overhead"], TARGETS["overhead"], ""),
         "stream overhead, server + SSE": (served["overhead"], TARGETS["overhead"], ""),
     }
@@ -264,10 +354,12 @@ def main(argv: list[str] | None = None) -> int:
     if quick or args.no_write:
         return 0
     md = ["## Studio (`benchmarks/studio.py`)", "",
-          f"Machine: {machine_line()} (shared with other work while it ran).",
+          f"Machine: {machine_line()}; load average {load:.2f} at the start (the machine is "
+          "shared with other work: timings are inflated by it).",
           f"Command: `{command_line()}` ({time.perf_counter() - started:.0f} s). Raw figures: "
-          "`docs/results/studio.json`. Over real HTTP to a server in the same process "
-          "(what a browser adds - parsing, drawing - is not in these figures).", "",
+          "`docs/results/studio.json`. Over real HTTP to a server in the same process, and "
+          "(lines 'in chromium') in Debian's chromium driven by playwright, drawing included; "
+          "medians.", "",
           "| what | measured | target | verdict |", "|---|---|---|---|"]
     for name, (value, target, unit) in verdicts.items():
         shown_v = f"{value * 1000:.1f} ms" if unit == "s" else f"{value * 100:+.1f} %"
@@ -281,12 +373,16 @@ def main(argv: list[str] | None = None) -> int:
            f"{statistics.median(quick_lint) * 1000:.1f} ms, max {max(quick_lint) * 1000:.1f} ms "
            f"over {len(quick_lint)} edits; the full pass (every action, what `secplan ontology "
            f"lint` does) median {statistics.median(full_lint) * 1000:.0f} ms.",
+           "", "Stream overhead is best of the runs (min) with and without the stream, "
+           "alternating, as timing under other load is usually read (the least disturbed run); "
+           f"the medians give {synth['overhead_median'] * 100:+.1f} % (synthetic) and "
+           f"{served['overhead_median'] * 100:+.1f} % (server + SSE).",
            "", f"Stream: the synthetic search ran at {synth['rate_per_s']:.0f} expansions/s "
            f"({synth['nodes']} expansions; the search reports every 1024, so the callback runs "
            f"about {synth['rate_per_s'] / 1024:.0f} times a second); the server's BFS "
            f"({served['expanded']} expanded) sent {served['progress_events']} progress events."]
     write_section("studio", "\n".join(md) + "\n")
-    write_results("studio", {"first_page_s": pages, "lint_quick_s": quick_lint,
+    write_results("studio", {"load_average": load, "browser": browser, "first_page_s": pages, "lint_quick_s": quick_lint,
                              "lint_full_s": full_lint, "plans": shown, "synthetic": synth,
                              "server": served, "targets": TARGETS})
     print("wrote the studio section of docs/benchmarks.md and docs/results/studio.json")

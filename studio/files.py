@@ -45,13 +45,15 @@ def read(path: Path, shown: str) -> tuple[str, str]:
 
 
 def kind_of(text: str) -> str:
-    """``"ontology"`` for an overlay (a top-level ``actions:``), else ``"scene"``."""
+    """``"ontology"`` for an overlay (a top-level ``actions:``), ``"scene"`` for a scene (a
+    top-level ``objects:``, ``sem:`` or ``relations:``), else ``"other"`` (knowledge rules,
+    recipes: edited and linted as YAML only)."""
     for line in text.splitlines():
         if line.startswith("actions:"):
             return "ontology"
-        if line.startswith(("objects:", "sem:", "relations:", "supports:")):
+        if line.startswith(("objects:", "sem:", "relations:")):
             return "scene"
-    return "scene"
+    return "other"
 
 
 def listing(root: Path) -> list[str]:

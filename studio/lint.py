@@ -2,7 +2,8 @@
 
 An ontology overlay is linted by :func:`secplan.sec.lint.lint_file` (what ``secplan ontology
 lint FILE`` runs), a scene by :func:`secplan.sec.scene.load_scene` (what every scene command
-runs: its one message names the line). Both read a file, so the buffer is written to a
+runs: its one message names the line), any other YAML file (knowledge rules, recipes) by the
+safe YAML loader (:func:`secplan.sec.yamlio.load_file`: does it parse). Both read a file, so the buffer is written to a
 private temporary file of the same name and the temporary path in the messages is replaced by
 the file's own; nothing of the checks is copied here.
 
@@ -26,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from secplan.errors import InputError
+from secplan.sec import yamlio
 
 _ITEM = re.compile(r"^(\s*)- ")
 _TOP = re.compile(r"^[A-Za-z_][\w-]*\s*:")
@@ -117,8 +119,10 @@ class Linter:
                 if kind == "ontology":
                     report = lint_file(name, self.base)
                     found = [(p["where"], p["message"]) for p in report["problems"]]
-                else:
+                elif kind == "scene":
                     load_scene(name)
+                else:  # another YAML file: that it parses
+                    yamlio.load_file(name)
             except InputError as exc:
                 where = exc.where or name
                 found = [(where, str(exc).removeprefix(f"{where}: "))]
