@@ -15,11 +15,11 @@
    editor holds the shipped ontology, a typo typed into an action until its message is
    listed (target 0.5 s, the issue's), and a click on "plan" until the storyboard is drawn.
 5. **Search stream overhead** <= 10 %: the studio's progress callback
-   (:class:`secplan.studio.runs.Run`) with a reader polling it as the stream does (10 Hz),
+   (:class:`secplan.studio.runs.Run`) with a reader polling it as the stream does (5 Hz),
    against no callback: (a) a synthetic task whose states cost nothing, so the search runs as
    fast as :func:`secplan.sec.search.best_first` can; (b) a real breadth-first search
    (Blocksworld, 5 blocks) run by the server with an SSE client attached against the same
-   search run directly. Runs alternate; best of the runs (min), medians beside.
+   search run directly. Back-to-back pairs; the median of the pairs' ratios.
 
     .venv/bin/python benchmarks/studio.py            # writes the studio section + docs/results/studio.json
     .venv/bin/python benchmarks/studio.py --quick    # seconds, nothing written (make bench-smoke)
@@ -153,35 +153,58 @@ class _Free:
 
 
 def _poll(run, stop: threading.Event) -> None:
-    """What the stream does with a run: read its snapshot 10 times a second."""
+    """What the stream does with a run: read its snapshot every STREAM_EVERY seconds."""
+    from secplan.studio.app import STREAM_EVERY
+
     while not stop.is_set():
         json.dumps(run.snapshot())
-        stop.wait(0.1)
+        stop.wait(STREAM_EVERY)
+
+
+def paired_overhead(plain: list[float], streamed: list[float]) -> float:
+    """The median of the per-pair ratios streamed / plain, less 1: each pair ran back to
+    back, so a change of the machine's other load between pairs cancels out.
+
+    >>> round(paired_overhead([1.0, 2.0, 1.0], [1.1, 2.2, 1.05]), 3)
+    0.1
+    """
+    return statistics.median(s / p for p, s in zip(plain, streamed)) - 1.0
 
 
 def synthetic_overhead(nodes: int, reps: int) -> dict[str, float]:
-    """Median seconds of best_first on :class:`_Free` without and with the studio's callback."""
+    """Seconds of best_first on :class:`_Free` without and with the studio's callback and a
+    reader, in back-to-back pairs (which one goes first alternates)."""
     from secplan.sec.search import Limits, astar_priority, best_first
     from secplan.studio.runs import Run
 
     limits = Limits(max_nodes=nodes, timeout=None, max_mib=None)
     plain, streamed = [], []
-    for _ in range(reps):
-        t0 = time.perf_counter()
-        best_first(_Free(), limits, astar_priority, progress=None, rank="length")
-        plain.append(time.perf_counter() - t0)
+
+    def one(stream: bool) -> float:
         run, stop = Run("bench"), threading.Event()
         reader = threading.Thread(target=_poll, args=(run, stop), daemon=True)
-        reader.start()
+        if stream:
+            reader.start()
         t0 = time.perf_counter()
-        best_first(_Free(), limits, astar_priority, progress=run, rank="length")
-        streamed.append(time.perf_counter() - t0)
+        best_first(_Free(), limits, astar_priority, progress=run if stream else None,
+                   rank="length")
+        seconds = time.perf_counter() - t0
         stop.set()
-        reader.join()
-    p, s = min(plain), min(streamed)
-    return {"nodes": nodes, "plain_s": p, "streamed_s": s, "rate_per_s": nodes / p,
-            "overhead": s / p - 1.0,
-            "overhead_median": statistics.median(streamed) / statistics.median(plain) - 1.0,
+        if stream:
+            reader.join()
+        return seconds
+
+    for k in range(reps):
+        if k % 2:
+            streamed.append(one(True))
+            plain.append(one(False))
+        else:
+            plain.append(one(False))
+            streamed.append(one(True))
+    p = statistics.median(plain)
+    return {"nodes": nodes, "plain_s": p, "streamed_s": statistics.median(streamed),
+            "rate_per_s": nodes / p, "overhead": paired_overhead(plain, streamed),
+            "overhead_min": min(streamed) / min(plain) - 1.0,
             "plain_all_s": plain, "streamed_all_s": streamed}
 
 
@@ -224,10 +247,10 @@ def server_overhead(n_blocks: int, seed: int, reps: int) -> dict[str, float]:
                     events.append(n)
         finally:
             h.stop()
-    d, s = min(direct), min(served)
-    return {"overhead_median": statistics.median(served) / statistics.median(direct) - 1.0,
+    d, s = statistics.median(direct), statistics.median(served)
+    return {"overhead_min": min(served) / min(direct) - 1.0,
             "blocks": n_blocks, "seed": seed, "expanded": res.expanded, "direct_s": d,
-            "served_s": s, "overhead": s / d - 1.0, "progress_events": events,
+            "served_s": s, "overhead": paired_overhead(direct, served), "progress_events": events,
             "direct_all_s": direct, "served_all_s": served}
 
 
@@ -254,7 +277,8 @@ _CLICK_AND_WAIT = """() => new Promise(resolve => {
 
 
 def in_browser(runs: int) -> dict[str, list[float]]:
-    """In Debian's chromium (playwright): the first page until the editor holds the file, a
+    """In Debian's chromium (playwright): the first page until the editor holds the file
+    (navigation start to the file in the editor, on the page's clock), a
     typed typo until its message is listed, and a click on "plan" until the storyboard is
     drawn - what a user waits for, drawing included (seconds)."""
     from playwright.sync_api import sync_playwright
@@ -272,11 +296,16 @@ def in_browser(runs: int) -> dict[str, list[float]]:
             try:
                 for k in range(runs):
                     page = browser.new_page()
-                    t0 = time.perf_counter()
                     page.goto(h.url + "&file=actions.yaml")
-                    page.wait_for_function("window.studioEditor && "
-                                           "window.studioEditor.getValue().length > 1000")
-                    out["first_page_s"].append(time.perf_counter() - t0)
+                    page.wait_for_function("window.studioReadyAt !== undefined")
+                    # the page's own clock: navigation start to the editor holding the file
+                    # (the browser's start-up and playwright's messages are not in it)
+                    nav = page.evaluate("(() => { const n = performance.getEntriesByType("
+                                        "'navigation')[0]; return [n.domContentLoadedEventEnd,"
+                                        " n.loadEventEnd, window.studioReadyAt]; })()")
+                    out["first_page_s"].append(nav[2] / 1000)
+                    out.setdefault("dom_content_loaded_s", []).append(nav[0] / 1000)
+                    out.setdefault("load_event_s", []).append(nav[1] / 1000)
                     page.wait_for_function("document.getElementById('problems')"
                                            ".textContent == 'no problems'", timeout=30000)
                     text = page.evaluate("window.studioEditor.getValue()")
@@ -324,13 +353,15 @@ def main(argv: list[str] | None = None) -> int:
         print(f"plan shown, {s}: first {t['first_s'] * 1000:.0f} ms, warm median "
               f"{t['warm_median_s'] * 1000:.1f} ms")
     browser = in_browser(2 if quick else 10)
-    print(f"in chromium: first page {statistics.median(browser['first_page_s']):.3f} s, typo "
+    print(f"in chromium: first page {statistics.median(browser['first_page_s']):.3f} s "
+          f"(DOMContentLoaded {statistics.median(browser['dom_content_loaded_s']):.3f} s, load "
+          f"{statistics.median(browser['load_event_s']):.3f} s), typo "
           f"to its message {statistics.median(browser['lint_s']) * 1000:.0f} ms, plan click to "
           f"storyboard {statistics.median(browser['plan_click_s']) * 1000:.0f} ms (medians)")
-    synth = synthetic_overhead(20_000 if quick else 100_000, 2 if quick else 7)
+    synth = synthetic_overhead(20_000 if quick else 60_000, 2 if quick else 11)
     print(f"stream overhead, synthetic task ({synth['rate_per_s']:.0f} expansions/s): "
           f"{synth['overhead'] * 100:+.1f} %")
-    served = server_overhead(5, 9, 1 if quick else 7)
+    served = server_overhead(5, 9, 1 if quick else 9)
     print(f"stream overhead, BFS {served['blocks']} blocks via the server with an SSE client "
           f"({served['expanded']} expanded): {served['overhead'] * 100:+.1f} %")
     verdicts = {
@@ -373,10 +404,11 @@ def main(argv: list[str] | None = None) -> int:
            f"{statistics.median(quick_lint) * 1000:.1f} ms, max {max(quick_lint) * 1000:.1f} ms "
            f"over {len(quick_lint)} edits; the full pass (every action, what `secplan ontology "
            f"lint` does) median {statistics.median(full_lint) * 1000:.0f} ms.",
-           "", "Stream overhead is best of the runs (min) with and without the stream, "
-           "alternating, as timing under other load is usually read (the least disturbed run); "
-           f"the medians give {synth['overhead_median'] * 100:+.1f} % (synthetic) and "
-           f"{served['overhead_median'] * 100:+.1f} % (server + SSE).",
+           "", "Stream overhead is the median of back-to-back pairs' ratios (with / without "
+           "the stream; which runs first alternates), so that the machine's other load, which "
+           "changes from minute to minute, cancels out; best-of-runs ratios for comparison: "
+           f"{synth['overhead_min'] * 100:+.1f} % (synthetic), "
+           f"{served['overhead_min'] * 100:+.1f} % (server + SSE).",
            "", f"Stream: the synthetic search ran at {synth['rate_per_s']:.0f} expansions/s "
            f"({synth['nodes']} expansions; the search reports every 1024, so the callback runs "
            f"about {synth['rate_per_s'] / 1024:.0f} times a second); the server's BFS "

@@ -46,8 +46,9 @@ from secplan.studio.runs import Runs
 from secplan.studio.security import COOKIE, MAX_BODY, Guard, resolve_under
 
 STATIC = Path(__file__).parent / "static"
-#: how often the search stream sends progress (seconds)
-STREAM_EVERY = 0.1
+#: how often the search stream reads and sends progress (seconds): live enough to watch, and
+#: few enough wake-ups of the server's thread that the search keeps the interpreter's lock
+STREAM_EVERY = 0.2
 
 
 @dataclass

@@ -64,6 +64,8 @@ function studioOpen(path) {
       document.getElementById("save-status").textContent = "";
       studio.editor.setValue(data.text);
       studio.editor.clearHistory();
+      // when the page first held a file, in ms since navigation start (benchmarks/studio.py)
+      if (window.studioReadyAt === undefined) window.studioReadyAt = performance.now();
       if (data.kind === "scene") document.getElementById("scene-select").value = data.path;
       if (data.kind === "ontology") document.getElementById("overlay-select").value = data.path;
       studioRefresh();
