@@ -18,8 +18,8 @@
    (:class:`secplan.studio.runs.Run`) with a reader polling it as the stream does (5 Hz),
    against no callback: (a) a synthetic task whose states cost nothing, so the search runs as
    fast as :func:`secplan.sec.search.best_first` can; (b) a real breadth-first search
-   (Blocksworld, 5 blocks) run by the server with an SSE client attached against the same
-   search run directly. Back-to-back pairs; the median of the pairs' ratios.
+   (Blocksworld, 5 blocks) in a ``secplan studio`` process, with an SSE client reading its
+   stream against nobody listening (the search's own seconds). Back-to-back pairs; the median of the pairs' ratios.
 
     .venv/bin/python benchmarks/studio.py            # writes the studio section + docs/results/studio.json
     .venv/bin/python benchmarks/studio.py --quick    # seconds, nothing written (make bench-smoke)
@@ -209,49 +209,81 @@ def synthetic_overhead(nodes: int, reps: int) -> dict[str, float]:
 
 
 def server_overhead(n_blocks: int, seed: int, reps: int) -> dict[str, float]:
-    """Median search seconds of a BFS run directly and run by the server with an SSE client
-    reading its stream."""
+    """The search's own seconds (BFS) in a ``secplan studio`` process, started from the API,
+    with an SSE client reading its stream and with nobody listening (one poll of the result a
+    second), in back-to-back pairs; the same search in this process without a server beside."""
+    import subprocess
+
     import httpx
 
     from secplan.sec.blocksworld import random_problem, scene_yaml
     from secplan.sec.ontology import load_ontology
     from secplan.sec.planner import plan
     from secplan.sec.scene import scene_from_dict
-    from secplan.studio.server import start_in_thread
 
     scene_data, goal = random_problem(random.Random(seed), n_blocks)
     onto = load_ontology()
-    direct, served, events = [], [], []
+    quiet, streamed, direct, events = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         (Path(tmp) / "blocks.yaml").write_text(scene_yaml({**scene_data, "goal": goal}))
         scene = scene_from_dict(scene_data)
-        h = start_in_thread(tmp, port=0)
+        proc = subprocess.Popen([sys.executable, "-m", "secplan", "studio", tmp, "--port", "0",
+                                 "--no-browser"], stdout=subprocess.PIPE, text=True)
         try:
-            with _client(h) as c:
-                for _ in range(reps):
-                    res = plan(scene, goal, onto, search="bfs", timeout=120)
-                    direct.append(res.seconds)
-                    rid = c.post("/api/search", json={"path": "blocks.yaml", "search": "bfs",
-                                                      "timeout": 120}).json()["id"]
-                    n = 0
-                    with httpx.stream("GET", f"{h.base}/api/search/{rid}/events", timeout=120,
-                                      headers={"X-Studio-Token": h.token}) as stream:
+            proc.stdout.readline()
+            url = proc.stdout.readline().split("open ", 1)[1].strip()
+            base, token = url.split("/?token=")
+            with httpx.Client(base_url=base, headers={"X-Studio-Token": token},
+                              timeout=120) as c:
+                def start() -> str:
+                    return c.post("/api/search", json={"path": "blocks.yaml", "search": "bfs",
+                                                       "timeout": 120}).json()["id"]
+
+                def unwatched() -> float:
+                    rid = start()
+                    while c.get(f"/view/search/{rid}").status_code != 200:
+                        time.sleep(1.0)
+                    return _done(c, rid)
+
+                def watched() -> float:
+                    rid, n = start(), 0
+                    with c.stream("GET", f"/api/search/{rid}/events") as stream:
                         for line in stream.iter_lines():
-                            if line.startswith("event: progress"):
-                                n += 1
+                            n += line.startswith("event: progress")
                             if line.startswith("event: done"):
                                 break
-                    run = h.studio.runs.get(rid)
-                    assert run.done and run.result is not None and run.result.solved
-                    served.append(run.result.seconds)
                     events.append(n)
+                    return _done(c, rid)
+
+                for k in range(reps):
+                    pair = (watched, unwatched) if k % 2 else (unwatched, watched)
+                    got = {f: f() for f in pair}
+                    quiet.append(got[unwatched])
+                    streamed.append(got[watched])
+                    direct.append(plan(scene, goal, onto, search="bfs", timeout=120).seconds)
         finally:
-            h.stop()
-    d, s = statistics.median(direct), statistics.median(served)
-    return {"overhead_min": min(served) / min(direct) - 1.0,
-            "blocks": n_blocks, "seed": seed, "expanded": res.expanded, "direct_s": d,
-            "served_s": s, "overhead": paired_overhead(direct, served), "progress_events": events,
-            "direct_all_s": direct, "served_all_s": served}
+            proc.terminate()
+            proc.wait(timeout=20)
+    q = statistics.median(quiet)
+    return {"blocks": n_blocks, "seed": seed, "quiet_s": q,
+            "served_s": statistics.median(streamed), "direct_s": statistics.median(direct),
+            "overhead": paired_overhead(quiet, streamed),
+            "overhead_min": min(streamed) / min(quiet) - 1.0,
+            "server_vs_direct": paired_overhead(direct, quiet), "progress_events": events,
+            "quiet_all_s": quiet, "served_all_s": streamed, "direct_all_s": direct}
+
+
+def _done(client, rid: str) -> float:
+    """The finished search's own seconds, from its stream's last event."""
+    with client.stream("GET", f"/api/search/{rid}/events") as stream:
+        data = None
+        for line in stream.iter_lines():
+            if line.startswith("data: "):
+                data = json.loads(line[6:])
+            if data and data.get("done"):
+                break
+    assert data and data["search_seconds"] is not None, data
+    return data["search_seconds"]
 
 
 CHROMIUM = "/usr/bin/chromium"
@@ -362,8 +394,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"stream overhead, synthetic task ({synth['rate_per_s']:.0f} expansions/s): "
           f"{synth['overhead'] * 100:+.1f} %")
     served = server_overhead(5, 9, 1 if quick else 9)
-    print(f"stream overhead, BFS {served['blocks']} blocks via the server with an SSE client "
-          f"({served['expanded']} expanded): {served['overhead'] * 100:+.1f} %")
+    print(f"stream overhead, BFS {served['blocks']} blocks in a studio process, SSE client vs "
+          f"none: {served['overhead'] * 100:+.1f} % (server vs no server: "
+          f"{served['server_vs_direct'] * 100:+.1f} %)")
     verdicts = {
         "first page": (statistics.median(pages), TARGETS["first_page_s"], "s"),
         "lint round trip (quick pass)": (statistics.median(quick_lint), TARGETS["lint_s"], "s"),
@@ -378,7 +411,7 @@ def main(argv: list[str] | None = None) -> int:
         "in chromium: plan click until the storyboard is drawn (board_onto_plate)":
             (statistics.median(browser["plan_click_s"]), TARGETS["plan_s"], "s"),
         "stream overhead, synthetic": (synth["overhead"], TARGETS["overhead"], ""),
-        "stream overhead, server + SSE": (served["overhead"], TARGETS["overhead"], ""),
+        "stream overhead, studio process: SSE client vs none": (served["overhead"], TARGETS["overhead"], ""),
     }
     for name, (value, target, _u) in verdicts.items():
         print(f"{name}: {'met' if value < target else 'NOT met'}")
@@ -412,7 +445,10 @@ def main(argv: list[str] | None = None) -> int:
            "", f"Stream: the synthetic search ran at {synth['rate_per_s']:.0f} expansions/s "
            f"({synth['nodes']} expansions; the search reports every 1024, so the callback runs "
            f"about {synth['rate_per_s'] / 1024:.0f} times a second); the server's BFS "
-           f"({served['expanded']} expanded) sent {served['progress_events']} progress events."]
+           f"sent {served['progress_events']} progress events per run. The same search run "
+           f"in a plain process (no server) against the studio's, nobody listening: "
+           f"{served['server_vs_direct'] * 100:+.1f} % (median {served['direct_s']:.2f} s "
+           f"against {served['quiet_s']:.2f} s)."]
     write_section("studio", "\n".join(md) + "\n")
     write_results("studio", {"load_average": load, "browser": browser, "first_page_s": pages, "lint_quick_s": quick_lint,
                              "lint_full_s": full_lint, "plans": shown, "synthetic": synth,

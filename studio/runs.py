@@ -64,7 +64,9 @@ class Run:
         rate = self.expanded / now if now > 0 else 0.0
         return {"expanded": self.expanded, "generated": self.generated, "f": self.f,
                 "best_h": self.best_h, "seconds": round(now, 3), "rate": round(rate), "done": self.done,
-                "stopped": self.stopped, "error": self.error}
+                "stopped": self.stopped, "error": self.error,
+                # the search's own time, once it is done (the planner's PlanResult.seconds)
+                "search_seconds": getattr(self.result, "seconds", None) if self.done else None}
 
 
 class Runs:
