@@ -13,7 +13,6 @@ orange outline, supports are squares.
 
 from __future__ import annotations
 
-import json
 from html import escape
 
 from secplan.palette import Palette, hex_colour, ink
@@ -189,7 +188,3 @@ def problems_list(problems: list) -> str:
                     for p in problems)
     return f"<ul class='problems' id='problems'>{items}</ul>"
 
-
-def json_attr(data: object) -> str:
-    """``data`` as JSON for an HTML attribute."""
-    return _e(json.dumps(data))
