@@ -41,6 +41,8 @@ gallery: setup
 
 test: setup
 	$(BIN)/ruff check .
+	$(BIN)/python tools/lint_imports.py
+	$(BIN)/vulture
 	$(BIN)/python -m pytest -n 2
 	$(MAKE) bench-smoke
 
@@ -74,6 +76,8 @@ bench: setup
 
 lint: setup
 	$(BIN)/ruff check .
+	$(BIN)/python tools/lint_imports.py
+	$(BIN)/vulture
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .hypothesis
