@@ -20,6 +20,7 @@ states a cheaper path reached first elsewhere in the tree (the searches do not r
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from html import escape
 from typing import Any
@@ -127,7 +128,7 @@ class Explorer:
             crumbs.append(f"<a href='#' class='tree-link' data-node='{escape(sub, quote=True)}' "
                           f"onclick='studioTree(\"{run_id}\", this.dataset.node); return false'>"
                           f"{escape(label)}</a>")
-        scene = self.scene.with_state(_scene_state(state))
+        scene = dataclasses.replace(self.scene, state=_scene_state(state))
         rows = []
         for c in self.children(trail, state):
             sub = f"{path}.{c.index}" if path else str(c.index)
