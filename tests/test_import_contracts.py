@@ -18,7 +18,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 TOOL = ROOT / "tools" / "lint_imports.py"
 #: the folders of the secplan package (pyproject.toml's packages and package-dir)
-SOURCES = ("secplan", "sec", "ontology", "geometry", "pddl", "perception", "robot", "examples")
+SOURCES = ("secplan", "sec", "ontology", "geometry", "pddl", "perception", "robot", "examples",
+           "studio")
 
 
 def lint(root: Path) -> subprocess.CompletedProcess:

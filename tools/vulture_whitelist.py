@@ -84,3 +84,5 @@ _._effect_structure
 _.meaning
 # GroundedProblem._ctx: the grounding context, read by tests/pddl/test_grounded.py to build state facts
 _._ctx
+# uvicorn.Server's flag, set for uvicorn to read: the studio's server stops (studio/server.py)
+_.should_exit
