@@ -162,6 +162,30 @@ def native_result(case: Case, onto, kn, *, max_depth: int, timeout: float):
     return scene, res, CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
 
 
+def _judge(out: CaseResult, name: str, r, info: dict, res, v) -> bool:
+    """Record planner ``name``'s answer ``r`` (``info``: its row; ``v``: its plan replayed in
+    the native simulator, None when it found none) against the native result ``res``: the
+    problems it shows go to ``out.problems``. Returns whether the answer leaves the problem
+    undecided (a time-out or an error). Both encodings judge through this one function."""
+    out.planners[name] = info
+    if r.status == "solved":
+        info["native_check"] = v.message()
+        if not v.valid:
+            out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
+        if res.status == "unsolvable":
+            out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
+        elif res.solved and is_optimal(name) and info["length"] != len(res.plan):
+            out.problems.append(f"{name} optimal length {info['length']} != native {len(res.plan)}")
+    elif r.status == "unsolvable":
+        if res.solved:
+            out.problems.append(f"{name} says unsolvable; native found {len(res.plan)} steps")
+    elif r.status in ("timeout", "error"):
+        if r.status == "error":
+            out.problems.append(f"{name} failed: {r.message}")
+        return True
+    return False
+
+
 def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] = (),
                knowledge_file: str | None = None, timeout: float = 120.0,
                max_depth: int = 30, trace_timeout: float | None = None,
@@ -253,23 +277,8 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
                     "seconds": r.seconds + out.seconds["up_model" if name.startswith("up:") else "compile"],
                     "expanded": r.expanded, "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in r.plan],
                     "message": r.message}
-            if r.status == "solved":
-                v = simulate_plan(scene, case.goal, onto, r.plan, kn)
-                info["native_check"] = v.message()
-                if not v.valid:
-                    out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
-                if res.status == "unsolvable":
-                    out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
-                elif res.solved and is_optimal(name) and length != len(res.plan):
-                    out.problems.append(f"{name} optimal length {length} != native {len(res.plan)}")
-            elif r.status == "unsolvable":
-                if res.solved:
-                    out.problems.append(f"{name} says unsolvable; native found {len(res.plan)} steps")
-            elif r.status in ("timeout", "error"):
-                undecided = True
-                if r.status == "error":
-                    out.problems.append(f"{name} failed: {r.message}")
-            out.planners[name] = info
+            v = simulate_plan(scene, case.goal, onto, r.plan, kn) if r.status == "solved" else None
+            undecided |= _judge(out, name, r, info, res, v)
         if res.solved:
             steps = _plan_to_pddl(res, prob, scene.state)
             out.native["cost"] = plan_cost(prob, steps)
@@ -354,23 +363,8 @@ def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, 
                     "cost": sum(gp.action(st[0]).cost for st in r.plan) if r.status == "solved" else None,
                     "seconds": r.seconds + out.seconds["compile"], "expanded": r.expanded,
                     "peak_kb": r.peak_kb, "plan": [" ".join(s) for s in steps], "message": r.message}
-            if r.status == "solved":
-                v = simulate_plan(scene, case.goal, onto, steps, kn)
-                info["native_check"] = v.message()
-                if not v.valid:
-                    out.problems.append(f"{name} plan fails in the native simulator: {v.message()}")
-                if res.status == "unsolvable":
-                    out.problems.append(f"{name} solved a problem the native planner proved unsolvable")
-                elif res.solved and is_optimal(name) and info["length"] != len(res.plan):
-                    out.problems.append(f"{name} optimal length {info['length']} != native {len(res.plan)}")
-            elif r.status == "unsolvable":
-                if res.solved:
-                    out.problems.append(f"{name} says unsolvable; native found {len(res.plan)} steps")
-            elif r.status in ("timeout", "error"):
-                undecided = True
-                if r.status == "error":
-                    out.problems.append(f"{name} failed: {r.message}")
-            out.planners[name] = info
+            v = simulate_plan(scene, case.goal, onto, steps, kn) if r.status == "solved" else None
+            undecided |= _judge(out, name, r, info, res, v)
     if res.solved:
         steps = native_steps(res, goal, gp)
         out.native["cost"] = sum(gp.cost_of(st) for st in steps)
