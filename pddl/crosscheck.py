@@ -162,6 +162,27 @@ def native_result(case: Case, onto, kn, *, max_depth: int, timeout: float):
     return scene, res, CaseResult(case.name, len(scene.names), case.goal, case.knowledge, native)
 
 
+def _costs_against_native(out: CaseResult) -> None:
+    """An optimal planner's plan may not cost more than the native plan (a valid plan of the
+    same problem): record each that does."""
+    for name, info in out.planners.items():
+        if is_optimal(name) and info["cost"] is not None and info["cost"] > out.native["cost"]:
+            out.problems.append(f"{name} optimal cost {info['cost']} > native plan's cost "
+                                f"{out.native['cost']}")
+
+
+def _verdict(out: CaseResult, undecided: bool) -> CaseResult:
+    """Set ``out.verdict``: only planner failures -> undecided; any other problem ->
+    disagree; no problem but a time-out -> undecided; else it stays agree."""
+    if out.problems and all("failed:" in p for p in out.problems):
+        out.verdict = "undecided"
+    elif out.problems:
+        out.verdict = "disagree"
+    elif undecided:
+        out.verdict = "undecided"
+    return out
+
+
 def _judge(out: CaseResult, name: str, r, info: dict, res, v) -> bool:
     """Record planner ``name``'s answer ``r`` (``info``: its row; ``v``: its plan replayed in
     the native simulator, None when it found none) against the native result ``res``: the
@@ -289,23 +310,14 @@ def check_case(case: Case, planners: Sequence[str], *, overlays: Sequence[str] =
                              timeout=timeout if trace_timeout is None else trace_timeout)
             if tr.status == "solved":
                 out.native_on_pddl = "valid"
-                for name, info in out.planners.items():
-                    if is_optimal(name) and info["cost"] is not None and info["cost"] > out.native["cost"]:
-                        out.problems.append(f"{name} optimal cost {info['cost']} > native plan's cost "
-                                            f"{out.native['cost']}")
+                _costs_against_native(out)
             elif tr.status == "unsolvable":
                 out.native_on_pddl = "invalid"
                 out.problems.append("the native plan is not a plan of the PDDL problem")
             else:
                 out.native_on_pddl = "undecided"
                 undecided = True
-    if any("failed:" in p for p in out.problems) and all("failed:" in p for p in out.problems):
-        out.verdict = "undecided"
-    elif out.problems:
-        out.verdict = "disagree"
-    elif undecided:
-        out.verdict = "undecided"
-    return out
+    return _verdict(out, undecided)
 
 
 def native_steps(res, goal, gp) -> list[tuple[str, ...]]:
@@ -372,17 +384,8 @@ def check_grounded(out: CaseResult, scene, case: Case, res, gp, planners, onto, 
         out.native_on_pddl = "valid" if ok else "invalid"
         if not ok:
             out.problems.append(f"the native plan is not a plan of the grounded problem: {why}")
-        for name, info in out.planners.items():
-            if is_optimal(name) and info["cost"] is not None and info["cost"] > out.native["cost"]:
-                out.problems.append(f"{name} optimal cost {info['cost']} > native plan's cost "
-                                    f"{out.native['cost']}")
-    if out.problems and all("failed:" in p for p in out.problems):
-        out.verdict = "undecided"
-    elif out.problems:
-        out.verdict = "disagree"
-    elif undecided:
-        out.verdict = "undecided"
-    return out
+        _costs_against_native(out)
+    return _verdict(out, undecided)
 
 
 def write_reproduction(case: Case, result: CaseResult, folder: str | Path) -> Path:
