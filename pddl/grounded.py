@@ -433,6 +433,20 @@ def state_facts(ctx: _Ctx, world: World, state: State) -> set:
     return out
 
 
+
+def _forbidden_structure(s2, s3, allowed) -> object:
+    """The formula "the object is in a structure (Table 3.4) outside ``allowed``", from its
+    structure-2 (something beside) and structure-3 (something on top) formulas; structure 1
+    is neither."""
+    bad = []
+    if 3 not in allowed:
+        bad.append(s3)
+    if 2 not in allowed:
+        bad.append(s2)
+    if 1 not in allowed:
+        bad.append(D.and_(D.not_(s2), D.not_(s3)))
+    return D.or_(*bad)
+
 class _Instance:
     """Grounds one action with its arguments (and ground choices) into :class:`GroundAction`s."""
 
@@ -679,14 +693,7 @@ class _Instance:
         ctx = self.ctx
         s3 = D.or_(*[ctx.on_bare(y, x) for y in ctx.objs])
         s2 = D.or_(*[ctx.bes_bare(x, y) for y in ctx.objs])
-        bad = []
-        if 3 not in allowed:
-            bad.append(s3)
-        if 2 not in allowed:
-            bad.append(s2)
-        if 1 not in allowed:
-            bad.append(D.and_(D.not_(s2), D.not_(s3)))
-        return D.not_(D.or_(*bad))
+        return D.not_(_forbidden_structure(s2, s3, allowed))
 
     def rule_holds(self, rule, x: str):
         ctx = self.ctx
@@ -732,14 +739,7 @@ class _Instance:
 
         def post_check(s2, s3) -> None:
             s2, s3 = _slim(s2), _slim(s3)
-            bad = []
-            if 3 not in post:
-                bad.append(s3)
-            if 2 not in post:
-                bad.append(s2)
-            if 1 not in post:
-                bad.append(D.and_(D.not_(s2), D.not_(s3)))
-            ok = D.assume(D.not_(_slim(D.or_(*bad))), known)
+            ok = D.assume(D.not_(_slim(_forbidden_structure(s2, s3, post))), known)
             if ok != D.TRUE:
                 pre.append(ok)
 
