@@ -674,6 +674,7 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
             explain["helpful"] = count.helpful
             explain["dest"] = count.dest
             explain["must"] = count.must
+            explain["twice"] = count.twice
         return count.actions, count.actions * facts.c_any
     masks = []
     for name, objs, positive in unmet:

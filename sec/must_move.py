@@ -77,6 +77,7 @@ class MoveCount:
     helpful: int  # bitmask: objects of M and of the uncovered literals
     dest: dict[int, int]  # object -> its goal destination (positive ``on`` literals)
     must: int = 0  # bitmask: M, the objects that must move
+    twice: int = 0  # bitmask: the objects counted as moving twice (deadlock breakers included)
 
 
 def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence[Literal],
@@ -163,9 +164,10 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
     # the greedy count depends on which cycles are shortest: with every object above (short
     # cycles) or only the direct contacts (the same cycles, through more objects); both are
     # lower bounds, so the larger is one too
-    cycles = 0
+    cycles = breakers = 0
     if with_deadlocks:
-        cycles = _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports, n)
+        cycles, breakers = _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous,
+                                           supports, n)
     count = must.bit_count() + twice.bit_count() + cycles
     used = helpful = must
     others.sort(key=int.bit_count)
@@ -174,17 +176,21 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
         if not m & used:
             used |= m
             count += 1
-    return MoveCount(max(1, count), helpful, dest, must)
+    return MoveCount(max(1, count), helpful, dest, must, twice | breakers)
 
 
-def _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports, n) -> int:
-    """:func:`deadlocks` over both forms of the precedence graph, the larger count."""
-    cycles = deadlocks(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
-    if cycles:  # the second form can only add where the first found a cycle
+def _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports,
+                    n) -> tuple[int, int]:
+    """:func:`deadlock_breakers` over both forms of the precedence graph: the larger count,
+    with the objects it made move twice."""
+    found = deadlock_breakers(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
+    if found[0]:  # the second form can only add where the first found a cycle
         tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
-        cycles = max(cycles, deadlocks(_precedences(tops, must, dest, ambiguous, supports),
-                                       must, twice, n))
-    return cycles
+        other = deadlock_breakers(_precedences(tops, must, dest, ambiguous, supports), must,
+                                  twice, n)
+        if other[0] > found[0]:
+            found = other
+    return found
 
 
 F, L = 0, 1  # an object's first and last move
@@ -222,7 +228,13 @@ def _precedences(over: list[int], must: int, dest: dict[int, int], ambiguous: in
 
 
 def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int, n: int) -> int:
-    """A lower bound on how many objects moved once so far must move once more, so that the
+    """The count of :func:`deadlock_breakers`."""
+    return deadlock_breakers(edges, must, twice, n)[0]
+
+
+def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
+                      n: int) -> tuple[int, int]:
+    """``(count, breakers)``: a lower bound on how many objects moved once so far must move once more, so that the
     precedences ``edges`` can be kept.
 
     An object moved once has one move for both its first and last; one moved twice has a first
@@ -233,29 +245,117 @@ def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
     twice, repeat. The count is a lower bound: the
     optimal set of extra moves must hold a breakable object of each cycle found that is not
     among those split before it (splitting more objects never adds a cycle), and these are
-    distinct, since each is split as the cycle is counted.
+    distinct, since each is split as the cycle is counted. ``breakers`` (a bitmask) are the
+    objects split on the way: moving one of them aside is where a plan starts to pay for the
+    deadlocks (the planner tries such steps first; they never change the bound).
     """
     key = (tuple(edges), must, twice, n)
     hit = _DEADLOCKS.get(key)
     if hit is not None:
         return hit
-    split = twice
-    count = 0
-    while True:
-        cyc = _breakable_cycle(edges, must & ~split, split, n)
-        if cyc is None:
-            break
-        count += 1
-        split |= cyc
+    count = breakers = 0
+    # a cycle lies within one strongly connected component and splitting an object outside
+    # it leaves it a cycle, so the fewest breakers of the whole are the sum over components
+    for part in _parts(edges, twice, n):
+        split = twice
+        low = 0
+        while True:
+            cyc = _breakable_cycle(part, must & ~split, split, n)
+            if cyc is None:
+                break
+            low += 1
+            split |= cyc
+        if low:
+            low, found = _fewest_breakers(part, must, twice, n, low, split & ~twice)
+            count += low
+            breakers |= found
     if len(_DEADLOCKS) > 100_000:
         _DEADLOCKS.clear()
-    _DEADLOCKS[key] = count
-    return count
+    out = _DEADLOCKS[key] = (count, breakers)
+    return out
 
 
-#: deadlocks() results by its arguments: sibling states whose moved object is not in M have
-#: the same precedences, so their count is looked up, not recomputed
-_DEADLOCKS: dict[tuple, int] = {}
+def _parts(edges, split: int, n: int) -> list[list[tuple[int, int, int, int]]]:
+    """The precedences inside each strongly connected component of the move graph (objects
+    in ``split`` already move twice); edges on no cycle are left out."""
+    succ: dict[int, int] = {}
+    ends = []
+    for u, ku, v, kv in edges:
+        a = u + n if ku and split >> u & 1 else u
+        b = v + n if kv and split >> v & 1 else v
+        succ[a] = succ.get(a, 0) | 1 << b
+        ends.append((a, b))
+    for x in bits(split):
+        if x in succ or x + n in succ:
+            succ[x] = succ.get(x, 0) | 1 << (x + n)
+    comp = _components(succ)
+    groups: dict[int, list[tuple[int, int, int, int]]] = {}
+    for edge, (a, b) in zip(edges, ends):
+        c = comp.get(a)
+        if c is not None and c >> b & 1:
+            groups.setdefault(c, []).append(edge)
+    return list(groups.values())
+
+
+#: cycle searches :func:`_fewest_breakers` may spend on one precedence graph
+BREAKER_NODES = 64
+
+
+def _fewest_breakers(edges, must: int, twice: int, n: int, low: int,
+                     breakers: int) -> tuple[int, int]:
+    """Raise the greedy count ``low`` towards the fewest objects whose second move breaks
+    every cycle (a minimum feedback set over the breakable objects), within
+    :data:`BREAKER_NODES` cycle searches.
+
+    Branching: some object of any remaining cycle's breakable set must be among them
+    (splitting more never adds a cycle), so "no set of ``k``" is proven by trying each
+    breakable object of one cycle with ``k - 1`` left. The greedy count is a proven lower
+    bound, so the search starts there; each ``k`` refuted raises it by one, and the budget
+    running out leaves the last proven value. Returns ``(bound, breakers)``: the set found
+    where one of the bound's size was found, else the greedy one."""
+    left = [BREAKER_NODES]
+
+    def exists(split: int, k: int) -> int | None:
+        """A set of at most ``k`` more objects (bitmask, ``split`` included), 0 when none
+        exists; ``None`` when the budget ran out first. The greedy count of what is left is
+        a lower bound too, so a branch it puts above ``k`` is refuted without branching."""
+        first = 0
+        rest = split
+        greedy = 0
+        while greedy <= k:
+            if left[0] <= 0:
+                return None
+            left[0] -= 1
+            cyc = _breakable_cycle(edges, must & ~rest, rest, n)
+            if cyc is None:
+                break
+            if not greedy:
+                first = cyc
+            greedy += 1
+            rest |= cyc
+        if not greedy:
+            return split
+        if greedy > k:
+            return 0
+        for x in bits(first):
+            found = exists(split | 1 << x, k - 1)
+            if found != 0:
+                return found  # a set, or the budget ran out
+        return 0
+
+    k = low
+    while True:
+        found = exists(twice, k)
+        if found is None:
+            return k, breakers  # k is proven (every smaller size was refuted)
+        if found:
+            return k, found & ~twice
+        k += 1
+
+
+#: deadlock_breakers() results by its arguments: sibling states whose moved object is not in
+#: M have the same precedences, so their count is looked up, not recomputed
+_DEADLOCKS: dict[tuple, tuple[int, int]] = {}
 
 
 def _breakable_cycle(edges, single: int, split: int, n: int) -> int | None:

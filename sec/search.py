@@ -180,6 +180,7 @@ def weighted_length_priority(weight: float) -> Priority:
     def priority(node: Node) -> tuple:
         return node.length + weight * node.h[0], node.h[0], node.pref, node.changed
     priority.lazy = True  # type: ignore[attr-defined]  # evaluated when popped, as A*
+    priority.partial = True  # type: ignore[attr-defined]  # helpful children first, as A*
     return priority
 
 
@@ -329,10 +330,14 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
         if by_keys:
             return node.f() >= incumbent
         return (node.length + node.h[0],) >= incumbent
-    # greedy search expands a node's helpful steps first (``problem.preferred_successors``) and
-    # queues the node again, behind them, to expand the rest only if the search comes back
-    defer = getattr(problem, "preferred_successors", None) \
-        if priority is greedy_length_priority and not reopen else None
+    # partial expansion (``length`` ranking): a node's helpful steps are generated first
+    # (``problem.preferred_successors``) and the node is queued again, behind them at its own
+    # estimate, to generate the rest only if the search comes back to it. Its other children's
+    # estimates are no lower than its own (pathmax), so that entry stands in for them and the
+    # search stays optimal (A*) or within its weight (weighted A*): docs/planner.md
+    defer = getattr(problem, "preferred_successors", None) if not by_keys and (
+        (priority is greedy_length_priority and not reopen)
+        or priority is astar_length_priority or getattr(priority, "partial", False)) else None
     # a progress callback may also want the search's bounds: ``progress.bounds(f, best_h)``
     # with the f (actions) of the node being expanded and the least h expanded so far
     bounds = getattr(progress, "bounds", None)
@@ -383,7 +388,7 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
             steps = defer(node.state)
             if steps is not None:
                 counter += 1
-                heapq.heappush(open_list, ((node.h[0], 4, -node.length), counter, node, True))
+                heapq.heappush(open_list, (_behind(priority, node), counter, node, True))
         if steps is None:
             steps = problem.successors(node.state)
         for key, step_changed, nxt, payload in steps:
@@ -426,6 +431,16 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
         res.bound = cut_low if reopen else None
         return res
     return _result(budget, Status.UNSOLVABLE, None, [], rank=rank)
+
+
+def _behind(priority: Priority, node: Node) -> tuple:
+    """``node``'s priority as the entry for its deferred children: after every equally good
+    node's helpful children (a preference rank of 5 is worse than any step's)."""
+    saved, node.pref = node.pref, 5
+    try:
+        return priority(node)
+    finally:
+        node.pref = saved
 
 
 def _least(a: int | None, b: int) -> int:

@@ -358,7 +358,7 @@ class PlanningTask:
         hit = self._helpful.get(inner)
         if hit is None or not isinstance(self.stages[k], RelationStage):
             return None
-        _mask, dest, must = hit
+        _mask, dest, must, _twice = hit
         if not must:
             return None
         others = self.world.supports
@@ -609,7 +609,9 @@ class PlanningTask:
         """Helpful actions: a function of a step key, lower for the steps to try first - 0 a
         step of an object the relational bound counts a move of
         (:func:`~secplan.sec.heuristic.relation_bound`) onto its goal destination when that
-        need not move itself, 1 onto a support, 2 elsewhere, 3 a step of any other object;
+        need not move itself, 1 onto a support by an object the bound counts twice (it lies
+        above its destination, or breaks a deadlock), 2 onto a support, 3 elsewhere, 4 a step
+        of any other object;
         ``None`` where the bound named no objects (target stages). Only the order among
         equally good nodes depends on it ("move what is misplaced, clear before you
         stack")."""
@@ -618,20 +620,20 @@ class PlanningTask:
         hit = self._helpful.get(state[1])
         if hit is None:
             return None
-        mask, dest, must = hit
+        mask, dest, must, twice = hit
         supports = self.world.supports
 
         def rank(key: tuple) -> int:
             main = key[0]
             if not mask >> main & 1:
-                return 3
+                return 4
             if len(key) > 2:
                 other = key[2]
                 if dest.get(main) == other and not must >> other & 1:
                     return 0
                 if supports >> other & 1:
-                    return 1
-            return 2
+                    return 1 if twice >> main & 1 else 2
+            return 3
         return rank
 
     def estimate(self, state: Any) -> tuple[int, int] | None:
@@ -661,7 +663,7 @@ class PlanningTask:
                 if len(self._helpful) > 4096:
                     self._helpful.clear()
                 self._helpful[inner] = (explain["helpful"], explain.get("dest", {}),
-                                        explain.get("must", 0))
+                                        explain.get("must", 0), explain.get("twice", 0))
         if h is None:
             return None
         later = self._later[k]

@@ -210,3 +210,79 @@ def test_deadlocks_counts_a_cycle_only_where_it_can_be_broken():
     assert deadlocks([(0, F, 1, F), (1, F, 0, F)], both, 0, 2) == 0
     # already moving twice: no further move is needed for this cycle
     assert deadlocks([(0, F, 1, L), (1, F, 0, L)], both, 0b01, 2) == 0
+
+
+def _fewest_by_brute_force(edges, must: int, twice: int, n: int) -> int:
+    """The fewest once-moved objects whose second move leaves the precedences acyclic, by
+    trying every set in order of size on a networkx graph (independent of must_move's own
+    cycle search): a twice-moved object is two nodes, its first move before its last."""
+    import itertools
+
+    import networkx as nx
+
+    singles = [x for x in range(n) if must >> x & 1 and not twice >> x & 1]
+    for size in range(len(singles) + 1):
+        for chosen in itertools.combinations(singles, size):
+            split = twice | sum(1 << x for x in chosen)
+            g = nx.DiGraph()
+            for x in range(n):
+                if split >> x & 1:
+                    g.add_edge((x, F), (x, L))
+            for u, ku, v, kv in edges:
+                g.add_edge((u, ku if split >> u & 1 else F), (v, kv if split >> v & 1 else F))
+            if nx.is_directed_acyclic_graph(g):
+                return size
+    raise AssertionError("splitting every object must break every breakable cycle")
+
+
+F, L = 0, 1
+
+
+@st.composite
+def _precedence_graphs(draw):
+    n = draw(st.integers(2, 7))
+    must = draw(st.integers(1, (1 << n) - 1))
+    movers = [x for x in range(n) if must >> x & 1]
+    # first-before-first edges only along one random order (as 'above' is acyclic in a
+    # scene), last-before-last along another (as goal towers are); first-before-last any way
+    above = {x: i for i, x in enumerate(draw(st.permutations(movers)))}
+    below = {x: i for i, x in enumerate(draw(st.permutations(movers)))}
+    edges = []
+    for _ in range(draw(st.integers(0, 14))):
+        u, v = draw(st.sampled_from(movers)), draw(st.sampled_from(movers))
+        ku, kv = draw(st.sampled_from([(F, F), (F, L), (L, L)]))
+        if u == v or ((ku, kv) == (F, F) and above[u] > above[v]) or (
+                (ku, kv) == (L, L) and below[u] > below[v]):
+            continue
+        edges.append((u, ku, v, kv))
+    twice = draw(st.integers(0, must)) & must
+    return edges, must, twice, n
+
+
+@SETTINGS
+@given(_precedence_graphs())
+def test_the_deadlock_count_is_the_fewest_breakers_when_the_budget_allows(graph):
+    """The count (greedy packing, then the exact search of ``_fewest_breakers``) never exceeds
+    the true fewest objects that must move twice (admissible) and, within its budget, equals
+    it; a greedy count alone would be lower on some of these graphs."""
+    from secplan.sec import must_move
+
+    edges, must, twice, n = graph
+    must_move._DEADLOCKS.clear()
+    assert deadlocks(edges, must, twice, n) == _fewest_by_brute_force(edges, must, twice, n)
+
+
+def test_the_exact_count_beats_the_greedy_one_where_cycles_share_objects(monkeypatch):
+    """Three objects pairwise in deadlock (a triangle of two-cycles): greedy splits both
+    breakable objects of the first cycle it finds and counts 1; one second move cannot break
+    all three cycles, so the fewest is 2. With no budget for the exact search the count falls
+    back to the greedy one (still a lower bound)."""
+    from secplan.sec import must_move
+
+    edges = [(a, F, b, L) for a in range(3) for b in range(3) if a != b]
+    must_move._DEADLOCKS.clear()
+    assert _fewest_by_brute_force(edges, 0b111, 0, 3) == 2
+    assert deadlocks(edges, 0b111, 0, 3) == 2
+    monkeypatch.setattr(must_move, "BREAKER_NODES", 0)
+    must_move._DEADLOCKS.clear()
+    assert deadlocks(edges, 0b111, 0, 3) == 1
