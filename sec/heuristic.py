@@ -639,7 +639,8 @@ def literal_mask(facts: OntologyFacts, state: State, name: str, objs: tuple[int,
 
 def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysis,
                    literals: Sequence[tuple[str, tuple[int, ...], bool, bool]],
-                   explain: dict | None = None, cheap: bool = False) -> tuple[int, int] | None:
+                   explain: dict | None = None, cheap: bool = False,
+                   effort: int | None = None) -> tuple[int, int] | None:
     """Lower bounds (actions, changes) for making every relation literal hold; ``literals``
     are ``(name, objects, positive, holds now)``.
 
@@ -654,7 +655,8 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
     ``c_any`` relations. ``None``: a literal is out of reach. ``explain``, when given, receives
     ``helpful``: a bitmask of the objects whose moves the bound counts (helpful actions), and
     ``dest``: each object's goal destination where an ``on`` literal names one, ``must``: the
-    objects that must move. ``cheap``
+    objects that must move. ``effort``: the deadlock search's budget
+    (:func:`~secplan.sec.must_move.must_move_bound`). ``cheap``
     leaves out the deadlock count (linear time, weaker; for greedy search).
     """
     unmet = [(name, objs, positive) for name, objs, positive, holds in literals
@@ -667,7 +669,7 @@ def relation_bound(facts: OntologyFacts, world: World, state: State, an: Analysi
         count = must_move_bound(world, state, an, literals,
                                 lambda name, objs, positive: literal_mask(facts, state, name,
                                                                           objs, positive),
-                                with_deadlocks=not cheap)
+                                with_deadlocks=not cheap, effort=effort)
         if count is None:
             return None
         if explain is not None:

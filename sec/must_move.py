@@ -81,11 +81,14 @@ class MoveCount:
 
 
 def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence[Literal],
-                    fallback_mask, *, with_deadlocks: bool = True) -> MoveCount | None:
+                    fallback_mask, *, with_deadlocks: bool = True,
+                    effort: int | None = None) -> MoveCount | None:
     """Fewest actions that make every literal hold (``None``: never).
 
     ``with_deadlocks=False`` leaves out the deadlock count (the part whose cost grows fastest
     with the scene): a weaker bound, linear in the objects, for greedy search on large scenes.
+    ``effort``: the cycle searches the exact deadlock count may spend (default
+    :data:`BREAKER_NODES`); more proves more where deadlocks are many (the search's root).
 
     ``fallback_mask(name, objs, positive)`` gives, for a literal this analysis does not cover,
     the objects one of which must be a main (or ``None`` for a dead end); see
@@ -167,7 +170,8 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
     cycles = breakers = 0
     if with_deadlocks:
         cycles, breakers = _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous,
-                                           supports, n)
+                                           supports, n,
+                                           BREAKER_NODES if effort is None else effort)
     count = must.bit_count() + twice.bit_count() + cycles
     used = helpful = must
     others.sort(key=int.bit_count)
@@ -180,17 +184,23 @@ def must_move_bound(world: World, state: State, an: Analysis, literals: Sequence
 
 
 def _deadlock_count(up, adj, layers, level, must, twice, dest, ambiguous, supports,
-                    n) -> tuple[int, int]:
-    """:func:`deadlock_breakers` over both forms of the precedence graph: the larger count,
-    with the objects it made move twice."""
-    found = deadlock_breakers(_precedences(up, must, dest, ambiguous, supports), must, twice, n)
-    if found[0]:  # the second form can only add where the first found a cycle
-        tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
-        other = deadlock_breakers(_precedences(tops, must, dest, ambiguous, supports), must,
-                                  twice, n)
-        if other[0] > found[0]:
-            found = other
-    return found
+                    n, effort: int) -> tuple[int, int]:
+    """The fewest breakers (:func:`deadlock_breakers`) of the precedence graph, with the
+    objects it made move twice.
+
+    The graph has two forms - through everything above an object, or through direct contacts
+    only: the same cycles, the second through fewer edges, so the same fewest breakers. The
+    exact search runs on the first: its cycles are shorter, with fewer breakable objects each,
+    so it branches less and proves more within its budget (on random 30-block problems it
+    reaches the optimum's count where the second form's search runs out). The greedy count of
+    the second form, a lower bound too, is where it starts."""
+    tops = [adj[i] & layers[level[i] + 1] if level[i] >= 0 else 0 for i in range(n)]
+    start = deadlock_breakers(_precedences(tops, must, dest, ambiguous, supports), must, twice,
+                              n, exact=False)[0]
+    if not start:
+        return 0, 0  # no cycle in one form: none in the other
+    return deadlock_breakers(_precedences(up, must, dest, ambiguous, supports), must, twice, n,
+                             at_least=start, effort=effort)
 
 
 F, L = 0, 1  # an object's first and last move
@@ -233,7 +243,8 @@ def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
 
 
 def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
-                      n: int) -> tuple[int, int]:
+                      n: int, *, at_least: int = 0, exact: bool = True,
+                      effort: int | None = None) -> tuple[int, int]:
     """``(count, breakers)``: a lower bound on how many objects moved once so far must move once more, so that the
     precedences ``edges`` can be kept.
 
@@ -248,15 +259,21 @@ def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twi
     distinct, since each is split as the cycle is counted. ``breakers`` (a bitmask) are the
     objects split on the way: moving one of them aside is where a plan starts to pay for the
     deadlocks (the planner tries such steps first; they never change the bound).
+
+    ``exact`` then raises the greedy count towards the fewest breakers
+    (:func:`_fewest_breakers`), from ``at_least`` where that is a known lower bound on the
+    whole count (another form of the same graph counted it).
     """
-    key = (tuple(edges), must, twice, n)
+    effort = BREAKER_NODES if effort is None else effort
+    key = (tuple(edges), must, twice, n, at_least, exact, effort)
     hit = _DEADLOCKS.get(key)
     if hit is not None:
         return hit
     count = breakers = 0
     # a cycle lies within one strongly connected component and splitting an object outside
     # it leaves it a cycle, so the fewest breakers of the whole are the sum over components
-    for part in _parts(edges, twice, n):
+    parts = _parts(edges, twice, n)
+    for part in parts:
         split = twice
         low = 0
         while True:
@@ -265,10 +282,15 @@ def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twi
                 break
             low += 1
             split |= cyc
-        if low:
-            low, found = _fewest_breakers(part, must, twice, n, low, split & ~twice)
-            count += low
-            breakers |= found
+        found = split & ~twice
+        if low and exact:
+            # a bound on the whole is one on its only component
+            low, found = _fewest_breakers(part, must, twice, n,
+                                          max(low, at_least) if len(parts) == 1 else low, found,
+                                          effort)
+        count += low
+        breakers |= found
+    count = max(count, at_least)
     if len(_DEADLOCKS) > 100_000:
         _DEADLOCKS.clear()
     out = _DEADLOCKS[key] = (count, breakers)
@@ -297,15 +319,17 @@ def _parts(edges, split: int, n: int) -> list[list[tuple[int, int, int, int]]]:
     return list(groups.values())
 
 
-#: cycle searches :func:`_fewest_breakers` may spend on one precedence graph
+#: cycle searches :func:`_fewest_breakers` may spend on one precedence graph, and at the
+#: root of a search (evaluated once, where a bound short by one costs a whole f-layer)
 BREAKER_NODES = 64
+ROOT_BREAKER_NODES = 2000
 
 
 def _fewest_breakers(edges, must: int, twice: int, n: int, low: int,
-                     breakers: int) -> tuple[int, int]:
+                     breakers: int, effort: int) -> tuple[int, int]:
     """Raise the greedy count ``low`` towards the fewest objects whose second move breaks
-    every cycle (a minimum feedback set over the breakable objects), within
-    :data:`BREAKER_NODES` cycle searches.
+    every cycle (a minimum feedback set over the breakable objects), within ``effort`` cycle
+    searches.
 
     Branching: some object of any remaining cycle's breakable set must be among them
     (splitting more never adds a cycle), so "no set of ``k``" is proven by trying each
@@ -313,7 +337,7 @@ def _fewest_breakers(edges, must: int, twice: int, n: int, low: int,
     bound, so the search starts there; each ``k`` refuted raises it by one, and the budget
     running out leaves the last proven value. Returns ``(bound, breakers)``: the set found
     where one of the bound's size was found, else the greedy one."""
-    left = [BREAKER_NODES]
+    left = [effort]
 
     def exists(split: int, k: int) -> int | None:
         """A set of at most ``k`` more objects (bitmask, ``split`` included), 0 when none

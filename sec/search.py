@@ -303,12 +303,16 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
     by_keys = PRIORITIES[rank].keys
     # helpful actions (optional): ``problem.preference(state)`` -> key -> 0 (try first) or 1
     preference = getattr(problem, "preference", None) if not by_keys else None
+    root_heuristic = None
     if use_heuristic:
-        heuristic = heuristic or problem.heuristic
+        if heuristic is None:
+            heuristic = problem.heuristic
+            # the root is evaluated once: a problem may spend more on it (``root_heuristic``)
+            root_heuristic = getattr(problem, "root_heuristic", None)
     else:
         def heuristic(state: Any) -> tuple[int, int]:
             return (0, 0) if problem.is_goal(state) else (1, 0)
-    h0 = heuristic(problem.initial)
+    h0 = (root_heuristic or heuristic)(problem.initial)
     if h0 is None:
         return _result(budget, Status.UNSOLVABLE, None, [], optimal=False)
     root = Node(problem.initial, None, None, 0, None, h0, keys=by_keys)
@@ -330,11 +334,13 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
         if by_keys:
             return node.f() >= incumbent
         return (node.length + node.h[0],) >= incumbent
-    # partial expansion (``length`` ranking): a node's helpful steps are generated first
-    # (``problem.preferred_successors``) and the node is queued again, behind them at its own
-    # estimate, to generate the rest only if the search comes back to it. Its other children's
-    # estimates are no lower than its own (pathmax), so that entry stands in for them and the
-    # search stays optimal (A*) or within its weight (weighted A*): docs/planner.md
+    # partial expansion (``length`` ranking): a node's helpful steps are generated first, in
+    # tiers (``problem.preferred_successors(state, tier)`` -> (steps, next tier, the least
+    # preference rank in what is left), or None for the rest); after each tier the node is
+    # queued again where the best of its deferred children would be, to generate the next
+    # tier, then the rest, only if the search comes back to it. Those children's estimates
+    # are no lower than that entry's (pathmax), so it stands in for them and the search stays
+    # optimal (A*) or within its weight (weighted A*): docs/planner.md
     defer = getattr(problem, "preferred_successors", None) if not by_keys and (
         (priority is greedy_length_priority and not reopen)
         or priority is astar_length_priority or getattr(priority, "partial", False)) else None
@@ -345,7 +351,9 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
     while open_list:
         entry = heapq.heappop(open_list)
         prio, node = entry[0], entry[2]
-        rest = len(entry) > 3  # the second visit of a node whose helpful steps came first
+        # a later visit of a node whose helpful steps came first: the tier of steps it is for
+        tier = entry[3] if len(entry) > 3 else 0
+        rest = tier > 0
         if best.get(node.state) is not node:
             continue  # a better path reached this state after this entry was queued
         if not node.evaluated:
@@ -375,7 +383,8 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
         hit = budget.hit()
         if hit is not None:
             return stopped(hit, node)
-        budget.expanded += 1
+        if not rest:  # a later visit for deferred steps is the same node's expansion
+            budget.expanded += 1
         if bounds is not None and node.h[0] < best_h:
             best_h = node.h[0]
         if progress is not None and (budget.expanded & 1023) == 0:
@@ -384,11 +393,13 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
             progress(budget.expanded, budget.generated)
         helpful = preference(node.state) if preference is not None else None
         steps = None
-        if defer is not None and not rest:
-            steps = defer(node.state)
-            if steps is not None:
+        if defer is not None:
+            part = defer(node.state, tier)
+            if part is not None:
+                steps, after, floor = part
                 counter += 1
-                heapq.heappush(open_list, (_behind(priority, node), counter, node, True))
+                heapq.heappush(open_list, (_deferred(priority, node, drop, floor), counter, node,
+                                           after))
         if steps is None:
             steps = problem.successors(node.state)
         for key, step_changed, nxt, payload in steps:
@@ -433,14 +444,15 @@ def best_first(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, priority
     return _result(budget, Status.UNSOLVABLE, None, [], rank=rank)
 
 
-def _behind(priority: Priority, node: Node) -> tuple:
-    """``node``'s priority as the entry for its deferred children: after every equally good
-    node's helpful children (a preference rank of 5 is worse than any step's)."""
-    saved, node.pref = node.pref, 5
-    try:
-        return priority(node)
-    finally:
-        node.pref = saved
+def _deferred(priority: Priority, node: Node, drop: int, floor: int) -> tuple:
+    """The priority of the entry that stands in for ``node``'s deferred children: that of
+    the best child they can hold - one step deeper, the bound less ``drop`` (as a lazy child
+    starts), the preference rank ``floor`` (the least of the deferred steps' ranks) - so
+    they come back exactly where the best of them would have been popped."""
+    child = Node(node.state, node, None, 0, None, (node.h[0] - drop, node.h[1]), evaluated=False,
+                 keys=False)
+    child.pref = floor
+    return priority(child)
 
 
 def _least(a: int | None, b: int) -> int:
@@ -492,7 +504,8 @@ def anytime(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, weights: Se
     budget = _Budget(limits)
     best: SearchResult | None = None
     incumbent: tuple | None = None
-    root = problem.heuristic(problem.initial)  # the root's admissible bound: proven whatever happens
+    # the root's admissible bound: proven whatever happens
+    root = getattr(problem, "root_heuristic", problem.heuristic)(problem.initial)
     bound = root[0] if root is not None else 0
     improvements: list[tuple[float, int]] = []
     weights = list(weights)

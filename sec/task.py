@@ -43,6 +43,7 @@ from secplan.sec.engine import (
 from secplan.sec.goal import AnyGoal, Goal, RelationGoal, stages_of
 from secplan.sec.heuristic import OntologyBound, OntologyFacts, min_changes, relation_bound
 from secplan.sec.ontology import Action, Ontology
+from secplan.sec.must_move import ROOT_BREAKER_NODES
 from secplan.sec.state import S1, S2, S3, Analysis, State, World, bits, piece_name, structure_bits
 
 ALL_STRUCTURES = 7  # structure bits of 1, 2 and 3: no structure precondition
@@ -345,14 +346,20 @@ class PlanningTask:
         for key, changed, nxt, info in self.steps(inner):
             yield key, changed, self._enter(k, nxt), info
 
-    def preferred_successors(self, state: Any) -> Iterator[tuple[tuple, int, Any, StepInfo]] | None:
-        """The helpful part of :meth:`successors` in a relation stage (``None`` elsewhere, or
-        before the stage's bound was computed for ``state``): steps whose main is an object
-        that must move and whose other arguments are supports or goal destinations that stay
-        put. Greedy search expands these first and the rest only if it comes back
-        (:func:`~secplan.sec.search.best_first`); they cost a fraction of all steps on a large
-        table."""
-        if type(state) is Final or self.single:
+    def preferred_successors(self, state: Any,
+                             tier: int = 0) -> tuple[Iterator, int, int] | None:
+        """The helpful part of :meth:`successors` in a relation stage, from ``tier`` on:
+        ``(steps, next tier, the least preference rank (:meth:`preference`) of the steps
+        after these)``, or ``None`` when what is left is the rest of the steps (and
+        elsewhere, or before the stage's bound was computed for ``state``). Partial expansion
+        in :func:`~secplan.sec.search.best_first` generates tier after tier and the rest only if
+        the search comes back; on a large table each tier is a fraction of all steps.
+
+        * tier 0: objects that must move onto their goal destination, where that stays put
+          (Blocksworld: a block to its final place, always part of some optimal plan);
+        * tier 1: objects that must move, onto supports (clear before you stack).
+        """
+        if tier > 1 or type(state) is Final or self.single:
             return None
         k, inner = state
         hit = self._helpful.get(inner)
@@ -361,12 +368,22 @@ class PlanningTask:
         _mask, dest, must, _twice = hit
         if not must:
             return None
-        others = self.world.supports
+        home = mains = 0
         for v, d in dest.items():
             if must >> v & 1 and not must >> d & 1:
-                others |= 1 << d
-        return ((key, changed, self._enter(k, nxt), info)
-                for key, changed, nxt, info in self.steps(inner, must, others))
+                home |= 1 << d
+                mains |= 1 << v
+        if tier == 0 and mains:
+            first = [step for step in self.steps(inner, mains, home)
+                     if len(step[0]) > 2 and dest.get(step[0][0]) == step[0][2]]
+            if first:  # an empty tier would cost the search a visit for nothing
+                return self._entering(k, iter(first)), 1, 1
+        return self._entering(k, self.steps(inner, must, self.world.supports)), 2, 3
+
+    def _entering(self, k: int, steps: Iterator) -> Iterator[tuple[tuple, int, Any, StepInfo]]:
+        """``steps`` of a scene state as steps of the search state in stage ``k``."""
+        for key, changed, nxt, info in steps:
+            yield key, changed, self._enter(k, nxt), info
 
     def steps(self, state: State, mains_in: int = -1,
               others_in: int = -1) -> Iterator[tuple[tuple, int, State, StepInfo]]:
@@ -641,9 +658,17 @@ class PlanningTask:
         the relational bound's deadlock count (linear in the objects)."""
         return self.heuristic(state, cheap=True)
 
-    def heuristic(self, state: Any, cheap: bool = False) -> tuple[int, int] | None:
+    def root_heuristic(self, state: Any) -> tuple[int, int] | None:
+        """:meth:`heuristic` with the deadlock search's larger root budget
+        (:data:`~secplan.sec.must_move.ROOT_BREAKER_NODES`): a search evaluates its root once,
+        and a root bound short by one move costs it a whole f-layer."""
+        return self.heuristic(state, effort=ROOT_BREAKER_NODES)
+
+    def heuristic(self, state: Any, cheap: bool = False,
+                  effort: int | None = None) -> tuple[int, int] | None:
         """Lower bounds (actions, changed relations) still needed, the last step included
-        (:mod:`secplan.sec.heuristic`); ``None`` when the goal is out of reach."""
+        (:mod:`secplan.sec.heuristic`); ``None`` when the goal is out of reach. ``effort``:
+        the deadlock search's budget (default :data:`~secplan.sec.must_move.BREAKER_NODES`)."""
         if type(state) is Final:
             return 0, 0
         if self.single:
@@ -658,7 +683,8 @@ class PlanningTask:
         else:
             explain: dict = {}
             h = relation_bound(self.facts, self.world, inner, an,
-                               stage.truths(inner, an, self.world.supports), explain, cheap)
+                               stage.truths(inner, an, self.world.supports), explain, cheap,
+                               effort)
             if "helpful" in explain:
                 if len(self._helpful) > 4096:
                     self._helpful.clear()
