@@ -166,8 +166,50 @@ def test_the_astar_check_catches_a_sabotaged_bound(monkeypatch):
     assert any(_astar_as_short_as_bfs(*c) is False for c in cases)
 
 
+def test_the_astar_check_catches_a_deferral_that_comes_back_too_late(monkeypatch):
+    """Partial expansion (helpful steps first, the rest deferred) keeps A* optimal only if the
+    deferred entry comes back no later than its best child would. Queued far too late, the
+    deferred steps are missed where a plan needs them (a ``beside`` or ``touching`` goal
+    needs steps onto other objects than supports), and A* returns a longer plan than BFS's
+    on some fixed case: the property tests above would catch a wrong deferral."""
+    from secplan.sec import search
+
+    real = search._deferred
+
+    def late(priority, node, drop, floor):
+        key = real(priority, node, drop, floor)
+        return (key[0] + 100, *key[1:])
+
+    monkeypatch.setattr(search, "_deferred", late)
+    assert any(_astar_as_short_as_bfs(*c) is False for c in _mixed_cases())
+
+
+def _mixed_cases(k: int = 40, seed: int = 11) -> list[tuple[dict, str]]:
+    """Deterministic small scenes with an ``on`` goal and a ``beside`` or ``touching`` one."""
+    rng = random.Random(seed)
+    out = []
+    for data, goal in _fixed_cases(k, seed):
+        names = data["objects"][1:]
+        x, y = rng.sample(names, 2)
+        first = goal[:goal.index(")") + 1]
+        out.append((data, f"{first}, {rng.choice(['beside', 'touching'])}({x}, {y})"))
+    return out
+
+
+def test_partial_expansion_generates_fewer_states_for_the_same_plans(monkeypatch):
+    """The same optimal lengths with and without partial expansion on the fixed cases, and
+    fewer states generated with it."""
+    cases = _fixed_cases(20) + _mixed_cases(20)
+    with_it = [plan(scene_from_dict(d), g, ONTO, rank="length", timeout=30) for d, g in cases]
+    monkeypatch.setattr(PlanningTask, "preferred_successors", lambda self, state, tier=0: None)
+    without = [plan(scene_from_dict(d), g, ONTO, rank="length", timeout=30) for d, g in cases]
+    assert [len(r.plan) for r in with_it] == [len(r.plan) for r in without]
+    assert all(r.optimal for r in with_it + without)
+    assert sum(r.generated for r in with_it) < sum(r.generated for r in without)
+
+
 def test_the_unsabotaged_bound_passes_the_fixed_cases():
-    cases = _fixed_cases()
+    cases = _fixed_cases() + _mixed_cases()
     assert all(h[0] <= rest for c in cases for h, rest in _bound_along(*c) or [])
     assert all(_astar_as_short_as_bfs(*c) in (True, None) for c in cases)
 
