@@ -274,10 +274,11 @@ def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twi
     # it leaves it a cycle, so the fewest breakers of the whole are the sum over components
     parts = _parts(edges, twice, n)
     for part in parts:
+        moves = _Moves(part, n)
         split = twice
         low = 0
         while True:
-            cyc = _breakable_cycle(part, must & ~split, split, n)
+            cyc = _breakable_cycle(moves, must & ~split, split, n)
             if cyc is None:
                 break
             low += 1
@@ -285,7 +286,7 @@ def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twi
         found = split & ~twice
         if low and exact:
             # a bound on the whole is one on its only component
-            low, found = _fewest_breakers(part, must, twice, n,
+            low, found = _fewest_breakers(moves, must, twice, n,
                                           max(low, at_least) if len(parts) == 1 else low, found,
                                           effort)
         count += low
@@ -325,7 +326,7 @@ BREAKER_NODES = 64
 ROOT_BREAKER_NODES = 2000
 
 
-def _fewest_breakers(edges, must: int, twice: int, n: int, low: int,
+def _fewest_breakers(moves: _Moves, must: int, twice: int, n: int, low: int,
                      breakers: int, effort: int) -> tuple[int, int]:
     """Raise the greedy count ``low`` towards the fewest objects whose second move breaks
     every cycle (a minimum feedback set over the breakable objects), within ``effort`` cycle
@@ -350,7 +351,7 @@ def _fewest_breakers(edges, must: int, twice: int, n: int, low: int,
             if left[0] <= 0:
                 return None
             left[0] -= 1
-            cyc = _breakable_cycle(edges, must & ~rest, rest, n)
+            cyc = _breakable_cycle(moves, must & ~rest, rest, n)
             if cyc is None:
                 break
             if not greedy:
@@ -382,19 +383,55 @@ def _fewest_breakers(edges, must: int, twice: int, n: int, low: int,
 _DEADLOCKS: dict[tuple, tuple[int, int]] = {}
 
 
-def _breakable_cycle(edges, single: int, split: int, n: int) -> int | None:
+class _Moves:
+    """A precedence graph compiled once for many cycle searches that differ only in which
+    objects move twice: per object and pair of move kinds, the bitmask of the objects its
+    edges lead to (and, for edges into a last move, come from). An object's first move is
+    node ``x``; its last is ``x + n`` when it moves twice, else ``x`` too."""
+
+    __slots__ = ("into_last", "n", "out")
+
+    def __init__(self, edges, n: int) -> None:
+        self.n = n
+        # out[(ku, kv)][u]: objects v of edges (u, ku, v, kv)
+        self.out: dict[tuple[int, int], dict[int, int]] = {}
+        # into_last[ku][v]: objects u of edges (u, ku, v, L)
+        self.into_last: tuple[dict[int, int], dict[int, int]] = ({}, {})
+        for u, ku, v, kv in edges:
+            row = self.out.setdefault((ku, kv), {})
+            row[u] = row.get(u, 0) | 1 << v
+            if kv:
+                col = self.into_last[ku]
+                col[v] = col.get(v, 0) | 1 << u
+
+    def graph(self, single: int, split: int) -> tuple[dict[int, int], dict[int, int],
+                                                      dict[int, int]]:
+        """``(successors, out of first moves, into last moves)`` of every node, the last two
+        for the objects of ``single`` only, with the objects of ``split`` moving twice."""
+        n = self.n
+        succ: dict[int, int] = {}
+        out_first: dict[int, int] = {}
+        for (ku, kv), row in self.out.items():
+            for u, m in row.items():
+                b = (m & ~split) | ((m & split) << n) if kv else m
+                a = u + n if ku and split >> u & 1 else u
+                succ[a] = succ.get(a, 0) | b
+                if not ku and single >> u & 1:
+                    out_first[u] = out_first.get(u, 0) | b
+        in_last: dict[int, int] = {}
+        from_first, from_last = self.into_last
+        for v, m in from_first.items():
+            if single >> v & 1:
+                in_last[v] = m
+        for v, m in from_last.items():
+            if single >> v & 1:
+                in_last[v] = in_last.get(v, 0) | (m & ~split) | ((m & split) << n)
+        return succ, out_first, in_last
+
+
+def _breakable_cycle(moves: _Moves, single: int, split: int, n: int) -> int | None:
     """The once-moved objects (bitmask) of a shortest cycle through a breakable object."""
-    succ: dict[int, int] = {}
-    out_first: dict[int, int] = {}
-    in_last: dict[int, int] = {}
-    for u, ku, v, kv in edges:
-        a = u + n if ku and split >> u & 1 else u
-        b = v + n if kv and split >> v & 1 else v
-        succ[a] = succ.get(a, 0) | 1 << b
-        if not ku and single >> u & 1:
-            out_first[u] = out_first.get(u, 0) | 1 << b
-        if kv and single >> v & 1:
-            in_last[v] = in_last.get(v, 0) | 1 << a
+    succ, out_first, in_last = moves.graph(single, split)
     # a node ``x`` of a once-moved object is breakable on a cycle ``p -> x -> q`` when some
     # edge p -> x enters x's last move and some edge x -> q leaves from its first
     for x in bits(split):
@@ -437,13 +474,14 @@ def _breakable_cycle(edges, single: int, split: int, n: int) -> int | None:
 
 def _components(succ: dict[int, int]) -> dict[int, int]:
     """Node -> bitmask of its strongly connected component, for the nodes in components of
-    more than one node (Tarjan's algorithm, iteratively)."""
+    more than one node (Tarjan's algorithm, iteratively, successors walked as bitmasks)."""
     index: dict[int, int] = {}
     low: dict[int, int] = {}
     stack: list[int] = []
     on_stack = 0
     out: dict[int, int] = {}
     counter = 0
+    get = succ.get
     for root in succ:
         if root in index:
             continue
@@ -451,61 +489,82 @@ def _components(succ: dict[int, int]) -> dict[int, int]:
         counter += 1
         stack.append(root)
         on_stack |= 1 << root
-        work = [(root, bits(succ.get(root, 0)))]
+        work = [[root, get(root, 0)]]
         while work:
-            v, it = work[-1]
-            for u in it:
+            top = work[-1]
+            v, rest = top
+            descended = False
+            while rest:
+                bit = rest & -rest
+                rest ^= bit
+                u = bit.bit_length() - 1
                 if u not in index:
+                    top[1] = rest
                     index[u] = low[u] = counter
                     counter += 1
                     stack.append(u)
-                    on_stack |= 1 << u
-                    work.append((u, bits(succ.get(u, 0))))
+                    on_stack |= bit
+                    work.append([u, get(u, 0)])
+                    descended = True
                     break
-                if on_stack >> u & 1 and index[u] < low[v]:
+                if on_stack & bit and index[u] < low[v]:
                     low[v] = index[u]
-            else:
-                work.pop()
-                if work:
-                    p = work[-1][0]
-                    if low[v] < low[p]:
-                        low[p] = low[v]
-                if low[v] == index[v]:
-                    members = 0
-                    while True:
-                        w = stack.pop()
-                        on_stack &= ~(1 << w)
-                        members |= 1 << w
-                        if w == v:
-                            break
-                    if members & (members - 1):
-                        for w in bits(members):
-                            out[w] = members
+            if descended:
+                continue
+            work.pop()
+            if work:
+                p = work[-1][0]
+                if low[v] < low[p]:
+                    low[p] = low[v]
+            if low[v] == index[v]:
+                members = 0
+                while True:
+                    w = stack.pop()
+                    on_stack &= ~(1 << w)
+                    members |= 1 << w
+                    if w == v:
+                        break
+                if members & (members - 1):
+                    for w in bits(members):
+                        out[w] = members
     return out
 
 
 def _path(succ: dict[int, int], start: int, goal: int, avoid: int,
           shorter_than: list[int] | None) -> list[int] | None:
-    """Nodes of a shortest path from a node of ``start`` to a node of ``goal`` (breadth
-    first, never through ``avoid``); ``None`` when there is none shorter than
-    ``shorter_than``."""
+    """Nodes of a shortest path from a node of ``start`` to a node of ``goal``, goal end
+    first (breadth first on bitmasks, never through ``avoid``); ``None`` when there is none
+    shorter than ``shorter_than``. Ties go to the lowest node of each layer."""
     limit = len(shorter_than) - 1 if shorter_than is not None else 1 << 30
-    parent = {x: -1 for x in bits(start)}
-    frontier = list(parent)
+    layers = [start]
+    seen = start | avoid
+    frontier = start
     depth = 1
+    get = succ.get
     while frontier and depth < limit:
-        for x in frontier:
-            if goal >> x & 1:
-                out = [x]
-                while parent[out[-1]] != -1:
-                    out.append(parent[out[-1]])
-                return out
-        nxt = []
-        for x in frontier:
-            for y in bits(succ.get(x, 0) & ~avoid):
-                if y not in parent:
-                    parent[y] = x
-                    nxt.append(y)
-        frontier = nxt
+        hit = frontier & goal
+        if hit:
+            node = (hit & -hit).bit_length() - 1
+            out = [node]
+            for layer in reversed(layers[:-1]):
+                m = layer
+                while m:
+                    low = m & -m
+                    p = low.bit_length() - 1
+                    if get(p, 0) >> node & 1:
+                        break
+                    m ^= low
+                node = p
+                out.append(node)
+            return out
+        nxt = 0
+        m = frontier
+        while m:
+            low = m & -m
+            nxt |= get(low.bit_length() - 1, 0)
+            m ^= low
+        frontier = nxt & ~seen
+        seen |= frontier
+        layers.append(frontier)
         depth += 1
     return None
