@@ -5,7 +5,9 @@ Cells of an action: one per SEC row (the row's symbols; rows compared as unorder
 pairs, so ``tool-main`` equals ``main-tool``), one per structure of every role in
 ``structure_pre`` or ``structure_post``, its ``same_support`` pairs and
 ``changes_structure``. A template is *recovered exactly* when every row cell is equal and
-no row is missing or extra.
+no row is missing or extra; it is the *same template* (:func:`same_template`, the score
+reported beside the exact one) when the two are equal after :func:`normal_form` and cell by
+cell where a ``*`` matches any symbol (docs/learning.md, "When two templates are the same").
 """
 
 from __future__ import annotations
@@ -14,11 +16,63 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from secplan.sec.ontology import Action, Ontology
+from secplan.sec.ontology import HAND, Action, Ontology
+
+#: rows of a template as unordered role pairs -> symbols, one per keyframe
+Rows = Mapping[frozenset, tuple[str, ...]]
 
 
 def _rows(a: Action) -> dict[frozenset, tuple[str, ...]]:
     return {frozenset((r.a, r.b)): r.symbols for r in a.rows}
+
+
+def _changed(before: tuple[str, ...], after: tuple[str, ...], hand: list[bool]) -> tuple[bool, bool]:
+    """(a hand row changes, an object row changes) between two keyframes; ``*`` (any
+    relation) on either side is no definite change."""
+    diff = [x != y and "*" not in (x, y) for x, y in zip(before, after)]
+    return (any(d and h for d, h in zip(diff, hand)), any(d and not h for d, h in zip(diff, hand)))
+
+
+def normal_form(rows: Rows) -> dict[frozenset, tuple[str, ...]]:
+    """``rows`` with every *release keyframe pair* merged: where the hand's release (a
+    step in which only hand rows change, each from ``T`` to ``N``) directly follows a step
+    in which only object rows change, the keyframe between them is dropped, so the object's
+    last change and the release are one keyframe. Whether the hand lets go in the camera
+    frame in which the object comes to rest or a frame later is the timing of the release,
+    which a SEC does not keep (docs/learning.md, "When two templates are the same")."""
+    pairs = sorted(rows, key=sorted)
+    hand = [HAND in p for p in pairs]
+    cols = [tuple(rows[p][k] for p in pairs) for k in range(len(rows[pairs[0]]))] if pairs else []
+    k = 1
+    while k + 1 < len(cols):
+        h_in, o_in = _changed(cols[k - 1], cols[k], hand)
+        h_out, o_out = _changed(cols[k], cols[k + 1], hand)
+        release = all(x == y or (x, y) == ("T", "N")
+                      for x, y, h in zip(cols[k], cols[k + 1], hand) if h)
+        if o_in and not h_in and h_out and not o_out and release:
+            del cols[k]
+        else:
+            k += 1
+    return {p: tuple(c[i] for c in cols) for i, p in enumerate(pairs)}
+
+
+def _cells_match(x: tuple[str, ...], y: tuple[str, ...]) -> bool:
+    """Equal length and, keyframe by keyframe, equal symbols or a ``*`` on either side
+    (``*``: any relation, so some observation fits both)."""
+    return len(x) == len(y) and all(a == b or "*" in (a, b) for a, b in zip(x, y))
+
+
+def same_template(a: Action, b: Action | None) -> bool:
+    """The same template in the sense of docs/learning.md: the same rows (unordered role
+    pairs) and, after :func:`normal_form` on both, every row's cells matching with ``*``
+    as any symbol."""
+    return b is not None and same_rows(_rows(a), _rows(b))
+
+
+def same_rows(a: Rows, b: Rows) -> bool:
+    """:func:`same_template` on rows (unordered role pairs -> symbols)."""
+    x, y = normal_form(a), normal_form(b)
+    return x.keys() == y.keys() and all(_cells_match(x[p], y[p]) for p in x)
 
 
 def _mark(allowed: frozenset[int] | None, s: int) -> str:
@@ -81,17 +135,19 @@ def template_exact(shipped: Action, learned: Action | None) -> bool:
 
 
 def table_3_1(shipped: Ontology, learned: Ontology, table: Sequence[Mapping[str, Any]]) -> dict:
-    """Templates of Table 3.1's actions (by number) recovered exactly."""
+    """Templates of Table 3.1's actions (by number) recovered exactly (``exact``) and the
+    same template after the normal form and ``*`` as any symbol (``same``)."""
     by_number = {a.number: a for a in shipped}
     rows = []
     for t in table:
         a = by_number.get(int(t["nr"]))
         if a is None:
             continue
-        rows.append({"nr": t["nr"], "action": a.id,
-                     "exact": template_exact(a, learned.actions.get(a.id))})
+        la = learned.actions.get(a.id)
+        rows.append({"nr": t["nr"], "action": a.id, "exact": template_exact(a, la),
+                     "same": same_template(a, la)})
     n = sum(r["exact"] for r in rows)
-    return {"rows": rows, "exact": n, "total": len(rows)}
+    return {"rows": rows, "exact": n, "same": sum(r["same"] for r in rows), "total": len(rows)}
 
 
 def _word(mark: Any) -> str:

@@ -197,7 +197,7 @@ def _learn_rows(t: Template) -> None:
     kept: dict[frozenset, tuple[str, str]] = {}
     decided: set[frozenset] = set()
     for only_distinct in (True, False):
-        votes: dict[frozenset, list[bool]] = {}
+        votes: dict[frozenset, list[tuple[bool, str, bool]]] = {}  # keep, last, all T
         for inst, b in t.members:
             roles = _roles(b)
             for i, r in enumerate(role_names):
@@ -211,13 +211,17 @@ def _learn_rows(t: Template) -> None:
                     if "?" in seq:
                         continue
                     keep = _keep(t.action, r, s, seq)
-                    votes.setdefault(pair, []).append(keep)
+                    votes.setdefault(pair, []).append((keep, seq[-1], set(seq) == {"T"}))
                     if keep:
                         kept.setdefault(pair, _pair(r, s, inst.frames, roles))
         # a row must be one in most instances that decide it: a contact that happens in a
-        # few of them (the knife lying against main's support) is incidental
+        # few of them (the knife lying against main's support) is incidental. Where the row
+        # always ends touching, an instance touching all along does not decide it: it fits
+        # the row with a `*` before the change (push_down's main may already touch ground)
         for pair, v in votes.items():
             decided.add(pair)
+            ends_t = all(last == "T" for keep, last, _ in v if keep)
+            v = [keep for keep, _, all_t in v if keep or not (ends_t and all_t)]
             if 2 * sum(v) <= len(v):
                 kept.pop(pair, None)
     pairs = sorted(kept.values(), key=lambda p: (p[0] != HAND, role_names.index(p[0]),
