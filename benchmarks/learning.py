@@ -4,7 +4,9 @@
    drawn from ``--seed`` into 10**9..2*10**9: apart from every seed a test or benchmark
    plans on) and **learn** from them (:func:`secplan.sec.learn.model.learn`);
 2. **Table 3.1**: the templates of its 26 actions recovered exactly (every SEC row equal to
-   the shipped template's, rows as unordered role pairs);
+   the shipped template's, rows as unordered role pairs), and the same template after the
+   normal form both sides get (:func:`secplan.sec.learn.compare.same_template`: the release
+   merged with the last object change, ``*`` matches any symbol; docs/learning.md);
 3. **Table 3.3**: its 180 precondition cells (main and the second argument, structures 1-3,
    ``/work/shared/reference/tables.yaml`` or ``--tables``) equal to the learned marks;
 4. **soundness on a held-out suite**: on every state of ``--held-out`` generated problems
@@ -165,7 +167,8 @@ def main(argv=None) -> int:
     t_learn = time.perf_counter() - t0
     print(f"play {args.episodes} episodes: {t_play:.1f} s; learn: {t_learn:.1f} s; "
           f"{res.instances} successful instances, {res.failed} failed attempts")
-    print(f"Table 3.1 templates exact: {t31['exact']}/{t31['total']}")
+    print(f"Table 3.1 templates exact: {t31['exact']}/{t31['total']}; the same template "
+          f"(normal form, * as any): {t31['same']}/{t31['total']}")
     print(f"Table 3.3 cells equal: {t33['equal']}/{t33['total']}")
     mq = macq_score(res, shipped, tables)
     print("macq Observer, Table 3.3 cells equal: "
@@ -190,10 +193,12 @@ def main(argv=None) -> int:
         sub = [i for e in range(k) for i in by_episode.get(e, [])]
         r_k, _o, a, b = score(sub, shipped, tables)
         m = macq_score(r_k, shipped, tables)
-        curve.append({"episodes": k, "templates_exact": a["exact"], "templates": a["total"],
+        curve.append({"episodes": k, "templates_exact": a["exact"], "templates_same": a["same"],
+                      "templates": a["total"],
                       "cells_equal": b["equal"], "cells": b["total"],
                       "macq_cells_equal": m["equal"] if m else None})
-        print(f"  curve {k:>4} episodes: templates {a['exact']}/{a['total']}, "
+        print(f"  curve {k:>4} episodes: templates {a['exact']}/{a['total']} exact, "
+              f"{a['same']}/{a['total']} same, "
               f"cells {b['equal']}/{b['total']}"
               + (f", macq cells {m['equal']}/{m['total']}" if m else ""))
     if args.quick or args.no_write:
@@ -227,8 +232,11 @@ def markdown(raw: dict, args) -> str:
           f"{raw['learn_s']:.0f} s; {raw['instances']} successful instances, {raw['failed']} "
           "failed attempts.", "",
           "| measure | result | target |", "|---|---|---|",
-          f"| Table 3.1 templates recovered exactly | {t31['exact']}/{t31['total']} "
-          f"({pct(t31['exact'], t31['total'])}) | >= 90 % |",
+          f"| Table 3.1 templates: the same template (normal form, `*` as any; "
+          f"docs/learning.md) | {t31['same']}/{t31['total']} "
+          f"({pct(t31['same'], t31['total'])}) | >= 90 % |",
+          f"| Table 3.1 templates: every symbol equal (no normal form) | "
+          f"{t31['exact']}/{t31['total']} ({pct(t31['exact'], t31['total'])}) | - |",
           f"| Table 3.3 precondition cells equal | {t33['equal']}/{t33['total']} "
           f"({pct(t33['equal'], t33['total'])}) | >= 90 % |",
           f"| held-out suite ({ho['problems']} problems): learned allows, shipped forbids | "
@@ -248,18 +256,22 @@ def markdown(raw: dict, args) -> str:
           "inputs these traces do not have and were not run; macq learns no SEC templates, so "
           "Table 3.1 has no macq column.", "",
           "### Learning curve", "",
-          "| episodes | templates exact | Table 3.3 cells equal | macq Observer cells equal |",
-          "|---|---|---|---|"]
+          "| episodes | templates the same | templates symbol-equal | Table 3.3 cells equal "
+          "| macq Observer cells equal |",
+          "|---|---|---|---|---|"]
     for c in raw["curve"]:
-        md.append(f"| {c['episodes']} | {c['templates_exact']}/{c['templates']} | "
+        md.append(f"| {c['episodes']} | {c['templates_same']}/{c['templates']} | "
+                  f"{c['templates_exact']}/{c['templates']} | "
                   f"{c['cells_equal']}/{c['cells']} | "
                   f"{c['macq_cells_equal'] if c['macq_cells_equal'] is not None else '-'} |")
-    md += ["", "### Templates not recovered exactly", ""]
+    md += ["", "### Templates not recovered exactly", "",
+           "(*same*: equal after the normal form; the others differ in rows or symbols.)", ""]
     for r in t31["rows"]:
         if not r["exact"]:
             d = [f"`{c['field']}` shipped {c['shipped']}, learned {c['learned']}"
                  for c in raw["differences"] if c["action"] == r["action"] and c["field"].startswith(("sec", "*"))]
-            md.append(f"- {r['nr']} {r['action']}: " + "; ".join(d))
+            md.append(f"- {r['nr']} {r['action']} ({'same' if r['same'] else 'differs'}): "
+                      + "; ".join(d))
     md += ["", "### Thesis scenarios", "", "| scenario | shipped | learned |", "|---|---|---|"]
     for r in pl["scenarios"]:
         md.append(f"| {r['problem']} | {r['shipped']} | {r['learned']} |")

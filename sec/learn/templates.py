@@ -15,7 +15,9 @@ kept by :func:`_keep`: the hand with what it touched; a pair whose relation chan
 object that appears or disappears: relative to main, or where it lands touching); two
 argument roles; an argument role resting on its ``rests_on`` role. Rows are chosen on the
 instances in which the two roles hold objects no other role holds, and a pair is a row when
-it is one in most of them (an incidental contact in a few instances is not). Each instance's keyframes, read on those rows, are
+it is one in most of them (an incidental contact in a few instances is not); where the row
+always ends touching, an instance in which the pair touches all along does not decide it (it
+fits the row with a ``*`` before the change). Each instance's keyframes, read on those rows, are
 collapsed (consecutive equal columns are one keyframe); the template is the most common
 collapsed sequence. The learned rows come from observation only: the matcher's template
 decides the name and the binding, not the rows.

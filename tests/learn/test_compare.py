@@ -103,3 +103,28 @@ def test_splitting_a_release_from_the_last_object_change_keeps_the_template(rows
             split = cols[:k + 1] + [mid] + cols[k + 1:]
             other = {p: tuple(c[i] for c in split) for i, p in enumerate(pairs)}
             assert same_rows(rows, other)
+
+
+def test_uncover_push_never_applies_with_a_primary(ontology, episodes):
+    """Its structure-1 main and same_support(main, primary) leave primary empty wherever it
+    applies, so its main-primary row cannot be observed (docs/learning.md, "Limits")."""
+    from secplan.sec.engine import try_action
+    from secplan.sec.generate import suite
+    from secplan.sec.learn.traces import graph, state_of
+    from secplan.sec.scene import scene_from_dict
+    from secplan.sec.state import Analysis
+
+    states = []
+    for name, g in suite(150, 3028):
+        s = scene_from_dict(g.scene, source=name)
+        states.append((s.world, s.state, Analysis(s.state, s.world.supports)))
+    states += [state_of(graph(att["frames"][0], ep["supports"], ep.get("kinds", {})))
+               for ep in episodes for att in ep["attempts"]]
+    a = ontology.get("uncover_push")
+    applies = with_primary = 0
+    for world, state, an in states:
+        for i in range(world.n):
+            out = try_action(a, world, state, an, {"main": i}, simulate=False, explain=False)
+            applies += out.ok
+            with_primary += bool(out.ok and out.binding and out.binding.get("primary"))
+    assert applies >= 20 and with_primary == 0, (applies, with_primary)
