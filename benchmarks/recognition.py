@@ -14,12 +14,20 @@ perception gave up).
 Unlike the self-consistency figure of ``benchmarks/robot.py`` (keyframes from the cell's
 bookkeeping), nothing here hands the matcher the relations: they are measured.
 
+The same perceived SECs are also ranked against the **learned** ontology alone (issue 28;
+docs/learning.md): learned from ``--learn-episodes`` episodes of kinematic play, play seed
+``--learn-seed`` (episode seeds 10**9..2*10**9, the scenes of the generators; the recognised
+executions run in the canonical scenes, which play never draws), with the settings of
+``benchmarks/learning.py``, so it is the ontology that benchmark scores. An action play never
+carried out is not in it and cannot be ranked first.
+
 Prints a summary and a confusion matrix; writes the ``recognition`` section of
 docs/benchmarks.md and docs/results/recognition.json (not with ``--quick``/``--no-write``).
 
     .venv/bin/python benchmarks/recognition.py                  # all actions, seed 0 (~5 min on 2 cores)
     .venv/bin/python benchmarks/recognition.py --seeds 0 1 --noise 2
     .venv/bin/python benchmarks/recognition.py --quick          # smoke run: one action, nothing written
+    .venv/bin/python benchmarks/recognition.py --learn-episodes 0   # the shipped ontology only
 """
 
 from __future__ import annotations
@@ -40,13 +48,37 @@ from secplan.sec.ontology import load_ontology
 
 RESULTS = ROOT / "docs" / "results" / "recognition.json"
 QUICK_ACTIONS = ["push_apart"]
+#: play of the learned ontology: benchmarks/learning.py's defaults
+LEARN_SEED, LEARN_EPISODES, LEARN_STEPS, LEARN_TRIES = 28, 300, 8, 6
+
+#: the learned ontology the workers rank against too (set before the pool forks)
+LEARNED = None
+
+
+def learned_ontology(episodes: int, seed: int, shipped):
+    """The ontology learned from ``episodes`` episodes of kinematic play (play seed ``seed``)."""
+    from secplan.robot.play import episode_seeds, play
+    from secplan.sec.learn.model import learn
+    from secplan.sec.learn.traces import instances
+
+    eps = [json.loads(line) for line in play(episode_seeds(seed, episodes), shipped,
+                                             steps=LEARN_STEPS, tries=LEARN_TRIES)]
+    return learn(list(instances(eps)), shipped).ontology()
+
+
+def _ranked(frames, onto) -> dict:
+    from secplan.sec.matching import recognize
+
+    ranked = recognize(frames, onto)
+    first = ranked[0] if ranked else None
+    return {"predicted": first.action.id if first else "none",
+            "label": first.label if first else None, "ties": list(first.ties) if first else []}
 
 
 def one(job: tuple) -> dict:
     """Execute, perceive and recognise one action with one noise seed."""
     from secplan.robot.backend import ExecutionError
     from secplan.robot.recognition import record_perceived
-    from secplan.sec.matching import recognize
 
     from secplan.errors import InputError
 
@@ -58,12 +90,12 @@ def one(job: tuple) -> dict:
         frames = record_perceived(onto.get(aid), noise=noise, seed=seed)
     except (ExecutionError, InputError) as exc:
         row.update(predicted="failed", label=None, ties=[], reason=str(exc))
+        if LEARNED is not None:
+            row["learned"] = {"predicted": "failed", "label": None, "ties": []}
     else:
-        ranked = recognize(frames, onto)
-        first = ranked[0] if ranked else None
-        row.update(predicted=first.action.id if first else "none",
-                   label=first.label if first else None, ties=list(first.ties) if first else [],
-                   keyframes=len(frames))
+        row.update(_ranked(frames, onto), keyframes=len(frames))
+        if LEARNED is not None:
+            row["learned"] = _ranked(frames, LEARNED)
     row["seconds"] = round(time.perf_counter() - t, 2)
     return row
 
@@ -112,12 +144,66 @@ def report(rows: list[dict], order: list[str], number: dict, args) -> str:
     return "\n".join(md)
 
 
+def _scores(rows: list[dict], key=lambda r: r) -> tuple[int, int]:
+    """(executed action ranked first, ranked first up to an identical template)."""
+    exact = sum(key(r)["predicted"] == r["action"] for r in rows)
+    tied = sum(key(r)["predicted"] == r["action"] or r["action"] in key(r)["ties"] for r in rows)
+    return exact, tied
+
+
+def side_by_side(rows: list[dict], learned_ids: set[str], number: dict, learn: dict) -> str:
+    """The shipped and the learned ontology on the same perceived SECs."""
+    n = len(rows)
+    have = [r for r in rows if r["action"] in learned_ids]
+    pct = lambda a, b: f"{100 * a / b:.1f} %" if b else "-"  # noqa: E731
+    se, st = _scores(rows)
+    le, lt = _scores(rows, key=lambda r: r["learned"])
+    he, ht = _scores(have, key=lambda r: r["learned"])
+    hse, hst = _scores(have)
+    md = ["### Shipped and learned templates side by side", "",
+          f"The learned ontology: {len(learned_ids)} actions learned from {learn['episodes']} "
+          f"episodes of kinematic play (play seed {learn['seed']}, {learn['steps']} steps, "
+          f"{learn['tries']} tries: the settings of `benchmarks/learning.py`), ranked alone; the same "
+          "perceived SECs as above.", "",
+          "| executions | ontology | exact action ranked first | ranked first up to an "
+          "identical template |", "|---|---|---|---|",
+          f"| all {n} | shipped | {se}/{n} = {pct(se, n)} | {st}/{n} = {pct(st, n)} |",
+          f"| all {n} | learned | {le}/{n} = {pct(le, n)} | {lt}/{n} = {pct(lt, n)} |",
+          f"| the {len(have)} whose action was learned | shipped | {hse}/{len(have)} = "
+          f"{pct(hse, len(have))} | {hst}/{len(have)} = {pct(hst, len(have))} |",
+          f"| the {len(have)} whose action was learned | learned | {he}/{len(have)} = "
+          f"{pct(he, len(have))} | {ht}/{len(have)} = {pct(ht, len(have))} |", "",
+          "Hand-only actions share one template (`hand-main N T N`) in both ontologies, so "
+          "*exact* cannot tell them apart from a SEC (thesis Sec. 3.2.2: scratching \"is "
+          "indistinguishable from the pushing action on the SEC domain\"); the last column "
+          "counts a first rank tied with the executed action.", "",
+          "| executed | shipped: ranked first | learned: ranked first | learned tied with "
+          "the executed action |", "|---|---|---|---|"]
+    for r in rows:
+        lr = r["learned"]
+        ok_s = r["predicted"] == r["action"] or r["action"] in r["ties"]
+        ok_l = lr["predicted"] == r["action"] or r["action"] in lr["ties"]
+        if ok_s and ok_l:
+            continue
+        why = "" if r["action"] in learned_ids else " (not learned)"
+        md.append(f"| {number[r['action']]} {r['action']}{why} | {r['label'] or r['predicted']} "
+                  f"| {lr['label'] or lr['predicted']} | {'yes' if ok_l else 'no'} |")
+    if md[-1].startswith("|---"):
+        md.append("| (every execution ranked first, up to ties, by both) | | | |")
+    return "\n".join(md)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--actions", nargs="+", metavar="ID", help="ontology action ids (default: all)")
     ap.add_argument("--seeds", nargs="+", type=int, default=[0], help="noise seeds (default 0)")
     ap.add_argument("--noise", type=float, default=1.0, help="depth noise scale, 1 = Xtion-like")
     ap.add_argument("--jobs", type=int, default=2, help="executions at a time (default 2)")
+    ap.add_argument("--learn-episodes", type=int, default=LEARN_EPISODES,
+                    help=f"play episodes of the learned ontology (default {LEARN_EPISODES}; 0: "
+                         "the shipped ontology only)")
+    ap.add_argument("--learn-seed", type=int, default=LEARN_SEED,
+                    help=f"play seed of the learned ontology (default {LEARN_SEED})")
     ap.add_argument("--no-write", action="store_true", help="print only")
     ap.add_argument("--quick", action="store_true", help="smoke run: one action; implies --no-write")
     args = ap.parse_args(argv)
@@ -126,12 +212,22 @@ def main(argv=None) -> int:
     number = {a.id: a.number for a in onto}
     if args.quick:
         args.actions, args.seeds, args.no_write, args.jobs = QUICK_ACTIONS, [0], True, 1
+        args.learn_episodes = min(args.learn_episodes, 8)
     actions = args.actions or order
     unknown = [a for a in actions if a not in number]
     if unknown:
         ap.error(f"--actions: unknown action {unknown[0]!r}")
     if not (args.noise >= 0):
         ap.error("--noise: must be >= 0")
+    if args.learn_episodes < 0:
+        ap.error("--learn-episodes: must be >= 0")
+    global LEARNED
+    learn = {"episodes": args.learn_episodes, "seed": args.learn_seed, "steps": LEARN_STEPS,
+             "tries": LEARN_TRIES}
+    if args.learn_episodes:
+        t = time.perf_counter()
+        LEARNED = learned_ontology(args.learn_episodes, args.learn_seed, onto)
+        learn.update(actions=[a.id for a in LEARNED], seconds=round(time.perf_counter() - t, 1))
     jobs = [(a, s, args.noise) for a in actions for s in args.seeds]
     t = time.perf_counter()
     if args.jobs > 1:
@@ -141,13 +237,17 @@ def main(argv=None) -> int:
         rows = [one(j) for j in jobs]
     wall = time.perf_counter() - t
     md = report(rows, order, number, args) + f"\n\nWall time {wall:.0f} s ({args.jobs} job(s))."
+    if LEARNED is not None:
+        md += ("\n\n" + side_by_side(rows, set(learn["actions"]), number, learn)
+               + f"\n\nLearning the ontology (play and learn): {learn['seconds']:.0f} s.")
     print(md)
     if not args.no_write:
         from secplan.atomic import write_text
 
         write_section("recognition", "## recognition\n\n" + md)
         write_text(RESULTS, json.dumps({"command": command_line(), "machine": machine_line(),
-                                        "noise": args.noise, "rows": rows}, indent=1) + "\n")
+                                        "noise": args.noise, "learned": learn if LEARNED else None,
+                                        "rows": rows}, indent=1) + "\n")
     return 0
 
 
