@@ -219,3 +219,20 @@ def play(seeds: Sequence[int], ontology: Ontology, **kw) -> Iterator[str]:
     """One JSON line per seed."""
     for s in seeds:
         yield json.dumps(play_episode(s, ontology, **kw), sort_keys=True)
+
+
+_ONTOLOGIES: dict[tuple, Ontology] = {}
+
+
+def episode_task(seed: int, overlays: tuple[str, ...], base: str | None, steps: int,
+                 tries: int) -> dict[str, str]:
+    """One episode as a scale-out task (:mod:`secplan.scaleout`): ``{"line": JSON}``. The
+    worker loads the ontology itself (once per process) from the same files as the driver."""
+    from secplan.sec.ontology import load_ontology
+
+    key = (overlays, base)
+    if key not in _ONTOLOGIES:
+        _ONTOLOGIES[key] = load_ontology(list(overlays), base=base)
+    line = json.dumps(play_episode(seed, _ONTOLOGIES[key], steps=steps, tries=tries),
+                      sort_keys=True)
+    return {"line": line}

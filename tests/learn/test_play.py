@@ -60,3 +60,37 @@ def test_bad_counts_are_refused(tmp_path, capsys):
     assert main(["play", "--episodes", "-1", "-o", str(tmp_path / "t")]) == 2
     assert "--episodes" in capsys.readouterr().err
     assert not (tmp_path / "t").exists()
+
+
+def test_dask_play_writes_the_same_traces(tmp_path):
+    """--scheduler local: the same lines, in episode order, as playing in this process."""
+    here, dask = tmp_path / "here", tmp_path / "dask"
+    common = ["play", "--episodes", "4", "--seed", "9", "--steps", "2"]
+    assert main(common + ["-o", str(here)]) == 0
+    assert main(common + ["-o", str(dask), "--scheduler", "local", "--jobs", "2"]) == 0
+    assert (here / "episodes.jsonl").read_text() == (dask / "episodes.jsonl").read_text()
+
+
+def test_episodes_are_written_in_episode_order_whatever_finishes_first(monkeypatch, tmp_path):
+    import contextlib
+
+    from secplan import scaleout
+
+    class Backwards:  # finishes the last episode first
+        def run(self, tasks):
+            for t in reversed(list(tasks)):
+                yield scaleout._record(t, scaleout._call(t.fn, t.args))
+
+    monkeypatch.setattr(scaleout, "executor",
+                        lambda *a, **k: contextlib.nullcontext(Backwards()))
+    out = tmp_path / "t"
+    assert main(["play", "--episodes", "3", "--seed", "9", "--steps", "1", "-o", str(out)]) == 0
+    seeds = [json.loads(s)["seed"] for s in (out / "episodes.jsonl").read_text().splitlines()]
+    assert seeds == episode_seeds(9, 3)
+
+
+def test_a_bad_scheduler_is_one_line_exit_2(tmp_path, capsys):
+    assert main(["play", "--episodes", "1", "-o", str(tmp_path / "t"), "--scheduler", "x"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "--scheduler" in err
+    assert not (tmp_path / "t").exists()
