@@ -151,7 +151,19 @@ def _scores(rows: list[dict], key=lambda r: r) -> tuple[int, int]:
     return exact, tied
 
 
-def side_by_side(rows: list[dict], learned_ids: set[str], number: dict, learn: dict) -> str:
+def exact_bound(rows: list[dict], onto) -> int:
+    """The most executions any SEC matcher can rank first exactly against ``onto``: one per
+    set of executed actions whose templates are identical (rows as unordered role pairs)."""
+    keys = set()
+    for r in rows:
+        a = onto.actions.get(r["action"])
+        if a is not None:
+            keys.add(frozenset((frozenset((x.a, x.b)), x.symbols) for x in a.rows))
+    return len(keys)
+
+
+def side_by_side(rows: list[dict], learned_ids: set[str], number: dict, learn: dict,
+                 bounds: tuple[int, int]) -> str:
     """The shipped and the learned ontology on the same perceived SECs."""
     n = len(rows)
     have = [r for r in rows if r["action"] in learned_ids]
@@ -173,6 +185,9 @@ def side_by_side(rows: list[dict], learned_ids: set[str], number: dict, learn: d
           f"{pct(hse, len(have))} | {hst}/{len(have)} = {pct(hst, len(have))} |",
           f"| the {len(have)} whose action was learned | learned | {he}/{len(have)} = "
           f"{pct(he, len(have))} | {ht}/{len(have)} = {pct(ht, len(have))} |", "",
+          f"At most {bounds[0]}/{n} (shipped) and {bounds[1]}/{n} (learned) executions can be "
+          "ranked first exactly by any SEC matcher: one per set of executed actions with "
+          "identical templates.", "",
           "Hand-only actions share one template (`hand-main N T N`) in both ontologies, so "
           "*exact* cannot tell them apart from a SEC (thesis Sec. 3.2.2: scratching \"is "
           "indistinguishable from the pushing action on the SEC domain\"); the last column "
@@ -238,7 +253,9 @@ def main(argv=None) -> int:
     wall = time.perf_counter() - t
     md = report(rows, order, number, args) + f"\n\nWall time {wall:.0f} s ({args.jobs} job(s))."
     if LEARNED is not None:
-        md += ("\n\n" + side_by_side(rows, set(learn["actions"]), number, learn)
+        bounds = (exact_bound(rows, onto), exact_bound(rows, LEARNED))
+        learn["exact_bound"] = {"shipped": bounds[0], "learned": bounds[1]}
+        md += ("\n\n" + side_by_side(rows, set(learn["actions"]), number, learn, bounds)
                + f"\n\nLearning the ontology (play and learn): {learn['seconds']:.0f} s.")
     print(md)
     if not args.no_write:
