@@ -220,6 +220,25 @@ def main(argv=None) -> int:
     return 0
 
 
+def recognition_row() -> str:
+    """The learned templates' recognition of perceived executions, from the last run of
+    benchmarks/recognition.py (docs/results/recognition.json), as a row of the table."""
+    path = ROOT / "docs" / "results" / "recognition.json"
+    try:
+        rec = json.loads(path.read_text(encoding="utf-8"))
+        rows, learn = rec["rows"], rec["learned"]
+        n = len(rows)
+        exact = sum(r["learned"]["predicted"] == r["action"] for r in rows)
+        tied = sum(r["learned"]["predicted"] == r["action"] or r["action"] in r["learned"]["ties"]
+                   for r in rows)
+    except (OSError, ValueError, KeyError, TypeError):
+        return "| recognition of perceived executions, learned templates | not run | >= 90 % exact |"
+    return (f"| recognition of perceived executions, learned templates (section `recognition`: "
+            f"{learn['episodes']} episodes, play seed {learn['seed']}) | exact {exact}/{n}, up to "
+            f"identical templates {tied}/{n} (exact at most {learn['exact_bound']['learned']}/{n} "
+            "from a SEC) | >= 90 % exact |")
+
+
 def markdown(raw: dict, args) -> str:
     t31, t33, pl, ho = raw["table_3_1"], raw["table_3_3"], raw["plans"], raw["held_out"]
     pct = lambda a, b: f"{100 * a / b:.0f} %" if b else "-"  # noqa: E731
@@ -245,6 +264,7 @@ def markdown(raw: dict, args) -> str:
           f"| plans equal, generated suite (seed {SUITE_SEED}) | {pl['suite_equal']}/"
           f"{len(pl['suite'])} ({pct(pl['suite_equal'], len(pl['suite']))}) | >= 95 % |",
           "| pybullet play, perceived keyframes | not run | >= 80 % |",
+          recognition_row(),
           "| macq Observer on the same instances, Table 3.3 cells equal | "
           + (f"{raw['macq']['equal']}/{raw['macq']['total']} "
              f"({pct(raw['macq']['equal'], raw['macq']['total'])})" if raw["macq"] else "not run")
