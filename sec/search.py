@@ -68,7 +68,9 @@ RANKS = ("length", "length,changes")
 class SearchProblem(Protocol):
     """What a search needs of a planning task (the module docstring lists the four); the
     planning tasks (:class:`secplan.sec.task.PlanningTask`) implement it. Optional, where a
-    problem has them: ``preference(state)`` and ``preferred_successors`` (helpful steps)."""
+    problem has them: ``preference(state)`` and ``preferred_successors(state, tier)`` (helpful
+    steps, in tiers, for partial expansion), ``root_heuristic(state)`` (the same bound with
+    more effort, for the one evaluation of the root)."""
 
     initial: Hashable
 
