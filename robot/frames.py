@@ -15,14 +15,14 @@ A replan gets a **title card** of its own (the reason and the new plan), so the 
 changes is a frame one can point at. :func:`contact_sheet` tiles the frames into one picture,
 :func:`gif_bytes` makes the animated GIF and :func:`mp4_via_ffmpeg` an MP4 where ffmpeg exists.
 
-Drawing uses Pillow (already needed by matplotlib) and imageio for the GIF.
+Frames are drawn straight into palette indices (:mod:`secplan.robot.canvas`), one palette
+for the whole run; Pillow renders the text and writes the GIF, the PNGs are written here.
 """
 
 from __future__ import annotations
 
-import functools
-import io
 import shutil
+import struct
 import subprocess
 import tempfile
 from collections.abc import Mapping, Sequence
@@ -31,7 +31,9 @@ from pathlib import Path
 
 import numpy as np
 
-from secplan.palette import Palette, ink
+from secplan.palette import RGB, Palette, ink
+from secplan.robot.canvas import (Inks, blit, enlarge_into, fill, font, line, outline, text,
+                                  text_width, to_image)
 
 #: Enlargement of the backend's image (nearest neighbour: flat regions stay flat).
 SCALE = 2
@@ -42,6 +44,15 @@ FAIL_RED = (220, 20, 30)
 BACKGROUND = (255, 255, 255)
 BAR = (40, 44, 52)
 EVENT = (255, 190, 70)
+CARD = (250, 240, 200)
+WHITE = (255, 255, 255)
+BLACK = (0, 0, 0)
+PALE = (200, 210, 220)      # the caption's second line
+DARK = (20, 20, 20)         # text on white
+GREY_TEXT = (80, 80, 80)
+TAG_LINE = (30, 30, 30)
+SWATCH_LINE = (60, 60, 60)
+POINTER = (40, 40, 40)      # the line from a tag to its object
 
 
 @dataclass
@@ -73,199 +84,213 @@ class Failure:
     observed: Sequence[str] = field(default_factory=list)
 
 
-@functools.lru_cache(maxsize=8)
-def _font(size: int):
-    from PIL import ImageFont
-
-    return ImageFont.load_default(size=size)
+def tag_size(name: str) -> tuple[int, int]:
+    """Width and height in pixels of ``name``'s tag (the name on its colour, outlined)."""
+    return text_width(name, 12) + 9, 17
 
 
-@functools.lru_cache(maxsize=64)
-def _legend_image(entries: tuple[tuple[str, tuple[int, int, int]], ...], width: int):
-    """The legend block (swatch + name per object, wrapped to ``width``); cached, since it is
-    the same on every frame of a run."""
-    from PIL import Image, ImageDraw
-
-    font = _font(12)
-    img = Image.new("RGB", (width, FOOTER_H - 8), BACKGROUND)
-    draw = ImageDraw.Draw(img)
-    x, y = 0, 0
-    for name, colour in entries:
-        w = int(draw.textlength(name, font=font)) + 22
-        if x + w > width and x > 0:
-            x, y = 0, y + 18
-        draw.rectangle([x, y + 2, x + 12, y + 14], fill=colour, outline=(60, 60, 60))
-        draw.text((x + 16, y), name, fill=(20, 20, 20), font=font)
-        x += w + 8
-    return img
+def _tag(inks: Inks, name: str, colour: RGB) -> np.ndarray:
+    """One name tag as indices; cached per run, name and colour."""
+    key = ("tag", name, colour)
+    tag = inks.sprites.get(key)
+    if tag is None:
+        w, h = tag_size(name)
+        tag = np.full((h, w), inks(colour), np.uint8)
+        outline(tag, 0, 0, w - 1, h - 1, inks(TAG_LINE))
+        text(tag, inks, (4, 1), name, 12, ink(colour), colour)
+        inks.sprites[key] = tag
+    return tag
 
 
-@functools.lru_cache(maxsize=256)
-def _tag_image(name: str, colour: tuple[int, int, int]):
-    """One name tag (the name on its colour, outlined); cached per name and colour."""
-    from PIL import Image, ImageDraw
+def _legend(inks: Inks, entries: tuple[tuple[str, RGB], ...], width: int) -> np.ndarray:
+    """The legend block (swatch + name per object, wrapped to ``width``); cached per run, since
+    it is the same on every frame."""
+    key = ("legend", entries, width)
+    block = inks.sprites.get(key)
+    if block is None:
+        block = np.full((FOOTER_H - 8, width), inks(BACKGROUND), np.uint8)
+        x, y = 0, 0
+        for name, colour in entries:
+            w = text_width(name, 12) + 22
+            if x + w > width and x > 0:
+                x, y = 0, y + 18
+            fill(block, x, y + 2, x + 12, y + 14, inks(colour))
+            outline(block, x, y + 2, x + 12, y + 14, inks(SWATCH_LINE))
+            text(block, inks, (x + 16, y), name, 12, DARK, BACKGROUND)
+            x += w + 8
+        inks.sprites[key] = block
+    return block
 
-    font = _font(12)
-    tw = int(font.getlength(name)) + 8
-    img = Image.new("RGB", (tw + 1, 17), colour)
-    draw = ImageDraw.Draw(img)
-    draw.rectangle([0, 0, tw, 16], outline=(30, 30, 30))
-    draw.text((4, 1), name, fill=ink(colour), font=font)
-    return img
 
-
-def _tags(canvas, draw, labels: Mapping[str, tuple[float, float]], palette: Palette, top: int,
-          width: int, height: int) -> None:
+def _tags(a: np.ndarray, inks: Inks, labels: Mapping[str, tuple[float, float]], palette: Palette,
+          top: int, width: int, height: int) -> None:
     """Name tags at each object's pixel, pushed down where two would overlap."""
     placed: list[tuple[int, int, int, int]] = []
+    pointer = inks(POINTER)
     for name, (px, py) in sorted(labels.items(), key=lambda kv: (kv[1][1], kv[1][0])):
         x, y = int(px * SCALE), int(py * SCALE) + top
-        tag = _tag_image(name, palette[name])
-        tw = tag.width - 1
+        tag = _tag(inks, name, palette[name])
+        tw = tag.shape[1] - 1
         bx = min(max(x - tw // 2, 2), width - tw - 2)
         by = max(y - 22, top + 2)
         while any(bx < r and bx + tw > lft and by < b and by + 16 > t for lft, t, r, b in placed):
             by += 17
         by = min(by, top + height - 18)
-        draw.line([x, y, bx + tw // 2, by + 16], fill=(40, 40, 40), width=1)
-        canvas.paste(tag, (bx, by))
+        line(a, x, y, bx + tw // 2, by + 16, pointer)
+        blit(a, tag, bx, by)
         placed.append((bx, by, bx + tw, by + 16))
 
 
 def frame(image: np.ndarray, palette: Palette, caption: Caption,
           labels: Mapping[str, tuple[float, float]] | None = None,
-          failure: Failure | None = None):
-    """The annotated frame (a Pillow RGB image) for one camera ``image`` (H x W x 3 uint8)."""
-    from PIL import Image, ImageDraw
-
+          failure: Failure | None = None, inks: Inks | None = None):
+    """The annotated frame for one camera ``image`` (H x W x 3 uint8): a Pillow "P" image
+    drawn with ``inks`` (a run's palette, :class:`~secplan.robot.canvas.Inks`; a fresh one if
+    not given)."""
+    inks = inks if inks is not None else Inks()
     h, w = image.shape[:2]
     W, H = w * SCALE, h * SCALE
-    canvas = Image.new("RGB", (W, CAPTION_H + H + FOOTER_H), BACKGROUND)
-    big = np.repeat(np.repeat(np.ascontiguousarray(image[:, :, :3], np.uint8), SCALE, 0), SCALE, 1)
-    canvas.paste(Image.fromarray(big), (0, CAPTION_H))
-    draw = ImageDraw.Draw(canvas)
-    small, normal = _font(12), _font(15)
-    draw.rectangle([0, 0, W, CAPTION_H - 1], fill=BAR)
+    a = np.full((CAPTION_H + H + FOOTER_H, W), inks(BACKGROUND), np.uint8)
+    enlarge_into(a, CAPTION_H, inks.camera(image), SCALE)
+    fill(a, 0, 0, W, CAPTION_H - 1, inks(BAR))
     head, tail = caption.lines()
-    draw.text((8, 4), head, fill=(255, 255, 255), font=normal)
-    draw.text((8, 25), tail, fill=(200, 210, 220), font=small)
+    text(a, inks, (8, 4), head, 15, WHITE, BAR)
+    text(a, inks, (8, 25), tail, 12, PALE, BAR)
     names = sorted(labels) if labels else []
     if labels:
-        _tags(canvas, draw, labels, palette, CAPTION_H, W, H)
+        _tags(a, inks, labels, palette, CAPTION_H, W, H)
     if caption.event:
-        draw.rectangle([0, CAPTION_H, W, CAPTION_H + 20], fill=EVENT)
-        draw.text((8, CAPTION_H + 3), _fit(draw, f"! {caption.event}", W - 16, small),
-                  fill=(0, 0, 0), font=small)
+        fill(a, 0, CAPTION_H, W, CAPTION_H + 20, inks(EVENT))
+        text(a, inks, (8, CAPTION_H + 3), _fit(f"! {caption.event}", W - 16, 12), 12,
+             BLACK, EVENT)
     foot = CAPTION_H + H
     if failure is None:
-        canvas.paste(_legend_image(tuple((n, palette[n]) for n in names), W - 16), (8, foot + 6))
+        blit(a, _legend(inks, tuple((n, palette[n]) for n in names), W - 16), 8, foot + 6)
     else:
-        draw.text((8, foot + 4), _fit(draw, f"check failed: {failure.reason}", W - 16, small),
-                  fill=FAIL_RED, font=small)
-        draw.text((8, foot + 22), _fit(draw, "expected: " + ", ".join(failure.expected), W - 16,
-                                       small), fill=(20, 20, 20), font=small)
-        draw.text((8, foot + 40), _fit(draw, "observed: " + ", ".join(failure.observed), W - 16,
-                                       small), fill=(20, 20, 20), font=small)
+        text(a, inks, (8, foot + 4), _fit(f"check failed: {failure.reason}", W - 16, 12), 12,
+             FAIL_RED, BACKGROUND)
+        for dy, head, rows in ((22, "expected: ", failure.expected),
+                               (40, "observed: ", failure.observed)):
+            text(a, inks, (8, foot + dy), _fit(head + ", ".join(rows), W - 16, 12), 12, DARK,
+                 BACKGROUND)
+        red = inks(FAIL_RED)
         for k in range(BORDER):
-            draw.rectangle([k, k, canvas.width - 1 - k, canvas.height - 1 - k], outline=FAIL_RED)
-    return canvas
+            outline(a, k, k, a.shape[1] - 1 - k, a.shape[0] - 1 - k, red)
+    return to_image(a, inks)
 
 
-def _fit(draw, text: str, width: int, font) -> str:
-    """``text`` cut with an ellipsis to fit ``width`` pixels."""
-    if draw.textlength(text, font=font) <= width:
-        return text
-    while text and draw.textlength(text + "...", font=font) > width:
-        text = text[:-1]
-    return text + "..."
+def _fit(s: str, width: int, size: int) -> str:
+    """``s`` cut with an ellipsis to fit ``width`` pixels."""
+    if text_width(s, size) <= width:
+        return s
+    while s and text_width(s + "...", size) > width:
+        s = s[:-1]
+    return s + "..."
 
 
-def _wrap(draw, text: str, width: int, font) -> list[str]:
-    """``text`` broken at spaces into lines of at most ``width`` pixels."""
+def _wrap(s: str, width: int, size: int) -> list[str]:
+    """``s`` broken at spaces into lines of at most ``width`` pixels."""
     out: list[str] = []
-    line = ""
-    for word in text.split(" "):
-        cand = f"{line} {word}" if line else word
-        if line and draw.textlength(cand, font=font) > width:
-            out.append(line)
-            line = "    " + word
+    row = ""
+    for word in s.split(" "):
+        cand = f"{row} {word}" if row else word
+        if row and text_width(cand, size) > width:
+            out.append(row)
+            row = "    " + word
         else:
-            line = cand
-    out.append(line)
-    return [_fit(draw, x, width, font) for x in out]
+            row = cand
+    out.append(row)
+    return [_fit(x, width, size) for x in out]
 
 
 def title_card(size: tuple[int, int], title: str, lines: Sequence[str],
-               caption: Caption | None = None):
-    """A full frame of text (``size`` = (height, width), a Pillow image): used when the plan
-    changes."""
-    from PIL import Image, ImageDraw
-
+               caption: Caption | None = None, inks: Inks | None = None):
+    """A full frame of text (``size`` = (height, width); a Pillow "P" image drawn with
+    ``inks``): used when the plan changes."""
+    inks = inks if inks is not None else Inks()
     h, w = size
-    canvas = Image.new("RGB", (w, h), (250, 240, 200))
-    draw = ImageDraw.Draw(canvas)
-    draw.rectangle([0, 0, w, CAPTION_H - 1], fill=BAR)
-    draw.text((8, 10), title, fill=(255, 255, 255), font=_font(18))
-    font = _font(14)
+    a = np.full((h, w), inks(CARD), np.uint8)
+    fill(a, 0, 0, w, CAPTION_H - 1, inks(BAR))
+    text(a, inks, (8, 10), title, 18, WHITE, BAR)
     y = CAPTION_H + 14
-    for line in lines:
-        for part in _wrap(draw, line, w - 32, font):
+    for row in lines:
+        for part in _wrap(row, w - 32, 14):
             if y > h - 50:
                 break
-            draw.text((16, y), part, fill=(20, 20, 20), font=font)
+            text(a, inks, (16, y), part, 14, DARK, CARD)
             y += 20
         y += 4
     if caption is not None:
-        draw.text((16, h - 26), f"t = {caption.time_s:.2f} s", fill=(80, 80, 80), font=_font(12))
-    return canvas
+        text(a, inks, (16, h - 26), f"t = {caption.time_s:.2f} s", 12, GREY_TEXT, CARD)
+    return to_image(a, inks)
 
 
-def contact_sheet(frames: Sequence, columns: int = 6, shrink: int = 3):
-    """All frames (Pillow images) as one grid of thumbnails (each ``1/shrink`` of its size),
-    numbered."""
+def thumbnail(image, shrink: int = 3):
+    """``image`` (a Pillow image) at ``1/shrink`` of its size, each pixel the mean of a
+    ``shrink`` x ``shrink`` block: an RGB image for :func:`contact_sheet`."""
+    w, h = image.size
+    tw, th = w // shrink, h // shrink
+    return image.convert("RGB").reduce(shrink, (0, 0, tw * shrink, th * shrink))
+
+
+def contact_sheet(thumbs: Sequence, columns: int = 6):
+    """The frames' thumbnails (:func:`thumbnail`, all one size) as one numbered grid (RGB)."""
     from PIL import Image, ImageDraw
 
-    if not frames:
+    if not thumbs:
         raise ValueError("contact_sheet: no frames")
-    w, h = frames[0].size
-    th, tw = h // shrink, w // shrink
-    rows = -(-len(frames) // columns)
+    tw, th = thumbs[0].size
+    rows = -(-len(thumbs) // columns)
     sheet = Image.new("RGB", (columns * (tw + 4) + 4, rows * (th + 4) + 4), (230, 230, 230))
     draw = ImageDraw.Draw(sheet)
-    font = _font(12)
-    for k, f in enumerate(frames):
+    small = font(12)
+    for k, t in enumerate(thumbs):
         r, c = divmod(k, columns)
         x, y = 4 + c * (tw + 4), 4 + r * (th + 4)
-        sheet.paste(f.convert("RGB").resize((tw, th), Image.Resampling.BOX), (x, y))
+        sheet.paste(t, (x, y))
         draw.rectangle([x, y + th - 16, x + 26, y + th], fill=(0, 0, 0))
-        draw.text((x + 3, y + th - 15), f"{k + 1}", fill=(255, 255, 255), font=font)
+        draw.text((x + 3, y + th - 15), f"{k + 1}", fill=(255, 255, 255), font=small)
     return sheet
 
 
-def indexed(image):
-    """``image`` with at most 64 colours (Pillow "P" mode): frames are flat colours plus
-    anti-aliased text, so nothing visible is lost, and the PNG and GIF encoders get a quarter
-    of the data."""
-    from PIL import Image
-
-    return image.quantize(colors=64, method=Image.Quantize.FASTOCTREE)
-
-
-def gif_bytes(frames: Sequence, seconds: Sequence[float]) -> bytes:
-    """An animated GIF (looping) of indexed frames (:func:`indexed`), frame ``k`` shown for
-    ``seconds[k]``."""
-    buf = io.BytesIO()
-    frames[0].save(buf, format="GIF", save_all=True, append_images=list(frames[1:]), loop=0,
+def save_gif(fh, frames: Sequence, seconds: Sequence[float]) -> None:
+    """Write an animated GIF (looping) of "P" frames that share one palette to the open
+    binary file ``fh``, frame ``k`` shown for ``seconds[k]``. Pillow stores each frame as the
+    rectangle that changed since the one before (a frame identical to the one before only
+    lengthens it); given a real file, it encodes without holding the GIL."""
+    frames[0].save(fh, format="GIF", save_all=True, append_images=list(frames[1:]), loop=0,
                    duration=[int(s * 1000) for s in seconds], optimize=False, disposal=1)
-    return buf.getvalue()
 
 
 def png_bytes(image, level: int = 1) -> bytes:
-    """PNG encoding of a Pillow image (``level``: zlib effort; 1 is fast and, on flat indexed
-    frames, within a few per cent of the smallest)."""
-    buf = io.BytesIO()
-    image.save(buf, format="PNG", compress_level=level)
-    return buf.getvalue()
+    """PNG encoding of a Pillow "P" or "RGB" image: rows unfiltered, then zlib at ``level``
+    (1 is fast and, on flat indexed frames, within a few per cent of the smallest).
+
+    Written here rather than by Pillow's PNG plugin, whose adaptive row filters cost more
+    than they save on flat pictures and which holds the GIL while it compresses; zlib lets
+    go of it, so frames are encoded on a thread while the run goes on."""
+    import zlib
+
+    a = np.asarray(image)
+    if image.mode == "P":
+        colour_type, used = 3, int(a.max()) + 1
+        plte = bytes(image.getpalette()[:3 * used])  # type: ignore[index]
+    elif image.mode == "RGB":
+        colour_type, plte = 2, b""
+    else:
+        raise ValueError(f"png_bytes: mode {image.mode} (P or RGB)")
+    h, w = a.shape[:2]
+    rows = np.zeros((h, 1 + a[0].size), np.uint8)  # each row: filter type 0, then its pixels
+    rows[:, 1:] = a.reshape(h, -1)
+    chunks = [(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, colour_type, 0, 0, 0))]
+    if plte:
+        chunks.append((b"PLTE", plte))
+    chunks += [(b"IDAT", zlib.compress(rows.data, level)), (b"IEND", b"")]
+    out = [b"\x89PNG\r\n\x1a\n"]
+    for kind, data in chunks:
+        out += [struct.pack(">I", len(data)), kind, data,
+                struct.pack(">I", zlib.crc32(kind + data) & 0xFFFFFFFF)]
+    return b"".join(out)
 
 
 def mp4_via_ffmpeg(frames: Sequence, seconds: Sequence[float], path: Path,

@@ -56,6 +56,7 @@ class Recorder:
     """Collects a run's frames and writes the ``--record`` folder (``None``: records nothing)."""
 
     def __init__(self, folder: str | Path | None) -> None:
+        from secplan.robot.canvas import Inks
         from secplan.robot.frames import Caption
 
         self.dir = Path(folder) if folder else None
@@ -65,7 +66,8 @@ class Recorder:
             prepare_dir(self.dir)
         self.lines: list[str] = []
         self.n = 0
-        self.frames: list = []  # indexed Pillow images, for the GIF and the contact sheet
+        self.frames: list = []  # Pillow "P" images, for the GIF and the contact sheet
+        self.inks = Inks()  # the run's one palette: every frame is drawn in it
         self.hold: list[float] = []
         self.caption = Caption()
         self.palette: Palette | None = None
@@ -73,6 +75,9 @@ class Recorder:
         self.seconds = 0.0  # time spent recording (drawing and encoding), for the benchmark
         self._pending_card: tuple | None = None
         self._log_seen = 0  # lines of the cell's own log already looked at for events
+        self._thumbs: list = []  # each frame's contact-sheet thumbnail, made on the worker
+        self._worker = None  # a thread that encodes and writes while the run goes on
+        self._jobs: list = []
 
     @property
     def on(self) -> bool:
@@ -124,26 +129,36 @@ class Recorder:
     def json(self, name: str, data: Any) -> None:
         if self.dir is None:
             return
-        from secplan.atomic import write_text
+        from secplan.atomic import write_bytes
 
-        write_text(self.dir / name, json.dumps(data, indent=1) + "\n")
+        write_bytes(self.dir / name, (json.dumps(data, indent=1) + "\n").encode(), sync=False)
 
     def close(self) -> None:
         """Write ``log.txt``, ``run.gif``, ``contact_sheet.png`` (and ``run.mp4``)."""
         if self.dir is None:
             return
-        from secplan.atomic import write_bytes, write_text
+        from secplan.atomic import atomic_open, write_bytes
         from secplan.robot import frames as fr
 
         t = time.perf_counter()
-        if self.frames:
-            write_bytes(self.dir / "run.gif", fr.gif_bytes(self.frames, self.hold))
-            write_bytes(self.dir / "contact_sheet.png",
-                        fr.png_bytes(fr.contact_sheet(self.frames), level=6))
-            if fr.mp4_via_ffmpeg(self.frames, self.hold, self.dir / "run.mp4"):
-                self.lines.append("wrote run.mp4")
+        try:
+            self._finish_jobs()
+            if self.frames:
+                palette = self.inks.palette()  # the last frame's: it holds every earlier one's
+                for img in self.frames:
+                    img.putpalette(palette)
+                sheet = self._background(self._write_sheet)  # beside the GIF, on the worker
+                with atomic_open(self.dir / "run.gif", "wb", sync=False) as fh:
+                    fr.save_gif(fh, self.frames, self.hold)
+                sheet.result()
+                if fr.mp4_via_ffmpeg(self.frames, self.hold, self.dir / "run.mp4"):
+                    self.lines.append("wrote run.mp4")
+        finally:
+            if self._worker is not None:
+                self._worker.shutdown(wait=True, cancel_futures=True)
+                self._worker = None
         self.seconds += time.perf_counter() - t
-        write_text(self.dir / "log.txt", "\n".join(self.lines) + "\n")
+        write_bytes(self.dir / "log.txt", ("\n".join(self.lines) + "\n").encode(), sync=False)
 
     # -------------------------------------------------------------- drawing
     def _card(self, number: int, labels: Sequence[str], why: str) -> None:
@@ -154,7 +169,8 @@ class Recorder:
         title = "plan 1" if number == 1 else f"replan: plan {number}"
         lines = ([f"why: {why}"] if why else []) + [f"{k}. {s}" for k, s in enumerate(labels, 1)]
         self.caption.time_s = self._clock()
-        self._write(title_card(size, title, lines, self.caption), f"plan{number}", HOLD["card"])
+        self._write(title_card(size, title, lines, self.caption, self.inks), f"plan{number}",
+                    HOLD["card"])
         self.seconds += time.perf_counter() - t
 
     def _clock(self) -> float:
@@ -178,15 +194,46 @@ class Recorder:
             self.palette = own if isinstance(own, Palette) else Palette(
                 labels or (), supports=getattr(cell, "supports", ()))
         self.caption.time_s = self._clock()
-        self._write(frame(image, self.palette, self.caption, labels, failure), tag, hold)
+        self._write(frame(image, self.palette, self.caption, labels, failure, self.inks), tag, hold)
 
     def _write(self, img, tag: str, hold: float) -> None:
-        from secplan.atomic import write_bytes
-        from secplan.robot.frames import indexed, png_bytes
-
         self.n += 1
-        img = indexed(img)
         self.frames.append(img)
         self.hold.append(hold)
-        # frames are many, small and made again by rerunning: no fsync each (atomic all the same)
-        write_bytes(self.dir / f"{self.n:03d}_{tag}.png", png_bytes(img), sync=False)
+        self._thumbs.append(None)
+        self._background(self._write_frame, self.n, tag, img)
+
+    # -------------------------------------------------------------- the worker thread
+    def _background(self, job, *args):
+        """Run ``job(*args)`` on the worker thread (started with the first frame); a job that
+        failed (a frame that cannot be written) raises here, at the next frame."""
+        if self._worker is None:
+            from concurrent.futures import ThreadPoolExecutor
+
+            self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="secplan-record")
+        while self._jobs and self._jobs[0].done():
+            self._jobs.pop(0).result()
+        future = self._worker.submit(job, *args)
+        self._jobs.append(future)
+        return future
+
+    def _finish_jobs(self) -> None:
+        while self._jobs:
+            self._jobs.pop(0).result()
+
+    def _write_frame(self, n: int, tag: str, img) -> None:
+        """The frame's PNG and its contact-sheet thumbnail (on the worker)."""
+        from secplan.atomic import write_bytes
+        from secplan.robot.frames import png_bytes, thumbnail
+
+        # the recording is made again by rerunning: its files are written atomically but not
+        # fsynced (docs/recordings.md, "Cost")
+        write_bytes(self.dir / f"{n:03d}_{tag}.png", png_bytes(img), sync=False)
+        self._thumbs[n - 1] = thumbnail(img)
+
+    def _write_sheet(self) -> None:
+        from secplan.atomic import write_bytes
+        from secplan.robot.frames import contact_sheet, png_bytes
+
+        write_bytes(self.dir / "contact_sheet.png", png_bytes(contact_sheet(self._thumbs), level=3),
+                    sync=False)

@@ -88,8 +88,7 @@ def test_every_object_has_a_tag_and_a_legend_swatch_in_its_colour(drop_run):
     # tags: the tag image for each name appears in the picture area
     picture = img[fr.CAPTION_H:-fr.FOOTER_H]
     for name in names:  # the tag: a filled box of the object's colour with its outline
-        tag = np.asarray(fr._tag_image(name, rec.palette[name])).astype(int)
-        H, W = tag.shape[:2]
+        W, _H = fr.tag_size(name)
         inside = np.abs(picture - np.array(rec.palette[name])).max(axis=-1) <= TOL
         # a row of the tag's width in its colour, right under its top outline
         runs = [y for y in range(picture.shape[0]) if _longest_run(inside[y]) >= W - 12]
@@ -153,7 +152,7 @@ def test_no_recorder_folder_records_nothing(tmp_path):
 def test_mp4_only_where_ffmpeg_exists(tmp_path, monkeypatch):
     import shutil
 
-    frames = [fr.indexed(fr.title_card((60, 80), "x", []))] * 2
+    frames = [fr.title_card((60, 80), "x", [])] * 2
     written = fr.mp4_via_ffmpeg(frames, [0.1, 0.1], tmp_path / "run.mp4")
     assert written == (shutil.which("ffmpeg") is not None)
     assert (tmp_path / "run.mp4").exists() == written

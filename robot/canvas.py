@@ -1,0 +1,241 @@
+"""Drawing straight into palette indices: the recorded frames' canvas.
+
+A recorded frame (:mod:`secplan.robot.frames`) is flat colours - the camera image of the
+kinematic cell, the caption bar, name tags, the legend - plus anti-aliased text. Drawing it in
+RGB and then reducing it to a palette ("quantize") cost more than drawing it; here it is drawn
+as a ``uint8`` array of palette indices from the start, so a frame is ready for the PNG and
+GIF encoders as soon as it is drawn, and every frame of a run shares one palette (the GIF gets
+one colour table, and consecutive frames can be compared index by index).
+
+* :class:`Inks` is a run's palette: up to 256 colours, each at one index for the whole run
+  (indices are handed out in order, so an image drawn early stays right when later frames
+  add colours). Past 256 a new colour gets the nearest existing one.
+* Text is rendered once per (text, size, colour, background) by FreeType into a coverage mask
+  and mapped to :data:`LEVELS` shades between its colour and its background - the same
+  anti-aliasing an RGB drawing has, at 8 steps (the former 64-colour quantization kept about
+  as many); the results are cached, as text repeats from frame to frame.
+* A camera image with few colours (the kinematic cell draws flat boxes) is indexed exactly;
+  one with many (the pybullet cell's shaded renders) is reduced to :data:`CAMERA_COLOURS`
+  colours chosen from the first such image of the run, and later images are mapped to those.
+
+Rectangles follow Pillow's convention (both corners inclusive), so the drawing code reads as
+it did when it used ``ImageDraw``.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from collections.abc import Sequence
+
+import numpy as np
+
+from secplan.palette import RGB
+
+#: Shades of anti-aliased text, its background and its colour included.
+LEVELS = 8
+#: Palette entries given to a photo-like camera image (many colours: the pybullet renders).
+CAMERA_COLOURS = 64
+#: Beyond this many distinct colours a camera image is treated as a photo.
+FLAT_LIMIT = 96
+
+
+@functools.lru_cache(maxsize=8)
+def font(size: int):
+    """Pillow's default scalable font at ``size`` pixels (loaded once per size)."""
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size=size)
+
+
+def text_width(s: str, size: int) -> int:
+    """The advance width of ``s`` in whole pixels (as ``int(ImageDraw.textlength)``)."""
+    return int(advance(s, size))
+
+
+class Inks:
+    """One run's palette, and the text and sprites drawn with it (cached)."""
+
+    def __init__(self) -> None:
+        self.colours: list[RGB] = []
+        self._at: dict[RGB, int] = {}
+        self._ramps: dict[tuple[RGB, RGB], np.ndarray] = {}
+        self._texts: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        self.sprites: dict[tuple, np.ndarray] = {}  # frames.py's cached tags, legends
+        self._camera = None  # the photo palette (a Pillow "P" image) and its index table
+        self._camera_lut: np.ndarray | None = None
+
+    def __call__(self, colour: Sequence[int]) -> int:
+        """The index of ``colour`` (added if new and there is room)."""
+        c: RGB = (int(colour[0]), int(colour[1]), int(colour[2]))
+        k = self._at.get(c)
+        if k is None:
+            if len(self.colours) < 256:
+                k = len(self.colours)
+                self.colours.append(c)
+            else:  # full: the nearest colour there is
+                d = np.abs(np.asarray(self.colours, int) - np.asarray(c)).sum(axis=1)
+                k = int(d.argmin())
+            self._at[c] = k
+        return k
+
+    def palette(self) -> bytes:
+        """The palette as Pillow's ``putpalette`` wants it (768 bytes)."""
+        flat = bytes(v for c in self.colours for v in c)
+        return flat + bytes(768 - len(flat))
+
+    def rgb(self) -> np.ndarray:
+        """The palette as a 256 x 3 array (index -> RGB)."""
+        out = np.zeros((256, 3), np.uint8)
+        out[:len(self.colours)] = self.colours
+        return out
+
+    def ramp(self, fg: RGB, bg: RGB) -> np.ndarray:
+        """Coverage (0-255) -> index of the shade between ``bg`` (0) and ``fg`` (255)."""
+        key = (tuple(fg), tuple(bg))
+        lut = self._ramps.get(key)
+        if lut is None:
+            steps = [self(tuple(round(b + (f - b) * s / (LEVELS - 1)) for f, b in zip(fg, bg)))
+                     for s in range(LEVELS)]
+            level = (np.arange(256) * (LEVELS - 1) + 127) // 255
+            lut = np.asarray(steps, np.uint8)[level]
+            self._ramps[key] = lut  # type: ignore[index]
+        return lut
+
+    def text(self, text: str, size: int, fg: RGB, bg: RGB) -> tuple[np.ndarray, np.ndarray]:
+        """``text`` as (indices, mask of the inked pixels), its origin at the top left as
+        ``ImageDraw.text`` places it."""
+        key = (text, size, tuple(fg), tuple(bg))
+        hit = self._texts.get(key)
+        if hit is None:
+            from PIL import Image, ImageDraw
+
+            f = font(size)
+            _l, _t, right, bottom = f.getbbox(text)
+            im = Image.new("L", (max(int(right), 1), max(int(bottom), 1)), 0)
+            ImageDraw.Draw(im).text((0, 0), text, fill=255, font=f)
+            cover = np.asarray(im)
+            hit = (self.ramp(fg, bg)[cover], cover > 0)
+            if len(self._texts) > 512:  # captions carry the time: don't keep them all
+                self._texts.clear()
+            self._texts[key] = hit
+        return hit
+
+    def camera(self, image: np.ndarray) -> np.ndarray:
+        """An RGB camera image (H x W x 3) as indices (H x W)."""
+        rgb = np.ascontiguousarray(image[:, :, :3], np.uint8)
+        packed = ((rgb[..., 0].astype(np.uint32) << 16) | (rgb[..., 1].astype(np.uint32) << 8)
+                  | rgb[..., 2]).ravel()
+        runs = packed[np.flatnonzero(np.diff(packed, prepend=packed[0] ^ 1))]  # run starts
+        if self._camera is None and len(runs) <= 16 * FLAT_LIMIT:
+            colours = np.unique(runs)
+            if len(colours) <= FLAT_LIMIT:
+                lut = np.asarray([self(((int(v) >> 16) & 255, (int(v) >> 8) & 255, int(v) & 255))
+                                  for v in colours], np.uint8)
+                return lut[np.searchsorted(colours, packed)].reshape(rgb.shape[:2])
+        return self._photo(rgb)
+
+    def _photo(self, rgb: np.ndarray) -> np.ndarray:
+        from PIL import Image
+
+        im = Image.fromarray(rgb)
+        if self._camera is None:  # the first photo chooses the colours for the run
+            self._camera = im.quantize(CAMERA_COLOURS, method=Image.Quantize.FASTOCTREE)
+            pal = self._camera.getpalette() or []
+            self._camera_lut = np.asarray([self(pal[3 * k:3 * k + 3]) for k in range(len(pal) // 3)]
+                                          + [0] * (256 - len(pal) // 3), np.uint8)
+            q = self._camera
+        else:
+            q = im.quantize(palette=self._camera, dither=Image.Dither.NONE)
+        assert self._camera_lut is not None
+        return self._camera_lut[np.asarray(q)]
+
+
+# ------------------------------------------------------------------ drawing on index arrays
+def fill(a: np.ndarray, x0: int, y0: int, x1: int, y1: int, k: int) -> None:
+    """Fill the rectangle with corners (x0, y0) and (x1, y1), both inclusive, clipped."""
+    a[max(y0, 0):max(y1 + 1, 0), max(x0, 0):max(x1 + 1, 0)] = k
+
+
+def outline(a: np.ndarray, x0: int, y0: int, x1: int, y1: int, k: int) -> None:
+    """The one-pixel outline of that rectangle."""
+    fill(a, x0, y0, x1, y0, k)
+    fill(a, x0, y1, x1, y1, k)
+    fill(a, x0, y0, x0, y1, k)
+    fill(a, x1, y0, x1, y1, k)
+
+
+def line(a: np.ndarray, x0: int, y0: int, x1: int, y1: int, k: int) -> None:
+    """A one-pixel line from (x0, y0) to (x1, y1), clipped."""
+    n = max(abs(x1 - x0), abs(y1 - y0)) + 1
+    xs = np.rint(np.linspace(x0, x1, n)).astype(int)
+    ys = np.rint(np.linspace(y0, y1, n)).astype(int)
+    ok = (xs >= 0) & (xs < a.shape[1]) & (ys >= 0) & (ys < a.shape[0])
+    a[ys[ok], xs[ok]] = k
+
+
+def blit(a: np.ndarray, block: np.ndarray, x: int, y: int, mask: np.ndarray | None = None) -> None:
+    """Copy ``block`` (indices) with its top left at (x, y), only where ``mask``, clipped."""
+    h, w = block.shape
+    x0, y0 = max(x, 0), max(y, 0)
+    x1, y1 = min(x + w, a.shape[1]), min(y + h, a.shape[0])
+    if x1 <= x0 or y1 <= y0:
+        return
+    src = block[y0 - y:y1 - y, x0 - x:x1 - x]
+    if mask is None:
+        a[y0:y1, x0:x1] = src
+    else:
+        m = mask[y0 - y:y1 - y, x0 - x:x1 - x]
+        a[y0:y1, x0:x1][m] = src[m]
+
+
+#: Text is drawn in pieces cached on their own: runs of non-digits, and digits one by one
+#: (captions repeat from frame to frame except for their numbers: the run time, step k/n).
+_PIECE = re.compile(r"\d|\D+")
+
+
+def text(a: np.ndarray, inks: Inks, xy: tuple[int, int], s: str, size: int, fg: RGB, bg: RGB) -> None:
+    """Draw ``s`` at ``xy`` (top left, as ``ImageDraw.text``) on a background of colour ``bg``.
+
+    Each piece of ``s`` (:data:`_PIECE`) is rendered once and placed at the pen position the
+    pieces before it advance to, rounded to the pixel as FreeType places glyphs; kerning
+    across a piece boundary (a digit beside a letter) is left out - under a pixel."""
+    x = float(xy[0])
+    for piece in _PIECE.findall(s):
+        block, mask = inks.text(piece, size, fg, bg)
+        blit(a, block, int(round(x)), xy[1], mask)
+        x += advance(piece, size)
+
+
+@functools.lru_cache(maxsize=2048)
+def advance(s: str, size: int) -> float:
+    """How far the pen moves over ``s`` (``FreeTypeFont.getlength``; cached)."""
+    return float(font(size).getlength(s))
+
+
+def enlarge_into(a: np.ndarray, top: int, idx: np.ndarray, scale: int) -> None:
+    """``idx`` enlarged ``scale`` times (nearest neighbour) into rows ``top``... of ``a``
+    (whose width must be ``scale`` times ``idx``'s)."""
+    h, w = idx.shape
+    rows = a[top:top + h * scale]
+    wide = _WIDE.get(scale)
+    if wide is None:
+        big = np.repeat(idx, scale, axis=1)
+    else:  # each index repeated by one multiplication: 2 -> one uint16 holding it twice
+        big = (idx.astype(wide) * _REPEAT[scale]).view(np.uint8).reshape(h, w * scale)
+    for k in range(scale):
+        rows[k::scale] = big
+
+
+_WIDE = {2: np.uint16, 4: np.uint32}
+_REPEAT = {2: 0x0101, 4: 0x01010101}
+
+
+def to_image(a: np.ndarray, inks: Inks):
+    """The index array as a Pillow "P" image with the run's palette (so far)."""
+    from PIL import Image
+
+    im = Image.frombuffer("P", (a.shape[1], a.shape[0]), np.ascontiguousarray(a).tobytes(),
+                          "raw", "P", 0, 1)
+    im.putpalette(inks.palette())
+    return im
