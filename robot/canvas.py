@@ -126,13 +126,16 @@ class Inks:
         rgb = np.ascontiguousarray(image[:, :, :3], np.uint8)
         packed = ((rgb[..., 0].astype(np.uint32) << 16) | (rgb[..., 1].astype(np.uint32) << 8)
                   | rgb[..., 2]).ravel()
-        runs = packed[np.flatnonzero(np.diff(packed, prepend=packed[0] ^ 1))]  # run starts
-        if self._camera is None and len(runs) <= 16 * FLAT_LIMIT:
+        # flat pictures are long runs of one colour: index the runs, not the pixels
+        starts = np.flatnonzero(packed[1:] != packed[:-1]) + 1
+        if self._camera is None and 4 * len(starts) < packed.size:
+            runs = packed[np.concatenate(([0], starts))]
             colours = np.unique(runs)
             if len(colours) <= FLAT_LIMIT:
                 lut = np.asarray([self(((int(v) >> 16) & 255, (int(v) >> 8) & 255, int(v) & 255))
                                   for v in colours], np.uint8)
-                return lut[np.searchsorted(colours, packed)].reshape(rgb.shape[:2])
+                lengths = np.diff(np.concatenate((starts, [packed.size])), prepend=0)
+                return np.repeat(lut[np.searchsorted(colours, runs)], lengths).reshape(rgb.shape[:2])
         return self._photo(rgb)
 
     def _photo(self, rgb: np.ndarray) -> np.ndarray:
@@ -167,9 +170,10 @@ def outline(a: np.ndarray, x0: int, y0: int, x1: int, y1: int, k: int) -> None:
 
 def line(a: np.ndarray, x0: int, y0: int, x1: int, y1: int, k: int) -> None:
     """A one-pixel line from (x0, y0) to (x1, y1), clipped."""
-    n = max(abs(x1 - x0), abs(y1 - y0)) + 1
-    xs = np.rint(np.linspace(x0, x1, n)).astype(int)
-    ys = np.rint(np.linspace(y0, y1, n)).astype(int)
+    n = max(abs(x1 - x0), abs(y1 - y0))
+    t = np.arange(n + 1)
+    xs = x0 + ((x1 - x0) * t * 2 + n) // (2 * n) if n else t + x0  # rounded, in integers
+    ys = y0 + ((y1 - y0) * t * 2 + n) // (2 * n) if n else t + y0
     ok = (xs >= 0) & (xs < a.shape[1]) & (ys >= 0) & (ys < a.shape[0])
     a[ys[ok], xs[ok]] = k
 

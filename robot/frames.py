@@ -253,15 +253,6 @@ def contact_sheet(thumbs: Sequence, columns: int = 6):
     return sheet
 
 
-def save_gif(fh, frames: Sequence, seconds: Sequence[float]) -> None:
-    """Write an animated GIF (looping) of "P" frames that share one palette to the open
-    binary file ``fh``, frame ``k`` shown for ``seconds[k]``. Pillow stores each frame as the
-    rectangle that changed since the one before (a frame identical to the one before only
-    lengthens it); given a real file, it encodes without holding the GIL."""
-    frames[0].save(fh, format="GIF", save_all=True, append_images=list(frames[1:]), loop=0,
-                   duration=[int(s * 1000) for s in seconds], optimize=False, disposal=1)
-
-
 def png_bytes(image, level: int = 1) -> bytes:
     """PNG encoding of a Pillow "P" or "RGB" image: rows unfiltered, then zlib at ``level``
     (1 is fast and, on flat indexed frames, within a few per cent of the smallest).

@@ -77,6 +77,7 @@ class Recorder:
         self._log_seen = 0  # lines of the cell's own log already looked at for events
         self._thumbs: list = []  # each frame's contact-sheet thumbnail, made on the worker
         self._worker = None  # a thread that encodes and writes while the run goes on
+        self._gif = None  # run.gif, encoded frame by frame on the worker
         self._jobs: list = []
 
     @property
@@ -137,26 +138,27 @@ class Recorder:
         """Write ``log.txt``, ``run.gif``, ``contact_sheet.png`` (and ``run.mp4``)."""
         if self.dir is None:
             return
-        from secplan.atomic import atomic_open, write_bytes
+        from secplan.atomic import write_bytes
         from secplan.robot import frames as fr
 
         t = time.perf_counter()
         try:
-            self._finish_jobs()
             if self.frames:
+                sheet = self._background(self._write_sheet)
+                self._finish_jobs()
                 palette = self.inks.palette()  # the last frame's: it holds every earlier one's
+                write_bytes(self.dir / "run.gif", self._gif.gif(palette), sync=False)
+                sheet.result()
                 for img in self.frames:
                     img.putpalette(palette)
-                sheet = self._background(self._write_sheet)  # beside the GIF, on the worker
-                with atomic_open(self.dir / "run.gif", "wb", sync=False) as fh:
-                    fr.save_gif(fh, self.frames, self.hold)
-                sheet.result()
                 if fr.mp4_via_ffmpeg(self.frames, self.hold, self.dir / "run.mp4"):
                     self.lines.append("wrote run.mp4")
         finally:
             if self._worker is not None:
                 self._worker.shutdown(wait=True, cancel_futures=True)
                 self._worker = None
+            if self._gif is not None:
+                self._gif.close()
         self.seconds += time.perf_counter() - t
         write_bytes(self.dir / "log.txt", ("\n".join(self.lines) + "\n").encode(), sync=False)
 
@@ -201,7 +203,7 @@ class Recorder:
         self.frames.append(img)
         self.hold.append(hold)
         self._thumbs.append(None)
-        self._background(self._write_frame, self.n, tag, img)
+        self._background(self._write_frame, self.n, tag, img, hold)
 
     # -------------------------------------------------------------- the worker thread
     def _background(self, job, *args):
@@ -221,14 +223,20 @@ class Recorder:
         while self._jobs:
             self._jobs.pop(0).result()
 
-    def _write_frame(self, n: int, tag: str, img) -> None:
-        """The frame's PNG and its contact-sheet thumbnail (on the worker)."""
+    def _write_frame(self, n: int, tag: str, img, hold: float) -> None:
+        """The frame's PNG, its GIF frame and its contact-sheet thumbnail (on the worker)."""
+        import numpy as np
+
         from secplan.atomic import write_bytes
         from secplan.robot.frames import png_bytes, thumbnail
+        from secplan.robot.gif import GifFrames
 
         # the recording is made again by rerunning: its files are written atomically but not
         # fsynced (docs/recordings.md, "Cost")
         write_bytes(self.dir / f"{n:03d}_{tag}.png", png_bytes(img), sync=False)
+        if self._gif is None:
+            self._gif = GifFrames()
+        self._gif.add(np.asarray(img), hold)
         self._thumbs[n - 1] = thumbnail(img)
 
     def _write_sheet(self) -> None:
