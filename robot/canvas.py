@@ -48,11 +48,6 @@ def font(size: int):
     return ImageFont.load_default(size=size)
 
 
-def text_width(s: str, size: int) -> int:
-    """The advance width of ``s`` in whole pixels (as ``int(ImageDraw.textlength)``)."""
-    return int(advance(s, size))
-
-
 class Inks:
     """One run's palette, and the text and sprites drawn with it (cached)."""
 
@@ -60,7 +55,7 @@ class Inks:
         self.colours: list[RGB] = []
         self._at: dict[RGB, int] = {}
         self._ramps: dict[tuple[RGB, RGB], np.ndarray] = {}
-        self._texts: dict[tuple, tuple[np.ndarray, np.ndarray]] = {}
+        self._texts: dict[tuple, tuple[np.ndarray, np.ndarray, int]] = {}
         self.sprites: dict[tuple, np.ndarray] = {}  # frames.py's cached tags, legends
         self._camera = None  # the photo palette (a Pillow "P" image) and its index table
         self._camera_lut: np.ndarray | None = None
@@ -102,20 +97,14 @@ class Inks:
             self._ramps[key] = lut  # type: ignore[index]
         return lut
 
-    def text(self, text: str, size: int, fg: RGB, bg: RGB) -> tuple[np.ndarray, np.ndarray]:
-        """``text`` as (indices, mask of the inked pixels), its origin at the top left as
-        ``ImageDraw.text`` places it."""
-        key = (text, size, tuple(fg), tuple(bg))
+    def text(self, s: str, size: int, fg: RGB, bg: RGB) -> tuple[np.ndarray, np.ndarray, int]:
+        """``s`` as (indices, mask of the inked pixels, x offset of the block from the pen's
+        start), placed as ``ImageDraw.text`` places it."""
+        key = (s, size, fg, bg)
         hit = self._texts.get(key)
         if hit is None:
-            from PIL import Image, ImageDraw
-
-            f = font(size)
-            _l, _t, right, bottom = f.getbbox(text)
-            im = Image.new("L", (max(int(right), 1), max(int(bottom), 1)), 0)
-            ImageDraw.Draw(im).text((0, 0), text, fill=255, font=f)
-            cover = np.asarray(im)
-            hit = (self.ramp(fg, bg)[cover], cover > 0)
+            cover, dx = coverage(s, size)
+            hit = (self.ramp(fg, bg)[cover], cover > 0, dx)
             if len(self._texts) > 512:  # captions carry the time: don't keep them all
                 self._texts.clear()
             self._texts[key] = hit
@@ -130,7 +119,8 @@ class Inks:
         starts = np.flatnonzero(packed[1:] != packed[:-1]) + 1
         if self._camera is None and 4 * len(starts) < packed.size:
             runs = packed[np.concatenate(([0], starts))]
-            colours = np.unique(runs)
+            colours = np.sort(runs)  # np.unique would import numpy.ma (15 ms) on first use
+            colours = colours[np.concatenate(([True], colours[1:] != colours[:-1]))]
             if len(colours) <= FLAT_LIMIT:
                 lut = np.asarray([self(((int(v) >> 16) & 255, (int(v) >> 8) & 255, int(v) & 255))
                                   for v in colours], np.uint8)
@@ -199,22 +189,53 @@ _PIECE = re.compile(r"\d|\D+")
 
 
 def text(a: np.ndarray, inks: Inks, xy: tuple[int, int], s: str, size: int, fg: RGB, bg: RGB) -> None:
-    """Draw ``s`` at ``xy`` (top left, as ``ImageDraw.text``) on a background of colour ``bg``.
-
-    Each piece of ``s`` (:data:`_PIECE`) is rendered once and placed at the pen position the
-    pieces before it advance to, rounded to the pixel as FreeType places glyphs; kerning
-    across a piece boundary (a digit beside a letter) is left out - under a pixel."""
-    x = float(xy[0])
+    """Draw ``s`` at ``xy`` (top left, as ``ImageDraw.text``) on a background of colour ``bg``."""
+    x = xy[0]
     for piece in _PIECE.findall(s):
-        block, mask = inks.text(piece, size, fg, bg)
-        blit(a, block, int(round(x)), xy[1], mask)
-        x += advance(piece, size)
+        block, mask, dx = inks.text(piece, size, fg, bg)
+        blit(a, block, x + dx, xy[1], mask)
+        x += text_width(piece, size)
 
 
-@functools.lru_cache(maxsize=2048)
-def advance(s: str, size: int) -> float:
-    """How far the pen moves over ``s`` (``FreeTypeFont.getlength``; cached)."""
-    return float(font(size).getlength(s))
+@functools.lru_cache(maxsize=1024)
+def _glyph(ch: str, size: int) -> tuple[np.ndarray, int, int]:
+    """One character as FreeType renders it at the pen's origin: (coverage 0-255, how far
+    left of the origin the mask starts, the advance in pixels)."""
+    from PIL import Image, ImageDraw
+
+    f = font(size)
+    left, _top, right, bottom = f.getbbox(ch)
+    pad = max(0, -int(left))
+    im = Image.new("L", (max(int(right) + pad, 1), max(int(bottom), 1)), 0)
+    ImageDraw.Draw(im).text((pad, 0), ch, fill=255, font=f)
+    return np.asarray(im), pad, int(round(f.getlength(ch)))
+
+
+def coverage(s: str, size: int) -> tuple[np.ndarray, int]:
+    """The coverage mask of ``s`` and its x offset from the pen's start, made of its glyphs.
+
+    Pillow's default font is laid out without kerning and with whole-pixel advances (the
+    "basic" layout of a hinted font), so a string is its glyphs side by side, each at the sum of
+    the advances before it: what ``ImageDraw.text`` draws, glyph by glyph. Each glyph is
+    rendered once per size; FreeType costs a fraction of a millisecond per string, and every
+    frame's caption is a new string."""
+    placed, x = [], 0
+    for ch in s:
+        g, pad, adv = _glyph(ch, size)
+        placed.append((g, x - pad))
+        x += adv
+    x0 = min((at for _g, at in placed), default=0)
+    width = max((at + g.shape[1] for g, at in placed), default=1) - x0
+    out = np.zeros((max((g.shape[0] for g, _at in placed), default=1), max(width, 1)), np.uint8)
+    for g, at in placed:
+        region = out[:g.shape[0], at - x0:at - x0 + g.shape[1]]
+        np.maximum(region, g, out=region)
+    return out, x0
+
+
+def text_width(s: str, size: int) -> int:
+    """The advance width of ``s`` in pixels (as ``ImageDraw.textlength``: no kerning)."""
+    return sum(_glyph(ch, size)[2] for ch in s)
 
 
 def enlarge_into(a: np.ndarray, top: int, idx: np.ndarray, scale: int) -> None:

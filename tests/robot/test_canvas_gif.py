@@ -116,18 +116,22 @@ def test_flat_camera_image_is_indexed_exactly_and_a_photo_approximately():
     assert np.abs(inks.rgb()[idx2].astype(int) - photo).mean() <= err
 
 
-def test_text_pieces_read_like_one_string():
-    """Text drawn in cached pieces (digits alone) lands where Pillow draws the whole string:
-    its inked columns match but for a pixel here and there."""
+def test_text_drawn_from_glyphs_matches_pillow_drawing_the_string():
+    """Text composed of cached glyphs and pieces (digits alone) is what Pillow draws for the
+    whole string, but for the shading, which has :data:`canvas.LEVELS` steps."""
     from PIL import ImageDraw
 
-    s = "step 12/30  t = 4.56 s  plan 2"
-    inks = canvas.Inks()
-    a = np.zeros((20, 260), np.uint8)
-    canvas.text(a, inks, (2, 2), s, 12, (255, 255, 255), (0, 0, 0))
-    ours = inks.rgb()[a][..., 0] > 128
-    ref = Image.new("L", (260, 20), 0)
-    ImageDraw.Draw(ref).text((2, 2), s, fill=255, font=canvas.font(12))
-    theirs = np.asarray(ref) > 128
-    assert ours.sum() > 100
-    assert (ours != theirs).sum() <= 0.1 * theirs.sum()
+    step = 255 / (canvas.LEVELS - 1)
+    for s, size in (("step 12/30  put_on_top(red_apple, table)", 15),
+                    ("primitive: move(table, place_on)  t = 4.56 s  plan 2", 12),
+                    ("why: jumpy (j) Wq_", 14)):
+        inks = canvas.Inks()
+        a = np.zeros((24, 420), np.uint8)
+        canvas.text(a, inks, (2, 2), s, size, (255, 255, 255), (0, 0, 0))
+        ours = inks.rgb()[a][..., 0].astype(int)
+        ref = Image.new("L", (420, 24), 0)
+        ImageDraw.Draw(ref).text((2, 2), s, fill=255, font=canvas.font(size))
+        theirs = np.asarray(ref).astype(int)
+        assert (theirs > 0).sum() > 300
+        off = np.abs(ours - theirs) > step  # more than one shade apart
+        assert off.sum() <= 0.01 * (theirs > 0).sum(), (s, off.sum())
