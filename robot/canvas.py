@@ -59,9 +59,14 @@ class Inks:
         self.sprites: dict[tuple, np.ndarray] = {}  # frames.py's cached tags, legends
         self._camera = None  # the photo palette (a Pillow "P" image) and its index table
         self._camera_lut: np.ndarray | None = None
+        self._palette: tuple[list, bytes] | None = None
 
     def __call__(self, colour: Sequence[int]) -> int:
         """The index of ``colour`` (added if new and there is room)."""
+        if type(colour) is tuple:  # the common case: a palette colour seen before
+            k = self._at.get(colour)  # type: ignore[arg-type]
+            if k is not None:
+                return k
         c: RGB = (int(colour[0]), int(colour[1]), int(colour[2]))
         k = self._at.get(c)
         if k is None:
@@ -76,8 +81,10 @@ class Inks:
 
     def palette(self) -> bytes:
         """The palette as Pillow's ``putpalette`` wants it (768 bytes)."""
-        flat = bytes(v for c in self.colours for v in c)
-        return flat + bytes(768 - len(flat))
+        if self._palette is None or len(self._palette[0]) != len(self.colours):
+            flat = bytes(v for c in self.colours for v in c)
+            self._palette = (list(self.colours), flat + bytes(768 - len(flat)))
+        return self._palette[1]
 
     def rgb(self) -> np.ndarray:
         """The palette as a 256 x 3 array (index -> RGB)."""
@@ -113,19 +120,23 @@ class Inks:
     def camera(self, image: np.ndarray) -> np.ndarray:
         """An RGB camera image (H x W x 3) as indices (H x W)."""
         rgb = np.ascontiguousarray(image[:, :, :3], np.uint8)
-        packed = ((rgb[..., 0].astype(np.uint32) << 16) | (rgb[..., 1].astype(np.uint32) << 8)
-                  | rgb[..., 2]).ravel()
+        packed = rgb[..., 0].astype(np.uint32).ravel()  # 0xRRGGBB, in place
+        packed <<= 8
+        packed |= rgb[..., 1].ravel()
+        packed <<= 8
+        packed |= rgb[..., 2].ravel()
         # flat pictures are long runs of one colour: index the runs, not the pixels
-        starts = np.flatnonzero(packed[1:] != packed[:-1]) + 1
-        if self._camera is None and 4 * len(starts) < packed.size:
-            runs = packed[np.concatenate(([0], starts))]
+        bounds = np.flatnonzero(packed[1:] != packed[:-1]) + 1
+        if self._camera is None and 4 * len(bounds) < packed.size:
+            bounds = np.concatenate(([0], bounds, [packed.size]))
+            runs = packed[bounds[:-1]]
             colours = np.sort(runs)  # np.unique would import numpy.ma (15 ms) on first use
             colours = colours[np.concatenate(([True], colours[1:] != colours[:-1]))]
             if len(colours) <= FLAT_LIMIT:
                 lut = np.asarray([self(((int(v) >> 16) & 255, (int(v) >> 8) & 255, int(v) & 255))
                                   for v in colours], np.uint8)
-                lengths = np.diff(np.concatenate((starts, [packed.size])), prepend=0)
-                return np.repeat(lut[np.searchsorted(colours, runs)], lengths).reshape(rgb.shape[:2])
+                return np.repeat(lut[np.searchsorted(colours, runs)],
+                                 bounds[1:] - bounds[:-1]).reshape(rgb.shape[:2])
         return self._photo(rgb)
 
     def _photo(self, rgb: np.ndarray) -> np.ndarray:
@@ -179,8 +190,7 @@ def blit(a: np.ndarray, block: np.ndarray, x: int, y: int, mask: np.ndarray | No
     if mask is None:
         a[y0:y1, x0:x1] = src
     else:
-        m = mask[y0 - y:y1 - y, x0 - x:x1 - x]
-        a[y0:y1, x0:x1][m] = src[m]
+        np.copyto(a[y0:y1, x0:x1], src, where=mask[y0 - y:y1 - y, x0 - x:x1 - x])
 
 
 #: Text is drawn in pieces cached on their own: runs of non-digits, and digits one by one
