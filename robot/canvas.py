@@ -16,7 +16,8 @@ one colour table, and consecutive frames can be compared index by index).
   as many); the results are cached, as text repeats from frame to frame.
 * A camera image with few colours (the kinematic cell draws flat boxes) is indexed exactly;
   one with many (the pybullet cell's shaded renders) is reduced to :data:`CAMERA_COLOURS`
-  colours chosen from the first such image of the run, and later images are mapped to those.
+  colours of its own, as every frame was before, which join the palette unless it holds one
+  within :data:`NEAR` already (then that one is used; past 256 colours, the nearest).
 
 Rectangles follow Pillow's convention (both corners inclusive), so the drawing code reads as
 it did when it used ``ImageDraw``.
@@ -38,6 +39,8 @@ LEVELS = 8
 CAMERA_COLOURS = 64
 #: Beyond this many distinct colours a camera image is treated as a photo.
 FLAT_LIMIT = 96
+#: A photo's colour within this much (per channel) of one in the palette is drawn with that one.
+NEAR = 6
 
 
 @functools.lru_cache(maxsize=8)
@@ -57,8 +60,6 @@ class Inks:
         self._ramps: dict[tuple[RGB, RGB], np.ndarray] = {}
         self._texts: dict[tuple, tuple[np.ndarray, np.ndarray, int]] = {}
         self.sprites: dict[tuple, np.ndarray] = {}  # frames.py's cached tags, legends
-        self._camera = None  # the photo palette (a Pillow "P" image) and its index table
-        self._camera_lut: np.ndarray | None = None
         self._palette: tuple[list, bytes] | None = None
 
     def __call__(self, colour: Sequence[int]) -> int:
@@ -127,7 +128,7 @@ class Inks:
         packed |= rgb[..., 2].ravel()
         # flat pictures are long runs of one colour: index the runs, not the pixels
         bounds = np.flatnonzero(packed[1:] != packed[:-1]) + 1
-        if self._camera is None and 4 * len(bounds) < packed.size:
+        if 4 * len(bounds) < packed.size:
             bounds = np.concatenate(([0], bounds, [packed.size]))
             runs = packed[bounds[:-1]]
             colours = np.sort(runs)  # np.unique would import numpy.ma (15 ms) on first use
@@ -140,19 +141,24 @@ class Inks:
         return self._photo(rgb)
 
     def _photo(self, rgb: np.ndarray) -> np.ndarray:
+        """A photo-like image: reduced to :data:`CAMERA_COLOURS` colours of its own (as each
+        frame was before there was one palette), each of them the palette's colour within
+        :data:`NEAR` where there is one, else a new entry (the nearest once the palette is full)."""
         from PIL import Image
 
-        im = Image.fromarray(rgb)
-        if self._camera is None:  # the first photo chooses the colours for the run
-            self._camera = im.quantize(CAMERA_COLOURS, method=Image.Quantize.FASTOCTREE)
-            pal = self._camera.getpalette() or []
-            self._camera_lut = np.asarray([self(pal[3 * k:3 * k + 3]) for k in range(len(pal) // 3)]
-                                          + [0] * (256 - len(pal) // 3), np.uint8)
-            q = self._camera
-        else:
-            q = im.quantize(palette=self._camera, dither=Image.Dither.NONE)
-        assert self._camera_lut is not None
-        return self._camera_lut[np.asarray(q)]
+        q = Image.fromarray(rgb).quantize(CAMERA_COLOURS, method=Image.Quantize.FASTOCTREE)
+        idx = np.asarray(q)
+        pal = np.asarray(q.getpalette() or [0, 0, 0], int).reshape(-1, 3)[:int(idx.max()) + 1]
+        lut = np.zeros(256, np.uint8)
+        for k, c in enumerate(pal):
+            if self.colours:
+                d = np.abs(np.asarray(self.colours, int) - c).max(axis=1)
+                best = int(d.argmin())
+                if d[best] <= NEAR:
+                    lut[k] = best
+                    continue
+            lut[k] = self(tuple(int(v) for v in c))
+        return lut[idx]
 
 
 # ------------------------------------------------------------------ drawing on index arrays

@@ -111,9 +111,12 @@ def test_flat_camera_image_is_indexed_exactly_and_a_photo_approximately():
     assert len(inks.colours) <= canvas.CAMERA_COLOURS
     err = np.abs(inks.rgb()[idx].astype(int) - photo).mean()
     assert err < 40  # 64 colours for random noise: close, not exact
-    idx2 = inks.camera(photo)  # later images reuse the first one's colours, each pixel the nearest
-    assert len(inks.colours) <= canvas.CAMERA_COLOURS
-    assert np.abs(inks.rgb()[idx2].astype(int) - photo).mean() <= err
+    idx2 = inks.camera(photo)  # the same picture again: its colours are in the palette
+    assert len(inks.colours) <= canvas.CAMERA_COLOURS and (idx2 == idx).all()
+    shifted = np.clip(photo.astype(int) + 3, 0, 255).astype(np.uint8)  # nearly the same colours
+    idx3 = inks.camera(shifted)
+    assert len(inks.colours) < 1.5 * canvas.CAMERA_COLOURS  # mostly the ones already there
+    assert np.abs(inks.rgb()[idx3].astype(int) - shifted).mean() < err + canvas.NEAR
 
 
 def test_text_drawn_from_glyphs_matches_pillow_drawing_the_string():
