@@ -4,14 +4,21 @@ For each thesis scenario on the kinematic cell (and the drop run, ``--inject dro
 on board_onto_plate, which adds a failed frame and a replan card) this measures in one run:
 
 * the loop in process (``run_loop``) with and without a recorder - median wall time of
-  ``--repeats`` runs, the recording's share, frames, time per frame;
+  ``--repeats`` runs, frames, the run time the recording took on the loop's thread per frame
+  (drawing, and at the end waiting for the worker) and the worker thread's CPU time per frame
+  (PNG, GIF frame and thumbnail of each frame; it runs beside the loop);
 * the command as a user runs it (``secplan run SCENE [--record DIR]``, a fresh process each,
-  median of ``--repeats``): the wall time with and without ``--record`` and their ratio
-  (target: recording adds < 20 %);
+  plain and recorded alternating, median of ``--repeats`` after one untimed run of each): the
+  wall time with and without ``--record`` and what recording adds (target: < 20 %), and the
+  same for the process's CPU time (user + system), which other work on the machine disturbs
+  less than wall time;
 * the size of ``run.gif`` (target < 2 MB for a 4-action run) and of the folder.
 
-Cost grows with the number of frames (one per movement primitive, plus start, end, a card
-per plan and a frame per failed check) and with the frame's pixels; the table lists both.
+The commands run with Python's bytecode cache on (``PYTHONDONTWRITEBYTECODE`` removed from
+their environment), as an installed secplan runs: otherwise each start compiles secplan's
+sources again, which costs both variants the same ~0.15 s and would hide what recording adds.
+The table's head line gives the load average while it ran: on a shared machine the wall-time
+figures move with it.
 
     .venv/bin/python benchmarks/recording.py            # writes the recording section
     .venv/bin/python benchmarks/recording.py --quick    # smoke run: one scenario, nothing written
@@ -20,6 +27,8 @@ per plan and a frame per failed check) and with the frame's pixels; the table li
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -43,7 +52,7 @@ CASES = [("board_onto_plate", None), ("board_onto_plate", "drop:red_apple"), ("c
 
 
 def in_process(name: str, inject: str | None, onto, repeats: int) -> dict:
-    plain, recorded, share, frames, pixels, gif, folder = [], [], [], 0, 0, 0, 0
+    plain, recorded, share, worker, frames, pixels, gif, folder = [], [], [], [], 0, 0, 0, 0
     for record in [False, True] * repeats:
         scene = load_scene(ROOT / "examples" / f"{name}.yaml")
         cell = KinematicCell(scene)
@@ -57,6 +66,7 @@ def in_process(name: str, inject: str | None, onto, repeats: int) -> dict:
             if record:
                 recorded.append(wall)
                 share.append(rec.seconds)
+                worker.append(rec.worker_seconds)
                 frames = rec.n
                 pixels = rec.frames[0].size[0] * rec.frames[0].size[1]
                 gif = (Path(d) / "rec" / "run.gif").stat().st_size
@@ -64,24 +74,34 @@ def in_process(name: str, inject: str | None, onto, repeats: int) -> dict:
             else:
                 plain.append(wall)
     return {"plain_s": statistics.median(plain), "recorded_s": statistics.median(recorded),
-            "recording_s": statistics.median(share), "frames": frames, "pixels": pixels,
-            "gif_bytes": gif, "folder_bytes": folder}
+            "recording_s": statistics.median(share), "worker_cpu_s": statistics.median(worker),
+            "frames": frames, "pixels": pixels, "gif_bytes": gif, "folder_bytes": folder}
 
 
-def command(name: str, inject: str | None, repeats: int) -> tuple[float, float]:
+def command(name: str, inject: str | None, repeats: int) -> dict:
+    """Median wall and CPU time of the command without and with ``--record``."""
     exe = Path(sys.executable).with_name("secplan")
     base = [str(exe), "run", str(ROOT / "examples" / f"{name}.yaml"), "--json"]
     if inject:
         base += ["--inject", inject]
-    plain, recorded = [], []
-    for _ in range(repeats):
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+    times: dict[bool, tuple[list[float], list[float]]] = {False: ([], []), True: ([], [])}
+    for k in range(repeats + 1):  # the first round is untimed: it writes the bytecode cache
         for record in (False, True):
             with tempfile.TemporaryDirectory() as d:
                 argv = base + (["--record", str(Path(d) / "rec")] if record else [])
+                r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t = time.perf_counter()
-                subprocess.run(argv, check=True, capture_output=True)
-                (recorded if record else plain).append(time.perf_counter() - t)
-    return statistics.median(plain), statistics.median(recorded)
+                subprocess.run(argv, check=True, capture_output=True, env=env)
+                wall = time.perf_counter() - t
+                r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                if k:
+                    times[record][0].append(wall)
+                    times[record][1].append(r1.ru_utime + r1.ru_stime - r0.ru_utime - r0.ru_stime)
+    return {"command_plain_s": statistics.median(times[False][0]),
+            "command_recorded_s": statistics.median(times[True][0]),
+            "command_plain_cpu_s": statistics.median(times[False][1]),
+            "command_recorded_cpu_s": statistics.median(times[True][1])}
 
 
 def main() -> int:
@@ -93,24 +113,38 @@ def main() -> int:
     repeats = 1 if args.quick else args.repeats
     onto = load_ontology()
     rows, raw = [], []
+    load0 = os.getloadavg()[0]
     for name, inject in cases:
         p = in_process(name, inject, onto, repeats)
-        c_plain, c_rec = command(name, inject, repeats)
+        c = command(name, inject, repeats)
         label = name + (f" --inject {inject}" if inject else "")
-        raw.append({"case": label, **p, "command_plain_s": c_plain, "command_recorded_s": c_rec})
+        added = c["command_recorded_s"] / c["command_plain_s"] - 1
+        added_cpu = c["command_recorded_cpu_s"] / c["command_plain_cpu_s"] - 1
+        raw.append({"case": label, **p, **c, "added": added, "added_cpu": added_cpu})
+        per = max(p["frames"], 1)
         rows.append(
-            f"| {label} | {p['frames']} | {p['pixels'] / 1000:.0f} k | {p['plain_s'] * 1000:.0f} ms | "
-            f"{p['recorded_s'] * 1000:.0f} ms | {p['recording_s'] / max(p['frames'], 1) * 1000:.1f} ms | "
-            f"{c_plain:.2f} s | {c_rec:.2f} s | +{(c_rec / c_plain - 1) * 100:.0f} % | "
-            f"{p['gif_bytes'] / 1024:.0f} KiB | {p['folder_bytes'] / 1024:.0f} KiB |")
+            f"| {label} | {p['frames']} | {p['plain_s'] * 1000:.0f} ms | "
+            f"{p['recorded_s'] * 1000:.0f} ms | {p['recording_s'] / per * 1000:.1f} ms | "
+            f"{p['worker_cpu_s'] / per * 1000:.1f} ms | {c['command_plain_s']:.2f} s | "
+            f"{c['command_recorded_s']:.2f} s | **{added * 100:+.0f} %** | "
+            f"{c['command_plain_cpu_s']:.2f} s | {c['command_recorded_cpu_s']:.2f} s | "
+            f"{added_cpu * 100:+.0f} % | {p['gif_bytes'] / 1024:.0f} KiB | "
+            f"{p['folder_bytes'] / 1024:.0f} KiB |")
+    load1 = os.getloadavg()[0]
     md = [machine_line(), "", f"Command: `{command_line()}`", "",
-          "Kinematic cell. In process: `run_loop` without and with a recorder (median of "
-          f"{repeats}); command: `secplan run SCENE --json [--record DIR]`, a fresh process each "
-          "(median of the same number). Targets: recording adds < 20 % to the command's wall time; "
-          "`run.gif` of a 4-action run < 2 MB.", "",
-          "| run | frames | pixels/frame | loop | loop recorded | drawing+encoding per frame "
-          "| command | command --record | added | run.gif | folder |",
-          "|---|---|---|---|---|---|---|---|---|---|---|", *rows]
+          f"Load average (1 min) at the start and the end: {load0:.1f}, {load1:.1f} "
+          f"(on {os.cpu_count()} cores; other work shares the machine).", "",
+          "Kinematic cell, frames of "
+          f"{raw[0]['pixels'] / 1000:.0f} k pixels. In process: `run_loop` without and with a recorder "
+          f"(median of {repeats}); *on the loop* is the run time the recording took on the loop's "
+          "thread per frame (drawing it; at the end, waiting for the worker), *worker* the CPU time "
+          "of the worker thread per frame (its PNG, GIF frame and thumbnail). Command: `secplan run "
+          "SCENE --json [--record DIR]`, a fresh process each, plain and recorded alternating "
+          "(median of the same number), wall time and CPU time (user + system). Targets: recording "
+          "adds < 20 % to the command's wall time; `run.gif` of a 4-action run < 2 MB.", "",
+          "| run | frames | loop | loop recorded | on the loop per frame | worker per frame "
+          "| command | command --record | added | CPU | CPU --record | added CPU | run.gif | folder |",
+          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|", *rows]
     text = "\n".join(md)
     print(text)
     if not args.quick:

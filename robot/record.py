@@ -14,6 +14,13 @@ The recorder is told what is happening by the loop (:mod:`secplan.robot.loop`): 
 :meth:`step`, :meth:`image`, :meth:`failed`; it owns the caption and draws nothing itself
 (:mod:`secplan.robot.frames` does). Object colours come from one :class:`~secplan.palette.Palette`
 built from the first perceived scene, so an object keeps its colour for the whole run.
+
+Drawing happens on the calling thread, in the run's one palette (:class:`~secplan.robot.canvas.Inks`);
+everything after it - the frame's PNG, its GIF frame (:mod:`secplan.robot.gif`), its
+contact-sheet thumbnail - goes to one worker thread as soon as the frame is drawn, in order, so
+encoding (zlib and LZW, which let go of the GIL) overlaps the run instead of following it.
+:meth:`close` waits for the worker, writes the GIF from the encoded frames and the contact sheet.
+A frame the worker cannot write raises at the next frame or at :meth:`close`.
 """
 
 from __future__ import annotations
@@ -72,7 +79,8 @@ class Recorder:
         self.caption = Caption()
         self.palette: Palette | None = None
         self.t0 = time.perf_counter()
-        self.seconds = 0.0  # time spent recording (drawing and encoding), for the benchmark
+        self.seconds = 0.0  # run time the recording took (drawing, waiting for the worker)
+        self.worker_seconds = 0.0  # CPU time of the worker's jobs (encoding, writing)
         self._pending_card: tuple | None = None
         self._log_seen = 0  # lines of the cell's own log already looked at for events
         self._thumbs: list = []  # each frame's contact-sheet thumbnail, made on the worker
@@ -215,9 +223,16 @@ class Recorder:
             self._worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="secplan-record")
         while self._jobs and self._jobs[0].done():
             self._jobs.pop(0).result()
-        future = self._worker.submit(job, *args)
+        future = self._worker.submit(self._timed, job, *args)
         self._jobs.append(future)
         return future
+
+    def _timed(self, job, *args) -> None:
+        t = time.thread_time()
+        try:
+            job(*args)
+        finally:
+            self.worker_seconds += time.thread_time() - t
 
     def _finish_jobs(self) -> None:
         while self._jobs:
