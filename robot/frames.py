@@ -13,10 +13,11 @@ is the backend's image enlarged, framed by
 
 A replan gets a **title card** of its own (the reason and the new plan), so the moment the plan
 changes is a frame one can point at. :func:`contact_sheet` tiles the frames into one picture,
-:func:`gif_bytes` makes the animated GIF and :func:`mp4_via_ffmpeg` an MP4 where ffmpeg exists.
+:func:`png_bytes` encodes a frame, :mod:`secplan.robot.gif` builds the animated GIF and
+:func:`mp4_via_ffmpeg` an MP4 where ffmpeg exists.
 
-Frames are drawn straight into palette indices (:mod:`secplan.robot.canvas`), one palette
-for the whole run; Pillow renders the text and writes the GIF, the PNGs are written here.
+Frames are drawn straight into palette indices (:mod:`secplan.robot.canvas`), one palette for
+the whole run, and returned as Pillow "P" images; Pillow's FreeType renders the glyphs.
 """
 
 from __future__ import annotations
