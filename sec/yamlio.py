@@ -22,10 +22,14 @@ both lines - ``f.yaml:9:3: duplicate key 'main' (first at line 7)`` - rather tha
 the later value win silently (:func:`duplicate_key`, run on the composed node tree of both
 loaders, so every file loaded through here is held to it).
 
-Speed: every file is parsed and composed by libyaml where PyYAML has it (``CSafeLoader``,
-ten times faster: a 5 MiB scene in well under a second instead of 15 s; the 700-line
-ontology in 8 ms instead of 70 ms; its nodes carry the same marks) and constructed by the
-same Python rules. The Python loader stays the authority on what is valid YAML and on
+Speed: every file is parsed by libyaml where PyYAML has it. Most are built straight from
+libyaml's events, without a node tree (:mod:`secplan.sec.yamlevents`; a dense 5 MiB scene
+of a million scalars in about a second, where composing nodes with two marks per scalar
+took 2.5-7 s): their :class:`Marks` compose the tree only when a mark is first asked for
+(a message naming a line, the ontology's per-action places). What the event reader
+declines (aliases, tags, timestamps, merge keys, a key colliding with an earlier one, too
+deep) is composed by libyaml (``CSafeLoader``, nodes with the same marks) and constructed
+by the same Python rules. The Python loader stays the authority on what is valid YAML and on
 every message: libyaml accepts a few documents it refuses (a tab after ``key:``; a block
 scalar header ``|#``), so a text with a tab, a ``|#``/``>#`` header or a character the
 Python reader refuses is handed to the Python loader unread, and anything libyaml declines
@@ -47,6 +51,7 @@ import yaml
 
 from secplan import readers
 from secplan.errors import InputError
+from secplan.sec import yamlevents
 
 MAX_NODES = 1_000_000
 MAX_DEPTH = 200  # nesting levels; the shipped files use fewer than 10
@@ -304,14 +309,49 @@ _BLOCK_COMMENT = re.compile(r"[|>][-+0-9]*#")
 
 
 def _parse_fast(text: str, marks: Marks | None) -> tuple[bool, Any]:
-    """``(True, data)`` parsed by :class:`_CLoader`, or ``(False, None)`` where there is no
-    libyaml or it declines or refuses the text (the Python loader then decides). A tab or a
+    """``(True, data)`` parsed by libyaml - built from its events where
+    :func:`yamlevents.build` vouches for the text, else composed by :class:`_CLoader` -
+    or ``(False, None)`` where there is no libyaml or it declines or refuses the text (the
+    Python loader then decides). A tab or a
     character the Python reader refuses sends the text to the Python loader unread, and so
     does a block scalar header followed by ``#`` (``|#``, ``>-#``), which libyaml takes as a
     comment and PyYAML refuses."""
     if (_CLoader is None or "\t" in text or _BLOCK_COMMENT.search(text)
             or yaml.reader.Reader.NON_PRINTABLE.search(text)):
         return False, None
+    try:  # most files: data straight from libyaml's events, the marks only when asked for
+        data = yamlevents.build(text, MAX_DEPTH)
+    except yamlevents.Declined:
+        pass
+    else:
+        if marks is not None:
+            marks.defer(text)
+        return True, data
+    return _parse_nodes(text, marks)
+
+
+def _compose(text: str) -> yaml.Node | None:
+    """The node tree of ``text`` (for its marks), by libyaml where it reads it, else by the
+    Python loader (a text :func:`_parse_fast` read without nodes composes either way)."""
+    if _CLoader is not None:
+        loader = _CLoader(text)
+        loader._text = text
+        try:
+            return loader.get_single_node()
+        except Exception:
+            pass
+        finally:
+            loader.dispose()
+    loader = _Loader(text)
+    loader._text = text
+    try:
+        return loader.get_single_node()
+    finally:
+        loader.dispose()
+
+
+def _parse_nodes(text: str, marks: Marks | None) -> tuple[bool, Any]:
+    """:func:`_parse_fast` through libyaml's composer: the node tree, checked and built."""
     try:
         loader = _CLoader(text)
         loader._text = text
@@ -345,6 +385,7 @@ class Marks:
         self._values: dict[tuple, tuple[int, int]] = {}
         self._keys: dict[tuple, tuple[int, int]] = {}
         self._pending: list[yaml.Node] = []
+        self._texts: list[str] = []  # documents read without nodes: composed on first use
 
     # The marks are collected from the node tree when first asked for: a document that
     # loads without a problem (most of them) never pays for the walk.
@@ -385,6 +426,7 @@ class Marks:
     def clear(self) -> None:
         """Forget every recorded mark."""
         self._pending.clear()
+        self._texts.clear()
         self._values.clear()
         self._keys.clear()
 
@@ -396,7 +438,18 @@ class Marks:
         """Remember ``root``'s tree; its marks are collected on first use."""
         self._pending.append(root)
 
+    def defer(self, text: str) -> None:
+        """Remember a document read without its node tree: it is composed again (and its
+        marks collected) only if a mark is asked for - a message naming a line, or a
+        loader that keeps where each entry was written."""
+        self._texts.append(text)
+
     def _collect(self) -> None:
+        while self._texts:
+            with collector_paused():
+                node = _compose(self._texts.pop(0))
+            if node is not None:
+                self._pending.append(node)
         while self._pending:
             self._walk(self._pending.pop(0))
 

@@ -128,3 +128,104 @@ def test_without_libyaml_the_python_loader_reads_shipped_files(monkeypatch):
     monkeypatch.setattr(yamlio, "_CLoader", None)
     assert yamlio._parse_fast(text, None) == (False, None)
     assert _read(text, shipped=True) == expected
+
+
+# --- the event reader (sec/yamlevents.py): no node tree unless a mark is asked for ----------
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from secplan.sec import yamlevents  # noqa: E402
+
+AWKWARD = [
+    "on: [x]\nyes: 1\n", "a: 'é ü 😀'\nb: [ключ, {c: ß}]\n", "a: 1\r\nb:\r\n  - 2\r\n",
+    "a: |2-\n   x\n", "1: x\n'1': y\n", "~: 1\n1: 2\n.nan: 3\nyes: 4\n",
+    "a: [1, 1.5, .inf, -.Inf, .NaN, 0x1f, 0o17, 1_000, true, no, null, ~, '', \"s\"]\n",
+    "a: [[[]], {}, {b: [{}]}]\n", "- x\n- {a: ~}\n", "plain", "", "# only a comment\n",
+    "a: !!str 1\n", "a: ! 1\n", "a: &x 1\n", "a: 2001-12-14\n", "? [a, b]\n: 1\n",
+    "a: 1\nb: 2\na: 3\n", "1: a\n1.0: b\n", ".nan: 1\n.nan: 2\n", "a: 1\n---\nb: 2\n",
+    "a: [1, 2\n", "\n".join("  " * i + f"k{i}:" for i in range(205)) + " 1\n",
+]
+
+
+def _nodes(text: str):
+    """What libyaml's composer path reads (the event reader's reference)."""
+    return yamlio._parse_nodes(text, None)
+
+
+@needs_libyaml
+@pytest.mark.parametrize("path", SHIPPED + EXAMPLES, ids=lambda p: p.name)
+def test_the_event_reader_reads_every_shipped_file_as_the_composer_does(path):
+    text = path.read_text(encoding="utf-8")
+    assert (True, yamlevents.build(text, yamlio.MAX_DEPTH)) == _nodes(text)
+
+
+@needs_libyaml
+@pytest.mark.parametrize("text", AWKWARD)
+def test_the_event_reader_reads_as_the_composer_or_declines(text):
+    """Declining is always allowed (the composer then decides); what it reads is the
+    composer's data, type for type (``1`` is not ``True``, a bool key stays its text)."""
+    try:
+        data = yamlevents.build(text, yamlio.MAX_DEPTH)
+    except yamlevents.Declined:
+        return
+    ok, expected = _nodes(text)
+    assert ok and repr(data) == repr(expected)
+
+
+@needs_libyaml
+@pytest.mark.parametrize("text", ["a: &x 1\n", "a: !!str 1\n", "a: 2001-12-14\n", "1: a\n1.0: b\n",
+                                  "a: 1\nb: 2\na: 3\n", "a: 1\n---\nb: 2\n", "[a, b\n",
+                                  "[" * 200 + "]" * 200, "? [a]\n: 1\n", "a: {<<: {b: 1}}\n"])
+def test_the_event_reader_declines_what_it_cannot_vouch_for(text):
+    with pytest.raises(yamlevents.Declined):
+        yamlevents.build(text, yamlio.MAX_DEPTH)
+
+
+_WORDS = st.sampled_from(["a", "b", "on", "'on'", "1", "'1'", "1.0", "~", "-z", "+x", ".inf",
+                          "'x y'", "yes", "0o7", "''", "\"q\""])
+
+
+def _doc(depth: int = 0):
+    leaf = _WORDS
+    if depth >= 2:
+        return leaf
+    inner = st.deferred(lambda: _doc(depth + 1))
+    return st.one_of(leaf, st.lists(inner, max_size=3).map(lambda xs: "[" + ", ".join(xs) + "]"),
+                     st.lists(st.tuples(_WORDS, inner), max_size=3).map(
+                         lambda kv: "{" + ", ".join(f"{k}: {v}" for k, v in kv) + "}"))
+
+
+@needs_libyaml
+@given(st.lists(st.tuples(_WORDS, _doc()), min_size=1, max_size=5),
+       st.sampled_from(["block", "list"]))
+@settings(max_examples=150, deadline=None)
+def test_generated_documents_read_alike_by_events_and_nodes(entries, shape):
+    """Flow and block collections of every plain type, keys repeated at random: the event
+    reader gives the composer's data (same reprs) or declines, and declines every
+    duplicate key the composer reports."""
+    text = ("".join(f"{k}: {v}\n" for k, v in entries) if shape == "block"
+            else "".join(f"- {{{k}: {v}}}\n" for k, v in entries))
+    ok, expected = _nodes(text)
+    try:
+        data = yamlevents.build(text, yamlio.MAX_DEPTH)
+    except yamlevents.Declined:
+        return
+    assert ok and repr(data) == repr(expected)
+
+
+@needs_libyaml
+def test_marks_are_composed_only_when_asked_for(monkeypatch):
+    """A valid document is read without its node tree; the first mark asked for composes
+    it, and the marks are the composer's."""
+    text = (ROOT / "examples" / "kitchen_tray.yaml").read_text(encoding="utf-8")
+    calls = []
+    real = yamlio._compose
+    monkeypatch.setattr(yamlio, "_compose", lambda t: calls.append(t) or real(t))
+    data, marks = yamlio.loads_with_marks(text, "k.yaml")
+    assert calls == []
+    where = marks.value(("supports",))
+    assert len(calls) == 1 and where.startswith("k.yaml:")
+    reference = yamlio.Marks("k.yaml")
+    reference.record(real(text))
+    assert (marks._value, marks._key) == (reference._value, reference._key)
