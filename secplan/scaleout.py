@@ -143,6 +143,43 @@ def check_scheduler(scheduler: str, jobs: int | None) -> None:
         return
     if not scheduler.startswith(("tcp://", "tls://", "ws://", "wss://", "inproc://")):
         raise InputError(f"--scheduler: expected local, none or tcp://HOST:PORT, got {scheduler!r}")
+    probe_scheduler(scheduler)
+
+
+#: the port of a scheduler address that names none (Dask's default)
+DEFAULT_PORT = 8786
+
+
+def probe_scheduler(scheduler: str) -> None:
+    """Open (and close) a plain TCP connection to a ``tcp://``, ``tls://``, ``ws://`` or
+    ``wss://`` scheduler address within :func:`connect_timeout`; an address nobody listens
+    on, an unknown host or a bad port is an InputError.
+
+    Why: this runs before Dask is imported (a second of start-up) and Dask's own connect
+    retries a refused connection until its timeout, so a mistyped address cost both; the
+    probe refuses it in milliseconds. An ``inproc://`` address has nothing to probe.
+    """
+    import socket
+    from urllib.parse import urlsplit
+
+    if scheduler.startswith("inproc://"):
+        return
+    wait = connect_timeout()
+    parts = urlsplit(scheduler)
+    try:
+        port = parts.port
+    except ValueError:
+        raise InputError(f"--scheduler: {scheduler!r} has no valid port (tcp://HOST:PORT)") from None
+    host = parts.hostname
+    if not host:
+        raise InputError(f"--scheduler: {scheduler!r} names no host (tcp://HOST:PORT)")
+    try:
+        socket.create_connection((host, port or DEFAULT_PORT), timeout=wait).close()
+    except OSError as exc:
+        reason = ("timed out" if isinstance(exc, TimeoutError) else
+                  (exc.strerror or str(exc) or type(exc).__name__).lower())
+        raise InputError(f"--scheduler: cannot reach {scheduler} within {wait:g} s ({reason}; "
+                         f"set {CONNECT_TIMEOUT_ENV} to wait longer)") from None
 
 
 def results_path(results: str | None, resume: str | None) -> str | None:
