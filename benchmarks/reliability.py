@@ -5,8 +5,10 @@ Three tables, each measured here:
 
 * **refusals by class**: one awkward input per class (a device, a FIFO, a 6 MiB YAML, an
   alias bomb, deep nesting, a PNG/JPEG header promising 4-9 * 10^8 pixels, PLY/NPY headers
-  promising 10^9 points, a binary results file, an exponential recipe, duplicate keys, NaN
-  positions, an overlay alias clash, a scheduler nobody listens on), each run as a fresh
+  promising 10^9 points, ASCII PLY bodies of 3 GiB (sparse) under 3 and 10^9 declared
+  points, a binary results file, an exponential recipe, duplicate keys, NaN positions, an
+  overlay alias clash, a scheduler nobody listens on, ``perceive /dev/zero``, a limit
+  lowered by ``--limit``), each run as a fresh
   ``secplan`` process: wall time (process start included) and peak RSS (``wait4``), beside
   the same figures for ``secplan scene check`` on a small valid scene (the floor every
   command pays: interpreter and imports);
@@ -15,7 +17,9 @@ Three tables, each measured here:
 * **scene load time by size**: ``load_scene`` (in process, median of ``--runs``) on scenes
   of 0.5, 1, 2 and 5 MiB of two shapes - ``relations`` (a block list of relation strings:
   about 18 bytes per YAML node) and ``esec`` (flow mappings of free directions: about 5
-  bytes per node, the densest a scene gets) - and ``secplan scene check`` on the 5 MiB ones.
+  bytes per node, the densest a scene gets) - beside the same load with the event reader
+  switched off (the node path it replaced: the "before" column, in the same run) - and
+  ``secplan scene check`` on the 5 MiB ones.
 
     .venv/bin/python benchmarks/reliability.py            # writes the reliability section
     .venv/bin/python benchmarks/reliability.py --quick    # seconds: few classes, small sizes, nothing written
@@ -141,6 +145,11 @@ def refusal_inputs(work: Path, quick: bool) -> list[tuple[str, list[str], dict[s
     (work / "big.ply").write_bytes(ply_header(10**9))
     (work / "big.npy").write_bytes(npy_header(10**9))
     (work / "b.ply").write_bytes(ply_header(3)[:-1200] + bytes(36))
+    for name, count in (("padded.ply", 3), ("count.ply", 10**9)):  # 3 GiB bodies, sparse
+        with open(work / name, "wb") as fh:
+            fh.write(f"ply\nformat ascii 1.0\nelement vertex {count}\nproperty float x\n"
+                     "property float y\nproperty float z\nend_header\n".encode())
+            fh.truncate(3 << 30)
     (work / "bin.jsonl").write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)) * 64)
     rec = ["recipes:", "  r0:", "    steps:", "      - put_on_top(red_apple, table)"]
     for i in range(1, 61):
@@ -170,6 +179,10 @@ def refusal_inputs(work: Path, quick: bool) -> list[tuple[str, list[str], dict[s
             ("nesting 20000 deep", sp + ["plan", "deep.yaml"], {}),
             ("JPEG header 30000x30000", sp + ["epf", "big.jpg"], {}),
             (".npy header 10^9 rows", sp + ["geometry", "directions", "big.npy", "b.ply"], {}),
+            ("ASCII PLY: 3 points, 3 GiB body", sp + ["geometry", "directions", "padded.ply", "b.ply"], {}),
+            ("ASCII PLY: 10^9 points, 3 GiB body", sp + ["geometry", "directions", "count.ply", "b.ply"], {}),
+            ("perceive /dev/zero", sp + ["perceive", "/dev/zero"], {}),
+            ("--limit yaml=1K, a 6 MiB scene", sp + ["--limit", "yaml=1K", "plan", "huge.yaml"], {}),
             ("binary --resume file", sp + ["epf", "frames", "-o", "out", "--resume", "bin.jsonl",
                                            "--scheduler", "none"], {}),
             ("binary results file (report)", sp + ["report", "bin.jsonl"], {}),
@@ -227,9 +240,34 @@ def corpus(quick: bool) -> dict[str, dict]:
     return groups
 
 
-def loads(quick: bool, runs: int) -> list[dict]:
+def _median_load(path: Path, runs: int) -> float:
     from secplan.sec.scene import load_scene
 
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        load_scene(path)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
+def _node_path_load(path: Path, runs: int) -> float:
+    """:func:`_median_load` with the event reader switched off: every document composed
+    into nodes with marks, as before it (the "before" column, measured in the same run)."""
+    from secplan.sec import yamlevents
+
+    def declined(*_a, **_k):
+        raise yamlevents.Declined
+
+    saved = yamlevents.build
+    yamlevents.build = declined
+    try:
+        return _median_load(path, runs)
+    finally:
+        yamlevents.build = saved
+
+
+def loads(quick: bool, runs: int) -> list[dict]:
     rows = []
     sizes = (0.5, 1) if quick else (0.5, 1, 2, 5)
     with tempfile.TemporaryDirectory() as tmp:
@@ -237,17 +275,14 @@ def loads(quick: bool, runs: int) -> list[dict]:
             for mib in sizes:
                 path = Path(tmp) / f"{shape}_{mib}.yaml"
                 path.write_text(make(int(mib * MiB)))
-                times = []
-                for _ in range(runs):
-                    t0 = time.perf_counter()
-                    load_scene(path)
-                    times.append(time.perf_counter() - t0)
                 row = {"shape": shape, "mib": mib, "bytes": path.stat().st_size,
-                       "median_s": statistics.median(times)}
+                       "median_s": _median_load(path, runs),
+                       "node_path_s": _node_path_load(path, runs)}
                 if mib == max(sizes):
                     row["cli"] = measured(secplan() + ["scene", "check", str(path)], Path(tmp))
                 rows.append(row)
-                print(f"  {shape:<9} {mib:>4} MiB  load_scene {row['median_s']:.2f} s"
+                print(f"  {shape:<9} {mib:>4} MiB  load_scene {row['median_s']:.2f} s "
+                      f"(node path {row['node_path_s']:.2f} s)"
                       + (f"  secplan scene check {row['cli']['seconds']:.2f} s "
                          f"{row['cli']['peak_mb']:.0f} MB" if "cli" in row else ""), flush=True)
     return rows
@@ -281,12 +316,17 @@ def report(ref: list[dict], groups: dict[str, dict], load: list[dict], runs: int
     lines += ["", f"All {sum(e['cases'] for e in groups.values())} cases; the slowest, "
               f"{top['slowest']}, took {top['max_s']:.2f} s."]
     lines += ["", f"### Scene load time by size (target: 5 MiB in < {LOAD_S:g} s)", "",
-              f"`load_scene` in process, median of {runs}; `secplan scene check` as a fresh process "
-              "on the largest.", "", "| shape | MiB | bytes | load_scene s | secplan scene check s | peak RSS MB |",
-              "|---|---:|---:|---:|---:|---:|"]
+              f"`load_scene` in process, median of {runs}, beside the same with the event reader "
+              "switched off (every document composed into nodes with marks, as before "
+              "`sec/yamlevents.py`; measured in the same run, so the ratio holds under the "
+              "load); `secplan scene check` as a fresh process on the largest.", "",
+              "| shape | MiB | bytes | load_scene s | node path s (before) | before / after "
+              "| secplan scene check s | peak RSS MB |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in load:
         cli = r.get("cli")
         lines.append(f"| {r['shape']} | {r['mib']:g} | {r['bytes']} | {r['median_s']:.2f} | "
+                     f"{r['node_path_s']:.2f} | {r['node_path_s'] / r['median_s']:.1f}x | "
                      + (f"{cli['seconds']:.2f} | {cli['peak_mb']:.0f} |" if cli else "- | - |"))
     return "\n".join(lines) + "\n"
 

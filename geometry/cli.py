@@ -275,7 +275,8 @@ def read_scene_clouds(source: str | Path):
             supports = [ln.split("#")[0].strip() for ln in text.splitlines()]
             supports = [s for s in supports if s]
     else:
-        raise InputError("no such file or folder", where=str(src))
+        raise readers.why_not(src, "a point cloud file (.ply, .pcd, .npy, .npz) or a folder of "
+                              "them", missing="no such file or folder")
     if not groups:
         raise InputError("no labelled objects (only background points)", where=str(src))
     return groups, supports, background

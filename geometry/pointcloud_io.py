@@ -155,9 +155,13 @@ def check_cloud_header(path: Path) -> int:
     with open(path, "rb") as fh:
         head = fh.read(MAX_HEADER)
     check = _check_ply if path.suffix.lower() == ".ply" else _check_pcd
-    points = check(head, size, path)
-    readers.check_count("cloud", points, str(path), noun=f"{points:,} points")
-    return points
+    return check(head, size, path)
+
+
+def _check_points(points: int, where: str) -> None:
+    """The ``cloud`` read limit on a header's point count: checked before any of the body
+    is read (an ASCII body is read to check its rows)."""
+    readers.check_count("cloud", points, where, noun=f"{points:,} points")
 
 
 def _header_lines(head: bytes, end: bytes, where: str, kind: str) -> tuple[list[str], int]:
@@ -230,40 +234,76 @@ def _check_ply(head: bytes, size: int, p: Path) -> int:
         if 2 * rows > data:  # every row is at least one character and a line end
             raise InputError(f"the header promises {rows} rows but the file holds only {data} "
                              "bytes after it (truncated?)", where=where)
-        _check_ascii_rows(p, start, [(e[1], 0 if e[3] else e[4]) for e in elements], where)
+        _check_points(vertex[1], where)
+        _check_ascii_rows(p, start, [(e[1], 0 if e[3] else e[4]) for e in elements], where, size)
     else:
         need = sum(e[1] * e[2] for e in elements)
         if need > data:
             raise InputError(f"truncated: the header promises {vertex[1]} points ({need} bytes) "
                              f"but {data} bytes follow it", where=where)
+    _check_points(vertex[1], where)
     return vertex[1]
 
 
-def _check_ascii_rows(p: Path, start: int, blocks: list[tuple[int, int]], where: str) -> None:
+#: bytes an ASCII row may take per value (``-1.2345678901234567e+308`` is 24), and a row
+#: of a list property (a face) in all; the body may hold :data:`ASCII_SLACK` more (comments,
+#: blank lines, trailing spaces)
+ASCII_VALUE_BYTES = 40
+ASCII_LIST_ROW_BYTES = 4096
+ASCII_SLACK = 64 * 1024
+
+
+def _check_ascii_rows(p: Path, start: int, blocks: list[tuple[int, int]], where: str,
+                      size: int) -> None:
     """An ASCII body must hold, for each ``(rows, width)`` block in order, ``rows`` non-empty
     lines of exactly ``width`` values each (width 0: not checked, as for list properties).
 
     A row with a value missing or one too many would shift every later value (open3d reads
-    the body as one stream of numbers), giving a wrong cloud without an error.
+    the body as one stream of numbers), giving a wrong cloud without an error. The body is
+    capped before it is read - at most :data:`ASCII_VALUE_BYTES` a value (a few hundred
+    bytes for a small declared count, however large the file) - and read a line at a
+    time, each line bounded too, so a padded or garbled file is refused at once and in
+    little memory. Truncation is reported before a garbled row, as a whole-body check would.
     """
+    rows = sum(n for n, _ in blocks)
+    cap = ASCII_SLACK + sum(n * (w * ASCII_VALUE_BYTES if w else ASCII_LIST_ROW_BYTES)
+                            for n, w in blocks)
+    body = size - start
+    if body > cap:
+        raise InputError(f"the ASCII body holds {body:,} bytes, more than its {rows:,} rows "
+                         f"can take ({cap:,} bytes at most {ASCII_VALUE_BYTES} a value); a "
+                         "padded or garbled file", where=where)
+    line_cap = max(max((w for _, w in blocks), default=0) * ASCII_VALUE_BYTES,
+                   ASCII_LIST_ROW_BYTES) + ASCII_SLACK
+    widths = ((w, n) for n, w in blocks)
+    width, left = 0, 0
+    seen = 0  # non-empty lines read
+    bad: InputError | None = None  # the first garbled row (reported if none is missing)
     with open(p, "rb") as fh:
         fh.seek(start)
-        body = fh.read()
-    lines = [ln for ln in body.split(b"\n") if ln.strip()]
-    rows = sum(n for n, _ in blocks)
-    if len(lines) < rows:
-        raise InputError(f"truncated: the header promises {rows} rows, the file holds "
-                         f"{len(lines)}", where=where)
-    k = 0
-    for n, width in blocks:
-        if width:
-            for i in range(k, k + n):
-                got = len(lines[i].split())
+        while seen < rows:
+            line = fh.readline(line_cap + 1)
+            if not line:
+                break
+            if len(line) > line_cap:
+                raise InputError(f"row {seen + 1} after the header is longer than "
+                                 f"{line_cap:,} bytes (a garbled file)", where=where)
+            if not line.strip():
+                continue
+            while left == 0:
+                width, left = next(widths)
+            left -= 1
+            seen += 1
+            if width and bad is None:
+                got = len(line.split())
                 if got != width:
-                    raise InputError(f"row {i + 1} after the header holds {got} values, "
-                                     f"expected {width} (a truncated or garbled file)",
-                                     where=where)
-        k += n
+                    bad = InputError(f"row {seen} after the header holds {got} values, "
+                                     f"expected {width} (a truncated or garbled file)", where=where)
+    if seen < rows:
+        raise InputError(f"truncated: the header promises {rows} rows, the file holds "
+                         f"{seen}", where=where)
+    if bad is not None:
+        raise bad
 
 
 def _check_pcd(head: bytes, size: int, p: Path) -> int:
@@ -292,7 +332,8 @@ def _check_pcd(head: bytes, size: int, p: Path) -> int:
         if 2 * n > data:
             raise InputError(f"the header promises {n} points but the file holds only {data} "
                              "bytes after it (truncated?)", where=where)
-        _check_ascii_rows(p, start, [(n, sum(counts))], where)
+        _check_points(n, where)
+        _check_ascii_rows(p, start, [(n, sum(counts))], where, size)
     elif kind == "binary":
         if n * row > data:
             raise InputError(f"truncated: the header promises {n} points ({n * row} bytes) "
@@ -311,6 +352,7 @@ def _check_pcd(head: bytes, size: int, p: Path) -> int:
                              where=where)
     else:
         raise InputError(f"header: unknown DATA {kind!r}", where=where)
+    _check_points(n, where)
     return n
 
 

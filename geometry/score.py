@@ -26,6 +26,7 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
+from secplan import readers
 from secplan.errors import InputError
 
 from .metrics import SetScore, score_sets
@@ -69,7 +70,8 @@ def load_known(path: str | Path) -> Known:
 
     where = str(path)
     if not Path(path).is_file():
-        raise InputError("--truth: no such file", where=where)
+        reason = str(readers.why_not(path, "a scene or truth.yaml file"))[len(where) + 2:]
+        raise InputError(f"--truth: {reason}", where=where)
     data = yamlio.load_file(path)
     if isinstance(data, dict) and SYNTH_FIELDS & set(data):
         rels = data.get("relations")

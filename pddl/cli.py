@@ -8,9 +8,11 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
+from secplan import readers
 from secplan.errors import InputError
 from secplan.outputs import add_output
 
@@ -320,7 +322,7 @@ def suite_entries(folder: str) -> list[tuple[str, Path, str, bool]]:
 
     man = Path(folder) / "suite.yaml"
     if not man.is_file():
-        raise InputError(f"--suite: {folder} has no suite.yaml (write one with 'secplan suite generate')")
+        _no_manifest(folder, man)
     manifest = yamlio.load_file(man)
     entries = manifest.get("problems", []) if isinstance(manifest, dict) else None
     if not isinstance(entries, list):
@@ -331,7 +333,7 @@ def suite_entries(folder: str) -> list[tuple[str, Path, str, bool]]:
             raise InputError(f"problems[{k}]: needs scene: and goal:", where=str(man))
         scene = Path(folder) / str(e["scene"])
         if not scene.is_file():
-            raise InputError(f"problems[{k}].scene: no such file {str(scene)!r}", where=str(man))
+            raise _suite_scene(scene, k, man)
         out.append((Path(e["scene"]).stem, scene, goal_text(e["goal"], f"problems[{k}].goal"),
                     bool(e.get("knowledge"))))
     return out
@@ -411,20 +413,37 @@ def _validate(args) -> int:
     return 0 if v.valid else 1
 
 
+def _suite_scene(scene: Path, k: int, man: Path) -> InputError:
+    """Why a suite's ``problems[k].scene`` cannot be read: missing, or what it is instead."""
+    if not os.path.lexists(scene):
+        return InputError(f"problems[{k}].scene: no such file {str(scene)!r}", where=str(man))
+    reason = str(readers.why_not(scene, "a scene file"))[len(str(scene)) + 2:]
+    return InputError(f"problems[{k}].scene: {str(scene)!r} {reason}", where=str(man))
+
+
+def _no_manifest(folder: str, man: Path) -> None:
+    """Raise for a ``--suite`` folder whose suite.yaml is missing or not a file."""
+    if not os.path.lexists(man):
+        raise InputError(f"--suite: {folder} has no suite.yaml (write one with 'secplan suite "
+                         "generate')")
+    raise readers.why_not(man, "a suite manifest (suite.yaml)")
+
+
 def _cases(args):
     """The problems of the command line: SCENE files (read here) and a --suite's problems
     (as references: a worker reads each scene file)."""
     from secplan.pddl.batch import CaseRef
     from secplan.pddl.crosscheck import Case, goal_text
     from secplan.sec import yamlio
+    from secplan.sec.scene import load_scene_with_data
 
     cases: list = []
     for path in args.scenes:
-        if not Path(path).is_file():
+        if not Path(path).exists():
             raise InputError(f"SCENE: no such file {path!r}")
-        data = yamlio.load_file(path)
-        if not isinstance(data, dict):
-            raise InputError("a scene file must be a mapping", where=path)
+        # every strict check of the scene loader here, as in every other command (exit 2,
+        # the line of the value): in a task it would be a task error, exit 1
+        _, data = load_scene_with_data(path)
         goal = args.goal or data.get("goal")
         if not goal:
             raise InputError(f"--goal: {path} has no 'goal:'")
@@ -432,7 +451,7 @@ def _cases(args):
     if args.suite:
         man = Path(args.suite) / "suite.yaml"
         if not man.is_file():
-            raise InputError(f"--suite: {args.suite} has no suite.yaml (write one with 'secplan suite generate')")
+            _no_manifest(args.suite, man)
         manifest = yamlio.load_file(man)
         entries = manifest.get("problems", []) if isinstance(manifest, dict) else None
         if not isinstance(entries, list):
@@ -442,7 +461,7 @@ def _cases(args):
                 raise InputError(f"problems[{k}]: needs scene: and goal:", where=str(man))
             scene = Path(args.suite) / str(e["scene"])
             if not scene.is_file():
-                raise InputError(f"problems[{k}].scene: no such file {str(scene)!r}", where=str(man))
+                raise _suite_scene(scene, k, man)
             cases.append(CaseRef(Path(e["scene"]).stem, str(scene),
                                  goal_text(e["goal"], f"problems[{k}].goal"),
                                  bool(e.get("knowledge")) or args.knowledge is not None))
@@ -572,7 +591,9 @@ def _report(args) -> int:
     if args.csv:
         prepare_dir(args.csv)
     if args.problems is not None and not Path(args.problems).is_dir():
-        raise InputError(f"--problems: no such folder {args.problems!r}")
+        if not os.path.lexists(args.problems):
+            raise InputError(f"--problems: no such folder {args.problems!r}")
+        raise readers.why_not(args.problems, "a folder of problems (--problems)")
     report = Report(load_records(args.results), limit=args.time_limit, problems_dir=args.problems)
     if args.json:
         print(results_json(report.results))

@@ -134,15 +134,21 @@ def load_scene(path: str | Path) -> Scene:
     ``positions.cup:``, ``'kinds' must ...``); :func:`_at_field` looks that path up in the
     document's :class:`~secplan.sec.yamlio.Marks`.
     """
+    return load_scene_with_data(path)[0]
+
+
+def load_scene_with_data(path: str | Path) -> tuple[Scene, Any]:
+    """:func:`load_scene`, and the parsed document it was built from (for a caller that
+    passes the data on - a crosscheck task - after every strict check has passed here)."""
     source = str(path)
     with yamlio.collector_paused():  # the marks hold the node tree: yamlio.collector_paused
         data, marks = yamlio.load_file_with_marks(path)
         try:
-            return scene_from_dict(data, source=source)
+            return scene_from_dict(data, source=source), data
         except InputError as exc:
             raise _at_field(exc, source, marks) from None
         finally:
-            del marks, data  # freed by reference counting, before the collector runs again
+            del marks  # freed by reference counting, before the collector runs again
 
 
 _FIELD_PATH = re.compile(r"^'?([a-z_]+)'?((?:\[\d+\])*)(?: row (\d+))?(?:\.([A-Za-z0-9_-]+))?[: ]")

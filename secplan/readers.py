@@ -12,8 +12,9 @@ limits"), so one rule holds everywhere:
   limit is refused unread; a file that grows while it is read is cut at the limit and
   refused too (``/proc`` files report size 0).
 * **overridable**: each limit has an environment variable (``SECPLAN_MAX_YAML_BYTES=20M``)
-  read when it is asked for, so a test or a user with a big scene can raise it without a
-  code change. Values are whole numbers with an optional ``K``/``M``/``G`` suffix (powers
+  read when it is asked for, and the CLI's global ``--limit yaml=20M`` sets the same
+  variable for one command (:func:`limits_set`), so a test or a user with a big scene can
+  raise it without a code change. Values are whole numbers with an optional ``K``/``M``/``G`` suffix (powers
   of 1024 for bytes, of 1000 for counts).
 
 Every refusal is an :class:`~secplan.errors.InputError` naming the file and the limit (and
@@ -22,10 +23,11 @@ the variable that raises it), so the CLI prints one line and exits 2.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import stat
 import struct
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
 from secplan.errors import InputError
@@ -110,7 +112,53 @@ def too_large(kind: str, amount: int, where: str, *, noun: str | None = None) ->
     lim = LIMITS[kind]
     got = _human(amount, lim.unit) if noun is None else noun
     return InputError(f"{got} is larger than the limit of {_human(lim.value(), lim.unit)} for "
-                      f"{lim.what.split(' (')[0]} (set {lim.env} to raise it)", where=where)
+                      f"{lim.what.split(' (')[0]} (set {lim.env} to raise it, or pass "
+                      f"--limit {kind}=SIZE)", where=where)
+
+
+def parse_limit(text: str) -> tuple[str, int]:
+    """``"yaml=10MiB"`` -> ``("yaml", 10485760)``: one ``--limit KIND=SIZE`` of the CLI
+    (sizes as :func:`parse_size`: powers of 1024 for bytes, of 1000 for counts); a
+    ValueError naming the kinds otherwise (argparse prints it as the usage error).
+
+    >>> parse_limit("pixels=100M")
+    ('image', 100000000)
+    """
+    kind, sep, size = text.partition("=")
+    kind = LIMIT_ALIASES.get(kind.strip(), kind.strip())
+    if not sep or kind not in LIMITS:
+        raise ValueError(f"expected KIND=SIZE with KIND one of {', '.join(LIMITS)} (or "
+                         f"{', '.join(LIMIT_ALIASES)}), got {text!r}")
+    try:
+        return kind, parse_size(size, binary=LIMITS[kind].unit == "bytes", name=kind)
+    except InputError as exc:
+        raise ValueError(str(exc)) from None
+
+
+#: other names ``--limit`` takes for a kind: the unit of the image and cloud limits
+LIMIT_ALIASES = {"pixels": "image", "points": "cloud"}
+
+
+@contextlib.contextmanager
+def limits_set(values: Iterable[tuple[str, int]]) -> Iterator[None]:
+    """Set read limits for the block (the CLI's ``--limit``), restored afterwards.
+
+    They are set as the limits' environment variables, so an option and its variable are
+    one mechanism, the option wins over a variable already set, and worker processes a
+    command starts (Dask's local cluster) read the same limits."""
+    saved: dict[str, str | None] = {}
+    try:
+        for kind, value in values:
+            env = LIMITS[kind].env
+            saved.setdefault(env, os.environ.get(env))
+            os.environ[env] = str(value)
+        yield
+    finally:
+        for env, old in saved.items():
+            if old is None:
+                os.environ.pop(env, None)
+            else:
+                os.environ[env] = old
 
 
 def check_count(kind: str, count: int, where: str, *, noun: str | None = None) -> None:
@@ -139,13 +187,42 @@ def regular(path: str | os.PathLike[str], *, what: str = "a file", allow_pipe: b
     mode = st.st_mode
     if stat.S_ISREG(mode):
         return st
-    if stat.S_ISDIR(mode):
-        raise InputError(f"is a folder, expected {what}", where=where)
     if allow_pipe and (stat.S_ISFIFO(mode) or stat.S_ISCHR(mode)):
         return st
-    kind = ("a named pipe (FIFO)" if stat.S_ISFIFO(mode) else "a device" if stat.S_ISCHR(mode)
-            or stat.S_ISBLK(mode) else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
-    raise InputError(f"is {kind}, expected {what} (only regular files are read)", where=where)
+    raise _is_not(mode, what, where)
+
+
+def _kind(mode: int) -> str:
+    """What a ``stat`` mode is, in words: ``a folder``, ``a device``, ``a named pipe (FIFO)``."""
+    return ("a file" if stat.S_ISREG(mode) else "a folder" if stat.S_ISDIR(mode)
+            else "a named pipe (FIFO)" if stat.S_ISFIFO(mode)
+            else "a device" if stat.S_ISCHR(mode) or stat.S_ISBLK(mode)
+            else "a socket" if stat.S_ISSOCK(mode) else "not a regular file")
+
+
+def _is_not(mode: int, what: str, where: str) -> InputError:
+    kind = _kind(mode)
+    note = "" if kind in ("a file", "a folder") or "file" not in what else " (only regular files are read)"
+    return InputError(f"is {kind}, expected {what}{note}", where=where)
+
+
+def why_not(path: str | os.PathLike[str], what: str, *, missing: str = "no such file"
+            ) -> InputError:
+    """The one-line reason ``path`` is not the file or folder a command expects (``what``),
+    for a caller whose own test (``is_file()``, ``is_dir()``) said no: ``missing`` when
+    nothing is there (or a link leads nowhere), else what is there - a device, a named
+    pipe, a socket, a folder where a file was meant or a file where a folder was - so
+    ``/dev/zero`` is never "no such file"."""
+    where = str(path)
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        return InputError(missing, where=where)
+    except NotADirectoryError:
+        return InputError(f"{missing} (a parent is not a folder)", where=where)
+    except OSError as exc:
+        return InputError(f"cannot read: {(exc.strerror or str(exc)).lower()}", where=where)
+    return _is_not(st.st_mode, what, where)
 
 
 def read_bytes(path: str | os.PathLike[str], kind: str, *, what: str = "a file",

@@ -61,7 +61,7 @@ def read(path: str | Path) -> Loaded:
     path = Path(path)
     kind = kind_of(path)
     if not path.is_file():
-        raise InputError("no such file", where=str(path))
+        raise readers.why_not(path, "an image, .npy or .csv file")
     if kind == "image":
         return Loaded(read_image(path), kind)
     if kind == "array":

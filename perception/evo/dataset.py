@@ -46,7 +46,7 @@ class Dataset:
 def read_table(path: Path, columns: int, name: str) -> np.ndarray:
     """Whitespace-separated numbers, ``#`` comments allowed; errors name ``file:line``."""
     if not path.is_file():
-        raise InputError(f"{path}: file not found")
+        raise readers.why_not(path, f"a {name} table", missing="file not found")
     rows = []
     text = readers.read_text(path, "text", what=f"a {name} table")
     for ln, line in enumerate(text.splitlines(), 1):
@@ -91,10 +91,11 @@ def load_dataset(root: str | Path, *, need_imu: bool = True) -> Dataset:
 
     d = Path(root)
     if not d.is_dir():
-        raise InputError(f"{d}: data set folder not found")
+        raise readers.why_not(d, "a data set folder", missing="data set folder not found")
     cam_file = d / "camera.yaml"
     if not cam_file.is_file():
-        raise InputError(f"{cam_file}: file not found (is {d} an 'evo render' folder?)")
+        raise readers.why_not(cam_file, "a camera YAML file",
+                              missing=f"file not found (is {d} an 'evo render' folder?)")
     try:
         meta = yaml.safe_load(readers.read_text(cam_file, "yaml", what="a camera YAML file"))
     except yaml.YAMLError as exc:
@@ -105,7 +106,7 @@ def load_dataset(root: str | Path, *, need_imu: bool = True) -> Dataset:
     times = read_table(d / "times.txt", 2, "frame")
     _increasing(times[:, 1], d / "times.txt", "frame")
     if not (d / "images").is_dir():
-        raise InputError(f"{d / 'images'}: folder not found")
+        raise readers.why_not(d / "images", "a folder of images", missing="folder not found")
     imu = None
     imu_file = d / "imu.txt"
     if need_imu or imu_file.exists():

@@ -80,6 +80,7 @@ examples:
   secplan affordance examples/cut_cucumber.yaml --main cucumber --json
   secplan ontology table --markdown
   secplan ontology lint my_actions.yaml
+  secplan --limit yaml=20MiB scene check big_scene.yaml   # raise a read limit for one command
 """
 
 
@@ -127,6 +128,12 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     from secplan import __version__
 
     parser.add_argument("--version", action="version", version=f"secplan {__version__}")
+    parser.add_argument("--limit", action="append", type=_limit, default=[], dest="read_limits",
+                        metavar="KIND=SIZE",
+                        help="raise or lower a read limit for this command, e.g. --limit "
+                        "yaml=10MiB --limit pixels=100M; KIND: yaml, results, line, text, "
+                        "image (pixels), cloud (points); the same as its SECPLAN_MAX_* "
+                        "variable (docs/reliability.md, 'Read limits'), which it overrides")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     common = _common_parser()
     for name in CORE_COMMANDS:
@@ -143,14 +150,30 @@ def build_parser(argv: Sequence[str] | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _limit(text: str) -> tuple[str, int]:
+    """``--limit KIND=SIZE``, checked by :func:`secplan.readers.parse_limit`."""
+    from secplan.readers import parse_limit
+
+    try:
+        return parse_limit(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
 def _needs_plugins(argv: Sequence[str], core: Collection[str]) -> bool:
     """Whether parsing ``argv`` needs the plugin commands: its command (the first word that
     is not an option) is not a core one, or there is none, or a help flag comes first (the
     top-level help lists every command)."""
+    value_next = False
     for tok in argv:
+        if value_next:  # the value of a global option (--limit KIND=SIZE)
+            value_next = False
+            continue
         if tok in ("-h", "--help") or tok == "--":
             return True
-        if not tok.startswith("-"):
+        if tok == "--limit":
+            value_next = True
+        elif not tok.startswith("-"):
             return tok not in core
     return True
 
@@ -173,9 +196,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     from secplan.outputs import session
+    from secplan.readers import limits_set
 
     try:
-        with warnings.catch_warnings(), session(parser, args):
+        with warnings.catch_warnings(), limits_set(args.read_limits), session(parser, args):
             warnings.simplefilter("default", DeprecationWarning)
             warnings.showwarning = _show_warning
             return int(func(args) or 0)

@@ -424,6 +424,12 @@ CLOUDS = {
     "ply_one_point": (("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nend_header\n"
                        "0 0 0\n").encode(), r"at least 3 distinct points"),
     "ply_binary_header": (b"ply\nformat ascii 1.0\n\xff\xfe\nend_header\n", r"not ASCII"),
+    # ASCII bodies are capped by the rows the header declares before a row is read
+    "ply_ascii_padded_body": (ply_ascii(3).encode() + b"0.5 0.5 0.5\n" * 10_000,
+                              r"the ASCII body holds 120,\d+ bytes, more than its 3 rows can take"),
+    "ply_ascii_one_long_line": (ply_ascii(1000).split("end_header\n")[0].encode() + b"end_header\n"
+                                + b"1 " * 40_000 + b"\n" + b"0 0 1\n" * 999,
+                                r"row 1 after the header is longer than 69,632 bytes"),
 }
 pcd_a = pcd()
 pcd_b = pcd(data="binary")
@@ -437,6 +443,7 @@ CLOUDS_PCD = {
     "pcd_no_data_line": (pcd_a.replace(b"DATA ascii\n", b""), r"no complete header|no DATA"),
     "pcd_compressed_truncated": (pcd_b.replace(b"DATA binary", b"DATA binary_compressed")[:-340], r"truncated|corrupt"),
     "pcd_empty": (b"", r"empty"),
+    "pcd_ascii_padded_body": (pcd(3) + b"0.5 0.5 0.5\n" * 10_000, r"the ASCII body holds .* bytes, more than"),
 }
 for kind, (data, rx) in {**CLOUDS, **CLOUDS_PCD}.items():
     ext = ".pcd" if kind.startswith("pcd") else ".ply"
@@ -614,6 +621,11 @@ DEVICE_READERS = {
     "crosscheck_resume": (["crosscheck", BOARD, "--resume", "{dev}", "--scheduler", "none"], r"is a device"),
     "directions": (["geometry", "directions", "{dev}", "b.ply"], r"unknown point cloud type"),
     "epf": (["epf", "{dev}"], r"unsupported file type"),
+    # a device where a file or folder is expected: what it is, never "no such file"
+    "perceive": (["perceive", "{dev}"], r"is a device, expected a point cloud file"),
+    "evo_run": (["evo", "run", "{dev}", "-o", "o.txt"], r"is a device, expected a data set folder"),
+    "crosscheck_scene": (["crosscheck", "{dev}", "--scheduler", "none"], r"is a device"),
+    "score_truth": (["perceive", "clouds", "--truth", "{dev}"], r"--truth: is a device"),
 }
 for dev in ("/dev/zero", "/dev/null"):
     for kind, (argv, rx) in DEVICE_READERS.items():
@@ -648,8 +660,32 @@ LIMITED = {
 for kind, (argv, files, var, value) in LIMITED.items():
     case(f"limit_{kind}", argv, r"larger than the limit .*set " + var + " to raise it",
          files=files, env={var: value})
+case("limit_option_cloud_ascii_ply", ["--limit", "points=20", "geometry", "directions", "a.ply", "b.ply"],
+     r"a\.ply: 30 points is larger than the limit of 20 points", files={"a.ply": ply_ascii(), "b.ply": other_ply()})
 case("limit_bad_value", ["plan", "scene.yaml", "-q"], r"SECPLAN_MAX_YAML_BYTES: expected a whole number",
      files={"scene.yaml": SCENE}, env={"SECPLAN_MAX_YAML_BYTES": "lots"})
+# the same limits through the global option --limit KIND=SIZE (it wins over the variable)
+LIMIT_KIND = {"SECPLAN_MAX_YAML_BYTES": "yaml", "SECPLAN_MAX_TEXT_BYTES": "text",
+              "SECPLAN_MAX_RESULTS_BYTES": "results", "SECPLAN_MAX_LINE_BYTES": "line",
+              "SECPLAN_MAX_CLOUD_POINTS": "points", "SECPLAN_MAX_IMAGE_PIXELS": "pixels"}
+for kind, (argv, files, var, value) in LIMITED.items():
+    k = LIMIT_KIND[var]
+    case(f"limit_option_{kind}", ["--limit", f"{k}={value}"] + argv,
+         r"larger than the limit .*set " + var + r" to raise it, or pass --limit "
+         + {"points": "cloud", "pixels": "image"}.get(k, k) + "=SIZE", files=files)
+case("limit_option_over_variable", ["--limit", "yaml=100", "plan", "scene.yaml", "-q"],
+     r"scene.yaml: .*larger than the limit of 100 bytes", files={"scene.yaml": SCENE},
+     env={"SECPLAN_MAX_YAML_BYTES": "1G"})
+case("limit_option_twice_last_wins", ["--limit", "yaml=1M", "--limit", "yaml=100", "plan",
+                                      "scene.yaml", "-q"],
+     r"larger than the limit of 100 bytes", files={"scene.yaml": SCENE})
+for name, value, rx in (("unknown_kind", "bytes=1M", r"expected KIND=SIZE with KIND one of yaml"),
+                        ("no_size", "yaml", r"expected KIND=SIZE"),
+                        ("bad_size", "yaml=lots", r"yaml: expected a whole number"),
+                        ("zero", "yaml=0", r"yaml: must be positive"),
+                        ("negative", "pixels=-5", r"image: must be positive")):
+    case(f"limit_option_{name}", ["--limit", value, "plan", "scene.yaml", "-q"],
+         r"argument --limit: " + rx, files={"scene.yaml": SCENE})
 
 # ---------------------------------------------------------------- images: size from the header
 IMAGES = {
@@ -728,6 +764,9 @@ STRICT_COMMANDS = {
     "show": ["scene", "show", "scene.yaml"],
     "affordance": ["affordance", "scene.yaml", "--main", "a"],
     "export": ["pddl", "export", "scene.yaml", "--goal", "on(a, jar)", "-o", "out"],
+    # checked before any task runs: exit 2 and the line, not a task error (exit 1)
+    "crosscheck": ["crosscheck", "scene.yaml", "--goal", "on(a, jar)", "--scheduler", "none",
+                   "--planners", "none"],
 }
 for kind, (text, rx) in STRICT_SCENES.items():
     for cmd, argv in STRICT_COMMANDS.items():

@@ -137,3 +137,72 @@ def test_check_count_names_the_variable():
                        r"20,000,000 points .*SECPLAN_MAX_CLOUD_POINTS"):
         readers.check_count("cloud", 25_000_000, "c.ply", noun="25,000,000 points")
     readers.check_count("cloud", 1000, "c.ply")
+
+
+# --- a FIFO or a device where a file or folder is expected: what it is, never "no such file"
+
+@pytest.mark.parametrize("argv, message", [
+    (["perceive", "{p}"], r"is a named pipe \(FIFO\), expected a point cloud file"),
+    (["evo", "run", "{p}", "-o", "{d}/o.txt"], r"is a named pipe \(FIFO\), expected a data set folder"),
+    (["crosscheck", "{p}", "--scheduler", "none"], r"is a named pipe \(FIFO\), expected a YAML file"),
+    (["epf", "{d}/frames", "-o", "{d}/out", "--resume", "{p}", "--scheduler", "none"],
+     r"is a named pipe \(FIFO\)"),
+    (["crosscheck", "--suite", "{d}/suite", "--scheduler", "none"],
+     r"problems\[0\]\.scene: '.*p\.yaml' is a named pipe \(FIFO\), expected a scene file"),
+    (["perceive", "{d}/clouds", "--truth", "{p}"], r"--truth: is a named pipe \(FIFO\)"),
+])
+def test_a_fifo_given_as_an_input_is_named_for_what_it_is(tmp_path, capsys, argv, message):
+    """Every command refuses a named pipe from its ``stat`` (opening it would block), saying
+    what it is: exit 2, one line."""
+    from secplan.cli.main import main
+
+    fifo = tmp_path / "p.yaml"
+    os.mkfifo(fifo)
+    (tmp_path / "frames").mkdir()
+    (tmp_path / "frames" / "a.csv").write_text("1,2,3\n4,5,6\n7,8,9\n")
+    (tmp_path / "suite").mkdir()
+    (tmp_path / "suite" / "suite.yaml").write_text("problems:\n  - {scene: p.yaml, goal: 'on(a, b)'}\n")
+    os.mkfifo(tmp_path / "suite" / "p.yaml")
+    (tmp_path / "clouds").mkdir()
+    args = [a.format(p=fifo, d=tmp_path) for a in argv]
+    assert main(args) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("secplan: error: "), err
+    assert __import__("re").search(message, err[0]), err[0]
+
+
+def test_why_not_names_what_is_there(tmp_path):
+    assert str(readers.why_not(tmp_path / "none", "a file")).endswith(": no such file")
+    assert "is a device, expected a file (only regular files are read)" in str(
+        readers.why_not("/dev/zero", "a file"))
+    (tmp_path / "f").write_text("x")
+    assert str(readers.why_not(tmp_path / "f", "a folder of images")).endswith(
+        "is a file, expected a folder of images")
+    os.symlink(tmp_path / "gone", tmp_path / "dangling")
+    assert str(readers.why_not(tmp_path / "dangling", "a file", missing="no such file or folder")
+               ).endswith(": no such file or folder")
+
+
+def test_the_limit_option_sets_the_limit_for_one_command(tmp_path, capsys, monkeypatch):
+    """``--limit KIND=SIZE`` is the variable for one command: it wins over the variable,
+    raises a limit as well as lowers it, and leaves the environment as it was."""
+    from secplan.cli.main import main
+
+    scene = tmp_path / "s.yaml"
+    scene.write_text("objects: [table, a]\nsupports: [table]\nrelations: ['a on table']\n")
+    monkeypatch.setenv("SECPLAN_MAX_YAML_BYTES", "10")
+    assert main(["scene", "check", str(scene)]) == 2
+    assert "set SECPLAN_MAX_YAML_BYTES to raise it, or pass --limit yaml=SIZE" in capsys.readouterr().err
+    assert main(["--limit", "yaml=1K", "scene", "check", str(scene)]) == 0
+    assert os.environ["SECPLAN_MAX_YAML_BYTES"] == "10"
+    monkeypatch.delenv("SECPLAN_MAX_YAML_BYTES")
+    assert main(["--limit", "yaml=10", "scene", "check", str(scene)]) == 2
+    assert "SECPLAN_MAX_YAML_BYTES" not in os.environ
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("yaml=10MiB", ("yaml", 10 << 20)), ("pixels=100M", ("image", 100_000_000)),
+    ("points=2k", ("cloud", 2000)), ("results=1G", ("results", 1 << 30)), ("text=500", ("text", 500)),
+])
+def test_parse_limit(text, expected):
+    assert readers.parse_limit(text) == expected

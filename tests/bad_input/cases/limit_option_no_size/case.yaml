@@ -1,0 +1,8 @@
+argv:
+- --limit
+- yaml
+- plan
+- scene.yaml
+- -q
+exit: 2
+message: 'argument --limit: expected KIND=SIZE'

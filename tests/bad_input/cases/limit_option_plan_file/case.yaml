@@ -1,0 +1,8 @@
+argv:
+- --limit
+- text=100
+- validate
+- '{examples}/board_onto_plate.yaml'
+- plan.txt
+exit: 2
+message: larger than the limit .*set SECPLAN_MAX_TEXT_BYTES to raise it, or pass --limit text=SIZE

@@ -1,0 +1,7 @@
+argv:
+- perceive
+- clouds
+- --truth
+- /dev/null
+exit: 2
+message: '/dev/null.*(--truth: is a device)'

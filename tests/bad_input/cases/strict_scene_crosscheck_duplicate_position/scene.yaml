@@ -1,0 +1,6 @@
+objects: [table, bottle, jar, a]
+supports: [table]
+relations: ['bottle on table', 'jar on table', 'a on table']
+positions:
+  a: [0, 0, 0]
+  a: [1, 1, 1]

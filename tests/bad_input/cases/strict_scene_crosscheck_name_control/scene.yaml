@@ -1,0 +1,2 @@
+objects: [table, "a\x01"]
+supports: [table]

@@ -1,0 +1,3 @@
+objects: [table, "a\n"]
+supports: [table]
+relations: ['a on table']

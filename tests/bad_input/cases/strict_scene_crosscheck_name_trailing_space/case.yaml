@@ -1,0 +1,11 @@
+argv:
+- crosscheck
+- scene.yaml
+- --goal
+- on(a, jar)
+- --scheduler
+- none
+- --planners
+- none
+exit: 2
+message: scene\.yaml:.*invalid object name 'a '

@@ -1,0 +1,2 @@
+objects: [table, "a "]
+supports: [table]

@@ -1,0 +1,3 @@
+objects: [table, a]
+supports: ["table\n"]
+relations: ['a on table']

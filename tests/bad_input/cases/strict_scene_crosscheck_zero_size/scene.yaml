@@ -1,0 +1,4 @@
+objects: [table, bottle, jar, a]
+supports: [table]
+relations: ['bottle on table', 'jar on table', 'a on table']
+sizes: {a: [0, 0, 0]}
