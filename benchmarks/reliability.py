@@ -57,18 +57,30 @@ def secplan() -> list[str]:
     return [str(script)] if script.is_file() else [sys.executable, "-m", "secplan"]
 
 
+#: a small process that starts the command and reports what ``wait4`` says of it. Linux
+#: carries a process's peak RSS across ``fork`` and ``exec`` (the child's ``ru_maxrss`` is
+#: at least its parent's peak when it was started), so a command started by this
+#: benchmark - hundreds of MB after the load table - reported the benchmark's own peak;
+#: started by this launcher it reports its own, or the launcher's (about 15 MB: a bare
+#: ``python -c pass`` measures that) where that is larger
+_LAUNCHER = """
+import json, os, subprocess, sys, time
+t0 = time.perf_counter()
+p = subprocess.Popen(sys.argv[1:], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+err = p.stderr.read().decode("utf-8", "replace")
+_, status, usage = os.wait4(p.pid, 0)
+print(json.dumps({"exit": os.waitstatus_to_exitcode(status), "seconds": time.perf_counter() - t0,
+                  "peak_mb": usage.ru_maxrss / 1024, "stderr": err.strip().splitlines()}))
+"""
+
+
 def measured(argv: list[str], cwd: Path, env: dict[str, str] | None = None) -> dict:
-    """Run ``argv`` as a fresh process: exit code, wall seconds, peak RSS (MB), stderr lines."""
+    """Run ``argv`` as a fresh process: exit code, wall seconds, peak RSS (MB), stderr lines
+    (through :data:`_LAUNCHER`, so the peak is the command's own)."""
     full_env = {**os.environ, **(env or {})}
-    t0 = time.perf_counter()
-    proc = subprocess.Popen(argv, cwd=cwd, env=full_env, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.PIPE)
-    err = proc.stderr.read().decode("utf-8", "replace") if proc.stderr else ""
-    _, status, usage = os.wait4(proc.pid, 0)
-    wall = time.perf_counter() - t0
-    proc.returncode = os.waitstatus_to_exitcode(status)
-    return {"exit": proc.returncode, "seconds": wall, "peak_mb": usage.ru_maxrss / 1024,
-            "stderr": err.strip().splitlines()}
+    out = subprocess.run([sys.executable, "-S", "-c", _LAUNCHER, *argv], cwd=cwd, env=full_env,
+                         capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
 
 
 # --- inputs ---------------------------------------------------------------------------------
@@ -267,6 +279,22 @@ def _node_path_load(path: Path, runs: int) -> float:
         yamlevents.build = saved
 
 
+def _events_only(path: Path, runs: int) -> float:
+    """Median seconds for libyaml's event stream of ``path`` alone, through PyYAML, building
+    nothing: the floor of the event reader (what it adds is the rest of ``load_scene``)."""
+    import yaml
+
+    text = path.read_text(encoding="utf-8")
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        get = yaml._yaml.CParser(text).get_event
+        while get() is not None:
+            pass
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times)
+
+
 def loads(quick: bool, runs: int) -> list[dict]:
     rows = []
     sizes = (0.5, 1) if quick else (0.5, 1, 2, 5)
@@ -277,12 +305,14 @@ def loads(quick: bool, runs: int) -> list[dict]:
                 path.write_text(make(int(mib * MiB)))
                 row = {"shape": shape, "mib": mib, "bytes": path.stat().st_size,
                        "median_s": _median_load(path, runs),
-                       "node_path_s": _node_path_load(path, runs)}
+                       "node_path_s": _node_path_load(path, runs),
+                       "events_only_s": _events_only(path, runs)}
                 if mib == max(sizes):
                     row["cli"] = measured(secplan() + ["scene", "check", str(path)], Path(tmp))
                 rows.append(row)
                 print(f"  {shape:<9} {mib:>4} MiB  load_scene {row['median_s']:.2f} s "
-                      f"(node path {row['node_path_s']:.2f} s)"
+                      f"(node path {row['node_path_s']:.2f} s, events alone "
+                      f"{row['events_only_s']:.2f} s)"
                       + (f"  secplan scene check {row['cli']['seconds']:.2f} s "
                          f"{row['cli']['peak_mb']:.0f} MB" if "cli" in row else ""), flush=True)
     return rows
@@ -319,14 +349,17 @@ def report(ref: list[dict], groups: dict[str, dict], load: list[dict], runs: int
               f"`load_scene` in process, median of {runs}, beside the same with the event reader "
               "switched off (every document composed into nodes with marks, as before "
               "`sec/yamlevents.py`; measured in the same run, so the ratio holds under the "
-              "load); `secplan scene check` as a fresh process on the largest.", "",
+              "load), and libyaml's event stream alone through PyYAML (building nothing: the "
+              "floor of the event reader); `secplan scene check` as a fresh process on the "
+              "largest.", "",
               "| shape | MiB | bytes | load_scene s | node path s (before) | before / after "
-              "| secplan scene check s | peak RSS MB |",
-              "|---|---:|---:|---:|---:|---:|---:|---:|"]
+              "| events alone s | secplan scene check s | peak RSS MB |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for r in load:
         cli = r.get("cli")
         lines.append(f"| {r['shape']} | {r['mib']:g} | {r['bytes']} | {r['median_s']:.2f} | "
                      f"{r['node_path_s']:.2f} | {r['node_path_s'] / r['median_s']:.1f}x | "
+                     f"{r['events_only_s']:.2f} | "
                      + (f"{cli['seconds']:.2f} | {cli['peak_mb']:.0f} |" if cli else "- | - |"))
     return "\n".join(lines) + "\n"
 

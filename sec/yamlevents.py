@@ -1,8 +1,11 @@
 """Plain YAML data straight from libyaml's events: no node tree, no marks.
 
 Why: composing builds a Python node and two marks per scalar; for a dense 5 MiB scene
-(about a million scalars) that alone took most of the load time, while the marks are only
-needed when a message must name a line. :func:`build` reads libyaml's event stream
+(about a million scalars) that alone took most of the load time and about 450 MB, while
+the marks are only needed when a message must name a line. (What is left is mostly
+PyYAML's own event objects - an object and two marks per event, made by its Cython
+binding - which this cannot avoid: benchmarks/reliability.py measures the events alone
+beside the load.) :func:`build` reads libyaml's event stream
 (``yaml._yaml.CParser``) and builds the lists, dicts, strings and plain scalars
 directly, checking the rules of :mod:`secplan.sec.yamlio` on the way; where it cannot be
 sure it gives exactly what the node-based loaders give, it *declines* (raises

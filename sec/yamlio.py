@@ -24,8 +24,9 @@ loaders, so every file loaded through here is held to it).
 
 Speed: every file is parsed by libyaml where PyYAML has it. Most are built straight from
 libyaml's events, without a node tree (:mod:`secplan.sec.yamlevents`; a dense 5 MiB scene
-of a million scalars in about a second, where composing nodes with two marks per scalar
-took 2.5-7 s): their :class:`Marks` compose the tree only when a mark is first asked for
+of a million scalars in half the time of composing nodes with two marks per scalar, and a
+tenth of the memory: benchmarks/reliability.py): their :class:`Marks` compose the tree
+only when a mark is first asked for
 (a message naming a line, the ontology's per-action places). What the event reader
 declines (aliases, tags, timestamps, merge keys, a key colliding with an earlier one, too
 deep) is composed by libyaml (``CSafeLoader``, nodes with the same marks) and constructed
