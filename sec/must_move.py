@@ -237,9 +237,10 @@ def _precedences(over: list[int], must: int, dest: dict[int, int], ambiguous: in
     return edges
 
 
-def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int, n: int) -> int:
+def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int, n: int,
+              effort: int | None = None) -> int:
     """The count of :func:`deadlock_breakers`."""
-    return deadlock_breakers(edges, must, twice, n)[0]
+    return deadlock_breakers(edges, must, twice, n, effort=effort)[0]
 
 
 def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
@@ -320,9 +321,12 @@ def _parts(edges, split: int, n: int) -> list[list[tuple[int, int, int, int]]]:
     return list(groups.values())
 
 
-#: cycle searches :func:`_fewest_breakers` may spend on one precedence graph, and at the
-#: root of a search (evaluated once, where a bound short by one costs a whole f-layer)
-BREAKER_NODES = 64
+#: cycle searches :func:`_fewest_breakers` may spend on one precedence graph: none for the
+#: states a search generates (their bound is pathmax'd from the root's, and a cheaper
+#: evaluation of each pays more than a stronger one: random 50-block problems solved 5 of 10
+#: within 10 s at 0, 4 at 64), many at the root (evaluated once, where a bound short by one
+#: costs a whole f-layer)
+BREAKER_NODES = 0
 ROOT_BREAKER_NODES = 2000
 
 

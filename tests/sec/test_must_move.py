@@ -311,10 +311,13 @@ def test_the_deadlock_count_is_the_fewest_breakers_when_the_budget_allows(graph)
 
     edges, must, twice, n = graph
     must_move._DEADLOCKS.clear()
-    assert deadlocks(edges, must, twice, n) == _fewest_by_brute_force(edges, must, twice, n)
+    assert deadlocks(edges, must, twice, n, effort=must_move.ROOT_BREAKER_NODES) == \
+        _fewest_by_brute_force(edges, must, twice, n)
+    assert deadlocks(edges, must, twice, n, effort=0) <= _fewest_by_brute_force(edges, must,
+                                                                               twice, n)
 
 
-def test_the_exact_count_beats_the_greedy_one_where_cycles_share_objects(monkeypatch):
+def test_the_exact_count_beats_the_greedy_one_where_cycles_share_objects():
     """Three objects pairwise in deadlock (a triangle of two-cycles): greedy splits both
     breakable objects of the first cycle it finds and counts 1; one second move cannot break
     all three cycles, so the fewest is 2. With no budget for the exact search the count falls
@@ -324,7 +327,6 @@ def test_the_exact_count_beats_the_greedy_one_where_cycles_share_objects(monkeyp
     edges = [(a, F, b, L) for a in range(3) for b in range(3) if a != b]
     must_move._DEADLOCKS.clear()
     assert _fewest_by_brute_force(edges, 0b111, 0, 3) == 2
-    assert deadlocks(edges, 0b111, 0, 3) == 2
-    monkeypatch.setattr(must_move, "BREAKER_NODES", 0)
+    assert deadlocks(edges, 0b111, 0, 3, effort=64) == 2
     must_move._DEADLOCKS.clear()
-    assert deadlocks(edges, 0b111, 0, 3) == 1
+    assert deadlocks(edges, 0b111, 0, 3, effort=0) == 1
