@@ -415,7 +415,9 @@ def _nested_part(b: _Builder, rng: random.Random, kind: str, blockers: int) -> s
     """Tray on the table, box on the tray, bowl on the box, and the goal ``kind``:
 
     * ``uncover`` - a cup hiding a bead, on the table or the tray, under a pile, perhaps beside
-      one neighbour: ``uncover_*(cup)``; optimal: pile + (1 if a neighbour) + 1.
+      one neighbour: ``uncover_*(cup)``; optimal: pile + (1 if a neighbour, or for
+      ``uncover_push`` from the tray) + 1 (a pile on the tray with no neighbour stays one
+      short of the budget, so either goal fits it).
     * ``bowl`` / ``box`` - ``put_on_top(bowl|box, plate)``, ``blockers`` things on the bowl (and
       the box); optimal: everything above it + 1 (for the box the bowl counts too: blockers + 2).
     * ``pour`` - a jug of milk under a pile, the bowl under another: ``pour(jug, bowl)``;
@@ -428,6 +430,9 @@ def _nested_part(b: _Builder, rng: random.Random, kind: str, blockers: int) -> s
         beside = rng.random() < 0.5
         pile = blockers - beside
         where = rng.choice(("table", tray))
+        if where == tray and not beside:
+            # uncover_push from the tray moves the cup first: keep the plan within the budget
+            pile = min(pile, MAX_BLOCKERS - 1)
         cup = b.add("cup", where)
         b.hide(cup, "bead")
         b.stacks(rng, cup, pile, "thing", 1)

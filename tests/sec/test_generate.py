@@ -272,3 +272,11 @@ def test_every_family_has_one_generator():
     from secplan.sec import generate
 
     assert set(generate._GENERATORS) == set(generate.ALL_FAMILIES)
+
+
+def test_an_uncover_push_from_the_tray_stays_within_the_budget():
+    """The draw that found it (seed 1416, 21 objects, nested): a full pile on a cup on the tray
+    with uncover_push needed one action more than the family's budget allows."""
+    g = generate_problem(1416, 21, "nested")
+    assert g.goal.startswith("uncover_push") and "cup0 on tray" in g.scene["relations"]
+    assert expected_length(g.scene, g.goal) <= MAX_BLOCKERS + 1
