@@ -341,7 +341,28 @@ class _Ctx:
         self.single = {self.scene_objs[i] for i in range(len(self.scene_objs))
                        if an.rests_on(i).bit_count() <= 1}
         self.tracks_ground = tracks_ground
+        #: non-supports that can hold two objects at once (see :func:`one_resident_limit`);
+        #: ``None``: no such limit is known, every object may
+        self.multi: set[str] | None = None
         self._memo: dict = {}
+
+    def reachable(self, f, known=None):
+        """``f`` without the terms no reachable state satisfies: two objects resting on one
+        non-support that can hold only one (``multi``; the literals ``known`` fixes count)."""
+        if self.multi is None or f == D.TRUE or not f:
+            return f
+        fixed = [a for a, v in (known or {}).items() if v and a[0] == "rests-on"]
+        keep = [t for t in f if not self._crowded(fixed + [a for a, v in t if v and a[0] == "rests-on"])]
+        return f if len(keep) == len(f) else frozenset(keep)
+
+    def _crowded(self, on_atoms) -> bool:
+        seen: dict[str, str] = {}
+        for _, x, z in on_atoms:
+            if z in self.multi:
+                continue
+            if seen.setdefault(z, x) != x:
+                return True
+        return False
 
     def canon(self, x: str, y: str) -> tuple[str, str]:
         return (x, y) if self.index[x] < self.index[y] else (y, x)
@@ -641,14 +662,15 @@ class _Instance:
         known = _known(pre)
         if known is None:
             return []
-        # disjunctions simplified by the literals the precondition fixes
-        pre = [p if D.is_conj(p) else D.assume(p, known) for p in pre]
+        # disjunctions simplified by the literals the precondition fixes, and without the
+        # terms no reachable state has (ctx.reachable)
+        pre = [ctx.reachable(p if D.is_conj(p) else D.assume(p, known)) for p in pre]
         pre = [p for p in pre if p != D.TRUE]
         if any(not p for p in pre):
             return []
         effs = []
         for viol in deferred:
-            v = _slim(D.assume(viol, known))
+            v = ctx.reachable(_slim(D.assume(viol, known)), known)
             for t in D.terms(v):
                 if len(t) == 1:  # a one-literal violation: its negation is a precondition
                     pre.append(D.lit(t[0][0], not t[0][1]))
@@ -660,7 +682,7 @@ class _Instance:
             effs.append((frozenset(), (DONE, True)))
         else:
             for cond, lit in effects:
-                c = D.assume(cond, known)
+                c = ctx.reachable(D.assume(cond, known), known)
                 for t in D.terms(c):
                     effs.append((frozenset(t), lit))
         binding = {r: tuple(sorted(M[r], key=ctx.index.get)) if all(m == D.TRUE for m in M[r].values())
@@ -966,7 +988,6 @@ def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontolog
     """The grounded encoding of ``scene`` and ``goal`` (see the module docstring); raises
     :class:`NotGroundable` (an :class:`InputError`) where it cannot be exact, and
     :class:`CompileTimeout` past ``deadline`` (a ``time.monotonic()`` value)."""
-    import time
     world, state = scene.world, scene.state
     if state.origin:
         raise InputError("scenes with pieces made during planning cannot be exported")
@@ -980,20 +1001,20 @@ def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontolog
     modelled = inter + ([g.action] if isinstance(g, Goal) else [])
     tracks = any(s.kind == "ground" for act in modelled for s in act.roles.values())
     ctx = _Ctx(scene, g, tracks)
-    actions: list[GroundAction] = []
     for act in inter:
         if any(s.kind == "new" for s in act.roles.values()):
             raise NotGroundable(f"action {act.id}: intermediate actions cannot create pieces")
-        inst = _Instance(ctx, act, knowledge, False)
-        cands = {r: [o for o in ctx.scene_objs if act.roles[r].kind == "arg_or_support"
-                     or o not in ctx.support] for r in act.args}
-        for combo in itertools.product(*[cands[r] for r in act.args]):
-            if len(set(combo)) != len(combo):
-                continue
-            args = dict(zip(act.args, combo))
-            actions += _build_all(inst, args, (), _ident(act.id, *combo), (act.id,) + combo)
-            if deadline is not None and time.monotonic() > deadline:
-                raise CompileTimeout(f"grounding {scene.name or 'the scene'} took too long")
+    # actions that make objects appear first, without the one-resident limit: where their
+    # objects may appear is part of that limit (one_resident_limit)
+    appearing = [a for a in inter if any(s.kind == "contents" for s in a.roles.values())]
+    by_action: dict[str, list[GroundAction]] = {}
+    for act in appearing:
+        by_action[act.id] = _ground_action(ctx, act, knowledge, scene, deadline)
+    ctx.multi = one_resident_limit(ctx, scene, inter, [x for act in appearing for x in by_action[act.id]])
+    for act in inter:
+        if act.id not in by_action:
+            by_action[act.id] = _ground_action(ctx, act, knowledge, scene, deadline)
+    actions: list[GroundAction] = [x for act in inter for x in by_action[act.id]]
     if isinstance(g, Goal):
         act = g.action
         inst = _Instance(ctx, act, knowledge, True)
@@ -1012,6 +1033,62 @@ def compile_grounded(scene: Scene, goal: str | list | AnyGoal, ontology: Ontolog
     out = GroundedProblem(name, ctx.objs, init, goal_parts, actions, ctx.names, str(g), tracks)
     out._ctx = ctx
     return out
+
+
+def _ground_action(ctx: _Ctx, act: Action, knowledge, scene: Scene,
+                   deadline: float | None) -> list[GroundAction]:
+    """Every instance of the intermediate action ``act`` over the problem's objects."""
+    import time
+    inst = _Instance(ctx, act, knowledge, False)
+    cands = {r: [o for o in ctx.scene_objs if act.roles[r].kind == "arg_or_support"
+                 or o not in ctx.support] for r in act.args}
+    out: list[GroundAction] = []
+    for combo in itertools.product(*[cands[r] for r in act.args]):
+        if len(set(combo)) != len(combo):
+            continue
+        args = dict(zip(act.args, combo))
+        out += _build_all(inst, args, (), _ident(act.id, *combo), (act.id,) + combo)
+        if deadline is not None and time.monotonic() > deadline:
+            raise CompileTimeout(f"grounding {scene.name or 'the scene'} took too long")
+    return out
+
+
+def one_resident_limit(ctx: _Ctx, scene: Scene, inter: Sequence[Action],
+                       appear_actions: Sequence[GroundAction]) -> set[str] | None:
+    """The objects that may hold two objects at once in a reachable state; every other
+    non-support holds at most one. ``None`` where no such limit follows from the ontology.
+
+    Why: where every intermediate action has *clear landing*
+    (:attr:`secplan.sec.heuristic.OntologyFacts.clear_landing`: main comes to rest on a new
+    object only when nothing rests on it, or on a support) and only main and appearing objects
+    change relations (the locality the encoding needs anyway), a non-support gains a second
+    object resting on it only through an object that *appears* on it. So the objects that may
+    hold two are the supports, those holding two or more at the start, and those an appearing
+    object may come to rest on (read off the ground effects of the actions that make objects
+    appear, ``appear_actions``). A target step is the plan's last, so what it makes appear
+    (pieces) does not count. Terms that need two objects on one of the others are unreachable
+    and dropped (:meth:`_Ctx.reachable`): the common support of two pushed objects is then
+    one of a few candidates instead of any object - the grounded problem shrinks from about
+    n^3 to n^2 operators.
+    """
+    from secplan.sec.heuristic import OntologyFacts
+
+    if not inter or not OntologyFacts.of(list(inter)).clear_landing:
+        return None
+    world, state = scene.world, scene.state
+    an = Analysis(state, world.supports)
+    count: dict[str, int] = {}
+    for i in range(len(ctx.scene_objs)):
+        for j in bits(an.rests_on(i)):
+            z = ctx.scene_objs[j]
+            count[z] = count.get(z, 0) + 1
+    multi = set(ctx.support) | {z for z, k in count.items() if k >= 2}
+    hidden = {ctx.scene_objs[i] for i in bits(state.absent)}
+    for ga in appear_actions:
+        for _, ((name, *xs), add) in ga.effects:
+            if add and name == "rests-on" and xs[0] in hidden:
+                multi.add(xs[1])
+    return multi
 
 
 def _build_all(inst: _Instance, args, pieces, name, step) -> list[GroundAction]:

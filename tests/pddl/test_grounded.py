@@ -22,7 +22,7 @@ from secplan.sec.knowledge import load_knowledge
 from secplan.sec.ontology import load_ontology
 from secplan.sec.planner import plan
 from secplan.sec.scene import scene_from_dict
-from secplan.sec.state import Analysis
+from secplan.sec.state import Analysis, bits
 
 ONTO = load_ontology()
 KN = load_knowledge(ontology=ONTO)
@@ -201,3 +201,83 @@ def test_fast_downward_with_deferred_checks_matches_the_native_planner():
         r = run_planner("fast-downward-opt", d, p, timeout=120, search=prob.search("fast-downward-opt"))
     assert res.solved and r.status == "solved" and len(r.plan) == len(res.plan)
     assert simulate_plan(scene, goal, ONTO, prob.steps(r.plan), None).valid
+
+
+#: a bottle holding two things: pouring puts both on the bowl, which held nothing - the one
+#: way a non-support comes to hold two objects after the start (``one_resident_limit``)
+TWO_CONTENTS = {
+    "name": "two-contents",
+    "objects": ["table", "bowl", "bottle", "pasta", "rice"],
+    "supports": ["table"],
+    "relations": ["bowl on table", "bottle on table"],
+    "contains": {"bottle": ["pasta", "rice"]},
+    "goal": "on(pasta, table)",
+}
+
+
+def _residents_over_limit(prob: G.GroundedProblem, scene, state) -> list[str]:
+    """Non-supports outside the one-resident limit that hold two objects in ``state``."""
+    ctx, world = prob._ctx, scene.world
+    an = Analysis(state, world.supports)
+    names = world.all_names(state)
+    count: dict[str, int] = {}
+    for i in range(len(state.adj)):
+        for j in bits(an.rests_on(i)):
+            z = prob.names.pddl(names[j])
+            count[z] = count.get(z, 0) + 1
+    return [f"{z} holds {k}" for z, k in count.items() if k > 1 and z not in ctx.multi]
+
+
+def _walk(scene, kn, rng, steps: int):
+    """The states of a random walk through the engine's successors."""
+    state, world = scene.state, scene.world
+    for _ in range(steps):
+        yield state
+        an = Analysis(state, world.supports)
+        succ = [res.state for act in ONTO.intermediate()
+                for combo in itertools.permutations(range(len(state.adj)), len(act.args))
+                if (res := try_action(act, world, state, an, dict(zip(act.args, combo)), kn,
+                                      explain=False)).ok]
+        if not succ:
+            return
+        state = rng.choice(succ)
+
+
+@pytest.mark.parametrize("family,n,seeds", [("tray_towers", 10, 1), ("nested", 10, 1),
+                                            ("mixed", 10, 1), ("kitchen_goals", 10, 1),
+                                            ("container", 6, 3), ("board", 6, 3), ("clutter", 6, 3)])
+def test_only_the_limit_objects_ever_hold_two_on_random_walks(family, n, seeds):
+    """The claim behind the pruned terms, checked on the engine's own states: a non-support
+    outside ``ctx.multi`` never has two objects resting on it."""
+    for seed in range(seeds):
+        scene, _goal, kn, prob = _problem(seed, family, n)
+        assert prob._ctx.multi is not None
+        for state in _walk(scene, kn, random.Random(seed), 12):
+            assert _residents_over_limit(prob, scene, state) == []
+
+
+def test_contents_poured_together_count_for_the_limit_and_agree_with_the_engine():
+    scene = scene_from_dict(TWO_CONTENTS)
+    prob = G.compile_grounded(scene, TWO_CONTENTS["goal"], ONTO)
+    assert "bowl" in prob._ctx.multi  # both contents may come to rest on it
+    pour = try_action(ONTO.actions["pour"], scene.world, scene.state,
+                      Analysis(scene.state, scene.world.supports),
+                      {"main": scene.world.names.index("bottle"),
+                       "container": scene.world.names.index("bowl")}, None)
+    assert pour.ok and _residents_over_limit(prob, scene, pour.state) == []
+    for state in (scene.state, pour.state):
+        assert _disagreements(prob, scene, None, state) == []
+
+
+def test_the_limit_shrinks_the_pushes_to_the_common_supports_that_can_be():
+    """Two objects can share a support only on a support or a multi object, so a push's
+    common-support disjunction has those few terms, not one per object."""
+    scene, _goal, kn, prob = _problem(0, "tray_towers", 12)
+    multi = prob._ctx.multi
+    assert len(multi) < len(prob.objects) // 2
+    for a in prob.actions:
+        if a.action.id == "push_together":
+            for part in a.pre:
+                for t in part:
+                    zs = {atom[2] for atom, pos in t if pos and atom[0] == "rests-on"}
+                    assert len(zs) <= 1 or zs <= multi
