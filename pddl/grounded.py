@@ -897,15 +897,16 @@ class _Instance:
         """``atom := new`` (``fluent``: the atom's formula with the literals it implies)."""
         cur = fluent if fluent is not None else D.lit(atom)
         new = D.assume(new, known)
-        if new == cur or _equiv(new, cur, known):
+        cur_now = D.assume(cur, known)
+        if not new and not cur_now:  # false before and after (the cheap case first)
             return
-        if not D.assume(cur, known) and not new:
+        if new == cur or new == cur_now or _equiv(new, cur, known):
             return
         # an add where the atom holds and a delete where it does not change nothing
         pos = frozenset(t for t in new if (atom, True) not in t)
         if pos:
             effects.append((pos, (atom, True)))
-        if D.assume(cur, known):
+        if cur_now:
             neg = frozenset(t for t in D.not_(new) if (atom, False) not in t)
             if neg:
                 effects.append((neg, (atom, False)))
