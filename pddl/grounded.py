@@ -898,7 +898,13 @@ class _Instance:
         cur = fluent if fluent is not None else D.lit(atom)
         new = D.assume(new, known)
         cur_now = D.assume(cur, known)
-        if not new and not cur_now:  # false before and after (the cheap case first)
+        if not new:  # the cheap cases first: false after (a delete where it may hold)
+            if cur_now:
+                effects.append((D.TRUE, (atom, False)))
+            return
+        if new == D.TRUE:  # true after (an add where it may not hold)
+            if cur_now != D.TRUE:
+                effects.append((D.TRUE, (atom, True)))
             return
         if new == cur or new == cur_now or _equiv(new, cur, known):
             return

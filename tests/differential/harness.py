@@ -528,6 +528,67 @@ def up_disagreements(case: Case) -> tuple[list[str], int]:
     return out, checked
 
 
+# -- the grounded encoding (pddl/grounded.py), simulated on its ground actions -----------------------
+def grounded_outcome(case: Case, a: Action, args: Sequence[int]) -> Answer | None:
+    """The grounded encoding's answer: an instance of the step applies and its effects do not
+    refuse (``None`` where the encoding does not cover the case: ``NotGroundable``). An
+    intermediate action is asked on the problem with a relational goal (no target instance),
+    a target step on the problem with that target; a target step is compared on applicability
+    only (its instance adds ``done``)."""
+    from secplan.pddl.grounded import REFUSED, NotGroundable, compile_grounded
+
+    names = case.scene.world.names
+    goal = _any_goal(case) if a.intermediate else Goal(a, {r: names[x] for r, x in zip(a.args, args)})
+    key = ("grounded", a.id if not a.intermediate else "", tuple(args) if not a.intermediate else ())
+    if key not in case.problems:
+        try:
+            case.problems[key] = compile_grounded(case.scene, goal, case.ontology, case.knowledge)
+        except NotGroundable:
+            case.problems[key] = None
+    gp = case.problems[key]
+    if gp is None:
+        return None
+    step = ((a.id if a.intermediate else "goal-" + a.id),) + tuple(gp.names.pddl(names[x]) for x in args)
+    nexts = [gp.apply(gp.init, g) for g in gp.actions
+             if g.step[:len(step)] == step and gp.applicable(gp.init, g)]
+    nexts = [f for f in nexts if REFUSED not in f]
+    if not nexts:
+        return (False, None)
+    if not a.intermediate:
+        return (True, None)
+    scene_name = gp.names.scene
+    out = set()
+    for f in nexts[0]:
+        if f[0] == "touching":
+            x, y = scene_name(f[1]), scene_name(f[2])
+            out |= {("touching", x, y), ("touching", y, x)}
+        elif f[0] in ("absent", "inside"):
+            out.add((f[0], *map(scene_name, f[1:])))
+    return (True, frozenset(out))
+
+
+def grounded_disagreements(case: Case) -> tuple[list[str], int]:
+    """Disagreements of the grounded encoding with the engine on the case's sample, and how
+    many grounded actions it covered."""
+    out: list[str] = []
+    checked = 0
+    for a, args in case.grounded:
+        try:
+            got = grounded_outcome(case, a, args)
+        except Exception as exc:  # noqa: BLE001 - a translation that raises disagrees
+            out.append(f"grounded {_show(case, a, args)} raised {type(exc).__name__}: {exc}")
+            continue
+        if got is None:
+            continue
+        checked += 1
+        want = engine_outcome(case, a, args)
+        d = _diff(want, got) if a.intermediate else (
+            "" if want[0] == got[0] else f"applies: engine {want[0]}, here {got[0]}")
+        if d:
+            out.append(f"grounded {_show(case, a, args)}: {d}")
+    return out, checked
+
+
 #: the modules whose import registers each translation's implementations
 IMPLEMENTERS = {
     "engine": ("secplan.sec.engine", "secplan.sec.knowledge"),
