@@ -26,6 +26,10 @@ can hold what) are evaluated away. Every condition is built as a ground formula 
   ``(refused)`` where a member fails, and every action and the goal need ``(not (refused))``.
   The step is then a dead end, as the engine's refusal; plan lengths stay the native ones.
 
+Terms no reachable state satisfies are dropped: under clear landing a non-support holds at
+most one object unless it is in the few exceptions of :func:`one_resident_limit`, so a push's
+"common support" is one of a few candidates, not any object (about n^2 operators, not n^3).
+
 Which Fast Downward searches accept the result: all of them where no instance has a deferred
 check (STRIPS with negative and split disjunctive preconditions); with conditional effects
 (push_apart, push_together and pour in the shipped ontology) A* with LM-cut, blind search and
@@ -47,6 +51,7 @@ from secplan.pddl.compile import action_cost, bind_order, problem_names
 from secplan.pddl.names import NameMap, sanitise
 from secplan.pddl.up_model import action_locality
 from secplan.sec.goal import AnyGoal, Goal, RelationGoal, resolve_goal
+from secplan.sec.heuristic import OntologyFacts
 from secplan.sec.ontology import Action, Ontology
 from secplan.sec.scene import Scene
 from secplan.sec.state import Analysis, State, World, bits
@@ -1078,8 +1083,6 @@ def one_resident_limit(ctx: _Ctx, scene: Scene, inter: Sequence[Action],
     one of a few candidates instead of any object - the grounded problem shrinks from about
     n^3 to n^2 operators.
     """
-    from secplan.sec.heuristic import OntologyFacts
-
     if not inter or not OntologyFacts.of(list(inter)).clear_landing:
         return None
     world, state = scene.world, scene.state
