@@ -793,9 +793,10 @@ class _Instance:
 
         keeps = all(D.assume(ctx.ON(main, y), known) == D.FALSE
                     or D.assume(pt[y], scen(y, True, True, False)) == D.TRUE for y in others)
-        added = [y for y in others if D.assume(pt[y], scen(y, False, False, False)) != D.FALSE]
         appearing = {p for r in appear_roles for p in M.get(r, {})}
-        if keeps and all(y in same or y in appearing for y in added):
+        # every object main may come to touch shares its support (asked only where main keeps it)
+        if keeps and all(y in same or y in appearing for y in others
+                         if D.assume(pt[y], scen(y, False, False, False)) != D.FALSE):
             # main keeps what it rests on: same level; new neighbours share its support
             s2_terms = []
             for y in others:
