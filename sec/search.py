@@ -506,9 +506,14 @@ def anytime(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, weights: Se
     budget = _Budget(limits)
     best: SearchResult | None = None
     incumbent: tuple | None = None
-    # the root's admissible bound: proven whatever happens
-    root = getattr(problem, "root_heuristic", problem.heuristic)(problem.initial)
-    bound = root[0] if root is not None else 0
+    # the root's admissible bound, proven whatever happens; computed when a round with
+    # reopening starts (it evaluates the root anyway), so that a first greedy plan never waits
+    # for it (the root's deadlock search takes seconds at 100 objects)
+    bound: int | None = None
+
+    def root_bound(evaluate: Callable) -> int:
+        root = evaluate(problem.initial)
+        return root[0] if root is not None else 0
     improvements: list[tuple[float, int]] = []
     weights = list(weights)
     if not weights or weights[-1] != 1.0:
@@ -517,6 +522,8 @@ def anytime(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, weights: Se
     rounds += [(prios.astar if w == 1.0 else prios.weighted(w), True) for w in weights]
     for prio, reopen in rounds:
         is_astar = prio is prios.astar
+        if reopen and bound is None:
+            bound = root_bound(getattr(problem, "root_heuristic", problem.heuristic))
         res = best_first(problem, limits, prio, incumbent=incumbent, progress=progress,
                          rank=rank, reopen=reopen, _budget=budget,
                          heuristic=None if reopen else first_heuristic)
@@ -554,6 +561,8 @@ def anytime(problem: SearchProblem, limits: Limits = DEFAULT_LIMITS, weights: Se
             best = res
         break
     assert best is not None
+    if bound is None:  # only the greedy round ran: the plain bound, as the budget is spent
+        bound = root_bound(problem.heuristic)
     best.expanded, best.generated, best.seconds = budget.expanded, budget.generated, budget.elapsed()
     best.stored = budget.stored
     best.improvements = improvements
