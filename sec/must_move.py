@@ -237,12 +237,6 @@ def _precedences(over: list[int], must: int, dest: dict[int, int], ambiguous: in
     return edges
 
 
-def deadlocks(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int, n: int,
-              effort: int | None = None) -> int:
-    """The count of :func:`deadlock_breakers`."""
-    return deadlock_breakers(edges, must, twice, n, effort=effort)[0]
-
-
 def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twice: int,
                       n: int, *, at_least: int = 0, exact: bool = True,
                       effort: int | None = None) -> tuple[int, int]:

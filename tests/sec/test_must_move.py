@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 from sec_strategies import relation_literals
 from secplan.sec import task as task_module
 from secplan.sec.goal import resolve_goal
-from secplan.sec.must_move import deadlocks
+from secplan.sec.must_move import deadlock_breakers
 from secplan.sec.ontology import load_ontology
 from secplan.sec.planner import plan
 from secplan.sec.scene import scene_from_dict
@@ -25,6 +25,11 @@ from secplan.sec.task import PlanningTask
 ONTO = load_ontology()
 SETTINGS = settings(max_examples=60, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
+
+
+def deadlocks(edges, must: int, twice: int, n: int, effort: int | None = None) -> int:
+    """The count of :func:`deadlock_breakers` (the bound's deadlock part)."""
+    return deadlock_breakers(edges, must, twice, n, effort=effort)[0]
 
 
 def _towers(rng_or_draw, names: list[str]) -> dict[str, str]:
