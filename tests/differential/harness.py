@@ -507,24 +507,34 @@ def up_disagreements(case: Case) -> tuple[list[str], int]:
     """Disagreements of the UP model with the engine on the case's sample, and how many
     grounded actions the model covered. A target step is compared on applicability (the
     model's goal action only adds ``done``)."""
+    return _outcome_disagreements(case, "up", up_outcome, with_notes=True)
+
+
+def _outcome_disagreements(case: Case, label: str, outcome, *,
+                           with_notes: bool = False) -> tuple[list[str], int]:
+    """Disagreements with the engine of one translation's ``outcome(case, action, args)``
+    (an answer, or ``(answer, notes)`` with ``with_notes``; ``None`` where it does not cover
+    the step) on the case's sample, and how many grounded actions it covered. A target step
+    is compared on applicability only; a translation that raises disagrees."""
     out: list[str] = []
     checked = 0
     for a, args in case.grounded:
         try:
-            got = up_outcome(case, a, args)
+            got = outcome(case, a, args)
         except Exception as exc:  # noqa: BLE001 - a translation that raises disagrees
-            out.append(f"up {_show(case, a, args)} raised {type(exc).__name__}: {exc}")
+            out.append(f"{label} {_show(case, a, args)} raised {type(exc).__name__}: {exc}")
             continue
         if got is None:
             continue
         checked += 1
-        (ok, facts), notes = got
-        out += notes
+        if with_notes:
+            got, notes = got
+            out += notes
         want = engine_outcome(case, a, args)
-        d = _diff(want, (ok, facts)) if a.intermediate else (
-            "" if want[0] == ok else f"applies: engine {want[0]}, here {ok}")
+        d = _diff(want, got) if a.intermediate else (
+            "" if want[0] == got[0] else f"applies: engine {want[0]}, here {got[0]}")
         if d:
-            out.append(f"up {_show(case, a, args)}: {d}")
+            out.append(f"{label} {_show(case, a, args)}: {d}")
     return out, checked
 
 
@@ -570,23 +580,7 @@ def grounded_outcome(case: Case, a: Action, args: Sequence[int]) -> Answer | Non
 def grounded_disagreements(case: Case) -> tuple[list[str], int]:
     """Disagreements of the grounded encoding with the engine on the case's sample, and how
     many grounded actions it covered."""
-    out: list[str] = []
-    checked = 0
-    for a, args in case.grounded:
-        try:
-            got = grounded_outcome(case, a, args)
-        except Exception as exc:  # noqa: BLE001 - a translation that raises disagrees
-            out.append(f"grounded {_show(case, a, args)} raised {type(exc).__name__}: {exc}")
-            continue
-        if got is None:
-            continue
-        checked += 1
-        want = engine_outcome(case, a, args)
-        d = _diff(want, got) if a.intermediate else (
-            "" if want[0] == got[0] else f"applies: engine {want[0]}, here {got[0]}")
-        if d:
-            out.append(f"grounded {_show(case, a, args)}: {d}")
-    return out, checked
+    return _outcome_disagreements(case, "grounded", grounded_outcome)
 
 
 #: the modules whose import registers each translation's implementations
