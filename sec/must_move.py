@@ -296,21 +296,12 @@ def deadlock_breakers(edges: Sequence[tuple[int, int, int, int]], must: int, twi
 def _parts(edges, split: int, n: int) -> list[list[tuple[int, int, int, int]]]:
     """The precedences inside each strongly connected component of the move graph (objects
     in ``split`` already move twice); edges on no cycle are left out."""
-    succ: dict[int, int] = {}
-    ends = []
-    for u, ku, v, kv in edges:
-        a = u + n if ku and split >> u & 1 else u
-        b = v + n if kv and split >> v & 1 else v
-        succ[a] = succ.get(a, 0) | 1 << b
-        ends.append((a, b))
-    for x in bits(split):
-        if x in succ or x + n in succ:
-            succ[x] = succ.get(x, 0) | 1 << (x + n)
-    comp = _components(succ)
+    comp = _components(_Moves(edges, n).graph(0, split)[0])
     groups: dict[int, list[tuple[int, int, int, int]]] = {}
-    for edge, (a, b) in zip(edges, ends):
-        c = comp.get(a)
-        if c is not None and c >> b & 1:
+    for edge in edges:
+        u, ku, v, kv = edge
+        c = comp.get(u + n if ku and split >> u & 1 else u)
+        if c is not None and c >> (v + n if kv and split >> v & 1 else v) & 1:
             groups.setdefault(c, []).append(edge)
     return list(groups.values())
 
@@ -405,7 +396,8 @@ class _Moves:
     def graph(self, single: int, split: int) -> tuple[dict[int, int], dict[int, int],
                                                       dict[int, int]]:
         """``(successors, out of first moves, into last moves)`` of every node, the last two
-        for the objects of ``single`` only, with the objects of ``split`` moving twice."""
+        for the objects of ``single`` only, with the objects of ``split`` moving twice (their
+        first move before their last)."""
         n = self.n
         succ: dict[int, int] = {}
         out_first: dict[int, int] = {}
@@ -424,17 +416,17 @@ class _Moves:
         for v, m in from_last.items():
             if single >> v & 1:
                 in_last[v] = in_last.get(v, 0) | (m & ~split) | ((m & split) << n)
+        # a node ``x`` of a once-moved object is breakable on a cycle ``p -> x -> q`` when
+        # some edge p -> x enters x's last move and some edge x -> q leaves from its first
+        for x in bits(split):
+            if x in succ or x + n in succ:
+                succ[x] = succ.get(x, 0) | 1 << (x + n)  # a first move before the last
         return succ, out_first, in_last
 
 
 def _breakable_cycle(moves: _Moves, single: int, split: int, n: int) -> int | None:
     """The once-moved objects (bitmask) of a shortest cycle through a breakable object."""
     succ, out_first, in_last = moves.graph(single, split)
-    # a node ``x`` of a once-moved object is breakable on a cycle ``p -> x -> q`` when some
-    # edge p -> x enters x's last move and some edge x -> q leaves from its first
-    for x in bits(split):
-        if x in succ or x + n in succ:
-            succ[x] = succ.get(x, 0) | 1 << (x + n)  # a first move before the last
     comp = _components(succ)
 
     def breakable(cycle: list[int]) -> int:
