@@ -343,8 +343,7 @@ class PlanningTask:
                 yield g[0], g[1], self._enter(k + 1, g[3]), g[2]
                 if k == len(self.stages) - 1:
                     return
-        for key, changed, nxt, info in self.steps(inner):
-            yield key, changed, self._enter(k, nxt), info
+        yield from self._entering(k, self.steps(inner))
 
     def preferred_successors(self, state: Any,
                              tier: int = 0) -> tuple[Iterator, int, int] | None:
